@@ -1,0 +1,1 @@
+"""Edge agents: the RSU and CAV daemons."""

@@ -1,0 +1,1 @@
+"""RSU edge: LiDAR source -> objects in the map frame -> uplink, with health and recording."""

@@ -1,0 +1,35 @@
+"""`smdt bench NAME`: dispatch to one benchmark module's `main(argv)`."""
+
+from __future__ import annotations
+
+import importlib
+import sys
+from collections.abc import Sequence
+
+BENCHES: dict[str, tuple[str, str]] = {
+    "transport": ("smdt.bench.transport", "ObjectList latency through SMDT pub/sub beside raw zenoh"),
+    "planner": ("smdt.bench.planner", "full re-plan beside networkx and SUMO's findRoute"),
+    "ingest": ("smdt.bench.ingest", "objects/s through validate, fuse, map-match, link state"),
+    "lidar": ("smdt.bench.lidar", "RoboSense decode throughput and detection time per frame"),
+    "links": ("smdt.bench.links", "link switch, standalone, resync and T_svc with injected delay"),
+}
+
+
+def main(argv: Sequence[str]) -> int:
+    args = list(argv)
+    if not args or args[0] in {"-h", "--help"}:
+        rows = "\n".join(f"  {n:<10} {t}" for n, (_, t) in BENCHES.items())
+        sys.stdout.write(f"usage: smdt bench NAME [--json] [...]\n\nbenchmarks:\n{rows}\n")
+        return 0 if args else 2
+    if args[0] not in BENCHES:
+        sys.stderr.write(f"smdt bench: unknown benchmark {args[0]!r}; one of {', '.join(BENCHES)}\n")
+        return 2
+    module_name, _ = BENCHES[args[0]]
+    try:
+        module = importlib.import_module(module_name)
+    except ModuleNotFoundError as err:
+        if err.name and module_name.startswith(err.name):
+            sys.stderr.write(f"smdt bench: {args[0]!r} is not available in this build\n")
+            return 2
+        raise
+    return int(module.main(args[1:]) or 0)

@@ -1,0 +1,1 @@
+"""Cloud DT engine: ingest, fusion, traffic state, events, planner (Algorithm 1) and HTTP API."""

@@ -1,0 +1,1 @@
+"""Hardware-facing code: RoboSense LiDAR, CAN vehicle interface, Autoware bridge."""
