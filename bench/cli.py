@@ -7,7 +7,7 @@ import sys
 from collections.abc import Sequence
 
 BENCHES: dict[str, tuple[str, str]] = {
-    "transport": ("smdt.bench.transport", "ObjectList latency through SMDT pub/sub beside raw zenoh"),
+    "transport": ("smdt.bench.transport", "ObjectList latency via SMDT pub/sub vs raw zenoh"),
     "planner": ("smdt.bench.planner", "full re-plan beside networkx and SUMO's findRoute"),
     "ingest": ("smdt.bench.ingest", "objects/s through validate, fuse, map-match, link state"),
     "lidar": ("smdt.bench.lidar", "RoboSense decode throughput and detection time per frame"),
@@ -22,7 +22,8 @@ def main(argv: Sequence[str]) -> int:
         sys.stdout.write(f"usage: smdt bench NAME [--json] [...]\n\nbenchmarks:\n{rows}\n")
         return 0 if args else 2
     if args[0] not in BENCHES:
-        sys.stderr.write(f"smdt bench: unknown benchmark {args[0]!r}; one of {', '.join(BENCHES)}\n")
+        names = ", ".join(BENCHES)
+        sys.stderr.write(f"smdt bench: unknown benchmark {args[0]!r}; one of {names}\n")
         return 2
     module_name, _ = BENCHES[args[0]]
     try:

@@ -1,1 +1,1 @@
-"""Stand-ins that speak the same wire as the hardware. Production code never imports this package."""
+"""Stand-ins that speak the same wire as the hardware. Production code never imports this."""

@@ -1,1 +1,1 @@
-"""CAV edge: state uplink, route requests at S_thre, waypoint delivery, radio links, standalone mode."""
+"""CAV edge: state uplink, route requests at S_thre, waypoint delivery, links, standalone mode."""
