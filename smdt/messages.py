@@ -260,7 +260,7 @@ def _raise(msg_type: type[Any], err: msgspec.MsgspecError) -> MessageError:
     match = _AT.match(str(err))
     reason = match.group("reason") if match else str(err)
     path = (match.group("path") or "") if match else ""
-    if reason.startswith("Expected `float` >") or reason.startswith("Expected `float` <"):
+    if reason.startswith(("Expected `float` >", "Expected `float` <")):
         reason += " (NaN, infinities and out-of-range values are rejected)"
     return MessageError(msg_type.__name__, path.lstrip("."), reason)
 

@@ -102,7 +102,8 @@ def test_any_bytes_decode_or_raise_message_error(msg_type: type[m.Struct], blob:
 json_values = st.recursive(
     st.none() | st.booleans() | st.floats() | st.integers(-(2**63), 2**64 - 1)
     | st.text(max_size=10),
-    lambda kids: st.lists(kids, max_size=4) | st.dictionaries(st.text(max_size=8), kids, max_size=4),
+    lambda kids: st.lists(kids, max_size=4)
+    | st.dictionaries(st.text(max_size=8), kids, max_size=4),
     max_leaves=20,
 )
 
@@ -121,9 +122,11 @@ def test_well_formed_msgpack_of_wrong_shape_raises_message_error(
     try:
         msg = m.decode(blob, msg_type)
     except MessageError as err:
-        assert err.msg_type == msg_type.__name__
+        failed_type = err.msg_type
+    else:
+        assert m.decode(m.encode(msg), msg_type) == msg
         return
-    assert m.decode(m.encode(msg), msg_type) == msg
+    assert failed_type == msg_type.__name__
 
 
 def _object_list(**obj: object) -> bytes:

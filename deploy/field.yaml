@@ -1,0 +1,94 @@
+# The Tokyo Tech Smart Mobility R&E Field of the paper's Section IV, as a deployment.
+# A square road section (corners A, B, C, D; left-hand traffic, 20 km/h, priority junctions),
+# RSUs with 80-beam LiDARs at three corners (A, C, D; none at B), two CAVs, and the cloud.
+# Map frame = the SUMO network's coordinates (metres). Tokens here are demo values: replace
+# them on a real deployment (they are the CAVs' bearer tokens for the cloud's HTTP API).
+site: tokyotech
+
+network:
+  net: field.net.xml
+  jam_density_per_lane: 0.1333
+  speed_limit_kmh: 20
+
+transport:
+  cloud: {mode: router, listen: ["tcp/127.0.0.1:7447"]}
+  edge: {mode: client, connect: ["tcp/127.0.0.1:7447"]}
+
+cloud:
+  http: {host: 127.0.0.1, port: 8080}
+  dt_rate_hz: 10
+  waypoint_spacing_m: 1.0
+  thresholds:
+    d_thre_per_m2: 0.01          # 3 pedestrians within 10 m of a junction: 0.0095 /m²
+    gathering_radius_m: 10
+    gathering_min_pedestrians: 3
+    v_thre_mps: 0.5
+    accident_persist_s: 3
+    event_open_s: 1
+    event_clear_s: 10
+    fusion_gate_m: 2.0
+    fusion_window_s: 0.5
+    object_ttl_s: 2.0
+    observed_ttl_s: 5.0
+    floor_speed_mps: 0.5
+    cav_sensing_range_m: 40
+
+rsus:
+  - id: rsu-1
+    pose: {x: 6.0, y: -6.0, z: 4.5, yaw_deg: 135}
+    range_m: 40
+    lidar: {model: RS80, source: udp, host: 127.0.0.1, msop_port: 6699, difop_port: 7788}
+    perception: {source: builtin}
+  - id: rsu-2
+    pose: {x: -106.0, y: 106.0, z: 4.5, yaw_deg: -45}
+    range_m: 40
+    lidar: {model: RS80, source: udp, host: 127.0.0.1, msop_port: 6701, difop_port: 7790}
+    perception: {source: builtin}
+  - id: rsu-3
+    pose: {x: -106.0, y: -6.0, z: 4.5, yaw_deg: 45}
+    range_m: 40
+    lidar: {model: RS80, source: udp, host: 127.0.0.1, msop_port: 6703, difop_port: 7792}
+    perception: {source: builtin}
+
+cavs:
+  - id: cav-1
+    name: RoboCar
+    token: demo-token-cav-1-robocar
+    v_max_kmh: 20
+    lidar_model: RS32
+    autoware:
+      flavour: ai
+      waypoint_dir: /var/lib/smdt/cav-1/waypoints
+    can: {interface: socketcan, channel: can0, dbc: field_vehicle.dbc}
+    links:
+      - {name: wimax, kind: wimax, priority: 1, http: "http://127.0.0.1:18081", zenoh: "tcp/127.0.0.1:17481"}
+      - {name: wifi, kind: wifi, priority: 2, http: "http://127.0.0.1:18082", zenoh: "tcp/127.0.0.1:17482"}
+      - {name: mmwave, kind: mmwave, priority: 3, http: "http://127.0.0.1:18083", zenoh: "tcp/127.0.0.1:17483"}
+    standalone: {after_s: 1.0, queue_dir: /var/lib/smdt/cav-1/queue, queue_max: 10000}
+    destination: {edge: C2E, pos: 35}
+    default_route: route-1
+    sensing_range_m: 40
+  - id: cav-2
+    name: MiniVan
+    token: demo-token-cav-2-minivan
+    v_max_kmh: 20
+    lidar_model: RS32
+    autoware:
+      flavour: universe
+    can: {interface: socketcan, channel: can0, dbc: field_vehicle.dbc}
+    links:
+      - {name: wimax, kind: wimax, priority: 1, http: "http://127.0.0.1:18091", zenoh: "tcp/127.0.0.1:17491"}
+      - {name: wifi, kind: wifi, priority: 2, http: "http://127.0.0.1:18092", zenoh: "tcp/127.0.0.1:17492"}
+      - {name: mmwave, kind: mmwave, priority: 3, http: "http://127.0.0.1:18093", zenoh: "tcp/127.0.0.1:17493"}
+    standalone: {after_s: 1.0, queue_dir: /var/lib/smdt/cav-2/queue, queue_max: 10000}
+    destination: {edge: C2E, pos: 35}
+    default_route: route-1
+    sensing_range_m: 40
+
+routes:
+  - {id: route-1, name: "Route #1", edges: [O2A, A2B, B2C, C2E], default: true}
+  - {id: route-2, name: "Route #2", edges: [O2A, A2D, D2C, C2E]}
+
+poc:
+  origin: {edge: O2A, pos: 25}
+  destination: {edge: C2E, pos: 35}

@@ -1,0 +1,395 @@
+"""Deployment YAML: pydantic models for a whole field (site, transport, cloud, RSUs, CAVs, routes).
+
+Unknown keys are errors. Relative paths are resolved against the YAML file's folder. Every
+problem is reported with its path (``cavs[1].links[0].priority: ...``) by `load_deployment`.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from pathlib import Path
+from typing import Annotated, Any, Literal, Self
+
+import yaml
+from pydantic import (
+    AfterValidator,
+    BaseModel,
+    ConfigDict,
+    Field,
+    SecretStr,
+    ValidationError,
+    ValidationInfo,
+    model_validator,
+)
+
+from smdt.errors import ConfigError
+
+A_COMFY = 3.048  # m/s², ITE comfortable deceleration (10 ft/s²), paper eq. (5)
+
+
+def _resolve(value: Path, info: ValidationInfo) -> Path:
+    base = (info.context or {}).get("base_dir")
+    if base is not None and not value.is_absolute():
+        return (Path(base) / value).resolve()
+    return value
+
+
+def _long_enough(value: SecretStr) -> SecretStr:
+    if len(value.get_secret_value()) < 16:
+        raise ValueError("a bearer token needs at least 16 characters")
+    return value
+
+
+RelPath = Annotated[Path, AfterValidator(_resolve)]
+DeviceId = Annotated[str, Field(min_length=1, max_length=64, pattern=r"^[A-Za-z0-9_.\-]+$")]
+NetId = Annotated[str, Field(min_length=1, max_length=128, pattern=r"^[^\s/]+$")]
+# zenoh locators, e.g. tcp/127.0.0.1:7447, udp/[::1]:7447, unixsock-stream//tmp/z.sock
+Locator = Annotated[str, Field(pattern=r"^[a-z][a-z0-9\-]*/.+$")]
+Url = Annotated[str, Field(pattern=r"^https?://[^\s/]+(/\S*)?$")]
+Port = Annotated[int, Field(ge=1, le=65535)]
+Positive = Annotated[float, Field(gt=0, allow_inf_nan=False)]
+NonNeg = Annotated[float, Field(ge=0, allow_inf_nan=False)]
+Finite = Annotated[float, Field(allow_inf_nan=False)]
+
+
+class Model(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+class Pose(Model):
+    """Sensor pose in the map frame: position (m) and orientation (degrees)."""
+
+    x: Finite
+    y: Finite
+    z: Finite = 0.0
+    yaw_deg: Annotated[float, Field(ge=-360, le=360)] = 0.0
+    pitch_deg: Annotated[float, Field(ge=-90, le=90)] = 0.0
+    roll_deg: Annotated[float, Field(ge=-90, le=90)] = 0.0
+
+
+class Place(Model):
+    """A point on the network: an edge and an offset along it (m)."""
+
+    edge: NetId
+    pos: NonNeg = 0.0
+
+
+class ZenohConfig(Model):
+    """How one process joins zenoh."""
+
+    mode: Literal["peer", "client", "router"] = "peer"
+    connect: list[Locator] = []
+    listen: list[Locator] = []
+    multicast_scouting: bool = False
+
+    @model_validator(mode="after")
+    def _client_needs_connect(self) -> Self:
+        if self.mode == "client" and not self.connect:
+            raise ValueError("a client session needs at least one connect endpoint")
+        return self
+
+
+class TransportConfig(Model):
+    """zenoh for the cloud (usually the router) and the default for edge devices."""
+
+    cloud: ZenohConfig = ZenohConfig(mode="router", listen=["tcp/127.0.0.1:7447"])
+    edge: ZenohConfig = ZenohConfig(mode="client", connect=["tcp/127.0.0.1:7447"])
+
+
+class NetworkConfig(Model):
+    """The road network the DT is built on."""
+
+    net: RelPath
+    jam_density_per_lane: Annotated[float, Field(gt=0, le=1)] = 1 / 7.5  # veh/m per lane
+    speed_limit_kmh: Positive | None = None  # caps every link's v_free when set
+
+
+class HttpConfig(Model):
+    host: str = "127.0.0.1"
+    port: Port = 8080
+    public_url: Url | None = None  # base of waypoints_url; defaults to http://host:port
+
+
+class Thresholds(Model):
+    """Event detection, fusion and traffic-state parameters of the cloud."""
+
+    d_thre_per_m2: Positive = 0.02  # pedestrian density that makes a gathering
+    gathering_radius_m: Positive = 10.0
+    gathering_min_pedestrians: Annotated[int, Field(ge=1)] = 3
+    v_thre_mps: Positive = 0.5  # vehicles below this are "stopped"
+    accident_persist_s: Positive = 5.0
+    event_open_s: NonNeg = 1.0  # the condition must hold this long before an event opens
+    event_clear_s: Positive = 10.0  # and be absent this long before it clears
+    fusion_gate_m: Positive = 2.0
+    fusion_window_s: Positive = 0.5
+    object_ttl_s: Positive = 2.0
+    observed_ttl_s: Positive = 5.0
+    floor_speed_mps: Positive = 0.5
+    cav_sensing_range_m: Positive = 50.0
+
+
+class CloudConfig(Model):
+    http: HttpConfig = HttpConfig()
+    dt_rate_hz: Annotated[float, Field(gt=0, le=100)] = 10.0
+    waypoint_spacing_m: Annotated[float, Field(gt=0, le=50)] = 1.0
+    a_comfy_mps2: Positive = A_COMFY
+    thresholds: Thresholds = Thresholds()
+    metrics_port: Port | None = None
+
+
+class LidarConfig(Model):
+    model: Literal["RS32", "RS80"]
+    source: Literal["udp", "pcap"] = "udp"
+    host: str = "0.0.0.0"
+    msop_port: Port = 6699
+    difop_port: Port = 7788
+    pcap: RelPath | None = None
+    angles_csv: RelPath | None = None
+    min_range_m: NonNeg = 0.4
+    max_range_m: Positive = 200.0
+    split_angle_deg: Annotated[float, Field(ge=0, lt=360)] = 0.0
+
+    @model_validator(mode="after")
+    def _pcap_source_needs_file(self) -> Self:
+        if self.source == "pcap" and self.pcap is None:
+            raise ValueError("source 'pcap' needs a 'pcap' file")
+        if self.min_range_m >= self.max_range_m:
+            raise ValueError("min_range_m must be below max_range_m")
+        return self
+
+
+class AutowareZenoh(Model):
+    """How to reach an Autoware stack when rclpy is not importable."""
+
+    mapping: Literal["auto", "rclpy", "ros2dds", "rmw_zenoh"] = "auto"
+    connect: list[Locator] = []
+    namespace: str = ""  # zenoh-bridge-ros2dds namespace prefix
+    domain_id: Annotated[int, Field(ge=0, le=232)] = 0
+
+
+class PerceptionConfig(Model):
+    source: Literal["builtin", "autoware"] = "builtin"
+    topic: str = "/perception/object_recognition/tracking/objects"
+    autoware: AutowareZenoh = AutowareZenoh()
+
+
+class RecordConfig(Model):
+    bag: RelPath | None = None
+    points: bool = False
+
+
+class RsuConfig(Model):
+    id: DeviceId
+    pose: Pose
+    range_m: Positive = 40.0  # what the RSU reports and the cloud counts as observed
+    rate_hz: Annotated[float, Field(gt=0, le=50)] = 10.0
+    lidar: LidarConfig
+    perception: PerceptionConfig = PerceptionConfig()
+    record: RecordConfig = RecordConfig()
+    zenoh: ZenohConfig | None = None  # defaults to transport.edge
+    metrics_port: Port | None = None
+
+
+class CanConfig(Model):
+    interface: Literal["socketcan", "virtual"] = "socketcan"
+    channel: str = "can0"
+    dbc: RelPath
+    bitrate: Annotated[int, Field(ge=10_000, le=8_000_000)] = 500_000
+
+
+class AutowareConfig(Model):
+    flavour: Literal["ai", "universe"]
+    waypoint_dir: RelPath | None = None  # Autoware.AI: where waypoint_loader reads CSVs
+    zenoh: AutowareZenoh = AutowareZenoh()
+
+    @model_validator(mode="after")
+    def _ai_needs_waypoint_dir(self) -> Self:
+        if self.flavour == "ai" and self.waypoint_dir is None:
+            raise ValueError("Autoware.AI ('ai') needs a waypoint_dir")
+        return self
+
+
+class LinkConfig(Model):
+    """One radio of a CAV with its own path to the cloud (mwan3-style thresholds)."""
+
+    name: DeviceId
+    kind: Literal["cellular", "wimax", "wifi", "mmwave", "ethernet"]
+    priority: Annotated[int, Field(ge=1, le=100)]  # 1 = preferred
+    http: Url
+    zenoh: Locator | None = None
+    probe_interval_s: Annotated[float, Field(gt=0, le=60)] = 0.2
+    probe_timeout_s: Annotated[float, Field(gt=0, le=60)] = 0.5
+    failure_latency_ms: Positive = 1000.0
+    failure_loss_pct: Annotated[float, Field(gt=0, le=100)] = 40.0
+    recovery_latency_ms: Positive = 500.0
+    recovery_loss_pct: Annotated[float, Field(ge=0, le=100)] = 10.0
+    down_count: Annotated[int, Field(ge=1, le=100)] = 3
+    up_count: Annotated[int, Field(ge=1, le=100)] = 5
+    window: Annotated[int, Field(ge=2, le=1000)] = 10
+
+
+class StandaloneConfig(Model):
+    after_s: Positive = 1.0
+    queue_dir: RelPath | None = None
+    queue_max: Annotated[int, Field(ge=1, le=10_000_000)] = 10_000
+
+
+class CavConfig(Model):
+    id: DeviceId
+    name: str = ""
+    token: Annotated[SecretStr, AfterValidator(_long_enough)]
+    v_max_kmh: Annotated[float, Field(gt=0, le=200)] = 20.0
+    lidar_model: Literal["RS32", "RS80"] | None = None
+    autoware: AutowareConfig
+    can: CanConfig | None = None
+    links: Annotated[list[LinkConfig], Field(min_length=1)]
+    standalone: StandaloneConfig = StandaloneConfig()
+    destination: Place | None = None
+    default_route: DeviceId | None = None
+    sensing_range_m: Positive = 50.0
+    metrics_port: Port | None = None
+
+    @model_validator(mode="after")
+    def _unique_links(self) -> Self:
+        names = [link.name for link in self.links]
+        if len(set(names)) != len(names):
+            raise ValueError(f"link names must be unique, got {names}")
+        return self
+
+    @property
+    def v_max_mps(self) -> float:
+        return self.v_max_kmh / 3.6
+
+
+class RouteConfig(Model):
+    id: DeviceId
+    name: str = ""
+    edges: Annotated[list[NetId], Field(min_length=1)]
+    default: bool = False
+
+
+class PocConfig(Model):
+    """Origin and destination of the proof-of-concept runs."""
+
+    origin: Place
+    destination: Place
+
+
+class Deployment(Model):
+    site: DeviceId
+    network: NetworkConfig
+    transport: TransportConfig = TransportConfig()
+    cloud: CloudConfig = CloudConfig()
+    rsus: list[RsuConfig] = []
+    cavs: list[CavConfig] = []
+    routes: list[RouteConfig] = []
+    poc: PocConfig | None = None
+
+    @model_validator(mode="after")
+    def _cross_references(self) -> Self:
+        for kind, items in (("rsus", self.rsus), ("cavs", self.cavs), ("routes", self.routes)):
+            ids = [item.id for item in items]
+            dupes = sorted({i for i in ids if ids.count(i) > 1})
+            if dupes:
+                raise ValueError(f"{kind}: duplicate id(s) {', '.join(dupes)}")
+        defaults = [r.id for r in self.routes if r.default]
+        if len(defaults) > 1:
+            raise ValueError(f"routes: only one route may be the default, got {defaults}")
+        route_ids = {r.id for r in self.routes}
+        for i, cav in enumerate(self.cavs):
+            if cav.default_route is not None and cav.default_route not in route_ids:
+                raise ValueError(f"cavs[{i}].default_route: no route {cav.default_route!r}")
+        return self
+
+    def rsu(self, rsu_id: str) -> RsuConfig:
+        for rsu in self.rsus:
+            if rsu.id == rsu_id:
+                return rsu
+        raise ConfigError("deployment", [("rsus", f"no RSU with id {rsu_id!r}")])
+
+    def cav(self, cav_id: str) -> CavConfig:
+        for cav in self.cavs:
+            if cav.id == cav_id:
+                return cav
+        raise ConfigError("deployment", [("cavs", f"no CAV with id {cav_id!r}")])
+
+    def default_route(self) -> RouteConfig | None:
+        return next((r for r in self.routes if r.default), self.routes[0] if self.routes else None)
+
+
+def missing_files(dep: Deployment) -> list[tuple[str, str]]:
+    """Files the deployment names that do not exist here, as (path, message)."""
+    wanted: list[tuple[str, Path | None]] = [("network.net", dep.network.net)]
+    for i, rsu in enumerate(dep.rsus):
+        wanted += [(f"rsus[{i}].lidar.pcap", rsu.lidar.pcap),
+                   (f"rsus[{i}].lidar.angles_csv", rsu.lidar.angles_csv)]
+    for i, cav in enumerate(dep.cavs):
+        wanted.append((f"cavs[{i}].can.dbc", cav.can.dbc if cav.can else None))
+    return [(where, f"no such file: {path}") for where, path in wanted
+            if path is not None and not path.is_file()]
+
+
+def s_thre(v_free_mps: float, a_comfy: float = A_COMFY) -> float:
+    """Request distance before an intersection, paper eq. (5): v² / (2 a_comfy)."""
+    return v_free_mps**2 / (2.0 * a_comfy)
+
+
+def service_budget_s(v_free_mps: float, a_comfy: float = A_COMFY) -> float:
+    """T_svc budget, paper eq. (7): S_thre / v_free."""
+    return s_thre(v_free_mps, a_comfy) / v_free_mps if v_free_mps > 0 else math.inf
+
+
+_PATHLIKE = re.compile(r"^[a-z_]+(\[\d+\])?(\.[a-z_]+(\[\d+\])?)*$")
+
+
+def format_loc(loc: tuple[int | str, ...]) -> str:
+    """('cavs', 1, 'links', 0, 'priority') -> 'cavs[1].links[0].priority'."""
+    out = ""
+    for part in loc:
+        if isinstance(part, int):
+            out += f"[{part}]"
+        else:
+            out += f".{part}" if out else str(part)
+    return out
+
+
+def problems_of(err: ValidationError) -> list[tuple[str, str]]:
+    """Every error of a pydantic ValidationError as (path, message)."""
+    found = []
+    for item in err.errors(include_url=False):
+        loc = format_loc(tuple(item["loc"]))
+        msg = item["msg"].removeprefix("Value error, ")
+        # Cross-reference checks of a whole model name their own path as "path: message".
+        head, sep, rest = msg.partition(": ")
+        if sep and _PATHLIKE.match(head):
+            loc, msg = (f"{loc}.{head}" if loc else head), rest
+        found.append((loc, msg))
+    return found
+
+
+def parse_deployment(data: Any, file: str = "<memory>", base_dir: Path | None = None) -> Deployment:
+    """Validate an already-parsed YAML document."""
+    if not isinstance(data, dict):
+        raise ConfigError(file, [("", "the document must be a mapping of top-level keys")])
+    try:
+        return Deployment.model_validate(data, context={"base_dir": base_dir})
+    except ValidationError as err:
+        raise ConfigError(file, problems_of(err)) from None
+
+
+def load_deployment(path: str | Path) -> Deployment:
+    """Read and validate a deployment YAML; raises ConfigError listing every problem."""
+    path = Path(path)
+    try:
+        text = path.read_text(encoding="utf-8")
+    except OSError as err:
+        raise ConfigError(str(path), [("", f"cannot read: {err.strerror or err}")]) from None
+    try:
+        data = yaml.safe_load(text)
+    except yaml.YAMLError as err:
+        mark = getattr(err, "problem_mark", None)
+        where = f"line {mark.line + 1}, column {mark.column + 1}: " if mark else ""
+        problem = getattr(err, "problem", None) or str(err)
+        raise ConfigError(str(path), [("", f"not valid YAML: {where}{problem}")]) from None
+    return parse_deployment(data, str(path), path.parent.resolve())

@@ -1,0 +1,87 @@
+"""Daemon lifecycle shared by cloud, RSU and CAV: signals, sd_notify, watchdog, metrics endpoint.
+
+The main loop calls `alive()` once per iteration; only then is WATCHDOG sent, so a stalled
+loop stops the pings and systemd restarts the unit. READY is sent by the daemon itself once it
+is really serving (`ready()`), never at start-up.
+"""
+
+from __future__ import annotations
+
+import logging
+import signal
+import threading
+import time
+from collections.abc import Callable
+from types import FrameType
+
+from prometheus_client import CollectorRegistry, start_http_server
+
+from smdt.sdnotify import Notifier
+
+log = logging.getLogger(__name__)
+
+
+class Lifecycle:
+    """Stop flag set by SIGTERM/SIGINT, READY/STOPPING notifications and watchdog pacing."""
+
+    def __init__(self, name: str, notifier: Notifier | None = None) -> None:
+        self.name = name
+        self.notifier = notifier or Notifier()
+        self.stop = threading.Event()
+        self._last_ping = 0.0
+        self._ready = False
+
+    def install_signal_handlers(self) -> None:
+        """Call from the main thread: SIGTERM and SIGINT ask the loop to drain and exit."""
+        signal.signal(signal.SIGTERM, self._on_signal)
+        signal.signal(signal.SIGINT, self._on_signal)
+
+    def _on_signal(self, signum: int, _frame: FrameType | None) -> None:
+        log.info("%s: received %s, stopping", self.name, signal.Signals(signum).name)
+        self.stop.set()
+
+    def ready(self, status: str = "serving") -> None:
+        if not self._ready:
+            self._ready = True
+            self.notifier.ready(status)
+            log.info("%s: ready (%s)", self.name, status)
+
+    def alive(self, now: float | None = None) -> None:
+        """Called by the main loop each iteration: pings the watchdog at half its interval."""
+        interval = self.notifier.watchdog_s
+        if interval is None or not self._ready:
+            return
+        now = time.monotonic() if now is None else now
+        if now - self._last_ping >= interval / 2:
+            self._last_ping = now
+            self.notifier.watchdog()
+
+    def status(self, text: str) -> None:
+        self.notifier.status(text)
+
+    def run(self, step: Callable[[float], None], period_s: float) -> None:
+        """Call `step(monotonic_now)` every `period_s` until stopped; `alive()` after each step."""
+        next_at = time.monotonic()
+        while not self.stop.is_set():
+            now = time.monotonic()
+            step(now)
+            self.alive(time.monotonic())
+            next_at += period_s
+            delay = next_at - time.monotonic()
+            if delay < 0:  # overran: do not try to catch up with a burst
+                next_at = time.monotonic()
+                delay = 0.0
+            self.stop.wait(delay)
+
+    def shutdown(self) -> None:
+        self.notifier.stopping()
+        log.info("%s: stopped", self.name)
+        self.notifier.close()
+
+
+def start_metrics(port: int | None, registry: CollectorRegistry, host: str = "127.0.0.1") -> None:
+    """Serve Prometheus metrics of `registry` on host:port in a background thread."""
+    if port is None:
+        return
+    start_http_server(port, addr=host, registry=registry)
+    log.info("metrics on http://%s:%d/metrics", host, port)

@@ -1,0 +1,96 @@
+"""zenoh sessions from the deployment config, and typed publish/subscribe of wire messages."""
+
+from __future__ import annotations
+
+import json
+import logging
+from collections.abc import Callable
+from typing import Generic
+
+import zenoh
+
+from smdt.config import ZenohConfig
+from smdt.errors import MessageError, TransportError
+from smdt.messages import M, Struct, decode, encode
+
+log = logging.getLogger(__name__)
+
+OnMessage = Callable[[str, M], None]
+OnBadMessage = Callable[[str, bytes, MessageError], None]
+
+
+def zenoh_config(cfg: ZenohConfig) -> zenoh.Config:
+    """A zenoh.Config with explicit endpoints; multicast scouting only when configured."""
+    conf = zenoh.Config()
+    conf.insert_json5("mode", json.dumps(cfg.mode))
+    conf.insert_json5("scouting/multicast/enabled", json.dumps(cfg.multicast_scouting))
+    if cfg.connect:
+        conf.insert_json5("connect/endpoints", json.dumps(list(cfg.connect)))
+    if cfg.listen:
+        conf.insert_json5("listen/endpoints", json.dumps(list(cfg.listen)))
+    return conf
+
+
+def open_session(cfg: ZenohConfig) -> zenoh.Session:
+    """Open a zenoh session as configured; a failure is a TransportError naming the endpoints."""
+    try:
+        return zenoh.open(zenoh_config(cfg))
+    except zenoh.ZError as err:
+        where = ", ".join([*cfg.listen, *cfg.connect]) or "no endpoints"
+        raise TransportError(f"cannot open zenoh {cfg.mode} session ({where}): {err}") from err
+
+
+class Publisher(Generic[M]):
+    """Publishes one message type on one key; `express` skips batching for latency."""
+
+    def __init__(self, session: zenoh.Session, key: str, *, express: bool = True) -> None:
+        self.key = key
+        self._pub = session.declare_publisher(
+            key, express=express, congestion_control=zenoh.CongestionControl.BLOCK
+        )
+
+    def put(self, msg: M) -> None:
+        self._pub.put(encode(msg))
+
+    def put_bytes(self, data: bytes) -> None:
+        self._pub.put(data)
+
+    def has_subscribers(self) -> bool:
+        return bool(self._pub.matching_status.matching)
+
+    def close(self) -> None:
+        self._pub.undeclare()
+
+
+def subscribe(
+    session: zenoh.Session,
+    key_expr: str,
+    msg_type: type[M],
+    on_message: OnMessage[M],
+    on_bad: OnBadMessage | None = None,
+) -> zenoh.Subscriber:
+    """Decode every sample on `key_expr` as `msg_type`; bad payloads go to `on_bad`, never raise.
+
+    Callbacks run on zenoh's threads: keep them short and hand work to a queue.
+    """
+
+    def handler(sample: zenoh.Sample) -> None:
+        key = str(sample.key_expr)
+        data = sample.payload.to_bytes()
+        try:
+            msg = decode(data, msg_type)
+        except MessageError as err:
+            if on_bad is not None:
+                on_bad(key, data, err)
+            return
+        try:
+            on_message(key, msg)
+        except Exception:  # a consumer bug must not kill zenoh's callback thread
+            log.exception("handler for %s failed", key)
+
+    return session.declare_subscriber(key_expr, handler)
+
+
+def publish_once(session: zenoh.Session, key: str, msg: Struct) -> None:
+    """Put one message without declaring a publisher (for rare messages)."""
+    session.put(key, encode(msg))

@@ -1,0 +1,18 @@
+"""`smdt bench transport --json` runs end to end and reports both paths (no timing asserted)."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+
+
+def test_bench_transport_json() -> None:
+    done = subprocess.run(
+        [sys.executable, "-m", "smdt.cli", "bench", "transport", "--json", "--messages", "100"],
+        capture_output=True, text=True, check=True, timeout=60,
+    )
+    result = json.loads(done.stdout)
+    for key in ("smdt_p50_ms", "smdt_p99_ms", "raw_p50_ms", "raw_p99_ms", "ratio_p99"):
+        assert result[key] > 0
+    assert result["messages"] == 100

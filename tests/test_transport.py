@@ -1,0 +1,128 @@
+"""Transport: keys, typed pub/sub over loopback zenoh, 1,000 messages neither lost nor reordered."""
+
+from __future__ import annotations
+
+import socket
+import threading
+import time
+
+import pytest
+
+from smdt import keys
+from smdt.config import ZenohConfig
+from smdt.errors import TransportError
+from smdt.messages import CavState, Object, ObjectList, encode
+from smdt.transport import Publisher, open_session, subscribe
+
+
+def free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+@pytest.fixture
+def sessions():
+    port = free_port()
+    a = open_session(ZenohConfig(mode="peer", listen=[f"tcp/127.0.0.1:{port}"]))
+    b = open_session(ZenohConfig(mode="peer", connect=[f"tcp/127.0.0.1:{port}"]))
+    yield a, b
+    b.close()
+    a.close()
+
+
+def wait_until(pred, timeout: float = 5.0) -> bool:
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        if pred():
+            return True
+        time.sleep(0.01)
+    return pred()
+
+
+def test_keys() -> None:
+    assert keys.rsu_objects("tokyotech", "rsu-3") == "smdt/tokyotech/rsu/rsu-3/objects"
+    assert keys.cav_route("s", "cav-1") == "smdt/s/cav/cav-1/route"
+    assert keys.all_objects("s") == "smdt/s/*/*/objects"
+    assert keys.parse_device_key("smdt/s/cav/cav-1/state") == ("s", "cav", "cav-1", "state")
+    assert keys.parse_device_key("smdt/s/dt/events") is None
+    with pytest.raises(ValueError, match="key expression"):
+        keys.cav_state("s", "cav/1")
+    with pytest.raises(ValueError, match="key expression"):
+        keys.rsu_objects("s", "*")
+
+
+def test_thousand_messages_in_order(sessions) -> None:
+    a, b = sessions
+    done = threading.Event()
+    seqs: list[int] = []
+
+    def on_message(_key: str, msg: ObjectList) -> None:
+        seqs.append(msg.seq)
+        if len(seqs) == 1000:
+            done.set()
+
+    sub = subscribe(b, keys.all_objects("test"), ObjectList, on_message)
+    pub: Publisher[ObjectList] = Publisher(a, keys.rsu_objects("test", "rsu-1"))
+    assert wait_until(pub.has_subscribers), "subscriber never matched"
+    for seq in range(1000):
+        objs = [Object(track_id=i, x=float(i), y=float(seq)) for i in range(20)]
+        pub.put(ObjectList(src="rsu-1", seq=seq, stamp=time.time(), objects=objs))
+    assert done.wait(10), f"only {len(seqs)} of 1000 arrived"
+    assert seqs == list(range(1000))
+    sub.undeclare()
+
+
+def test_bad_payloads_are_reported_not_raised(sessions) -> None:
+    a, b = sessions
+    good: list[CavState] = []
+    bad: list[tuple[str, str]] = []
+    arrived = threading.Event()
+
+    def on_good(_key: str, msg: CavState) -> None:
+        good.append(msg)
+        arrived.set()
+
+    sub = subscribe(b, keys.all_of("t", "cav", "state"), CavState, on_good,
+                    lambda key, _data, err: bad.append((key, err.field)))
+    pub: Publisher[CavState] = Publisher(a, keys.cav_state("t", "cav-1"))
+    assert wait_until(pub.has_subscribers)
+    pub.put_bytes(b"\x00garbage")
+    pub.put_bytes(encode(ObjectList(src="cav-1", seq=1, stamp=1.0)))  # wrong type on this key
+    pub.put(CavState(src="cav-1", seq=2, stamp=1.0, x=1.0, y=2.0))
+    assert arrived.wait(5)
+    assert wait_until(lambda: len(bad) == 2)
+    assert [m.seq for m in good] == [2]
+    assert bad[0][0] == "smdt/t/cav/cav-1/state"
+    assert bad[1][1] == ""  # an ObjectList lacks the CavState's required fields
+    sub.undeclare()
+
+
+def test_consumer_exception_does_not_stop_delivery(sessions) -> None:
+    a, b = sessions
+    seen: list[int] = []
+    second = threading.Event()
+
+    def flaky(_key: str, msg: CavState) -> None:
+        seen.append(msg.seq)
+        if msg.seq == 0:
+            raise RuntimeError("consumer bug")
+        second.set()
+
+    sub = subscribe(b, "smdt/t/cav/*/state", CavState, flaky)
+    pub: Publisher[CavState] = Publisher(a, keys.cav_state("t", "c"))
+    assert wait_until(pub.has_subscribers)
+    for seq in range(2):
+        pub.put(CavState(src="c", seq=seq, stamp=1.0, x=0.0, y=0.0))
+    assert second.wait(5)
+    assert seen == [0, 1]
+    sub.undeclare()
+
+
+def test_unusable_endpoint_is_a_clear_error() -> None:
+    port = free_port()
+    with socket.socket() as blocker:
+        blocker.bind(("127.0.0.1", port))
+        blocker.listen()
+        with pytest.raises(TransportError, match=f"127.0.0.1:{port}"):
+            open_session(ZenohConfig(mode="peer", listen=[f"tcp/127.0.0.1:{port}"]))
