@@ -1,0 +1,202 @@
+"""Traffic events (paper Section II-B2): pedestrian gatherings at nodes, accidents on links and
+nodes, each opened and cleared with hysteresis and carrying its evidence (which sources saw it).
+
+Conditions are evaluated per element every engine step (`conditions` below); an event opens
+once its condition has held for `open_after_s` and clears once it has been absent for
+`clear_after_s`. Accidents open after max(accident_persist_s, event_open_s): "vehicles there
+below v_thre for accident_persist_s" is already the debounce. Events can also be opened by an
+operator or a simulation (`EventBook.inject`); those stay until `EventBook.clear`.
+"""
+
+from __future__ import annotations
+
+import itertools
+from collections import deque
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import Literal
+
+import msgspec
+import numpy as np
+from scipy.spatial import cKDTree
+
+from smdt.config import Thresholds
+from smdt.messages import Event
+
+Kind = Literal["pedestrian_gathering", "accident"]
+Where = Literal["node", "link"]
+Evidence = Callable[[Kind, Where, int], list[str]]
+
+
+class Hysteresis:
+    """Vectorized open/clear state machine over n elements."""
+
+    def __init__(self, n: int, open_after_s: float, clear_after_s: float) -> None:
+        self.open_after_s, self.clear_after_s = open_after_s, clear_after_s
+        self.active = np.zeros(n, dtype=bool)
+        self._true_since = np.full(n, np.nan)
+        self._false_since = np.full(n, np.nan)
+
+    def update(self, cond: np.ndarray, now: float) -> tuple[np.ndarray, np.ndarray]:
+        """Feed this step's condition; returns (indices that opened, indices that cleared)."""
+        cond = np.asarray(cond, dtype=bool)
+        self._true_since = np.where(cond, np.where(np.isnan(self._true_since), now,
+                                                   self._true_since), np.nan)
+        self._false_since = np.where(cond, np.nan, np.where(np.isnan(self._false_since), now,
+                                                            self._false_since))
+        opening = ~self.active & cond & (now - self._true_since >= self.open_after_s)
+        clearing = self.active & ~cond & (now - self._false_since >= self.clear_after_s)
+        self.active = (self.active | opening) & ~clearing
+        return np.flatnonzero(opening), np.flatnonzero(clearing)
+
+
+@dataclass(frozen=True)
+class Conditions:
+    """Per-element event conditions of one step, with the measured value behind each."""
+
+    gathering: np.ndarray  # (n_nodes,) bool
+    ped_density: np.ndarray  # (n_nodes,) pedestrians per m² within the gathering radius
+    slow_link: np.ndarray  # (n_links,) bool
+    link_speed: np.ndarray  # (n_links,) mean speed of vehicles on the link
+    slow_node: np.ndarray  # (n_nodes,) bool
+    node_speed: np.ndarray  # (n_nodes,) mean speed of vehicles inside the junction
+
+
+def mean_by(index: np.ndarray, values: np.ndarray, n: int) -> tuple[np.ndarray, np.ndarray]:
+    """(count, mean of values) per element for items with index >= 0."""
+    on = index >= 0
+    count = np.bincount(index[on], minlength=n)
+    total = np.bincount(index[on], weights=values[on], minlength=n)
+    return count, np.divide(total, count, out=np.zeros(n), where=count > 0)
+
+
+def conditions(
+    th: Thresholds,
+    node_tree: cKDTree,
+    ped_xy: np.ndarray,
+    veh_link: np.ndarray,
+    veh_node: np.ndarray,
+    veh_speed: np.ndarray,
+    n_links: int,
+) -> Conditions:
+    """Evaluate the paper's two criteria. `veh_link`/`veh_node`: where each vehicle is (-1 if not)."""
+    n_nodes = node_tree.n
+    counts = np.zeros(n_nodes, dtype=np.int64)
+    if len(ped_xy):
+        near = node_tree.query_ball_point(np.asarray(ped_xy).reshape(-1, 2), r=th.gathering_radius_m)
+        hits = [np.asarray(h, dtype=np.int64) for h in near]
+        counts = np.bincount(np.concatenate(hits), minlength=n_nodes)
+    density = counts / (np.pi * th.gathering_radius_m**2)
+    gathering = (density > th.d_thre_per_m2) & (counts >= th.gathering_min_pedestrians)
+    n_link_veh, link_speed = mean_by(veh_link, veh_speed, n_links)
+    n_node_veh, node_speed = mean_by(veh_node, veh_speed, n_nodes)
+    return Conditions(
+        gathering=gathering,
+        ped_density=density,
+        slow_link=(n_link_veh > 0) & (link_speed < th.v_thre_mps),
+        link_speed=link_speed,
+        slow_node=(n_node_veh > 0) & (node_speed < th.v_thre_mps),
+        node_speed=node_speed,
+    )
+
+
+class EventBook:
+    """Active and recently cleared events; the sets N_eve and L_eve of Algorithm 1."""
+
+    def __init__(self, node_ids: np.ndarray, link_ids: np.ndarray, node_xy: np.ndarray,
+                 link_xy: np.ndarray, th: Thresholds, *, src: str = "cloud",
+                 keep_cleared: int = 256) -> None:
+        self.node_ids, self.link_ids = node_ids, link_ids
+        self.node_xy, self.link_xy = node_xy, link_xy
+        self.src = src
+        accident_open = max(th.accident_persist_s, th.event_open_s)
+        n_nodes, n_links = len(node_ids), len(link_ids)
+        self._detectors: dict[tuple[Kind, Where], Hysteresis] = {
+            ("pedestrian_gathering", "node"): Hysteresis(n_nodes, th.event_open_s, th.event_clear_s),
+            ("accident", "link"): Hysteresis(n_links, accident_open, th.event_clear_s),
+            ("accident", "node"): Hysteresis(n_nodes, accident_open, th.event_clear_s),
+        }
+        self._active: dict[tuple[Kind, Where, int], Event] = {}
+        self._injected: set[str] = set()
+        self._cleared: deque[Event] = deque(maxlen=keep_cleared)
+        self._ids = itertools.count(1)
+        self._seq = itertools.count(1)
+        self.version = 0  # bumps whenever the set of active events changes
+
+    def _element(self, where: Where, index: int) -> tuple[str, float, float]:
+        ids, xy = (self.node_ids, self.node_xy) if where == "node" else (self.link_ids, self.link_xy)
+        return str(ids[index]), float(xy[index, 0]), float(xy[index, 1])
+
+    def _open(self, kind: Kind, where: Where, index: int, now: float, value: float,
+              evidence: list[str]) -> Event:
+        element, x, y = self._element(where, index)
+        event = Event(src=self.src, seq=next(self._seq), stamp=now,
+                      event_id=f"E{next(self._ids)}-{kind}-{element}"[:64], kind=kind,
+                      where=where, element=element, x=x, y=y, opened_at=now,
+                      value=float(np.clip(value, -1e9, 1e9)), evidence=sorted(evidence)[:64])
+        self._active[(kind, where, index)] = event
+        self.version += 1
+        return event
+
+    def _close(self, key: tuple[Kind, Where, int], now: float) -> Event:
+        event = msgspec.structs.replace(self._active.pop(key), state="cleared", cleared_at=now,
+                                        seq=next(self._seq), stamp=now)
+        self._injected.discard(event.event_id)
+        self._cleared.append(event)
+        self.version += 1
+        return event
+
+    def update(self, cond: Conditions, now: float, evidence: Evidence) -> tuple[list[Event],
+                                                                               list[Event]]:
+        """Feed one step's conditions; returns (opened, cleared) events."""
+        values = {("pedestrian_gathering", "node"): (cond.gathering, cond.ped_density),
+                  ("accident", "link"): (cond.slow_link, cond.link_speed),
+                  ("accident", "node"): (cond.slow_node, cond.node_speed)}
+        opened: list[Event] = []
+        cleared: list[Event] = []
+        for (kind, where), det in self._detectors.items():
+            flag, value = values[(kind, where)]
+            up, down = det.update(flag, now)
+            for i in up.tolist():
+                if (kind, where, i) not in self._active:
+                    opened.append(self._open(kind, where, i, now, float(value[i]),
+                                             evidence(kind, where, i)))
+            for i in down.tolist():
+                event = self._active.get((kind, where, i))
+                if event is not None and event.event_id not in self._injected:
+                    cleared.append(self._close((kind, where, i), now))
+        return opened, cleared
+
+    def inject(self, kind: Kind, where: Where, index: int, now: float,
+               evidence: list[str] | None = None, value: float = 0.0) -> Event:
+        """Open an event by hand (operator, simulation); it stays until `clear`."""
+        existing = self._active.get((kind, where, index))
+        if existing is not None:
+            return existing
+        event = self._open(kind, where, index, now, value, evidence or [])
+        self._injected.add(event.event_id)
+        return event
+
+    def clear(self, event_id: str, now: float) -> Event | None:
+        """Clear an active event by id; None when no such event is active."""
+        for key, event in self._active.items():
+            if event.event_id == event_id:
+                return self._close(key, now)
+        return None
+
+    def active(self) -> list[Event]:
+        return list(self._active.values())
+
+    def cleared(self) -> list[Event]:
+        return list(self._cleared)
+
+    def event_nodes(self) -> np.ndarray:
+        """N_eve: node indices with an active event."""
+        return np.array(sorted({i for (_, w, i) in self._active if w == "node"}), dtype=np.int64)
+
+    def event_links(self) -> np.ndarray:
+        """L_eve: link indices with an active event."""
+        return np.array(sorted({i for (_, w, i) in self._active if w == "link"}), dtype=np.int64)
+
+    def events_on(self, where: Where, index: int) -> list[Event]:
+        return [e for (_, w, i), e in self._active.items() if w == where and i == index]

@@ -1,0 +1,87 @@
+"""Per-source ingest counters: messages, bad messages, gaps and duplicates from `seq`, packet
+delivery ratio and staleness, for each stream (sender, topic).
+
+A stream is one sender's messages on one topic (e.g. rsu-1 objects); `seq` is expected to grow
+by one per message on it. A seq already seen is a duplicate (a CAV flushing its offline queue
+may resend) and is dropped; a seq that skips ahead opens a gap whose seqs count as missing until
+they arrive late. A seq below everything seen, not a hole, but with a newer stamp than any seen,
+is a sender restart: the stream starts over (counted in `restarts`).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+HOLE_WINDOW = 4096  # late seqs older than this many behind the newest are not remembered
+
+
+@dataclass
+class StreamStats:
+    """Counters of one (sender, topic) stream."""
+
+    topic: str
+    source: str
+    messages: int = 0  # accepted (valid, not duplicate)
+    bad: int = 0  # failed validation
+    duplicates: int = 0
+    gaps: int = 0  # times the seq skipped ahead
+    missing: int = 0  # seqs never received (so far)
+    late: int = 0  # seqs received after their gap was counted
+    restarts: int = 0
+    max_seq: int = -1
+    max_stamp: float = 0.0
+    last_rx: float | None = None
+    holes: set[int] = field(default_factory=set)
+
+    @property
+    def pdr(self) -> float:
+        """Packet delivery ratio: accepted / (accepted + still missing)."""
+        expected = self.messages + self.missing
+        return self.messages / expected if expected else 1.0
+
+    def staleness(self, now: float) -> float:
+        return now - self.last_rx if self.last_rx is not None else float("inf")
+
+
+class IngestStats:
+    """All streams the cloud has heard from, keyed by (topic, source)."""
+
+    def __init__(self) -> None:
+        self.streams: dict[tuple[str, str], StreamStats] = {}
+
+    def stream(self, topic: str, source: str) -> StreamStats:
+        key = (topic, source)
+        stats = self.streams.get(key)
+        if stats is None:
+            stats = self.streams[key] = StreamStats(topic, source)
+        return stats
+
+    def accept(self, topic: str, source: str, seq: int, stamp: float, now: float) -> bool:
+        """Count one valid message; False when it is a duplicate and must be dropped."""
+        s = self.stream(topic, source)
+        if seq > s.max_seq:
+            if s.max_seq >= 0 and seq > s.max_seq + 1:
+                s.gaps += 1
+                s.missing += seq - s.max_seq - 1
+                s.holes.update(range(max(s.max_seq + 1, seq - HOLE_WINDOW), seq))
+            s.max_seq = seq
+            if len(s.holes) > HOLE_WINDOW:
+                s.holes = {h for h in s.holes if h > seq - HOLE_WINDOW}
+        elif seq in s.holes:
+            s.holes.discard(seq)
+            s.missing -= 1
+            s.late += 1
+        elif stamp > s.max_stamp:
+            s.restarts += 1
+            s.max_seq, s.holes = seq, set()
+        else:
+            s.duplicates += 1
+            return False
+        s.messages += 1
+        s.max_stamp = max(s.max_stamp, stamp)
+        s.last_rx = now
+        return True
+
+    def reject(self, topic: str, source: str) -> None:
+        """Count a message that failed validation."""
+        self.stream(topic, source).bad += 1

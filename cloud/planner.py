@@ -1,0 +1,197 @@
+"""Batched fastest routes on the link graph with scipy's Dijkstra (the kernel of Algorithm 1).
+
+One shortest-path tree per distinct destination (on the reversed graph) or per distinct origin,
+whichever side of the batch has fewer distinct links, computed in chunks by one
+`scipy.sparse.csgraph.dijkstra` call each; routes are read off the predecessor arrays for all
+users at once. Blocked links get +inf. A user whose destination cannot be reached around the
+blocked links gets the route that crosses the fewest of them (status DEGRADED); one that cannot
+be reached at all is UNREACHABLE. A route that starts or ends on a blocked link is DEGRADED too.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.sparse.csgraph import dijkstra
+
+from smdt.cloud.linkgraph import LinkGraph
+
+OK, DEGRADED, UNREACHABLE = 0, 1, 2
+STATUS = ("ok", "degraded", "unreachable")
+BLOCK_PENALTY_S = 1e7  # per blocked link in the fallback: fewest events first, then time
+TREE_CELLS = 4_000_000  # dist + predecessor cells per dijkstra call (memory bound)
+
+
+@dataclass(frozen=True)
+class PlanResult:
+    """Per user: status, cost (s, end of origin link to end of destination link, on the real
+    journey times even where blocked) and the route as CSR (`links[ptr[i]:ptr[i+1]]`)."""
+
+    status: np.ndarray
+    cost: np.ndarray
+    ptr: np.ndarray
+    links: np.ndarray
+
+    def route(self, i: int) -> np.ndarray:
+        return self.links[self.ptr[i] : self.ptr[i + 1]]
+
+    def __len__(self) -> int:
+        return self.status.size
+
+
+def _walk(pred: np.ndarray, row: np.ndarray, start: np.ndarray, stop: np.ndarray
+          ) -> tuple[np.ndarray, np.ndarray]:
+    """Follow predecessor rows from start until stop for every user; CSR of visited links."""
+    steps = [start]
+    cur = start.copy()
+    active = cur != stop
+    while active.any():
+        nxt = np.full_like(cur, -1)
+        nxt[active] = pred[row[active], cur[active]]
+        active &= nxt >= 0
+        cur = np.where(active, nxt, cur)
+        steps.append(np.where(active, nxt, -1))
+        active &= cur != stop
+    table = np.column_stack(steps)
+    mask = table >= 0
+    ptr = np.concatenate(([0], np.cumsum(mask.sum(axis=1))))
+    return ptr, table[mask]
+
+
+def _trees(graph: LinkGraph, weights: np.ndarray, origin: np.ndarray, dest: np.ndarray
+           ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Exact shortest paths origin -> dest for each user: (cost, ptr, links); inf = no path."""
+    n = origin.size
+    cost = np.full(n, np.inf)
+    parts: list[tuple[np.ndarray, np.ndarray, np.ndarray]] = []
+    by_dest = np.unique(dest).size <= np.unique(origin).size
+    roots, inv = np.unique(dest if by_dest else origin, return_inverse=True)
+    matrix = graph.reverse(weights) if by_dest else graph.forward(weights)
+    chunk = max(1, TREE_CELLS // max(graph.n_links, 1))
+    order = np.argsort(inv, kind="stable")
+    bounds = np.searchsorted(inv[order], np.arange(0, roots.size + chunk, chunk))
+    for c, lo in enumerate(range(0, roots.size, chunk)):
+        users = order[bounds[c] : bounds[c + 1]]
+        dist, pred = dijkstra(matrix, directed=True, indices=roots[lo : lo + chunk],
+                              return_predecessors=True)
+        row = inv[users] - lo
+        far = origin[users] if by_dest else dest[users]
+        cost[users] = dist[row, far]
+        ok = np.isfinite(cost[users])
+        if by_dest:
+            ptr, links = _walk(pred, row[ok], origin[users][ok], dest[users][ok])
+        else:  # walk back from the destination, then reverse each route
+            ptr, links = _walk(pred, row[ok], dest[users][ok], origin[users][ok])
+            links = _reverse_segments(ptr, links)
+        parts.append((users[ok], ptr, links))
+    return cost, *_assemble(n, parts)
+
+
+def _reverse_segments(ptr: np.ndarray, links: np.ndarray) -> np.ndarray:
+    seg = np.repeat(np.arange(ptr.size - 1), np.diff(ptr))
+    pos = np.arange(links.size) - ptr[seg]
+    return links[ptr[seg] + (np.diff(ptr)[seg] - 1 - pos)]
+
+
+def _assemble(n: int, parts: list[tuple[np.ndarray, np.ndarray, np.ndarray]]
+              ) -> tuple[np.ndarray, np.ndarray]:
+    """Merge per-chunk CSR pieces into one CSR ordered by user."""
+    lengths = np.zeros(n, dtype=np.int64)
+    for users, ptr, _ in parts:
+        lengths[users] = np.diff(ptr)
+    out_ptr = np.concatenate(([0], np.cumsum(lengths)))
+    out = np.empty(int(out_ptr[-1]), dtype=np.int64)
+    for users, ptr, links in parts:
+        if users.size:
+            seg = np.repeat(np.arange(users.size), np.diff(ptr))
+            out[out_ptr[users][seg] + np.arange(links.size) - ptr[seg]] = links
+    return out_ptr, out
+
+
+def _loops(graph: LinkGraph, weights: np.ndarray, link: np.ndarray
+           ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Routes that leave `link` and come back to it (destination behind the user on its link)."""
+    cost, ptr, links = np.full(link.size, np.inf), [0], []
+    for i, a in enumerate(link.tolist()):
+        lo, hi = graph.fwd_ptr[a], graph.fwd_ptr[a + 1]
+        succ, w = graph.conn_to[lo:hi], weights[lo:hi]
+        best_route: list[int] = []
+        if succ.size:
+            c, p, r = _trees(graph, weights, succ, np.full(succ.size, a))
+            total = w + c
+            j = int(np.argmin(total))
+            if np.isfinite(total[j]):
+                cost[i] = total[j]
+                best_route = [a, *r[p[j] : p[j + 1]].tolist()]
+        links.extend(best_route)
+        ptr.append(len(links))
+    return cost, np.array(ptr), np.array(links, dtype=np.int64)
+
+
+def _search(graph: LinkGraph, weights: np.ndarray, origin: np.ndarray, dest: np.ndarray,
+            loop: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    if not loop.any():
+        return _trees(graph, weights, origin, dest)
+    cost = np.full(origin.size, np.inf)
+    parts = []
+    for mask, fn in ((~loop, lambda: _trees(graph, weights, origin[~loop], dest[~loop])),
+                     (loop, lambda: _loops(graph, weights, origin[loop]))):
+        c, p, r = fn()
+        cost[mask] = c
+        parts.append((np.flatnonzero(mask), p, r))
+    return cost, *_assemble(origin.size, parts)
+
+
+def route_costs(graph: LinkGraph, t_link: np.ndarray, ptr: np.ndarray, links: np.ndarray
+                ) -> np.ndarray:
+    """Weight of each CSR route on `t_link` (inf where a step is not a connection)."""
+    n = ptr.size - 1
+    seg = np.repeat(np.arange(n), np.diff(ptr))
+    step = np.flatnonzero(seg[1:] == seg[:-1]) if links.size > 1 else np.zeros(0, np.int64)
+    conn = graph.conn_index(links[step], links[step + 1])
+    w = np.where(conn >= 0, graph.conn_time[np.maximum(conn, 0)] + t_link[links[step + 1]],
+                 np.inf)
+    return np.bincount(seg[step + 1], weights=w, minlength=n) if n else np.zeros(0)
+
+
+def plan_routes(
+    graph: LinkGraph,
+    origin: np.ndarray,
+    dest: np.ndarray,
+    t_link: np.ndarray,
+    blocked: np.ndarray | None = None,
+    loop: np.ndarray | None = None,
+) -> PlanResult:
+    """Fastest route for each (origin link, destination link) pair on journey times `t_link`.
+
+    `blocked` (n_links,) bool: links with +inf journey time. `loop[i]`: user i must leave its
+    link and come back (its destination lies behind it on the same link)."""
+    origin, dest = np.asarray(origin, np.int64), np.asarray(dest, np.int64)
+    t_link = np.asarray(t_link, np.float64)
+    blocked = np.zeros(graph.n_links, bool) if blocked is None else np.asarray(blocked, bool)
+    loop = np.zeros(origin.size, bool) if loop is None else np.asarray(loop, bool)
+    cost, ptr, links = _search(graph, graph.weights(np.where(blocked, np.inf, t_link)),
+                               origin, dest, loop)
+    status = np.where(np.isfinite(cost), OK, UNREACHABLE).astype(np.int8)
+    retry = np.flatnonzero(~np.isfinite(cost))
+    if retry.size and blocked.any():
+        penalised = graph.weights(np.where(blocked, t_link + BLOCK_PENALTY_S, t_link))
+        c2, p2, l2 = _search(graph, penalised, origin[retry], dest[retry], loop[retry])
+        found = np.isfinite(c2)
+        status[retry[found]] = DEGRADED
+        keep = np.flatnonzero(np.isfinite(cost))
+        ptr, links = _assemble(origin.size, [(keep, *_subset(ptr, links, keep)),
+                                             (retry[found], *_subset(p2, l2, np.flatnonzero(found)))])
+    seg = np.repeat(np.arange(origin.size), np.diff(ptr))
+    crosses = np.bincount(seg, weights=blocked[links], minlength=origin.size) > 0
+    status[(status == OK) & crosses] = DEGRADED
+    real = route_costs(graph, t_link, ptr, links)
+    return PlanResult(status, np.where(status == UNREACHABLE, np.inf, real), ptr, links)
+
+
+def _subset(ptr: np.ndarray, links: np.ndarray, rows: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    lengths = np.diff(ptr)[rows]
+    new_ptr = np.concatenate(([0], np.cumsum(lengths)))
+    seg = np.repeat(np.arange(rows.size), lengths)
+    return new_ptr, links[ptr[rows][seg] + np.arange(int(new_ptr[-1])) - new_ptr[seg]]
