@@ -14,7 +14,6 @@ from dataclasses import dataclass
 
 import numpy as np
 from scipy.sparse.csgraph import dijkstra
-
 from smdt.cloud.linkgraph import LinkGraph
 
 OK, DEGRADED, UNREACHABLE = 0, 1, 2

@@ -1,0 +1,152 @@
+"""The cloud's HTTP API (DESIGN.md): route requests, waypoint files, the DT and its events.
+
+Bodies are decoded with msgspec (`decode_json`), so a bad body gets a 422 naming the field, and
+the OpenAPI document carries the msgspec JSON schemas of the bodies. Every /v1 endpoint needs a
+CAV's bearer token (401 without or unknown); a route request for another CAV, or another CAV's
+waypoint file, is 403.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import msgspec
+from fastapi import FastAPI, Request
+from fastapi.exceptions import RequestValidationError
+from fastapi.openapi.utils import get_openapi
+from fastapi.responses import JSONResponse, Response
+from prometheus_client import CONTENT_TYPE_LATEST, generate_latest
+
+from smdt.cloud.engine import PlaceError
+from smdt.cloud.service import CloudService
+from smdt.errors import MessageError
+from smdt.messages import Event, RouteReply, RouteRequest, Snapshot, decode_json
+
+JSON = "application/json"
+_SCHEMAS, _COMPONENTS = msgspec.json.schema_components(
+    (RouteRequest, RouteReply, Snapshot, Event), ref_template="#/components/schemas/{name}")
+REQUEST_SCHEMA, REPLY_SCHEMA, SNAPSHOT_SCHEMA, EVENT_SCHEMA = _SCHEMAS
+MAX_BODY = 64 * 1024
+
+
+class ApiError(Exception):
+    def __init__(self, status: int, field: str, message: str) -> None:
+        super().__init__(message)
+        self.status, self.field, self.message = status, field, message
+
+
+def _body(status: int, field: str, message: str) -> JSONResponse:
+    return JSONResponse({"detail": {"field": field, "message": message}}, status_code=status)
+
+
+def _json(data: Any) -> Response:
+    return Response(msgspec.json.encode(data), media_type=JSON)
+
+
+def create_app(service: CloudService) -> FastAPI:
+    app = FastAPI(title="SMDT cloud", version="1", docs_url=None, redoc_url=None)
+
+    def caller(request: Request) -> str:
+        header = request.headers.get("authorization", "")
+        scheme, _, token = header.partition(" ")
+        if scheme.lower() != "bearer" or not token.strip():
+            raise ApiError(401, "authorization", "a bearer token is required")
+        cav = service.cav_for_token(token.strip())
+        if cav is None:
+            raise ApiError(401, "authorization", "unknown token")
+        return cav
+
+    @app.exception_handler(ApiError)
+    async def _api_error(request: Request, err: ApiError) -> JSONResponse:
+        service.metrics.http_errors.labels(request.url.path.split("/")[2] if
+                                           request.url.path.startswith("/v1/") else "other",
+                                           str(err.status)).inc()
+        headers = {"WWW-Authenticate": "Bearer"} if err.status == 401 else None
+        response = _body(err.status, err.field, err.message)
+        if headers:
+            response.headers.update(headers)
+        return response
+
+    @app.exception_handler(RequestValidationError)
+    async def _validation(_request: Request, err: RequestValidationError) -> JSONResponse:
+        first = err.errors()[0] if err.errors() else {"loc": (), "msg": "invalid request"}
+        field = ".".join(str(p) for p in first.get("loc", ()) if p not in ("query", "path"))
+        return _body(422, field, str(first.get("msg", "invalid request")))
+
+    @app.get("/healthz")
+    def healthz() -> JSONResponse:
+        with service.lock:
+            body = {"live": True, "ready": service.ready, "site": service.dep.site,
+                    "objects": len(service.engine.fusion.objects),
+                    "events": len(service.engine.events.active()),
+                    "users": len(service.engine.nav.store.users)}
+        return JSONResponse(body, status_code=200 if service.ready else 503)
+
+    @app.get("/metrics")
+    def metrics() -> Response:
+        with service.lock:
+            service.metrics.objects.set(len(service.engine.fusion.objects))
+            service.metrics.events.set(len(service.engine.events.active()))
+            service.metrics.users.set(len(service.engine.nav.store.users))
+        return Response(generate_latest(service.metrics.registry), media_type=CONTENT_TYPE_LATEST)
+
+    @app.post("/v1/cavs/{cav_id}/route", openapi_extra={
+        "requestBody": {"required": True, "content": {JSON: {"schema": REQUEST_SCHEMA}}},
+        "responses": {"200": {"description": "the route (or why there is none)",
+                              "content": {JSON: {"schema": REPLY_SCHEMA}}}}})
+    async def route(cav_id: str, request: Request) -> Response:
+        who = caller(request)
+        if who != cav_id:
+            raise ApiError(403, "cav_id", f"this token belongs to {who}, not {cav_id!r}")
+        raw = await request.body()
+        if len(raw) > MAX_BODY:
+            raise ApiError(413, "", f"body larger than {MAX_BODY} bytes")
+        try:
+            req = decode_json(raw, RouteRequest)
+        except MessageError as err:
+            raise ApiError(422, err.field, err.reason) from None
+        if req.src != cav_id:
+            raise ApiError(422, "src", f"src {req.src!r} must be the CAV in the path ({cav_id})")
+        try:
+            reply = service.request_route(cav_id, req)
+        except PlaceError as err:
+            raise ApiError(422, err.field, err.reason) from None
+        return Response(msgspec.json.encode(reply), media_type=JSON)
+
+    @app.get("/v1/routes/{route_id}/waypoints.csv", response_class=Response,
+             responses={200: {"content": {"text/csv": {}}}})
+    def waypoints(route_id: str, request: Request, version: int | None = None) -> Response:
+        who = caller(request)
+        with service.lock:
+            route = service.engine.route(route_id, version)
+            if route is None:
+                what = f"version {version} of route" if version is not None else "route"
+                raise ApiError(404, "route_id", f"no {what} {route_id!r}")
+            if route.user_id != who:
+                raise ApiError(403, "route_id", f"route {route_id!r} is not {who}'s")
+            csv, sha = route.csv(), route.sha256()
+        return Response(csv, media_type="text/csv", headers={
+            "ETag": f'"{sha}"', "X-Route-Version": str(route.version)})
+
+    @app.get("/v1/dt", responses={200: {"content": {JSON: {"schema": SNAPSHOT_SCHEMA}}}})
+    def dt(request: Request) -> Response:
+        caller(request)
+        return Response(msgspec.json.encode(service.snapshot()), media_type=JSON)
+
+    @app.get("/v1/events", responses={200: {"content": {JSON: {"schema": {
+        "type": "object", "properties": {"active": {"type": "array", "items": EVENT_SCHEMA},
+                                         "cleared": {"type": "array", "items": EVENT_SCHEMA}}}}}}})
+    def events(request: Request) -> Response:
+        caller(request)
+        active, cleared = service.events()
+        return _json({"active": active, "cleared": cleared})
+
+    def openapi() -> dict[str, Any]:
+        if app.openapi_schema is None:
+            schema = get_openapi(title=app.title, version=app.version, routes=app.routes)
+            schema.setdefault("components", {}).setdefault("schemas", {}).update(_COMPONENTS)
+            app.openapi_schema = schema
+        return app.openapi_schema
+
+    app.openapi = openapi  # type: ignore[method-assign]
+    return app

@@ -1,0 +1,90 @@
+"""Prometheus metrics of the cloud: per-source ingest counters and the paper's Table VII terms.
+
+Latency terms (seconds): i2c (receive - stamp of RSU object lists), rsu_compute (stamp -
+sensed_at, T_RSU), v2c (receive - stamp of CAV messages, one way), cloud_monitoring (one engine
+step: fuse, match, link state, events), cloud_planning (route planning), localization
+(CavState.localization_ms). Each is a histogram plus min/max gauges, as Table VII reports them.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Iterator
+
+from prometheus_client import CollectorRegistry, Counter, Gauge, Histogram
+from prometheus_client.core import CounterMetricFamily, GaugeMetricFamily, Metric
+from prometheus_client.registry import Collector
+
+from smdt.cloud.ingest import IngestStats
+
+TERMS = ("i2c", "rsu_compute", "v2c", "cloud_monitoring", "cloud_planning", "localization")
+BUCKETS = (0.0005, 0.001, 0.002, 0.005, 0.01, 0.02, 0.05, 0.1, 0.2, 0.5, 1.0, 2.0, 5.0)
+
+
+class IngestCollector(Collector):
+    """Reads the engine's per-stream counters at scrape time."""
+
+    def __init__(self, stats: IngestStats, clock: Callable[[], float]) -> None:
+        self.stats, self.clock = stats, clock
+
+    def collect(self) -> Iterator[Metric]:
+        labels = ["topic", "source"]
+        fams = {
+            "messages": CounterMetricFamily("smdt_ingest_messages", "accepted messages", labels=labels),
+            "bad": CounterMetricFamily("smdt_ingest_bad_messages", "messages failing validation",
+                                       labels=labels),
+            "duplicates": CounterMetricFamily("smdt_ingest_duplicates", "duplicate seqs dropped",
+                                              labels=labels),
+            "gaps": CounterMetricFamily("smdt_ingest_gaps", "times the seq skipped ahead",
+                                        labels=labels),
+            "restarts": CounterMetricFamily("smdt_ingest_restarts", "sender restarts",
+                                            labels=labels),
+        }
+        missing = GaugeMetricFamily("smdt_ingest_missing", "seqs not (yet) received", labels=labels)
+        pdr = GaugeMetricFamily("smdt_ingest_pdr", "packet delivery ratio", labels=labels)
+        stale = GaugeMetricFamily("smdt_ingest_staleness_seconds", "time since the last message",
+                                  labels=labels)
+        now = self.clock()
+        for (topic, source), s in list(self.stats.streams.items()):
+            key = [topic, source]
+            for name, fam in fams.items():
+                fam.add_metric(key, getattr(s, name))
+            missing.add_metric(key, s.missing)
+            pdr.add_metric(key, s.pdr)
+            stale.add_metric(key, s.staleness(now) if s.last_rx is not None else float("nan"))
+        yield from fams.values()
+        yield from (missing, pdr, stale)
+
+
+class CloudMetrics:
+    """Everything the cloud exports, in its own registry."""
+
+    def __init__(self, stats: IngestStats, clock: Callable[[], float]) -> None:
+        self.registry = CollectorRegistry()
+        self.registry.register(IngestCollector(stats, clock))
+        self.latency = Histogram("smdt_latency_seconds", "Table VII latency terms", ["term"],
+                                 buckets=BUCKETS, registry=self.registry)
+        self.latency_max = Gauge("smdt_latency_max_seconds", "largest value of a term", ["term"],
+                                 registry=self.registry)
+        self.latency_min = Gauge("smdt_latency_min_seconds", "smallest value of a term", ["term"],
+                                 registry=self.registry)
+        self._extremes: dict[str, tuple[float, float]] = {}
+        self.objects = Gauge("smdt_dt_objects", "fused DT objects", registry=self.registry)
+        self.events = Gauge("smdt_events_active", "active traffic events", registry=self.registry)
+        self.users = Gauge("smdt_users", "CAV users with a route", registry=self.registry)
+        self.routes = Counter("smdt_routes", "route replies and pushes", ["status", "via"],
+                              registry=self.registry)
+        self.http_errors = Counter("smdt_http_client_errors", "4xx answers", ["endpoint", "code"],
+                                   registry=self.registry)
+        self.rsu_reported = Gauge("smdt_rsu_reported_compute_seconds",
+                                  "T_RSU an RSU reports in its health", ["rsu"],
+                                  registry=self.registry)
+
+    def observe(self, term: str, seconds: float) -> None:
+        if seconds != seconds or seconds < 0:  # NaN or clock skew: not a latency
+            return
+        self.latency.labels(term).observe(seconds)
+        lo, hi = self._extremes.get(term, (seconds, seconds))
+        lo, hi = min(lo, seconds), max(hi, seconds)
+        self._extremes[term] = (lo, hi)
+        self.latency_min.labels(term).set(lo)
+        self.latency_max.labels(term).set(hi)

@@ -1,0 +1,84 @@
+"""The cloud service around one engine: a lock, the CAVs' tokens, replies and what is published.
+
+The HTTP API and the daemon's zenoh loop both go through this object, so the engine is only
+ever touched under `lock`, and replies and pushes are built the same way.
+"""
+
+from __future__ import annotations
+
+import hmac
+import itertools
+import threading
+import time
+from collections.abc import Callable
+
+from smdt.cloud.engine import DigitalTwin
+from smdt.cloud.metrics import CloudMetrics
+from smdt.cloud.routes import RouteVersion
+from smdt.config import Deployment
+from smdt.messages import Event, RouteReply, RouteRequest, Snapshot
+from smdt.cloud.snapshot import build_snapshot
+
+
+class CloudService:
+    def __init__(self, dep: Deployment, engine: DigitalTwin | None = None,
+                 clock: Callable[[], float] = time.time) -> None:
+        self.dep = dep
+        self.engine = engine or DigitalTwin.from_deployment(dep)
+        self.clock = clock
+        self.lock = threading.RLock()
+        self.metrics = CloudMetrics(self.engine.ingest, clock)
+        self._tokens = [(c.token.get_secret_value().encode(), c.id) for c in dep.cavs]
+        http = dep.cloud.http
+        self.base_url = (http.public_url or f"http://{http.host}:{http.port}").rstrip("/")
+        self._seq = itertools.count(1)
+        self.ready = False
+        self.src = self.engine.config.src
+
+    def cav_for_token(self, token: str) -> str | None:
+        """The CAV a bearer token belongs to (constant-time compare against every token)."""
+        given = token.encode()
+        found = None
+        for secret, cav_id in self._tokens:
+            if hmac.compare_digest(secret, given):
+                found = cav_id
+        return found
+
+    def reply(self, route: RouteVersion, now: float, cav_id: str | None = None) -> RouteReply:
+        ok = route.status != "unreachable"
+        net = self.engine.net
+        nodes = []
+        if ok and route.links.size:
+            nodes = [str(net.node_ids[net.link_from[route.links[0]]])] + [
+                str(net.node_ids[n]) for n in net.link_to[route.links]]
+        url = (f"{self.base_url}/v1/routes/{route.route_id}/waypoints.csv?version={route.version}"
+               if ok else "")
+        return RouteReply(
+            src=self.src, seq=next(self._seq), stamp=now, cav_id=cav_id or route.user_id,
+            status=route.status, reason=route.reason,  # type: ignore[arg-type]
+            route_id=route.route_id if ok else "", version=route.version if ok else 0,
+            links=[str(net.link_ids[i]) for i in route.links] if ok else [],
+            nodes=nodes, length_m=route.length_m, eta_s=max(route.eta_s, 0.0),
+            avoided_events=route.avoided, waypoints_url=url,
+            sha256=route.sha256() if ok else "", planner_ms=route.planner_ms,
+        )
+
+    def request_route(self, cav_id: str, req: RouteRequest) -> RouteReply:
+        """Serve a CAV's route request (raises engine.PlaceError for unusable places)."""
+        now = self.clock()
+        with self.lock:
+            route = self.engine.request_route(cav_id, now, x=req.x, y=req.y, yaw=req.yaw,
+                                              speed=req.speed, destination=req.destination)
+            reply = self.reply(route, now, cav_id)
+        self.metrics.observe("cloud_planning", route.planner_ms / 1e3)
+        self.metrics.routes.labels(route.status, "http").inc()
+        return reply
+
+    def snapshot(self) -> Snapshot:
+        now = self.clock()
+        with self.lock:
+            return build_snapshot(self.engine, now, next(self._seq))
+
+    def events(self) -> tuple[list[Event], list[Event]]:
+        with self.lock:
+            return self.engine.events.active(), self.engine.events.cleared()

@@ -1,0 +1,44 @@
+"""The engine's parameters, taken from a deployment YAML (or given directly by a simulation)."""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+
+from smdt.config import A_COMFY, Deployment, Thresholds
+
+
+@dataclass(frozen=True)
+class RsuSite:
+    """Where an RSU stands and how far it sees (what the cloud counts as observed)."""
+
+    id: str
+    x: float
+    y: float
+    range_m: float
+
+
+@dataclass(frozen=True)
+class EngineConfig:
+    thresholds: Thresholds = field(default_factory=Thresholds)
+    waypoint_spacing_m: float = 1.0
+    a_comfy: float = A_COMFY
+    speed_limit_mps: float | None = None  # caps every link's v_free
+    rsus: tuple[RsuSite, ...] = ()
+    cav_sensing: Mapping[str, float] = field(default_factory=dict)  # CAV id -> sensing range m
+    cav_v_max: Mapping[str, float] = field(default_factory=dict)  # CAV id -> v_max m/s
+    match_max_dist_m: float = 5.0  # objects farther from every lane are off the network
+    src: str = "cloud"  # sender id of what the cloud publishes
+
+    @staticmethod
+    def from_deployment(dep: Deployment) -> EngineConfig:
+        limit = dep.network.speed_limit_kmh
+        return EngineConfig(
+            thresholds=dep.cloud.thresholds,
+            waypoint_spacing_m=dep.cloud.waypoint_spacing_m,
+            a_comfy=dep.cloud.a_comfy_mps2,
+            speed_limit_mps=limit / 3.6 if limit is not None else None,
+            rsus=tuple(RsuSite(r.id, r.pose.x, r.pose.y, r.range_m) for r in dep.rsus),
+            cav_sensing={c.id: c.sensing_range_m for c in dep.cavs},
+            cav_v_max={c.id: c.v_max_mps for c in dep.cavs},
+        )
