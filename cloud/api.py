@@ -111,7 +111,8 @@ def create_app(service: CloudService) -> FastAPI:
             reply = service.request_route(cav_id, req)
         except PlaceError as err:
             raise ApiError(422, err.field, err.reason) from None
-        return Response(msgspec.json.encode(reply), media_type=JSON)
+        # every field, defaults included: a client should not have to know the defaults
+        return _json(msgspec.structs.asdict(reply))
 
     @app.get("/v1/routes/{route_id}/waypoints.csv", response_class=Response,
              responses={200: {"content": {"text/csv": {}}}})

@@ -35,6 +35,12 @@ _VEHICLE[list(VEHICLE_LABELS)] = True
 CAV_SIZE = (4.5, 1.8)  # m, length and width given to a CAV's own DT object
 
 
+def _midpoint(shape: np.ndarray) -> np.ndarray:
+    cum = np.concatenate(([0.0], np.cumsum(np.hypot(*np.diff(shape, axis=0).T))))
+    half = cum[-1] / 2
+    return np.array([np.interp(half, cum, shape[:, 0]), np.interp(half, cum, shape[:, 1])])
+
+
 class PlaceError(SmdtError, ValueError):
     """A position or destination the network cannot use; `field` names which."""
 
@@ -73,8 +79,7 @@ class DigitalTwin:
         self.matcher = MapMatcher(net, max_dist=config.match_max_dist_m)
         self.coverage = Coverage(net)
         self.fusion = Fusion(th.fusion_gate_m, th.fusion_window_s, th.object_ttl_s)
-        link_mid = np.array([net.link_shape(i)[len(net.link_shape(i)) // 2]
-                             for i in range(net.n_links)]).reshape(-1, 2)
+        link_mid = np.array([_midpoint(net.link_shape(i)) for i in range(net.n_links)])
         self.events = EventBook(net.node_ids, net.link_ids, net.node_xy, link_mid, th,
                                 src=config.src)
         self.nav = Navigator(net, self.graph, self.v_free, config.waypoint_spacing_m,

@@ -42,6 +42,7 @@ class Navigator:
         self.net, self.graph, self.v_free = net, graph, v_free
         self.spacing_m, self.a_comfy = spacing_m, a_comfy
         self.store = RouteStore()
+        self.t_free = np.divide(net.link_length, v_free)
 
     # ---- helpers -------------------------------------------------------------------------
     def eta(self, links: np.ndarray, start: float, end: float, t: np.ndarray) -> float:
@@ -109,7 +110,9 @@ class Navigator:
         links, status = res.route(0), int(res.status[0])
         avoided: list[str] = []
         if blocked.any() and status != pl.UNREACHABLE:
-            free = pl.plan_routes(self.graph, [trip.link], [trip.dest_link], t, None, [loop])
+            # what the user would drive knowing nothing: the free-flow route
+            free = pl.plan_routes(self.graph, [trip.link], [trip.dest_link], self.t_free, None,
+                                  [loop])
             avoided = self._avoided(free.route(0), links, events)
         planner_ms = (time.perf_counter() - t0) * 1e3
         old = self.store.users.get(user_id)

@@ -10,15 +10,14 @@ from smdt.cloud import planner as pl
 from smdt.cloud.linkgraph import LinkGraph
 
 
-def random_graph(rng: np.random.Generator, n_nodes: int, n_links: int, n_conns: int
+def random_graph(rng: np.random.Generator, n_nodes: int, n_links: int, keep: float = 0.8
                  ) -> tuple[LinkGraph, np.ndarray]:
     link_from = rng.integers(0, n_nodes, n_links)
     link_to = rng.integers(0, n_nodes, n_links)
-    # connections only where one link ends at the node the next one starts from
-    a = rng.integers(0, n_links, n_conns * 4)
-    b = rng.integers(0, n_links, n_conns * 4)
-    ok = link_to[a] == link_from[b]
-    a, b = a[ok][:n_conns], b[ok][:n_conns]
+    # a connection wherever one link ends at the node the next starts from (some turns banned)
+    a, b = np.nonzero(link_to[:, None] == link_from[None, :])
+    ok = rng.random(a.size) < keep
+    a, b = a[ok], b[ok]
     graph = LinkGraph.build(n_links, n_nodes, link_from, link_to, a, b,
                             rng.uniform(0, 3, a.size))
     return graph, rng.uniform(1, 60, n_links)
@@ -46,7 +45,7 @@ def check_route(graph: LinkGraph, route: np.ndarray, a: int, b: int) -> None:
 def test_routes_equal_networkx_dijkstra(seed: int) -> None:
     rng = np.random.default_rng(seed)
     n_nodes = int(rng.integers(5, 40))
-    graph, t = random_graph(rng, n_nodes, n_nodes * 3, n_nodes * 8)
+    graph, t = random_graph(rng, n_nodes, n_nodes * 3)
     blocked = rng.random(graph.n_links) < 0.1
     n = 60
     origin = rng.integers(0, graph.n_links, n)
