@@ -8,6 +8,7 @@ and then Algorithm 1's event-triggered re-plan, and says which users got a new r
 
 from __future__ import annotations
 
+import gc
 import time
 from dataclasses import dataclass, field
 
@@ -26,7 +27,7 @@ from smdt.cloud.traffic import TrafficState
 from smdt.config import Deployment
 from smdt.errors import SmdtError
 from smdt.mapmatch import MapMatcher
-from smdt.messages import VEHICLE_LABELS, CavState, Event, Label, ObjectList, Place
+from smdt.messages import VEHICLE_LABELS, CavState, Event, Label, Object, ObjectList, Place
 from smdt.roadnet import RoadNet
 from smdt.sumonet import load_roadnet
 
@@ -89,6 +90,7 @@ class DigitalTwin:
         self._sources: list[str] = []
         self._source_index: dict[str, int] = {}
         self._pending: list[Reports] = []
+        self._lists: list[tuple[int, float, list[Object]]] = []
         self._rsu_masks = {r.id: self.coverage.observed([(r.x, r.y)], r.range_m)
                            for r in config.rsus}
         self._rsu_seen: dict[str, float] = {}
@@ -103,6 +105,9 @@ class DigitalTwin:
     def from_deployment(dep: Deployment) -> DigitalTwin:
         """Load the deployment's network and build the engine with its parameters."""
         net = load_roadnet(dep.network.net, jam_density=dep.network.jam_density_per_lane)
+        # sumolib's object graph of the file is cyclic garbage by now (a million objects for a
+        # city): free it at once rather than in the first DT steps' GC passes
+        gc.collect()
         return DigitalTwin(net, EngineConfig.from_deployment(dep))
 
     # ---- feeding -------------------------------------------------------------------------
@@ -126,11 +131,21 @@ class DigitalTwin:
         elif msg.src in self._cav_pose:
             x, y = self._cav_pose[msg.src]
             self._cav_seen[msg.src] = (x, y, now)
-        if msg.objects:
-            rows = np.array([(o.x, o.y, o.yaw, o.vx, o.vy, o.length, o.width, o.label)
-                             for o in msg.objects], dtype=np.float64)
-            self._add(self.source_index(msg.src), now, rows[:, :7], rows[:, 7].astype(np.int64))
+        if msg.objects:  # converted to arrays for all lists at once, in step()
+            self._lists.append((self.source_index(msg.src), now, msg.objects))
         return True
+
+    def _take_lists(self) -> Reports:
+        lists, self._lists = self._lists, []
+        if not lists:
+            return Reports.empty()
+        rows = np.array([(o.x, o.y, o.yaw, o.vx, o.vy, o.length, o.width, o.label)
+                         for _, _, objs in lists for o in objs], dtype=np.float64).reshape(-1, 8)
+        counts = [len(objs) for _, _, objs in lists]
+        n = rows.shape[0]
+        return Reports(np.repeat([s for s, _, _ in lists], counts).astype(np.int64),
+                       np.repeat([t for _, t, _ in lists], counts).astype(np.float64),
+                       rows[:, :7], rows[:, 7].astype(np.int64), np.full(n, -1, np.int64))
 
     def add_reports(self, source: str, now: float, xy: np.ndarray, *,
                     label: np.ndarray | int = int(Label.CAR), yaw: np.ndarray | float = 0.0,
@@ -232,7 +247,7 @@ class DigitalTwin:
     def step(self, now: float) -> StepResult:
         """Run the DT pipeline and Algorithm 1 at time `now` (s)."""
         t0 = time.perf_counter()
-        self.fusion.step(Reports.concat(self._pending), now)
+        self.fusion.step(Reports.concat([*self._pending, self._take_lists()]), now)
         self._pending = []
         self._monitor(now)
         opened, cleared = self.events.update(self._conditions, now, self._evidence)
@@ -292,9 +307,8 @@ class DigitalTwin:
             slow = (elem == index) & (self._veh["speed"] < th.v_thre_mps)
             rows = self._veh["index"][slow]
             rows = rows[self.fusion.objects.own[rows] < 0]
-        ids = set(self.fusion.objects.dt_id[rows].tolist())
-        srcs = {s for (o, s) in self.fusion.provenance if o in ids}
-        return sorted(self._sources[s] for s in srcs)
+        srcs = self.fusion.sources_for(self.fusion.objects.dt_id[rows])
+        return sorted(self._sources[s] for s in srcs.tolist())
 
     def _move_users(self, now: float) -> None:
         store = self.nav.store
@@ -311,17 +325,10 @@ class DigitalTwin:
                 store.move(store.users[u], int(p[4]), float(p[5]), p[3], now)
 
     def _algorithm1(self, now: float) -> list[RouteVersion]:
-        nav = self.nav
         blocked = self.graph.blocked_links(self.events.event_nodes(), self.events.event_links())
-        newly = blocked & ~self.blocked
-        freed = self.blocked & ~blocked
+        changed = self.nav.algorithm1(now, t=self.traffic.t_jry, before=self.blocked,
+                                      blocked=blocked, events=self.events)
         self.blocked = blocked
-        todo: list[str] = nav.store.touching(blocked) if newly.any() else []
-        if freed.any():  # an event cleared: users stuck on a flagged route may do better now
-            todo += [u for u, user in nav.store.users.items()
-                     if user.current is not None and user.current.status != "ok"]
-        changed = nav.replan(sorted(set(todo)), now, t=self.traffic.t_jry, blocked=blocked,
-                             events=self.events) if todo else []
         for user_id, (place, _) in list(self._new_trips.items()):
             pose = self._poses.get(user_id) or self._last_pose(user_id)
             if pose is None:

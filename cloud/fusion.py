@@ -99,8 +99,11 @@ class Fusion:
         self.gate_m, self.window_s, self.ttl_s = gate_m, window_s, ttl_s
         self.objects = Objects()
         self._ids = itertools.count(1)
-        # provenance: (object id, source index) -> last time that source reported the object
-        self.provenance: dict[tuple[int, int], float] = {}
+        # provenance: (object id, source index, last time that source reported the object)
+        self.prov_obj = np.zeros(0, np.int64)
+        self.prov_src = np.zeros(0, np.int64)
+        self.prov_t = np.zeros(0)
+        self._new_prov: list[tuple[np.ndarray, np.ndarray]] = []
 
     def step(self, reports: Reports, now: float) -> None:
         objs = self.objects.take(now - self.objects.last_seen <= self.ttl_s)
@@ -114,9 +117,25 @@ class Fusion:
         self._match_gate(objs, rep, rep_xy, obj_xy, match)
         objs = self._update(objs, rep, rep_xy, match, now)
         self.objects = self._new_objects(objs, rep, rep_xy, match, now)
-        alive = set(self.objects.dt_id.tolist())
-        self.provenance = {k: t for k, t in self.provenance.items()
-                           if k[0] in alive and now - t <= self.ttl_s}
+        self._merge_provenance(now)
+
+    def _merge_provenance(self, now: float) -> None:
+        """Keep, per (object, source), the last report time; drop dead objects and old ones."""
+        fresh = [(o, s) for o, s in self._new_prov if o.size]
+        self._new_prov = []
+        obj = np.concatenate([self.prov_obj, *[o for o, _ in fresh]])
+        src = np.concatenate([self.prov_src, *[s for _, s in fresh]])
+        t = np.concatenate([self.prov_t, *[np.full(o.size, now) for o, _ in fresh]])
+        alive = np.sort(self.objects.dt_id)
+        pos = np.minimum(np.searchsorted(alive, obj), max(alive.size - 1, 0))
+        keep = (now - t <= self.ttl_s) & (alive.size > 0) & (alive[pos] == obj if alive.size
+                                                              else False)
+        obj, src, t = obj[keep], src[keep], t[keep]
+        order = np.lexsort((t, src, obj))
+        obj, src, t = obj[order], src[order], t[order]
+        last = np.r_[(obj[1:] != obj[:-1]) | (src[1:] != src[:-1]), True] if obj.size else \
+            np.zeros(0, bool)
+        self.prov_obj, self.prov_src, self.prov_t = obj[last], src[last], t[last]
 
     def _match_own(self, objs: Objects, rep: Reports, rep_xy: np.ndarray,
                    obj_xy: np.ndarray, match: np.ndarray) -> None:
@@ -140,7 +159,7 @@ class Fusion:
         if not len(objs) or not todo.size:
             return
         k = min(4, len(objs))
-        d, j = cKDTree(obj_xy).query(rep_xy[todo], k=k, distance_upper_bound=self.gate_m)
+        d, j = cKDTree(obj_xy, balanced_tree=False, compact_nodes=False).query(rep_xy[todo], k=k, distance_upper_bound=self.gate_m)
         d, j = d.reshape(todo.size, k), j.reshape(todo.size, k)
         ok = np.isfinite(d)
         jj = np.where(ok, j, 0)
@@ -179,8 +198,7 @@ class Fusion:
         unknown = objs.label[o] == Label.UNKNOWN
         objs.label[o[unknown]] = rep.label[hit][unknown]
         objs.last_seen[upd] = now
-        for obj_i, s in zip(objs.dt_id[o].tolist(), rep.src[hit].tolist(), strict=True):
-            self.provenance[(obj_i, s)] = now
+        self._new_prov.append((objs.dt_id[o], rep.src[hit]))
         return objs
 
     def _new_objects(self, objs: Objects, rep: Reports, rep_xy: np.ndarray,
@@ -188,7 +206,7 @@ class Fusion:
         left = np.flatnonzero(match < 0)
         if not left.size:
             return objs
-        pairs = cKDTree(rep_xy[left]).query_pairs(self.gate_m, output_type="ndarray")
+        pairs = cKDTree(rep_xy[left], balanced_tree=False, compact_nodes=False).query_pairs(self.gate_m, output_type="ndarray")
         if len(pairs):
             a, b = pairs[:, 0], pairs[:, 1]
             ok = (rep.src[left[a]] != rep.src[left[b]]) & compatible(rep.label[left[a]],
@@ -209,8 +227,7 @@ class Fusion:
         own[comp[own_rows]] = rep.own[left[own_rows]]
         label = np.zeros(n_new, dtype=np.int64)
         np.maximum.at(label, comp, rep.label[left])  # a known label beats UNKNOWN (0)
-        for obj_i, s in zip(ids[comp].tolist(), rep.src[left].tolist(), strict=True):
-            self.provenance[(obj_i, s)] = now
+        self._new_prov.append((ids[comp], rep.src[left]))
         new = Objects(ids, np.column_stack([vals, rest]), label, own,
                       np.full(n_new, now), np.full(n_new, now))
         return Objects(*(np.concatenate([getattr(objs, f), getattr(new, f)]) for f in
@@ -219,6 +236,10 @@ class Fusion:
     def sources_of(self) -> dict[int, list[int]]:
         """Object id -> source indices that reported it within object_ttl_s."""
         out: dict[int, list[int]] = {}
-        for (obj_i, s) in self.provenance:
+        for obj_i, s in zip(self.prov_obj.tolist(), self.prov_src.tolist(), strict=True):
             out.setdefault(obj_i, []).append(s)
         return out
+
+    def sources_for(self, dt_ids: np.ndarray) -> np.ndarray:
+        """Distinct source indices that reported any of these objects."""
+        return np.unique(self.prov_src[np.isin(self.prov_obj, dt_ids)])

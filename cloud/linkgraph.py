@@ -65,18 +65,24 @@ class LinkGraph:
         return self.conn_time + np.asarray(t_link, dtype=np.float64)[self.conn_to]
 
     def forward(self, weights: np.ndarray) -> csr_matrix:
+        """The graph with these connection weights (non-finite weights are no edge)."""
+        if np.isfinite(weights).all():  # the usual case: the CSR structure is the conn order
+            return csr_matrix((weights, self.conn_to, self.fwd_ptr), shape=(self.n_links,) * 2)
         ok = np.isfinite(weights)
         ptr = np.concatenate(([0], np.cumsum(np.bincount(self.conn_from[ok],
                                                          minlength=self.n_links))))
         return csr_matrix((weights[ok], self.conn_to[ok], ptr), shape=(self.n_links,) * 2)
 
     def reverse(self, weights: np.ndarray) -> csr_matrix:
+        """The reversed graph (edges point from a connection's target to its source)."""
         w = weights[self.rev_order]
+        frm = self.conn_from[self.rev_order]
+        if np.isfinite(w).all():
+            return csr_matrix((w, frm, self.rev_ptr), shape=(self.n_links,) * 2)
         ok = np.isfinite(w)
         to = self.conn_to[self.rev_order]
         ptr = np.concatenate(([0], np.cumsum(np.bincount(to[ok], minlength=self.n_links))))
-        return csr_matrix((w[ok], self.conn_from[self.rev_order][ok], ptr),
-                          shape=(self.n_links,) * 2)
+        return csr_matrix((w[ok], frm[ok], ptr), shape=(self.n_links,) * 2)
 
     def conn_index(self, a: np.ndarray, b: np.ndarray) -> np.ndarray:
         """Connection index of each (a, b) link pair; -1 where not connected."""

@@ -10,13 +10,14 @@ v_max)) keeps its next link: it could not comfortably take another turn any more
 from __future__ import annotations
 
 import time
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
 from smdt.cloud import planner as pl
 from smdt.cloud.events import EventBook
 from smdt.cloud.linkgraph import LinkGraph
-from smdt.cloud.routes import RouteStore, RouteVersion, User
+from smdt.cloud.routes import Facts, RouteStore, RouteVersion, User
 from smdt.cloud.waypoints import Waypoints, build_waypoints
 
 from smdt.config import s_thre
@@ -64,39 +65,63 @@ class Navigator:
             return np.array([self.net.link(event.element)])
         return np.flatnonzero(self.graph.link_to == self.net.node(event.element))
 
-    def _describe(self, status: int, links: np.ndarray, trip: Trip, blocked: np.ndarray,
-                  events: EventBook) -> str:
-        if status == pl.UNREACHABLE:
+    def event_index(self, events: EventBook) -> Callable[[], dict[int, list[str]]]:
+        """link -> ids of the active events that block it; built once, when first needed."""
+        active = events.active()
+        table: dict[int, list[str]] = {}
+        built = False
+
+        def get() -> dict[int, list[str]]:
+            nonlocal built
+            if not built:
+                for e in active:
+                    for link in self._event_links(e).tolist():
+                        table.setdefault(int(link), []).append(e.event_id)
+                built = True
+            return table
+
+        return get
+
+    @staticmethod
+    def _events_on(links: np.ndarray, index: dict[int, list[str]]) -> list[str]:
+        found: list[str] = []
+        for link in links.tolist():
+            for e in index.get(link, ()):
+                if e not in found:
+                    found.append(e)
+        return found
+
+    def _facts(self, route: RouteVersion, trip: Trip, t: np.ndarray, blocked: np.ndarray,
+               index: Callable[[], dict[int, list[str]]], before: np.ndarray | None) -> Facts:
+        links, status = route.links, pl.STATUS.index(route.status)
+        if status == pl.UNREACHABLE or not links.size:
             a, b = self.net.link_ids[trip.link], self.net.link_ids[trip.dest_link]
-            return f"no route from {a} to {b} on this network"
-        if status == pl.OK:
-            return ""
-        hit = [e.event_id for e in events.active()
-               if np.isin(self._event_links(e), links).any()]
-        where = []
-        if blocked[trip.link]:
-            where.append("the current link")
-        if blocked[trip.dest_link]:
-            where.append("the destination")
-        place = f" at {' and '.join(where)}" if where else " with no way around"
-        return f"route crosses event(s){place}: {', '.join(hit)}"[:256]
+            return Facts(f"no route from {a} to {b} on this network", [], 0.0, 0.0)
+        reason = ""
+        if status == pl.DEGRADED:
+            where = [w for w, hit in (("the current link", blocked[links[0]]),
+                                      ("the destination", blocked[links[-1]])) if hit]
+            place = f" at {' and '.join(where)}" if where else " with no way around"
+            hit = self._events_on(links, index())
+            reason = f"route crosses event(s){place}: {', '.join(hit)}"[:256]
+        avoided: list[str] = []
+        if before is not None and blocked.any():
+            on_now = set(self._events_on(links, index()))
+            avoided = [e for e in self._events_on(before, index()) if e not in on_now]
+        return Facts(reason, avoided,
+                     float(self.net.route_length(links, route.start_offset, route.end_offset)),
+                     self.eta(links, route.start_offset, route.end_offset, t))
 
-    def _avoided(self, before: np.ndarray, after: np.ndarray, events: EventBook) -> list[str]:
-        return [e.event_id for e in events.active()
-                if np.isin(self._event_links(e), before).any()
-                and not np.isin(self._event_links(e), after).any()]
-
-    def _version(self, user: User, route_id: str, version: int, links: np.ndarray,
-                 start: float, status: int, reason: str, avoided: list[str], t: np.ndarray,
-                 planner_ms: float, now: float) -> RouteVersion:
-        ok = status != pl.UNREACHABLE and links.size
+    def _version(self, user: User, trip: Trip, route_id: str, version: int, links: np.ndarray,
+                 status: int, planner_ms: float, now: float, *, t: np.ndarray,
+                 blocked: np.ndarray, index: Callable[[], dict[int, list[str]]],
+                 before: np.ndarray | None) -> RouteVersion:
+        start = trip.offset
         return RouteVersion(
             route_id=route_id, version=version, user_id=user.user_id, links=links,
             start_offset=start, end_offset=user.dest_offset, status=pl.STATUS[status],
-            reason=reason,
-            length_m=float(self.net.route_length(links, start, user.dest_offset)) if ok else 0.0,
-            eta_s=self.eta(links, start, user.dest_offset, t) if ok else 0.0,
-            avoided=avoided, planner_ms=planner_ms, created_at=now,
+            planner_ms=planner_ms, created_at=now,
+            explain=lambda r: self._facts(r, trip, t, blocked, index, before),
             make_waypoints=self._waypoints,
         )
 
@@ -108,12 +133,11 @@ class Navigator:
         loop = trip.link == trip.dest_link and trip.dest_offset < trip.offset
         res = pl.plan_routes(self.graph, [trip.link], [trip.dest_link], t, blocked, [loop])
         links, status = res.route(0), int(res.status[0])
-        avoided: list[str] = []
+        free = None
         if blocked.any() and status != pl.UNREACHABLE:
-            # what the user would drive knowing nothing: the free-flow route
+            # what the user would drive knowing nothing: the free-flow route (for "avoided")
             free = pl.plan_routes(self.graph, [trip.link], [trip.dest_link], self.t_free, None,
-                                  [loop])
-            avoided = self._avoided(free.route(0), links, events)
+                                  [loop]).route(0)
         planner_ms = (time.perf_counter() - t0) * 1e3
         old = self.store.users.get(user_id)
         same_trip = (old is not None and old.current is not None
@@ -122,12 +146,49 @@ class Navigator:
         version = old.current.version + 1 if same_trip else 1
         user = User(user_id, trip.dest_link, trip.dest_offset, v_max, trip.link, trip.offset,
                     speed=speed, updated_at=now)
-        reason = self._describe(status, links, trip, blocked, events)
-        route = self._version(user, route_id, version, links, trip.offset, status, reason,
-                              avoided, t, planner_ms, now)
+        route = self._version(user, trip, route_id, version, links, status, planner_ms, now,
+                              t=t, blocked=blocked, index=self.event_index(events), before=free)
         if status != pl.UNREACHABLE:
             self.store.put(user, route)
         return route
+
+    def algorithm1(self, now: float, *, t: np.ndarray, before: np.ndarray, blocked: np.ndarray,
+                   events: EventBook) -> list[RouteVersion]:
+        """Algorithm 1's event-triggered part: when links became blocked (`before` -> `blocked`),
+        re-plan every user whose remaining route touches a blocked link. When links were freed,
+        users left on a flagged (degraded) route are re-planned too: they may do better now."""
+        store = self.store
+        todo: list[str] = store.touching(blocked) if (blocked & ~before).any() else []
+        if (before & ~blocked).any():
+            todo += [u for u, user in store.users.items()
+                     if user.current is not None and user.current.status != "ok"]
+        if not todo:
+            return []
+        return self.replan(sorted(set(todo)), now, t=t, blocked=blocked, events=events)
+
+    def request_many(self, user_ids: list[str], trips: list[Trip], now: float, *,
+                     v_max: float, t: np.ndarray, blocked: np.ndarray,
+                     events: EventBook) -> list[RouteVersion]:
+        """Initial routes for many new users in one batch (a simulation's U_new)."""
+        t0 = time.perf_counter()
+        origin = np.array([tr.link for tr in trips], dtype=np.int64)
+        dest = np.array([tr.dest_link for tr in trips], dtype=np.int64)
+        loop = np.array([tr.link == tr.dest_link and tr.dest_offset < tr.offset for tr in trips])
+        res = pl.plan_routes(self.graph, origin, dest, t, blocked, loop)
+        planner_ms = (time.perf_counter() - t0) * 1e3
+        index = self.event_index(events)
+        out = []
+        for i, (user_id, trip) in enumerate(zip(user_ids, trips, strict=True)):
+            status, links = int(res.status[i]), res.route(i)
+            user = User(user_id, trip.dest_link, trip.dest_offset, v_max, trip.link,
+                        trip.offset, updated_at=now)
+            route = self._version(user, trip, self.store.new_route_id(user_id), 1, links,
+                                  status, planner_ms, now, t=t, blocked=blocked, index=index,
+                                  before=None)
+            if status != pl.UNREACHABLE:
+                self.store.put(user, route)
+            out.append(route)
+        return out
 
     def replan(self, user_ids: list[str], now: float, *, t: np.ndarray, blocked: np.ndarray,
                events: EventBook) -> list[RouteVersion]:
@@ -157,6 +218,7 @@ class Navigator:
                          for o, u, p in zip(origin, users, prefix, strict=True)])
         res = pl.plan_routes(self.graph, origin_a, dest, t, blocked, loop)
         planner_ms = (time.perf_counter() - t0) * 1e3
+        index = self.event_index(events)
         changed = []
         for i, u in enumerate(users):
             status = int(res.status[i])
@@ -170,10 +232,9 @@ class Navigator:
             if blocked[links].any() and status == pl.OK:
                 status = pl.DEGRADED
             trip = Trip(int(links[0]), start[i], u.dest_link, u.dest_offset)
-            reason = self._describe(status, links, trip, blocked, events)
-            route = self._version(u, old.route_id, old.version + 1, links, start[i], status,
-                                  reason, self._avoided(remaining[i], links, events), t,
-                                  planner_ms, now)
+            route = self._version(u, trip, old.route_id, old.version + 1, links, status,
+                                  planner_ms, now, t=t, blocked=blocked, index=index,
+                                  before=remaining[i])
             self.store.put(u, route)
             u.link = int(links[0])
             changed.append(route)

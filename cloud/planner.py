@@ -3,9 +3,9 @@
 One shortest-path tree per distinct destination (on the reversed graph) or per distinct origin,
 whichever side of the batch has fewer distinct links, computed in chunks by one
 `scipy.sparse.csgraph.dijkstra` call each; routes are read off the predecessor arrays for all
-users at once. Blocked links get +inf. A user whose destination cannot be reached around the
-blocked links gets the route that crosses the fewest of them (status DEGRADED); one that cannot
-be reached at all is UNREACHABLE. A route that starts or ends on a blocked link is DEGRADED too.
+users at once. Blocked links are +inf for a route that can avoid them; a user whose destination
+cannot be reached around them gets the route that crosses the fewest of them (status DEGRADED);
+one that cannot be reached at all is UNREACHABLE. A route that starts or ends on a blocked link is DEGRADED too.
 """
 
 from __future__ import annotations
@@ -39,9 +39,23 @@ class PlanResult:
         return self.status.size
 
 
+PY_WALK_USERS = 64  # below this many users, walking in Python beats numpy's per-step cost
+
+
 def _walk(pred: np.ndarray, row: np.ndarray, start: np.ndarray, stop: np.ndarray
           ) -> tuple[np.ndarray, np.ndarray]:
     """Follow predecessor rows from start until stop for every user; CSR of visited links."""
+    if start.size <= PY_WALK_USERS:
+        out, ptr = [], [0]
+        for r, a, b in zip(row.tolist(), start.tolist(), stop.tolist(), strict=True):
+            p, cur = pred[r], a
+            out.append(cur)
+            while cur != b and cur >= 0:
+                cur = int(p[cur])
+                if cur >= 0:
+                    out.append(cur)
+            ptr.append(len(out))
+        return np.array(ptr, dtype=np.int64), np.array(out, dtype=np.int64)
     steps = [start]
     cur = start.copy()
     active = cur != stop
@@ -170,18 +184,11 @@ def plan_routes(
     t_link = np.asarray(t_link, np.float64)
     blocked = np.zeros(graph.n_links, bool) if blocked is None else np.asarray(blocked, bool)
     loop = np.zeros(origin.size, bool) if loop is None else np.asarray(loop, bool)
-    cost, ptr, links = _search(graph, graph.weights(np.where(blocked, np.inf, t_link)),
-                               origin, dest, loop)
+    # one search: a blocked link costs BLOCK_PENALTY_S more than any real route, so a route
+    # around the events wins whenever one exists, and otherwise the one crossing fewest of them
+    penalised = np.where(blocked, t_link + BLOCK_PENALTY_S, t_link)
+    cost, ptr, links = _search(graph, graph.weights(penalised), origin, dest, loop)
     status = np.where(np.isfinite(cost), OK, UNREACHABLE).astype(np.int8)
-    retry = np.flatnonzero(~np.isfinite(cost))
-    if retry.size and blocked.any():
-        penalised = graph.weights(np.where(blocked, t_link + BLOCK_PENALTY_S, t_link))
-        c2, p2, l2 = _search(graph, penalised, origin[retry], dest[retry], loop[retry])
-        found = np.isfinite(c2)
-        status[retry[found]] = DEGRADED
-        keep = np.flatnonzero(np.isfinite(cost))
-        ptr, links = _assemble(origin.size, [(keep, *_subset(ptr, links, keep)),
-                                             (retry[found], *_subset(p2, l2, np.flatnonzero(found)))])
     seg = np.repeat(np.arange(origin.size), np.diff(ptr))
     crosses = np.bincount(seg, weights=blocked[links], minlength=origin.size) > 0
     status[(status == OK) & crosses] = DEGRADED
@@ -189,8 +196,3 @@ def plan_routes(
     return PlanResult(status, np.where(status == UNREACHABLE, np.inf, real), ptr, links)
 
 
-def _subset(ptr: np.ndarray, links: np.ndarray, rows: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    lengths = np.diff(ptr)[rows]
-    new_ptr = np.concatenate(([0], np.cumsum(lengths)))
-    seg = np.repeat(np.arange(rows.size), lengths)
-    return new_ptr, links[ptr[rows][seg] + np.arange(int(new_ptr[-1])) - new_ptr[seg]]

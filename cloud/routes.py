@@ -18,9 +18,20 @@ from smdt.cloud.waypoints import Waypoints
 KEEP_VERSIONS = 4
 
 
+@dataclass(frozen=True)
+class Facts:
+    """What a reply says about a route beyond its links (worked out when first asked)."""
+
+    reason: str
+    avoided: list[str]
+    length_m: float
+    eta_s: float
+
+
 @dataclass
 class RouteVersion:
-    """One version of a route, with its waypoint file made on first use."""
+    """One version of a route; its facts and waypoint file are made on first use, so a batch
+    re-plan of many users only pays for the links."""
 
     route_id: str
     version: int
@@ -29,15 +40,35 @@ class RouteVersion:
     start_offset: float
     end_offset: float
     status: str
-    reason: str
-    length_m: float
-    eta_s: float
-    avoided: list[str]
     planner_ms: float
     created_at: float
+    explain: Callable[[RouteVersion], Facts] = field(repr=False)
     make_waypoints: Callable[[RouteVersion], Waypoints] = field(repr=False)
+    _facts: Facts | None = field(default=None, repr=False)
     _csv: bytes | None = field(default=None, repr=False)
     _sha: str = field(default="", repr=False)
+
+    @property
+    def facts(self) -> Facts:
+        if self._facts is None:
+            self._facts = self.explain(self)
+        return self._facts
+
+    @property
+    def reason(self) -> str:
+        return self.facts.reason
+
+    @property
+    def avoided(self) -> list[str]:
+        return self.facts.avoided
+
+    @property
+    def length_m(self) -> float:
+        return self.facts.length_m
+
+    @property
+    def eta_s(self) -> float:
+        return self.facts.eta_s
 
     def csv(self) -> bytes:
         if self._csv is None:

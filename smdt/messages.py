@@ -78,8 +78,11 @@ class Struct(msgspec.Struct, frozen=True, kw_only=True, omit_defaults=True):
     """Base of every wire struct: immutable, keyword-only, compact."""
 
 
-class Object(Struct, kw_only=True):
-    """One perceived object in the map frame (ETSI CPM's object record, trimmed)."""
+class Object(Struct, kw_only=True, gc=False):
+    """One perceived object in the map frame (ETSI CPM's object record, trimmed).
+
+    Scalars only, so not tracked by the garbage collector (gc=False): the cloud holds tens of
+    thousands of them between two DT steps, and GC passes over them cost more than decoding."""
 
     track_id: Count  # the source's own track id; unique per source only
     label: Label = Label.UNKNOWN

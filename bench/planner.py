@@ -1,0 +1,196 @@
+"""`smdt bench planner --net NET --users N --events E [--json]`: Algorithm 1's full re-plan beside
+networkx per-user Dijkstra and SUMO's own router (libsumo simulation.findRoute) per user.
+
+N users get random origin/destination links and initial routes (on free-flow journey times);
+E events are opened on links of their routes (alternately a link event and a node event at the
+link's end). Timed: the full event-triggered re-plan of the engine (find the users whose
+remaining route touches a blocked link, re-plan them in one batch, install new versions), and
+the same users re-planned one by one by networkx on the same link graph and by SUMO on the same
+network with the blocked edges closed. Route costs are compared on the same weights. When more
+users are affected than --baseline-users, the baselines are timed on that many and scaled.
+"""
+
+from __future__ import annotations
+
+import argparse
+import gc
+import json
+import time
+from typing import Any
+
+import numpy as np
+
+from smdt.bench.nets import resolve_net
+from smdt.cloud import planner as pl
+from smdt.cloud.events import EventBook
+from smdt.cloud.linkgraph import LinkGraph
+from smdt.cloud.navigation import Navigator, Trip
+from smdt.config import Thresholds
+from smdt.roadnet import RoadNet
+from smdt.sumonet import load_roadnet
+
+
+def _setup(net: RoadNet, users: int, events: int, seed: int
+           ) -> tuple[Navigator, EventBook, np.ndarray, np.ndarray]:
+    rng = np.random.default_rng(seed)
+    graph = LinkGraph.from_roadnet(net)
+    t = net.link_length / net.link_v_free
+    nav = Navigator(net, graph, net.link_v_free, 1.0, 3.048)
+    book = EventBook(net.node_ids, net.link_ids, net.node_xy, net.node_xy[net.link_to],
+                     Thresholds())
+    none = np.zeros(net.n_links, dtype=bool)
+    ids, trips = [], []
+    while len(ids) < users:
+        k = 2 * (users - len(ids))
+        o, d = rng.integers(0, net.n_links, k), rng.integers(0, net.n_links, k)
+        res = pl.plan_routes(graph, o, d, t)
+        for i in np.flatnonzero((res.status == pl.OK) & (np.diff(res.ptr) >= 3))[
+                : users - len(ids)].tolist():
+            ids.append(f"u{len(ids)}")
+            trips.append(Trip(int(o[i]), 0.0, int(d[i]), float(net.link_length[d[i]])))
+    # v_max 1 m/s: S_thre (0.16 m) never locks a user's next link, so every re-plan starts on
+    # the user's current link, as the per-user baselines do
+    nav.request_many(ids, trips, 0.0, v_max=1.0, t=t, blocked=none,
+                     events=book)
+    # events on links inside users' routes (not their first or last link)
+    inner = np.unique(np.concatenate([u.current.links[1:-1] for u in nav.store.users.values()]))
+    for j, link in enumerate(rng.choice(inner, size=min(events, inner.size), replace=False)):
+        if j % 2 == 0:
+            book.inject("accident", "link", int(link), 1.0, ["bench"])
+        else:
+            book.inject("pedestrian_gathering", "node", int(net.link_to[link]), 1.0, ["bench"])
+    blocked = graph.blocked_links(book.event_nodes(), book.event_links())
+    return nav, book, t, blocked
+
+
+def _networkx(graph: LinkGraph, t: np.ndarray, blocked: np.ndarray,
+              pairs: list[tuple[int, int]]) -> tuple[float, list[float]]:
+    import networkx as nx
+
+    g = nx.DiGraph()
+    w = graph.weights(np.where(blocked, np.inf, t))
+    ok = np.isfinite(w)
+    g.add_weighted_edges_from(zip(graph.conn_from[ok].tolist(), graph.conn_to[ok].tolist(),
+                                  w[ok].tolist(), strict=True))
+    costs = []
+    t0 = time.perf_counter()
+    for a, b in pairs:
+        try:
+            costs.append(nx.dijkstra_path_length(g, a, b) if a in g and b in g else np.inf)
+        except nx.NetworkXNoPath:
+            costs.append(np.inf)
+    return (time.perf_counter() - t0) * 1e3, costs
+
+
+def _sumo(net: RoadNet, net_file: str, graph: LinkGraph, t: np.ndarray, blocked: np.ndarray,
+          pairs: list[tuple[int, int]]) -> tuple[float, list[float]]:
+    import libsumo
+
+    from smdt.sumo_home import sumo_binary
+
+    libsumo.start([sumo_binary("sumo"), "-n", net_file, "--begin", "0", "--end", "10",
+                   "--no-step-log", "true", "--no-warnings", "true",
+                   "--weights.minor-penalty", "0"])  # SUMO adds 1.5 s per minor link by default
+    try:
+        for i in np.flatnonzero(blocked).tolist():
+            for lane in range(libsumo.edge.getLaneNumber(str(net.link_ids[i]))):
+                libsumo.lane.setDisallowed(f"{net.link_ids[i]}_{lane}", ["passenger"])
+        costs = []
+        t0 = time.perf_counter()
+        routes = [_find_route(libsumo, str(net.link_ids[a]), str(net.link_ids[b]))
+                  for a, b in pairs]
+        ms = (time.perf_counter() - t0) * 1e3
+        for edges in routes:
+            links = [net.link(e) for e in edges]
+            costs.append(graph.path_cost(np.array(links), np.where(blocked, np.inf, t))
+                         if links else np.inf)
+        return ms, costs
+    finally:
+        libsumo.close()
+
+
+def _find_route(libsumo: Any, a: str, b: str) -> list[str]:
+    """SUMO's route, or [] when it has none (it raises for a closed departure edge)."""
+    try:
+        return list(libsumo.simulation.findRoute(a, b).edges)
+    except libsumo.TraCIException:
+        return []
+
+
+def run(spec: str, users: int, events: int, seed: int, baseline_users: int,
+        sumo: bool = True) -> dict[str, Any]:
+    net_file = str(resolve_net(spec))
+    net = load_roadnet(net_file)
+    gc.collect()  # sumolib's parse is cyclic garbage: not inside the timed part
+    nav, book, t, blocked = _setup(net, users, events, seed)
+    saved = {u: user.current for u, user in nav.store.users.items()}
+    pl.plan_routes(nav.graph, [0], [0], t)  # warm the kernel once
+    none = np.zeros(net.n_links, dtype=bool)
+    best, changed = np.inf, []
+    for _ in range(3):
+        for u, route in saved.items():  # back to the routes before the events
+            nav.store.put(nav.store.users[u], route)  # type: ignore[arg-type]
+        t0 = time.perf_counter()
+        changed = nav.algorithm1(2.0, t=t, before=none, blocked=blocked, events=book)
+        best = min(best, (time.perf_counter() - t0) * 1e3)
+    affected = _touching(saved, blocked)
+    rng = np.random.default_rng(seed + 1)
+    sample = [affected[i] for i in rng.permutation(len(affected))[:baseline_users]]
+    pairs = [(int(saved[u].links[0]), int(nav.store.users[u].dest_link)) for u in sample]
+    kernel = pl.plan_routes(nav.graph, [a for a, _ in pairs], [b for _, b in pairs], t, blocked)
+    ours = np.where(kernel.status == pl.OK, kernel.cost, np.inf)
+    # a user standing on an event link is flagged by us, routed by networkx, refused by SUMO:
+    # costs are compared for the users who are not
+    compare = ~blocked[np.array([a for a, _ in pairs], dtype=np.int64)]
+    nx_ms, nx_costs = _networkx(nav.graph, t, blocked, pairs)
+    scale = len(affected) / max(len(sample), 1)
+    out: dict[str, Any] = {
+        "net": spec, "nodes": net.n_nodes, "links": net.n_links, "users": users,
+        "events": len(book.active()), "replanned": len(affected), "changed": len(changed),
+        "no_way_around": int((kernel.status != pl.OK).sum()),
+        "baseline_users": len(sample), "compared": int(compare.sum()), "smdt_ms": round(best, 3),
+        "networkx_ms": round(nx_ms * scale, 3),
+    }
+    agree = _agree(ours[compare], np.asarray(nx_costs)[compare])
+    if sumo:
+        sumo_ms, sumo_costs = _sumo(net, net_file, nav.graph, t, blocked, pairs)
+        out["sumo_ms"] = round(sumo_ms * scale, 3)
+        agree &= _agree(ours[compare], np.asarray(sumo_costs)[compare])
+    else:
+        out["sumo_ms"] = None
+    out["speedup_vs_networkx"] = round(out["networkx_ms"] / max(best, 1e-9), 1)
+    out["speedup_vs_sumo"] = round(out["sumo_ms"] / max(best, 1e-9), 1) if sumo else None
+    out["costs_agree"] = agree
+    return out
+
+
+def _agree(ours: np.ndarray, theirs: list[float]) -> bool:
+    """Same cost where a route exists, no route where there is none."""
+    other = np.asarray(theirs, dtype=np.float64)
+    both = np.isfinite(ours) & np.isfinite(other)
+    return bool(np.array_equal(np.isfinite(ours), np.isfinite(other))
+                and np.allclose(ours[both], other[both], rtol=1e-9, atol=1e-6))
+
+
+def _touching(saved: dict[str, Any], blocked: np.ndarray) -> list[str]:
+    return [u for u, r in saved.items() if blocked[r.links].any()]
+
+
+def main(argv: list[str]) -> int:
+    parser = argparse.ArgumentParser(prog="smdt bench planner", description=__doc__.splitlines()[0])
+    parser.add_argument("--net", default="field", help="file, field, city, rand:N or grid:K")
+    parser.add_argument("--users", type=int, default=100)
+    parser.add_argument("--events", type=int, default=5)
+    parser.add_argument("--seed", type=int, default=1)
+    parser.add_argument("--baseline-users", type=int, default=200,
+                        help="time the slow baselines on at most this many users, then scale")
+    parser.add_argument("--no-sumo", action="store_true", help="skip the libsumo baseline")
+    parser.add_argument("--json", action="store_true")
+    args = parser.parse_args(argv)
+    out = run(args.net, args.users, args.events, args.seed, args.baseline_users, not args.no_sumo)
+    if args.json:
+        print(json.dumps(out))
+    else:
+        for key, value in out.items():
+            print(f"{key:>20}: {value}")
+    return 0
