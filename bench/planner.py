@@ -19,12 +19,12 @@ import time
 from typing import Any
 
 import numpy as np
-
 from smdt.bench.nets import resolve_net
 from smdt.cloud import planner as pl
 from smdt.cloud.events import EventBook
 from smdt.cloud.linkgraph import LinkGraph
 from smdt.cloud.navigation import Navigator, Trip
+
 from smdt.config import Thresholds
 from smdt.roadnet import RoadNet
 from smdt.sumonet import load_roadnet
@@ -56,9 +56,10 @@ def _setup(net: RoadNet, users: int, events: int, seed: int
     inner = np.unique(np.concatenate([u.current.links[1:-1] for u in nav.store.users.values()]))
     for j, link in enumerate(rng.choice(inner, size=min(events, inner.size), replace=False)):
         if j % 2 == 0:
-            book.inject("accident", "link", int(link), 1.0, ["bench"])
+            book.inject("accident", "link", int(link), 1.0, evidence=["bench"])
         else:
-            book.inject("pedestrian_gathering", "node", int(net.link_to[link]), 1.0, ["bench"])
+            book.inject("pedestrian_gathering", "node", int(net.link_to[link]), 1.0,
+                        evidence=["bench"])
     blocked = graph.blocked_links(book.event_nodes(), book.event_links())
     return nav, book, t, blocked
 
@@ -82,7 +83,7 @@ def _networkx(graph: LinkGraph, t: np.ndarray, blocked: np.ndarray,
     return (time.perf_counter() - t0) * 1e3, costs
 
 
-def _sumo(net: RoadNet, net_file: str, graph: LinkGraph, t: np.ndarray, blocked: np.ndarray,
+def _sumo(net: RoadNet, net_file: str, graph: LinkGraph, *, t: np.ndarray, blocked: np.ndarray,
           pairs: list[tuple[int, int]]) -> tuple[float, list[float]]:
     import libsumo
 
@@ -117,7 +118,7 @@ def _find_route(libsumo: Any, a: str, b: str) -> list[str]:
         return []
 
 
-def run(spec: str, users: int, events: int, seed: int, baseline_users: int,
+def run(spec: str, *, users: int, events: int, seed: int, baseline_users: int,
         sumo: bool = True) -> dict[str, Any]:
     net_file = str(resolve_net(spec))
     net = load_roadnet(net_file)
@@ -137,7 +138,8 @@ def run(spec: str, users: int, events: int, seed: int, baseline_users: int,
     rng = np.random.default_rng(seed + 1)
     sample = [affected[i] for i in rng.permutation(len(affected))[:baseline_users]]
     pairs = [(int(saved[u].links[0]), int(nav.store.users[u].dest_link)) for u in sample]
-    kernel = pl.plan_routes(nav.graph, [a for a, _ in pairs], [b for _, b in pairs], t, blocked)
+    kernel = pl.plan_routes(nav.graph, [a for a, _ in pairs], [b for _, b in pairs], t,
+                            blocked=blocked)
     ours = np.where(kernel.status == pl.OK, kernel.cost, np.inf)
     # a user standing on an event link is flagged by us, routed by networkx, refused by SUMO:
     # costs are compared for the users who are not
@@ -153,7 +155,7 @@ def run(spec: str, users: int, events: int, seed: int, baseline_users: int,
     }
     agree = _agree(ours[compare], np.asarray(nx_costs)[compare])
     if sumo:
-        sumo_ms, sumo_costs = _sumo(net, net_file, nav.graph, t, blocked, pairs)
+        sumo_ms, sumo_costs = _sumo(net, net_file, nav.graph, t=t, blocked=blocked, pairs=pairs)
         out["sumo_ms"] = round(sumo_ms * scale, 3)
         agree &= _agree(ours[compare], np.asarray(sumo_costs)[compare])
     else:
@@ -187,7 +189,8 @@ def main(argv: list[str]) -> int:
     parser.add_argument("--no-sumo", action="store_true", help="skip the libsumo baseline")
     parser.add_argument("--json", action="store_true")
     args = parser.parse_args(argv)
-    out = run(args.net, args.users, args.events, args.seed, args.baseline_users, not args.no_sumo)
+    out = run(args.net, users=args.users, events=args.events, seed=args.seed,
+              baseline_users=args.baseline_users, sumo=not args.no_sumo)
     if args.json:
         print(json.dumps(out))
     else:

@@ -16,9 +16,9 @@ from fastapi.exceptions import RequestValidationError
 from fastapi.openapi.utils import get_openapi
 from fastapi.responses import JSONResponse, Response
 from prometheus_client import CONTENT_TYPE_LATEST, generate_latest
-
 from smdt.cloud.engine import PlaceError
 from smdt.cloud.service import CloudService
+
 from smdt.errors import MessageError
 from smdt.messages import Event, RouteReply, RouteRequest, Snapshot, decode_json
 
@@ -45,26 +45,42 @@ def _json(data: Any) -> Response:
 
 def create_app(service: CloudService) -> FastAPI:
     app = FastAPI(title="SMDT cloud", version="1", docs_url=None, redoc_url=None)
+    _errors(app, service)
+    _operations(app, service)
+    _v1(app, service)
 
-    def caller(request: Request) -> str:
-        header = request.headers.get("authorization", "")
-        scheme, _, token = header.partition(" ")
-        if scheme.lower() != "bearer" or not token.strip():
-            raise ApiError(401, "authorization", "a bearer token is required")
-        cav = service.cav_for_token(token.strip())
-        if cav is None:
-            raise ApiError(401, "authorization", "unknown token")
-        return cav
+    def openapi() -> dict[str, Any]:
+        if app.openapi_schema is None:
+            schema = get_openapi(title=app.title, version=app.version, routes=app.routes)
+            schema.setdefault("components", {}).setdefault("schemas", {}).update(_COMPONENTS)
+            app.openapi_schema = schema
+        return app.openapi_schema
 
+    app.openapi = openapi  # type: ignore[method-assign]
+    return app
+
+
+def _caller(service: CloudService, request: Request) -> str:
+    """The CAV whose bearer token came with the request (401 otherwise)."""
+    header = request.headers.get("authorization", "")
+    scheme, _, token = header.partition(" ")
+    if scheme.lower() != "bearer" or not token.strip():
+        raise ApiError(401, "authorization", "a bearer token is required")
+    cav = service.cav_for_token(token.strip())
+    if cav is None:
+        raise ApiError(401, "authorization", "unknown token")
+    return cav
+
+
+def _errors(app: FastAPI, service: CloudService) -> None:
     @app.exception_handler(ApiError)
     async def _api_error(request: Request, err: ApiError) -> JSONResponse:
-        service.metrics.http_errors.labels(request.url.path.split("/")[2] if
-                                           request.url.path.startswith("/v1/") else "other",
-                                           str(err.status)).inc()
-        headers = {"WWW-Authenticate": "Bearer"} if err.status == 401 else None
+        path = request.url.path
+        endpoint = path.split("/")[2] if path.startswith("/v1/") else "other"
+        service.metrics.http_errors.labels(endpoint, str(err.status)).inc()
         response = _body(err.status, err.field, err.message)
-        if headers:
-            response.headers.update(headers)
+        if err.status == 401:
+            response.headers["WWW-Authenticate"] = "Bearer"
         return response
 
     @app.exception_handler(RequestValidationError)
@@ -73,6 +89,8 @@ def create_app(service: CloudService) -> FastAPI:
         field = ".".join(str(p) for p in first.get("loc", ()) if p not in ("query", "path"))
         return _body(422, field, str(first.get("msg", "invalid request")))
 
+
+def _operations(app: FastAPI, service: CloudService) -> None:
     @app.get("/healthz")
     def healthz() -> JSONResponse:
         with service.lock:
@@ -90,12 +108,14 @@ def create_app(service: CloudService) -> FastAPI:
             service.metrics.users.set(len(service.engine.nav.store.users))
         return Response(generate_latest(service.metrics.registry), media_type=CONTENT_TYPE_LATEST)
 
+
+def _v1(app: FastAPI, service: CloudService) -> None:
     @app.post("/v1/cavs/{cav_id}/route", openapi_extra={
         "requestBody": {"required": True, "content": {JSON: {"schema": REQUEST_SCHEMA}}},
         "responses": {"200": {"description": "the route (or why there is none)",
                               "content": {JSON: {"schema": REPLY_SCHEMA}}}}})
     async def route(cav_id: str, request: Request) -> Response:
-        who = caller(request)
+        who = _caller(service, request)
         if who != cav_id:
             raise ApiError(403, "cav_id", f"this token belongs to {who}, not {cav_id!r}")
         raw = await request.body()
@@ -117,7 +137,7 @@ def create_app(service: CloudService) -> FastAPI:
     @app.get("/v1/routes/{route_id}/waypoints.csv", response_class=Response,
              responses={200: {"content": {"text/csv": {}}}})
     def waypoints(route_id: str, request: Request, version: int | None = None) -> Response:
-        who = caller(request)
+        who = _caller(service, request)
         with service.lock:
             route = service.engine.route(route_id, version)
             if route is None:
@@ -131,23 +151,15 @@ def create_app(service: CloudService) -> FastAPI:
 
     @app.get("/v1/dt", responses={200: {"content": {JSON: {"schema": SNAPSHOT_SCHEMA}}}})
     def dt(request: Request) -> Response:
-        caller(request)
+        _caller(service, request)
         return Response(msgspec.json.encode(service.snapshot()), media_type=JSON)
 
-    @app.get("/v1/events", responses={200: {"content": {JSON: {"schema": {
-        "type": "object", "properties": {"active": {"type": "array", "items": EVENT_SCHEMA},
-                                         "cleared": {"type": "array", "items": EVENT_SCHEMA}}}}}}})
+    events_schema = {"type": "object", "properties": {
+        "active": {"type": "array", "items": EVENT_SCHEMA},
+        "cleared": {"type": "array", "items": EVENT_SCHEMA}}}
+
+    @app.get("/v1/events", responses={200: {"content": {JSON: {"schema": events_schema}}}})
     def events(request: Request) -> Response:
-        caller(request)
+        _caller(service, request)
         active, cleared = service.events()
         return _json({"active": active, "cleared": cleared})
-
-    def openapi() -> dict[str, Any]:
-        if app.openapi_schema is None:
-            schema = get_openapi(title=app.title, version=app.version, routes=app.routes)
-            schema.setdefault("components", {}).setdefault("schemas", {}).update(_COMPONENTS)
-            app.openapi_schema = schema
-        return app.openapi_schema
-
-    app.openapi = openapi  # type: ignore[method-assign]
-    return app

@@ -96,7 +96,9 @@ class DigitalTwin:
         self._rsu_seen: dict[str, float] = {}
         self._cav_seen: dict[str, tuple[float, float, float]] = {}  # objects: (x, y, time)
         self._cav_pose: dict[str, tuple[float, float]] = {}
-        self._poses: dict[str, tuple[float, float, float, float, int | None, float | None]] = {}
+        # user id -> (x, y, yaw, speed, link, offset, time) of its last reported position
+        self._poses: dict[str, tuple[float, float, float, float, int | None, float | None,
+                                     float]] = {}
         self._new_trips: dict[str, tuple[Place, float]] = {}
         self.blocked = np.zeros(net.n_links, dtype=bool)
         self._veh: dict[str, np.ndarray] = {}
@@ -187,14 +189,15 @@ class DigitalTwin:
                     speed: float = 0.0, link: int | None = None,
                     offset: float | None = None) -> None:
         """A user's position; `link`/`offset` (when known, e.g. from SUMO) skip map matching."""
-        self._poses[user_id] = (x, y, yaw, speed, link, offset)
+        self._poses[user_id] = (x, y, yaw, speed, link, offset, now)
 
     def remove_user(self, user_id: str) -> None:
         self.nav.store.remove(user_id)
         self._poses.pop(user_id, None)
 
     # ---- places --------------------------------------------------------------------------
-    def locate(self, x: float, y: float, yaw: float = np.nan, field: str = "x") -> tuple[int, float]:
+    def locate(self, x: float, y: float, yaw: float = np.nan, field: str = "x"
+               ) -> tuple[int, float]:
         """(link, offset) of a map position; a PlaceError naming `field` if it is off the net."""
         res = self.matcher.match(np.array([[x, y]]), np.array([yaw]))
         if res.link[0] < 0 and np.isfinite(yaw):
@@ -212,7 +215,8 @@ class DigitalTwin:
                 raise PlaceError(f"{field}.edge", f"no drivable edge {place.edge!r}") from None
             # like SUMO's arrivalPos, an offset past the end means the end of the edge
             return link, min(place.pos, float(self.net.link_length[link]))
-        assert place.x is not None and place.y is not None
+        if place.x is None or place.y is None:  # Place's own check makes this unreachable
+            raise PlaceError(field, "a place needs an edge id or both x and y")
         return self.locate(place.x, place.y, field=f"{field}.x")
 
     # ---- routes --------------------------------------------------------------------------
@@ -238,7 +242,7 @@ class DigitalTwin:
                    evidence: list[str] | None = None) -> Event:
         """Open an event on a link or node id (operator, simulation); the next step re-plans."""
         index = self.net.node(element) if where == "node" else self.net.link(element)
-        return self.events.inject(kind, where, index, now, evidence)
+        return self.events.inject(kind, where, index, now, evidence=evidence)
 
     def clear_event(self, event_id: str, now: float) -> Event | None:
         return self.events.clear(event_id, now)
@@ -251,7 +255,7 @@ class DigitalTwin:
         self._pending = []
         self._monitor(now)
         opened, cleared = self.events.update(self._conditions, now, self._evidence)
-        self._move_users(now)
+        self._move_users()
         t1 = time.perf_counter()
         replanned = self._algorithm1(now)
         t2 = time.perf_counter()
@@ -291,10 +295,10 @@ class DigitalTwin:
         self._ped_index = np.flatnonzero(ped)
         # a CAV's own pose is not accident evidence: users wait at their start and at junctions
         other = objs.own[self._veh["index"]] < 0
-        self._conditions = conditions(th, self._node_tree, self._ped_xy,
-                                      np.where(other, self._veh["on_link"], -1),
-                                      np.where(other, self._veh["node"], -1),
-                                      self._veh["speed"], self.net.n_links)
+        self._conditions = conditions(th, self._node_tree, ped_xy=self._ped_xy,
+                                      veh_link=np.where(other, self._veh["on_link"], -1),
+                                      veh_node=np.where(other, self._veh["node"], -1),
+                                      veh_speed=self._veh["speed"], n_links=self.net.n_links)
 
     def _evidence(self, kind: Kind, where: Where, index: int) -> list[str]:
         """Sources that reported the objects behind an event that is opening."""
@@ -310,7 +314,7 @@ class DigitalTwin:
         srcs = self.fusion.sources_for(self.fusion.objects.dt_id[rows])
         return sorted(self._sources[s] for s in srcs.tolist())
 
-    def _move_users(self, now: float) -> None:
+    def _move_users(self) -> None:
         store = self.nav.store
         todo = [(u, p) for u, p in self._poses.items() if u in store.users]
         self._poses = {u: p for u, p in self._poses.items() if u not in store.users}
@@ -319,10 +323,10 @@ class DigitalTwin:
             xy = np.array([(p[0], p[1]) for _, p in need])
             res = self.matcher.match(xy, np.array([p[2] for _, p in need]))
             for i, (u, p) in enumerate(need):
-                store.move(store.users[u], int(res.link[i]), float(res.offset[i]), p[3], now)
+                store.move(store.users[u], int(res.link[i]), float(res.offset[i]), p[3], p[6])
         for u, p in todo:
             if p[4] is not None and p[5] is not None:
-                store.move(store.users[u], int(p[4]), float(p[5]), p[3], now)
+                store.move(store.users[u], int(p[4]), float(p[5]), p[3], p[6])
 
     def _algorithm1(self, now: float) -> list[RouteVersion]:
         blocked = self.graph.blocked_links(self.events.event_nodes(), self.events.event_links())

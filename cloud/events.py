@@ -73,17 +73,20 @@ def mean_by(index: np.ndarray, values: np.ndarray, n: int) -> tuple[np.ndarray, 
 def conditions(
     th: Thresholds,
     node_tree: cKDTree,
+    *,
     ped_xy: np.ndarray,
     veh_link: np.ndarray,
     veh_node: np.ndarray,
     veh_speed: np.ndarray,
     n_links: int,
 ) -> Conditions:
-    """Evaluate the paper's two criteria. `veh_link`/`veh_node`: where each vehicle is (-1 if not)."""
+    """Evaluate the paper's two criteria; `veh_link`/`veh_node`: where each vehicle is (-1: not
+    on a link / in a junction)."""
     n_nodes = node_tree.n
     counts = np.zeros(n_nodes, dtype=np.int64)
     if len(ped_xy):
-        near = node_tree.query_ball_point(np.asarray(ped_xy).reshape(-1, 2), r=th.gathering_radius_m)
+        near = node_tree.query_ball_point(np.asarray(ped_xy).reshape(-1, 2),
+                                          r=th.gathering_radius_m)
         hits = [np.asarray(h, dtype=np.int64) for h in near]
         counts = np.bincount(np.concatenate(hits), minlength=n_nodes)
     density = counts / (np.pi * th.gathering_radius_m**2)
@@ -112,7 +115,8 @@ class EventBook:
         accident_open = max(th.accident_persist_s, th.event_open_s)
         n_nodes, n_links = len(node_ids), len(link_ids)
         self._detectors: dict[tuple[Kind, Where], Hysteresis] = {
-            ("pedestrian_gathering", "node"): Hysteresis(n_nodes, th.event_open_s, th.event_clear_s),
+            ("pedestrian_gathering", "node"): Hysteresis(n_nodes, th.event_open_s,
+                                                         th.event_clear_s),
             ("accident", "link"): Hysteresis(n_links, accident_open, th.event_clear_s),
             ("accident", "node"): Hysteresis(n_nodes, accident_open, th.event_clear_s),
         }
@@ -124,10 +128,13 @@ class EventBook:
         self.version = 0  # bumps whenever the set of active events changes
 
     def _element(self, where: Where, index: int) -> tuple[str, float, float]:
-        ids, xy = (self.node_ids, self.node_xy) if where == "node" else (self.link_ids, self.link_xy)
+        if where == "node":
+            ids, xy = self.node_ids, self.node_xy
+        else:
+            ids, xy = self.link_ids, self.link_xy
         return str(ids[index]), float(xy[index, 0]), float(xy[index, 1])
 
-    def _open(self, kind: Kind, where: Where, index: int, now: float, value: float,
+    def _open(self, kind: Kind, where: Where, index: int, *, now: float, value: float,
               evidence: list[str]) -> Event:
         element, x, y = self._element(where, index)
         event = Event(src=self.src, seq=next(self._seq), stamp=now,
@@ -159,21 +166,21 @@ class EventBook:
             up, down = det.update(flag, now)
             for i in up.tolist():
                 if (kind, where, i) not in self._active:
-                    opened.append(self._open(kind, where, i, now, float(value[i]),
-                                             evidence(kind, where, i)))
+                    opened.append(self._open(kind, where, i, now=now, value=float(value[i]),
+                                             evidence=evidence(kind, where, i)))
             for i in down.tolist():
                 event = self._active.get((kind, where, i))
                 if event is not None and event.event_id not in self._injected:
                     cleared.append(self._close((kind, where, i), now))
         return opened, cleared
 
-    def inject(self, kind: Kind, where: Where, index: int, now: float,
+    def inject(self, kind: Kind, where: Where, index: int, now: float, *,
                evidence: list[str] | None = None, value: float = 0.0) -> Event:
         """Open an event by hand (operator, simulation); it stays until `clear`."""
         existing = self._active.get((kind, where, index))
         if existing is not None:
             return existing
-        event = self._open(kind, where, index, now, value, evidence or [])
+        event = self._open(kind, where, index, now=now, value=value, evidence=evidence or [])
         self._injected.add(event.event_id)
         return event
 

@@ -159,7 +159,8 @@ class Fusion:
         if not len(objs) or not todo.size:
             return
         k = min(4, len(objs))
-        d, j = cKDTree(obj_xy, balanced_tree=False, compact_nodes=False).query(rep_xy[todo], k=k, distance_upper_bound=self.gate_m)
+        tree = cKDTree(obj_xy, balanced_tree=False, compact_nodes=False)  # quick to build
+        d, j = tree.query(rep_xy[todo], k=k, distance_upper_bound=self.gate_m)
         d, j = d.reshape(todo.size, k), j.reshape(todo.size, k)
         ok = np.isfinite(d)
         jj = np.where(ok, j, 0)
@@ -206,7 +207,8 @@ class Fusion:
         left = np.flatnonzero(match < 0)
         if not left.size:
             return objs
-        pairs = cKDTree(rep_xy[left], balanced_tree=False, compact_nodes=False).query_pairs(self.gate_m, output_type="ndarray")
+        tree = cKDTree(rep_xy[left], balanced_tree=False, compact_nodes=False)
+        pairs = tree.query_pairs(self.gate_m, output_type="ndarray")
         if len(pairs):
             a, b = pairs[:, 0], pairs[:, 1]
             ok = (rep.src[left[a]] != rep.src[left[b]]) & compatible(rep.label[left[a]],

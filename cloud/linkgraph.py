@@ -11,6 +11,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.typing import ArrayLike
 from scipy.sparse import csr_matrix
 
 from smdt.roadnet import RoadNet
@@ -32,8 +33,11 @@ class LinkGraph:
     rev_ptr: np.ndarray  # (n_links + 1,)
 
     @staticmethod
-    def build(n_links: int, n_nodes: int, link_from: np.ndarray, link_to: np.ndarray, conn_from: np.ndarray,
-              conn_to: np.ndarray, conn_time: np.ndarray) -> LinkGraph:
+    def build(n_links: int, n_nodes: int, links: tuple[ArrayLike, ArrayLike],
+              conns: tuple[ArrayLike, ArrayLike, ArrayLike]) -> LinkGraph:
+        """`links` = (from node, to node) per link; `conns` = (from link, to link, time)."""
+        link_from, link_to = links
+        conn_from, conn_to, conn_time = conns
         cf, ct = np.asarray(conn_from, np.int64), np.asarray(conn_to, np.int64)
         order = np.lexsort((ct, cf))
         cf, ct, tm = cf[order], ct[order], np.asarray(conn_time, np.float64)[order]
@@ -53,8 +57,8 @@ class LinkGraph:
 
     @staticmethod
     def from_roadnet(net: RoadNet) -> LinkGraph:
-        return LinkGraph.build(net.n_links, net.n_nodes, net.link_from, net.link_to, net.conn_from,
-                               net.conn_to, net.conn_via_time)
+        return LinkGraph.build(net.n_links, net.n_nodes, (net.link_from, net.link_to),
+                               (net.conn_from, net.conn_to, net.conn_via_time))
 
     @property
     def n_conns(self) -> int:

@@ -8,12 +8,12 @@ step: fuse, match, link state, events), cloud_planning (route planning), localiz
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable, Iterator
 
 from prometheus_client import CollectorRegistry, Counter, Gauge, Histogram
 from prometheus_client.core import CounterMetricFamily, GaugeMetricFamily, Metric
 from prometheus_client.registry import Collector
-
 from smdt.cloud.ingest import IngestStats
 
 TERMS = ("i2c", "rsu_compute", "v2c", "cloud_monitoring", "cloud_planning", "localization")
@@ -29,7 +29,8 @@ class IngestCollector(Collector):
     def collect(self) -> Iterator[Metric]:
         labels = ["topic", "source"]
         fams = {
-            "messages": CounterMetricFamily("smdt_ingest_messages", "accepted messages", labels=labels),
+            "messages": CounterMetricFamily("smdt_ingest_messages", "accepted messages",
+                                            labels=labels),
             "bad": CounterMetricFamily("smdt_ingest_bad_messages", "messages failing validation",
                                        labels=labels),
             "duplicates": CounterMetricFamily("smdt_ingest_duplicates", "duplicate seqs dropped",
@@ -80,7 +81,7 @@ class CloudMetrics:
                                   registry=self.registry)
 
     def observe(self, term: str, seconds: float) -> None:
-        if seconds != seconds or seconds < 0:  # NaN or clock skew: not a latency
+        if math.isnan(seconds) or seconds < 0:  # clock skew: not a latency
             return
         self.latency.labels(term).observe(seconds)
         lo, hi = self._extremes.get(term, (seconds, seconds))

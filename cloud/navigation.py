@@ -57,8 +57,9 @@ class Navigator:
     def _waypoints(self, route: RouteVersion) -> Waypoints:
         user = self.store.users.get(route.user_id)
         v_max_kmh = (user.v_max if user else float(self.v_free.max())) * 3.6
-        return build_waypoints(self.net, route.links, route.start_offset, route.end_offset,
-                               self.spacing_m, v_max_kmh, self.v_free)
+        return build_waypoints(self.net, route.links, start_offset=route.start_offset,
+                               end_offset=route.end_offset, spacing_m=self.spacing_m,
+                               v_max_kmh=v_max_kmh, v_free=self.v_free)
 
     def _event_links(self, event: Event) -> np.ndarray:
         if event.where == "link":
@@ -91,7 +92,7 @@ class Navigator:
                     found.append(e)
         return found
 
-    def _facts(self, route: RouteVersion, trip: Trip, t: np.ndarray, blocked: np.ndarray,
+    def _facts(self, route: RouteVersion, trip: Trip, *, t: np.ndarray, blocked: np.ndarray,
                index: Callable[[], dict[int, list[str]]], before: np.ndarray | None) -> Facts:
         links, status = route.links, pl.STATUS.index(route.status)
         if status == pl.UNREACHABLE or not links.size:
@@ -112,8 +113,8 @@ class Navigator:
                      float(self.net.route_length(links, route.start_offset, route.end_offset)),
                      self.eta(links, route.start_offset, route.end_offset, t))
 
-    def _version(self, user: User, trip: Trip, route_id: str, version: int, links: np.ndarray,
-                 status: int, planner_ms: float, now: float, *, t: np.ndarray,
+    def _version(self, user: User, trip: Trip, *, route_id: str, version: int,
+                 links: np.ndarray, status: int, planner_ms: float, now: float, t: np.ndarray,
                  blocked: np.ndarray, index: Callable[[], dict[int, list[str]]],
                  before: np.ndarray | None) -> RouteVersion:
         start = trip.offset
@@ -121,7 +122,8 @@ class Navigator:
             route_id=route_id, version=version, user_id=user.user_id, links=links,
             start_offset=start, end_offset=user.dest_offset, status=pl.STATUS[status],
             planner_ms=planner_ms, created_at=now,
-            explain=lambda r: self._facts(r, trip, t, blocked, index, before),
+            explain=lambda r: self._facts(r, trip, t=t, blocked=blocked, index=index,
+                                          before=before),
             make_waypoints=self._waypoints,
         )
 
@@ -131,13 +133,14 @@ class Navigator:
         """Plan from the user's position (a new user, or a CAV asking at S_thre)."""
         t0 = time.perf_counter()
         loop = trip.link == trip.dest_link and trip.dest_offset < trip.offset
-        res = pl.plan_routes(self.graph, [trip.link], [trip.dest_link], t, blocked, [loop])
+        res = pl.plan_routes(self.graph, [trip.link], [trip.dest_link], t, blocked=blocked,
+                             loop=[loop])
         links, status = res.route(0), int(res.status[0])
         free = None
         if blocked.any() and status != pl.UNREACHABLE:
             # what the user would drive knowing nothing: the free-flow route (for "avoided")
-            free = pl.plan_routes(self.graph, [trip.link], [trip.dest_link], self.t_free, None,
-                                  [loop]).route(0)
+            free = pl.plan_routes(self.graph, [trip.link], [trip.dest_link], self.t_free,
+                                  loop=[loop]).route(0)
         planner_ms = (time.perf_counter() - t0) * 1e3
         old = self.store.users.get(user_id)
         same_trip = (old is not None and old.current is not None
@@ -146,8 +149,9 @@ class Navigator:
         version = old.current.version + 1 if same_trip else 1
         user = User(user_id, trip.dest_link, trip.dest_offset, v_max, trip.link, trip.offset,
                     speed=speed, updated_at=now)
-        route = self._version(user, trip, route_id, version, links, status, planner_ms, now,
-                              t=t, blocked=blocked, index=self.event_index(events), before=free)
+        route = self._version(user, trip, route_id=route_id, version=version, links=links,
+                              status=status, planner_ms=planner_ms, now=now, t=t,
+                              blocked=blocked, index=self.event_index(events), before=free)
         if status != pl.UNREACHABLE:
             self.store.put(user, route)
         return route
@@ -174,7 +178,7 @@ class Navigator:
         origin = np.array([tr.link for tr in trips], dtype=np.int64)
         dest = np.array([tr.dest_link for tr in trips], dtype=np.int64)
         loop = np.array([tr.link == tr.dest_link and tr.dest_offset < tr.offset for tr in trips])
-        res = pl.plan_routes(self.graph, origin, dest, t, blocked, loop)
+        res = pl.plan_routes(self.graph, origin, dest, t, blocked=blocked, loop=loop)
         planner_ms = (time.perf_counter() - t0) * 1e3
         index = self.event_index(events)
         out = []
@@ -182,9 +186,10 @@ class Navigator:
             status, links = int(res.status[i]), res.route(i)
             user = User(user_id, trip.dest_link, trip.dest_offset, v_max, trip.link,
                         trip.offset, updated_at=now)
-            route = self._version(user, trip, self.store.new_route_id(user_id), 1, links,
-                                  status, planner_ms, now, t=t, blocked=blocked, index=index,
-                                  before=None)
+            route = self._version(user, trip, route_id=self.store.new_route_id(user_id),
+                                  version=1, links=links, status=status,
+                                  planner_ms=planner_ms, now=now, t=t, blocked=blocked,
+                                  index=index, before=None)
             if status != pl.UNREACHABLE:
                 self.store.put(user, route)
             out.append(route)
@@ -216,7 +221,7 @@ class Navigator:
         dest = np.array([u.dest_link for u in users], dtype=np.int64)
         loop = np.array([o == u.dest_link and not p and u.dest_offset < u.offset
                          for o, u, p in zip(origin, users, prefix, strict=True)])
-        res = pl.plan_routes(self.graph, origin_a, dest, t, blocked, loop)
+        res = pl.plan_routes(self.graph, origin_a, dest, t, blocked=blocked, loop=loop)
         planner_ms = (time.perf_counter() - t0) * 1e3
         index = self.event_index(events)
         changed = []
@@ -232,9 +237,9 @@ class Navigator:
             if blocked[links].any() and status == pl.OK:
                 status = pl.DEGRADED
             trip = Trip(int(links[0]), start[i], u.dest_link, u.dest_offset)
-            route = self._version(u, trip, old.route_id, old.version + 1, links, status,
-                                  planner_ms, now, t=t, blocked=blocked, index=index,
-                                  before=remaining[i])
+            route = self._version(u, trip, route_id=old.route_id, version=old.version + 1,
+                                  links=links, status=status, planner_ms=planner_ms, now=now,
+                                  t=t, blocked=blocked, index=index, before=remaining[i])
             self.store.put(u, route)
             u.link = int(links[0])
             changed.append(route)

@@ -5,7 +5,8 @@ whichever side of the batch has fewer distinct links, computed in chunks by one
 `scipy.sparse.csgraph.dijkstra` call each; routes are read off the predecessor arrays for all
 users at once. Blocked links are +inf for a route that can avoid them; a user whose destination
 cannot be reached around them gets the route that crosses the fewest of them (status DEGRADED);
-one that cannot be reached at all is UNREACHABLE. A route that starts or ends on a blocked link is DEGRADED too.
+one that cannot be reached at all is UNREACHABLE. A route that starts or ends on a blocked
+link is DEGRADED too.
 """
 
 from __future__ import annotations
@@ -173,6 +174,7 @@ def plan_routes(
     origin: np.ndarray,
     dest: np.ndarray,
     t_link: np.ndarray,
+    *,
     blocked: np.ndarray | None = None,
     loop: np.ndarray | None = None,
 ) -> PlanResult:

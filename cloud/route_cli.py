@@ -10,9 +10,9 @@ import sys
 from collections.abc import Sequence
 
 import numpy as np
-
 from smdt.cloud import planner as pl
 from smdt.cloud.linkgraph import LinkGraph
+
 from smdt.errors import SmdtError
 from smdt.sumonet import load_roadnet
 
@@ -60,7 +60,7 @@ def main(argv: list[str]) -> int:
     graph = LinkGraph.from_roadnet(net)
     t_free = net.link_length / net.link_v_free
     blocked = graph.blocked_links(nodes, edges)
-    res = pl.plan_routes(graph, [a], [b], t_free, blocked)
+    res = pl.plan_routes(graph, [a], [b], t_free, blocked=blocked)
     if res.status[0] != pl.OK:
         why = "avoiding the blocked edges and nodes" if blocked.any() else "on this network"
         sys.stderr.write(f"smdt route: no route from {args.origin} to {args.dest} {why}\n")

@@ -66,7 +66,8 @@ class TrafficState:
 
     def update(self, now: float, link: np.ndarray, speed: np.ndarray,
                observed: np.ndarray) -> None:
-        """`link`/`speed`: one entry per vehicle (link -1 = off the network); `observed`: per link."""
+        """`link`/`speed`: one entry per vehicle (link -1: off the network); `observed`: per
+        link, whether a sensor covers it now."""
         link = np.asarray(link, dtype=np.int64)
         on = link >= 0
         n = self.n_links

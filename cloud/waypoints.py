@@ -64,7 +64,7 @@ class Waypoints:
         return hashlib.sha256(self.csv()).hexdigest()
 
 
-def build_waypoints(net: RoadNet, links: np.ndarray, start_offset: float, end_offset: float,
+def build_waypoints(net: RoadNet, links: np.ndarray, *, start_offset: float, end_offset: float,
                     spacing_m: float, v_max_kmh: float, v_free: np.ndarray | None = None
                     ) -> Waypoints:
     """Waypoints along `links` (link indices) from `start_offset` on the first link to

@@ -10,10 +10,10 @@ import pytest
 from fastapi.testclient import TestClient
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
-
 from smdt.cloud.api import create_app
 from smdt.cloud.service import CloudService
 from smdt.cloud.waypoints import parse_waypoints
+
 from smdt.config import load_deployment
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -78,12 +78,14 @@ def test_route_request_auth(client: TestClient, headers: dict[str, str], code: i
     (b"", ""), (b"{", ""), (b"[]", ""), ("null", ""),
     ({**GOOD, "x": "a"}, "x"), ({**GOOD, "y": 1e30}, "y"), ({**GOOD, "speed": -1}, "speed"),
     ({k: v for k, v in GOOD.items() if k != "destination"}, ""),
-    ({**GOOD, "destination": {}}, "destination"), ({**GOOD, "destination": {"x": 1}}, "destination"),
+    ({**GOOD, "destination": {}}, "destination"),
+    ({**GOOD, "destination": {"x": 1}}, "destination"),
     ({**GOOD, "destination": {"edge": "NOPE"}}, "destination.edge"),
     ({**GOOD, "destination": {"edge": "a b"}}, "destination.edge"),
     ({**GOOD, "destination": {"x": 500.0, "y": 500.0}}, "destination.x"),
     ({**GOOD, "x": 300.0, "y": 300.0}, "x"), ({**GOOD, "src": "cav-2"}, "src"),
-    ({**GOOD, "src": "cav/1"}, "src"), ({**GOOD, "v": 7}, "v"), ({**GOOD, "reason": "why"}, "reason"),
+    ({**GOOD, "src": "cav/1"}, "src"), ({**GOOD, "v": 7}, "v"),
+    ({**GOOD, "reason": "why"}, "reason"),
 ])
 def test_bad_route_requests_name_the_field(client: TestClient, body: object, field: str) -> None:
     r = post(client, body)
@@ -158,7 +160,8 @@ json_values = st.recursive(
     max_leaves=12)
 
 
-@settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@settings(max_examples=150, deadline=None,
+          suppress_health_check=[HealthCheck.function_scoped_fixture])
 @given(st.one_of(
     st.binary(max_size=64),
     json_values.map(json.dumps),

@@ -4,11 +4,11 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-
 from smdt.cloud.events import Hysteresis
 from smdt.cloud.fusion import Fusion, Reports
 from smdt.cloud.ingest import IngestStats
 from smdt.cloud.traffic import TrafficState, journey_time
+
 from smdt.messages import Label
 
 
@@ -85,7 +85,7 @@ def test_ingest_counts_gaps_duplicates_late_and_restarts() -> None:
     assert s.staleness(10.0) == pytest.approx(1.0)
 
 
-def reports(src: int, t: float, xy: list[tuple[float, float]], label: int = Label.CAR,
+def reports(src: int, t: float, xy: list[tuple[float, float]], *, label: int = Label.CAR,
             own: int = -1, v: tuple[float, float] = (0.0, 0.0)) -> Reports:
     n = len(xy)
     vals = np.column_stack([np.array(xy, float), np.zeros(n), np.tile(v, (n, 1)),
@@ -98,7 +98,7 @@ def test_fusion_merges_overlapping_sources_and_expires() -> None:
     f = Fusion(gate_m=2.0, window_s=0.5, ttl_s=2.0)
     # two RSUs see the same two cars (1 m apart in their estimates) and a pedestrian
     f.step(Reports.concat([reports(0, 0.0, [(0, 0), (20, 0)]), reports(1, 0.0, [(1, 0), (20, 1)]),
-                           reports(1, 0.0, [(0.5, 0.5)], Label.PEDESTRIAN)]), 0.0)
+                           reports(1, 0.0, [(0.5, 0.5)], label=Label.PEDESTRIAN)]), 0.0)
     objs = f.objects
     assert len(objs) == 3  # two cars, and the pedestrian is not merged into a car
     assert sorted(objs.label.tolist()) == [Label.CAR, Label.CAR, Label.PEDESTRIAN]

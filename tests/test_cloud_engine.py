@@ -7,9 +7,9 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-
 from smdt.cloud.engine import DigitalTwin, PlaceError
 from smdt.cloud.waypoints import WaypointError, parse_waypoints, turn_flag
+
 from smdt.config import load_deployment
 from smdt.messages import CavState, Label, Object, ObjectList, Place
 
@@ -86,7 +86,7 @@ def test_new_trip_from_a_cav_state_and_bad_places(dt: DigitalTwin) -> None:
     assert names(dt, res.replanned[0].links) == ROUTE_1
     assert len(dt.fusion.objects) == 1
     assert dt.fusion.objects.own.tolist() == [dt.source_index("cav-2")]
-    with pytest.raises(PlaceError, match="destination.edge"):
+    with pytest.raises(PlaceError, match=r"destination\.edge"):
         dt.request_route("cav-1", 0.0, x=-1.6, y=-15, destination=Place(edge="X"))
     with pytest.raises(PlaceError, match="x"):
         dt.request_route("cav-1", 0.0, x=500, y=500, destination=DEST)

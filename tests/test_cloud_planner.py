@@ -5,7 +5,6 @@ from __future__ import annotations
 import networkx as nx
 import numpy as np
 import pytest
-
 from smdt.cloud import planner as pl
 from smdt.cloud.linkgraph import LinkGraph
 
@@ -18,8 +17,8 @@ def random_graph(rng: np.random.Generator, n_nodes: int, n_links: int, keep: flo
     a, b = np.nonzero(link_to[:, None] == link_from[None, :])
     ok = rng.random(a.size) < keep
     a, b = a[ok], b[ok]
-    graph = LinkGraph.build(n_links, n_nodes, link_from, link_to, a, b,
-                            rng.uniform(0, 3, a.size))
+    graph = LinkGraph.build(n_links, n_nodes, (link_from, link_to),
+                            (a, b, rng.uniform(0, 3, a.size)))
     return graph, rng.uniform(1, 60, n_links)
 
 
@@ -50,8 +49,9 @@ def test_routes_equal_networkx_dijkstra(seed: int) -> None:
     n = 60
     origin = rng.integers(0, graph.n_links, n)
     # few destinations for some seeds (trees per destination), many for others (per origin)
-    dest = rng.integers(0, graph.n_links, n if seed % 2 else 3)[rng.integers(0, 3 if seed % 2 == 0 else n, n)]
-    res = pl.plan_routes(graph, origin, dest, t, blocked)
+    pool = rng.integers(0, graph.n_links, n if seed % 2 else 3)
+    dest = pool[rng.integers(0, pool.size, n)]
+    res = pl.plan_routes(graph, origin, dest, t, blocked=blocked)
     strict = nx_graph(graph, t, blocked)
     soft = nx_graph(graph, t, blocked, pl.BLOCK_PENALTY_S)
     for i in range(n):
@@ -82,8 +82,8 @@ def test_routes_equal_networkx_dijkstra(seed: int) -> None:
 
 def test_unreachable_and_event_at_destination() -> None:
     # 0 -> 1 -> 2 and 0 -> 3 -> 2 ; 4 is isolated
-    graph = LinkGraph.build(5, 5, [0, 1, 1, 3, 4], [1, 2, 3, 2, 4], [0, 1, 0, 3], [1, 2, 3, 2],
-                            [0.0, 0.0, 0.0, 0.0])
+    graph = LinkGraph.build(5, 5, ([0, 1, 1, 3, 4], [1, 2, 3, 2, 4]),
+                            ([0, 1, 0, 3], [1, 2, 3, 2], [0.0, 0.0, 0.0, 0.0]))
     t = np.array([10.0, 10.0, 10.0, 30.0, 10.0])
     res = pl.plan_routes(graph, [0, 0], [2, 4], t)
     assert res.route(0).tolist() == [0, 1, 2]
@@ -92,13 +92,13 @@ def test_unreachable_and_event_at_destination() -> None:
     # event on link 1: detour via 3
     blocked = np.zeros(5, bool)
     blocked[1] = True
-    res = pl.plan_routes(graph, [0], [2], t, blocked)
+    res = pl.plan_routes(graph, [0], [2], t, blocked=blocked)
     assert res.route(0).tolist() == [0, 3, 2]
     assert res.status[0] == pl.OK
     # event on the destination link itself: no way around, flagged with the best route
     blocked[:] = False
     blocked[2] = True
-    res = pl.plan_routes(graph, [0], [2], t, blocked)
+    res = pl.plan_routes(graph, [0], [2], t, blocked=blocked)
     assert res.status[0] == pl.DEGRADED
     assert res.route(0).tolist() == [0, 1, 2]
     assert res.cost[0] == pytest.approx(20.0)
@@ -106,7 +106,7 @@ def test_unreachable_and_event_at_destination() -> None:
 
 def test_loop_route_comes_back_to_the_same_link() -> None:
     # ring 0 -> 1 -> 2 -> 0
-    graph = LinkGraph.build(3, 3, [0, 1, 2], [1, 2, 0], [0, 1, 2], [1, 2, 0], [1.0, 1.0, 1.0])
+    graph = LinkGraph.build(3, 3, ([0, 1, 2], [1, 2, 0]), ([0, 1, 2], [1, 2, 0], [1.0, 1.0, 1.0]))
     res = pl.plan_routes(graph, [0, 0], [0, 1], np.full(3, 5.0), loop=np.array([True, False]))
     assert res.route(0).tolist() == [0, 1, 2, 0]
     assert res.cost[0] == pytest.approx(18.0)
@@ -115,6 +115,6 @@ def test_loop_route_comes_back_to_the_same_link() -> None:
 
 def test_node_event_blocks_every_link_into_the_node() -> None:
     # links: 0: n0->n1, 1: n2->n1, 2: n1->n3 ; an event at n1 blocks 0 and 1, not 2
-    graph = LinkGraph.build(3, 4, [0, 2, 1], [1, 1, 3], [0, 1], [2, 2], [0.0, 0.0])
+    graph = LinkGraph.build(3, 4, ([0, 2, 1], [1, 1, 3]), ([0, 1], [2, 2], [0.0, 0.0]))
     assert graph.blocked_links(np.array([1]), np.array([], int)).tolist() == [True, True, False]
     assert graph.blocked_links(np.array([], int), np.array([2])).tolist() == [False, False, True]
