@@ -1,0 +1,95 @@
+"""Clustering of non-ground points: connected components of occupied squares of a ground grid,
+joined further by any extra links between points."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+from scipy.sparse import coo_matrix
+from scipy.sparse.csgraph import connected_components
+
+Array = NDArray[np.float64]
+IntArray = NDArray[np.int64]
+
+
+@dataclass(frozen=True, slots=True)
+class Clusters:
+    """Points grouped by cluster: `order` lists point indices cluster by cluster, cluster k
+    owning order[starts[k] : starts[k] + counts[k]]."""
+
+    order: IntArray
+    starts: IntArray
+    counts: IntArray
+
+    def __len__(self) -> int:
+        return int(self.counts.shape[0])
+
+    @property
+    def member_cluster(self) -> IntArray:
+        """Cluster index of each entry of `order`."""
+        return np.repeat(np.arange(len(self), dtype=np.int64), self.counts)
+
+
+def label_cells(x: Array, y: Array, cell: float, reach: int = 1) -> tuple[IntArray, int]:
+    """Label points (ground positions x, y) by connected components of the occupied
+    `cell`-sized grid squares, two squares being connected when at most `reach` squares
+    apart in x and y (reach 1 is 8-connectivity). Work grows with occupied squares, not
+    with the area covered."""
+    if x.shape[0] == 0:
+        return np.empty(0, np.int64), 0
+    i = np.floor(x / cell).astype(np.int64)
+    j = np.floor(y / cell).astype(np.int64)
+    i -= i.min() - reach
+    j -= j.min() - reach
+    width = int(j.max()) + reach + 1
+    cells, point_cell = np.unique(i * width + j, return_inverse=True)
+    ci, cj = np.divmod(cells, width)
+    ids = np.arange(cells.shape[0])
+    rows, cols = [ids], [ids]
+    # Half of the neighbourhood suffices: the graph is read as undirected.
+    offsets = [(di, dj) for di in range(reach + 1) for dj in range(-reach, reach + 1)]
+    for di, dj in offsets:
+        if di == 0 and dj <= 0:
+            continue
+        wanted = (ci + di) * width + (cj + dj)
+        pos = np.minimum(np.searchsorted(cells, wanted), cells.shape[0] - 1)
+        hit = cells[pos] == wanted
+        rows.append(ids[hit])
+        cols.append(pos[hit])
+    r, c = np.concatenate(rows), np.concatenate(cols)
+    graph = coo_matrix((np.ones(r.shape[0], np.int8), (r, c)), shape=(cells.size, cells.size))
+    n, cell_label = connected_components(graph, directed=False)
+    return cell_label[point_cell].astype(np.int64), int(n)
+
+
+def merge_linked(labels: IntArray, n_labels: int, a: IntArray, b: IntArray) -> tuple[IntArray, int]:
+    """Join the components of points a[i] and b[i] for every i (e.g. range-image links)."""
+    la, lb = labels[a], labels[b]
+    apart = la != lb
+    la, lb = la[apart], lb[apart]
+    graph = coo_matrix((np.ones(la.shape[0], np.int8), (la, lb)), shape=(n_labels, n_labels))
+    n, joined = connected_components(graph, directed=False)
+    return joined[labels].astype(np.int64), int(n)
+
+
+def label_top(labels: IntArray, n_labels: int, height: Array) -> Array:
+    """Height of the highest point of each label."""
+    top = np.full(n_labels, -np.inf)
+    np.maximum.at(top, labels, height)
+    return top
+
+
+def group(labels: IntArray, n_labels: int, min_points: int, max_points: int) -> Clusters:
+    """Group points by label, keeping labels with min_points..max_points members."""
+    counts = np.bincount(labels, minlength=n_labels)
+    keep = (counts >= min_points) & (counts <= max_points)
+    new_id = np.full(n_labels, -1, np.int64)
+    new_id[keep] = np.arange(np.count_nonzero(keep))
+    point_new = new_id[labels]
+    members = np.flatnonzero(point_new >= 0)
+    order = members[np.argsort(point_new[members], kind="stable")]
+    kept_counts = counts[keep].astype(np.int64)
+    starts = np.cumsum(kept_counts) - kept_counts
+    return Clusters(order, starts, kept_counts)

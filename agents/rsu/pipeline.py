@@ -1,0 +1,170 @@
+"""The RSU's built-in detector: one LiDAR frame in, tracked objects in the map frame out.
+
+Stages: validate -> crop (range, region of interest) -> map frame -> ground plane ->
+cells and connected components -> L-shape boxes -> shape classes -> tracker.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+
+import numpy as np
+from smdt.agents.rsu.boxfit import fit_footprints
+from smdt.agents.rsu.classify import classify, complete_boxes
+from smdt.agents.rsu.cluster import group, label_cells, label_top, merge_linked
+from smdt.agents.rsu.frame import PointFrame, PointFrameLike, validate_frame
+from smdt.agents.rsu.ground import GroundPlane, fit_ground
+from smdt.agents.rsu.pose import SensorPose
+from smdt.agents.rsu.records import Detections, TrackedObject
+from smdt.agents.rsu.scanlinks import ScanPoints, azimuth_columns, ring_elevations, scan_links
+from smdt.agents.rsu.tracker import Tracker, TrackerConfig
+
+
+@dataclass(frozen=True, slots=True)
+class DetectorConfig:
+    """min_range, max_range: sensor distance band kept (m); roi: map-frame (xmin, xmax,
+    ymin, ymax) kept, None for all; ground_tolerance: height above the ground plane below
+    which points are road (m); max_tilt_deg: steepest ground accepted; max_object_height:
+    points higher above the road are ignored (signal arms, canopies; m); cell, reach: grid
+    square (m) and neighbourhood (squares) of the clustering; min_points, max_points: cluster
+    sizes kept; azimuth_step_deg: the sensor's horizontal resolution (range-image columns);
+    top_band: how far below a fragment's top (m) a point still counts as its top surface;
+    max_length: longer boxes are dropped as structure (m); min_existence: tracks below it
+    are not reported."""
+
+    min_range: float = 1.0
+    max_range: float = 120.0
+    roi: tuple[float, float, float, float] | None = None
+    ground_tolerance: float = 0.2
+    max_tilt_deg: float = 12.0
+    max_object_height: float = 4.0
+    cell: float = 0.25
+    reach: int = 1
+    azimuth_step_deg: float = 0.2
+    top_band: float = 0.2
+    min_points: int = 4
+    max_points: int = 30000
+    max_length: float = 16.0
+    min_existence: float = 0.0
+    seed: int = 0
+    tracker: TrackerConfig = field(default_factory=TrackerConfig)
+
+
+@dataclass(frozen=True, slots=True)
+class FrameCounts:
+    """Points received, dropped as non-finite, kept by the crops, on the ground; clusters."""
+
+    points: int
+    dropped: int
+    cropped: int
+    ground: int
+    clusters: int
+
+
+@dataclass(frozen=True, slots=True)
+class FrameResult:
+    """objects: reported tracks at `stamp` (map frame); detections: this frame's boxes (map
+    frame, before tracking); t_rsu: seconds spent in `process`; stage_seconds per stage."""
+
+    stamp: float
+    objects: list[TrackedObject]
+    detections: Detections
+    ground: GroundPlane
+    counts: FrameCounts
+    t_rsu: float
+    stage_seconds: dict[str, float]
+
+
+def detect(
+    frame: PointFrame, pose: SensorPose, config: DetectorConfig, prior: GroundPlane | None = None
+) -> tuple[Detections, GroundPlane, FrameCounts]:
+    """Boxes (map frame) in one validated frame; `prior` is a ground plane to start from."""
+    cfg = config
+    x, y, z = frame.x, frame.y, frame.z
+    dist2 = x * x + y * y + z * z
+    keep = np.flatnonzero((dist2 >= cfg.min_range**2) & (dist2 <= cfg.max_range**2))
+    mx, my, mz = pose.columns_to_map(x[keep], y[keep], z[keep])
+    if cfg.roi is not None:
+        x0, x1, y0, y1 = cfg.roi
+        inside = (mx >= x0) & (mx <= x1) & (my >= y0) & (my <= y1)
+        keep, mx, my, mz = keep[inside], mx[inside], my[inside], mz[inside]
+    plane = fit_ground(
+        mx, my, mz, tolerance=cfg.ground_tolerance, max_tilt_deg=cfg.max_tilt_deg,
+        prior=prior, seed=cfg.seed,
+    )  # fmt: skip
+    h = plane.height(mx, my, mz)
+    above = np.flatnonzero((h >= cfg.ground_tolerance) & (h <= cfg.max_object_height))
+    ox, oy, h, src = mx[above], my[above], h[above], keep[above]
+    t, ring = frame.t[src], frame.ring[src]
+    labels, n = label_cells(ox, oy, cfg.cell, cfg.reach)
+    n_rings = int(frame.ring.max()) + 1 if len(frame) else 1
+    ring_elev = ring_elevations(x[src], y[src], z[src], ring, n_rings)
+    column, n_columns = azimuth_columns(x[src], y[src], cfg.azimuth_step_deg)
+    sensor_h = float(plane.height(*pose.translation))
+    image = ScanPoints(ring, column, n_columns, ox, oy, h)
+    links = scan_links(image, (pose.x, pose.y, sensor_h), ring_elev)
+    labels, n = merge_linked(labels, n, links.near_a, links.near_b)
+    # A flat link between two roof stripes, or a body's top edge and its roof, joins the
+    # tops of both fragments; a beam that grazed past one body and hit another lower down
+    # does not, and is left apart.
+    top = label_top(labels, n, h) - cfg.top_band
+    c, d = links.flat_a, links.flat_b
+    roof = (h[c] >= top[labels[c]]) & (h[d] >= top[labels[d]])
+    labels, n = merge_linked(labels, n, c[roof], d[roof])
+    clusters = group(labels, n, cfg.min_points, cfg.max_points)
+    counts = FrameCounts(len(frame), 0, keep.shape[0], keep.shape[0] - src.shape[0], len(clusters))
+    if len(clusters) == 0:
+        return Detections.empty(), plane, counts
+    fp = fit_footprints(ox, oy, clusters)
+    top = np.maximum.reduceat(h[clusters.order], clusters.starts)
+    seen = np.add.reduceat(t[clusters.order], clusters.starts) / clusters.counts
+    label, prob = classify(fp.length, fp.width, top, clusters.counts)
+    box = complete_boxes(fp, label, (pose.x, pose.y))
+    z = plane.z_at(box.x, box.y) + top / 2
+    det = Detections(
+        box.x, box.y, z, box.yaw, box.length, box.width, top, label, prob, clusters.counts, seen
+    )
+    return det.select(fp.length <= cfg.max_length), plane, counts
+
+
+class Detector:
+    """Frames in, tracked objects out; keeps the tracker and last ground plane between frames.
+
+    `clock` only measures T_RSU; the algorithm runs on the frame's own stamps.
+    """
+
+    def __init__(
+        self,
+        pose: SensorPose,
+        config: DetectorConfig | None = None,
+        clock: Callable[[], float] = time.perf_counter,
+    ) -> None:
+        self.pose = pose
+        self.config = config or DetectorConfig()
+        self.tracker = Tracker(self.config.tracker)
+        self._clock = clock
+        self._ground: GroundPlane | None = None
+
+    def process(self, frame: PointFrameLike) -> FrameResult:
+        """Detect and track one frame. Raises FrameError for a malformed frame."""
+        start = self._clock()
+        clean, dropped = validate_frame(frame)
+        checked = self._clock()
+        det, plane, counts = detect(clean, self.pose, self.config, self._ground)
+        detected = self._clock()
+        if plane.fitted:
+            self._ground = plane
+        tracks = self.tracker.update(det, clean.stamp)
+        objects = [o for o in tracks if o.existence_probability >= self.config.min_existence]
+        end = self._clock()
+        stages = {
+            "validate": checked - start,
+            "detect": detected - checked,
+            "track": end - detected,
+        }
+        counts = FrameCounts(
+            counts.points + dropped, dropped, counts.cropped, counts.ground, counts.clusters
+        )
+        return FrameResult(clean.stamp, objects, det, plane, counts, end - start, stages)

@@ -1,0 +1,140 @@
+"""Links between points that are neighbours in the LiDAR's range image (ring x azimuth column).
+
+From a pole, a car roof is crossed by a few beams metres apart (the gap between two rings on
+a horizontal surface grows with the square of the range), so footprint adjacency alone cuts
+roofs into stripes. Neighbouring beams are linked when close together, and offered as flat
+links when they lie as far apart as two rings on one horizontal surface can. The image is
+dense (rings x columns), so every comparison is a whole-array operation.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+Array = NDArray[np.float64]
+IntArray = NDArray[np.int64]
+
+# (ring step, column step) pairs; the mirrored halves come from the undirected graph.
+OFFSETS = ((0, 1), (0, 2), (1, -1), (1, 0), (1, 1), (2, 0))
+FLAT_SLACK = 1.15  # measured roof gaps beside the flat-surface prediction
+MIN_BEAM_DEPRESSION = 1e-3  # rad: shallower beams never meet a surface below the sensor
+
+
+@dataclass(frozen=True, slots=True)
+class Links:
+    """Point index pairs: `near` ones always join; `flat` ones only as the caller decides."""
+
+    near_a: IntArray
+    near_b: IntArray
+    flat_a: IntArray
+    flat_b: IntArray
+
+
+def ring_elevations(x: Array, y: Array, z: Array, ring: NDArray[np.integer], n_rings: int) -> Array:
+    """Mean elevation (rad, sensor frame) of each ring's points; empty rings interpolated."""
+    elev = np.arctan2(z, np.hypot(x, y))
+    count = np.bincount(ring, minlength=n_rings)[:n_rings]
+    total = np.bincount(ring, elev, minlength=n_rings)[:n_rings]
+    have = count > 0
+    if not have.any():
+        return np.zeros(n_rings)
+    idx = np.arange(n_rings)
+    return np.interp(idx, idx[have], total[have] / count[have])
+
+
+def azimuth_columns(x: Array, y: Array, step_deg: float) -> tuple[IntArray, int]:
+    """Range-image column of each point for a sensor sampling every `step_deg` degrees."""
+    n_columns = round(360.0 / step_deg)
+    az = np.arctan2(y, x) % (2 * math.pi)
+    return np.rint(az / math.radians(step_deg)).astype(np.int64) % n_columns, n_columns
+
+
+def _flat_gap(drop: Array, reach: Array, rise: Array) -> Array:
+    """Ground distance from each point to where the beam `rise` rad higher meets the
+    horizontal surface through the point (inf when that beam passes above it)."""
+    shallower = np.arctan2(drop, reach) - rise
+    safe = np.maximum(shallower, MIN_BEAM_DEPRESSION)
+    return np.where(shallower > MIN_BEAM_DEPRESSION, drop / np.tan(safe) - reach, np.inf)
+
+
+@dataclass(frozen=True, slots=True)
+class ScanPoints:
+    """Points placed in the range image: ring (0 = lowest beam) and column of each, the
+    image width, ground positions x, y (m, map frame) and heights above the road (m)."""
+
+    ring: NDArray[np.integer]
+    column: IntArray
+    n_columns: int
+    x: Array
+    y: Array
+    height: Array
+
+
+def scan_links(
+    points: ScanPoints,
+    sensor: tuple[float, float, float],
+    ring_elev: Array,
+    *,
+    near: float = 0.7,
+    flat_dz: float = 0.15,
+    max_gap: float = 2.5,
+) -> Links:
+    """Range-image neighbour links between points.
+
+    sensor is the sensor's (x, y, height above the road), ring_elev the elevation of each
+    ring (rad, see `ring_elevations`). Neighbours are near when their ground distance is at most
+    `near` (a point sharing its pixel joins that pixel's owner the same way). Points of
+    adjacent rings are flat neighbours when their heights differ by at most `flat_dz` and
+    their ground distance is about what the upper ring's extra elevation spans on a
+    horizontal surface at that height (capped at `max_gap`): two stripes of one roof, or a
+    beam that grazed past one object and hit another behind it.
+    """
+    x, y, height = points.x, points.y, points.height
+    column, n_columns = points.column, points.n_columns
+    n_rings = ring_elev.shape[0]
+    n = x.shape[0]
+    ring = points.ring.astype(np.int64)
+    pixel = ring * n_columns + column
+    owner = np.full(n_rings * n_columns, -1, np.int64)
+    owner[pixel] = np.arange(n)
+    mine = owner[pixel]
+    is_owner = mine == np.arange(n)
+    near2 = near * near
+
+    shared = np.flatnonzero(~is_owner)
+    o = mine[shared]
+    close = (x[shared] - x[o]) ** 2 + (y[shared] - y[o]) ** 2 <= near2
+    near_a, near_b = [shared[close]], [o[close]]
+    flat_a: list[IntArray] = []
+    flat_b: list[IntArray] = []
+
+    src = np.flatnonzero(is_owner)
+    ring_s, col_s = ring[src], column[src]
+    xs, ys, hs = x[src], y[src], height[src]
+    rise = np.diff(ring_elev, append=ring_elev[-1])[ring_s]
+    drop = sensor[2] - hs
+    reach = np.sqrt((xs - sensor[0]) ** 2 + (ys - sensor[1]) ** 2)
+    gap = np.minimum(FLAT_SLACK * _flat_gap(drop, reach, rise), max_gap) ** 2
+    for dr, dc in OFFSETS:
+        col2 = col_s + dc
+        col2[col2 >= n_columns] -= n_columns
+        col2[col2 < 0] += n_columns
+        ring2 = ring_s + dr
+        ok = ring2 < n_rings
+        other = np.where(ok, owner[np.where(ok, ring2, 0) * n_columns + col2], -1)
+        found = np.flatnonzero(other >= 0)
+        o = other[found]
+        d2 = (xs[found] - x[o]) ** 2 + (ys[found] - y[o]) ** 2
+        join = d2 <= near2
+        near_a.append(src[found[join]])
+        near_b.append(o[join])
+        if dr == 1:
+            flat = ~join & (np.abs(hs[found] - height[o]) <= flat_dz) & (d2 <= gap[found])
+            flat_a.append(src[found[flat]])
+            flat_b.append(o[flat])
+    cat = np.concatenate
+    return Links(cat(near_a), cat(near_b), cat(flat_a), cat(flat_b))
