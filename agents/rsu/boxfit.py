@@ -37,23 +37,20 @@ def _starts(counts: NDArray[np.int64]) -> NDArray[np.int64]:
     return np.cumsum(counts) - counts
 
 
-def _closeness(
-    pts: Array, cid: NDArray[np.int64], starts: NDArray[np.int64], angles: Array
-) -> Array:
-    """Criterion per (cluster, angle); `angles` is (k,) shared or (n_points, k) per point."""
-    cos, sin = np.cos(angles), np.sin(angles)
-    px, py = pts[:, :1], pts[:, 1:]
-    c1 = px * cos + py * sin
-    c2 = py * cos - px * sin
-    d1 = np.minimum(
-        np.maximum.reduceat(c1, starts, axis=0)[cid] - c1,
-        c1 - np.minimum.reduceat(c1, starts, axis=0)[cid],
-    )
-    d2 = np.minimum(
-        np.maximum.reduceat(c2, starts, axis=0)[cid] - c2,
-        c2 - np.minimum.reduceat(c2, starts, axis=0)[cid],
-    )
-    return np.add.reduceat(1.0 / np.maximum(np.minimum(d1, d2), CLOSENESS_FLOOR), starts, axis=0)
+def _closeness(px: Array, py: Array, counts: NDArray[np.int64], cos: Array, sin: Array) -> Array:
+    """Criterion (k, clusters) for points px, py sorted by cluster with `counts` each, at
+    angles given as cos, sin of shape (k, 1) (shared) or (k, n_points) (per point)."""
+    starts = _starts(counts)
+    c1 = cos * px + sin * py
+    c2 = cos * py - sin * px
+
+    def to_edge(c: Array) -> Array:
+        hi = np.repeat(np.maximum.reduceat(c, starts, axis=1), counts, axis=1)
+        lo = np.repeat(np.minimum.reduceat(c, starts, axis=1), counts, axis=1)
+        return np.minimum(hi - c, c - lo)
+
+    d = np.maximum(np.minimum(to_edge(c1), to_edge(c2)), np.float32(CLOSENESS_FLOOR))
+    return np.add.reduceat(np.float32(1.0) / d, starts, axis=1)
 
 
 def fit_footprints(
@@ -74,39 +71,41 @@ def fit_footprints(
     if n == 0:
         e = np.empty(0)
         return Footprints(e, e, e, e, e)
-    cid = clusters.member_cluster
-    pts = np.column_stack((x[clusters.order], y[clusters.order]))
+    counts, starts = clusters.counts, clusters.starts
+    px, py = x[clusters.order], y[clusters.order]
     # Centre each cluster so projections stay small numbers.
-    mean = np.column_stack([np.bincount(cid, pts[:, k], n) for k in (0, 1)])
-    mean /= clusters.counts[:, None]
-    pts = pts - mean[cid]
+    mx = np.add.reduceat(px, starts) / counts
+    my = np.add.reduceat(py, starts) / counts
+    px = px - np.repeat(mx, counts)
+    py = py - np.repeat(my, counts)
 
-    rank = np.arange(pts.shape[0]) - clusters.starts[cid]
-    stride = -(-clusters.counts // search_points)
-    pick = rank % stride[cid] == 0
-    sub, sub_cid = pts[pick], cid[pick]
-    sub_starts = _starts(np.bincount(sub_cid, minlength=n))
+    stride = -(-counts // search_points)
+    rank = np.arange(px.shape[0]) - np.repeat(starts, counts)
+    pick = rank % np.repeat(stride, counts) == 0
+    # The search runs in float32: centred coordinates need no more, and the (angles x
+    # points) arrays then stay in cache.
+    sx, sy = px[pick].astype(np.float32), py[pick].astype(np.float32)
+    sub_counts = -(-counts // stride)
 
-    coarse = np.arange(0.0, 90.0, coarse_step_deg)
-    best = np.radians(
-        coarse[np.argmax(_closeness(sub, sub_cid, sub_starts, np.radians(coarse)), 1)]
-    )
+    coarse = np.radians(np.arange(0.0, 90.0, coarse_step_deg))[:, None]
+    c32, s32 = np.cos(coarse).astype(np.float32), np.sin(coarse).astype(np.float32)
+    best = coarse[np.argmax(_closeness(sx, sy, sub_counts, c32, s32), axis=0), 0]
     half = coarse_step_deg / 2
     offsets = np.radians(np.arange(-half, half + 1e-9, fine_step_deg))
-    fine = best[:, None] + offsets[None, :]
-    score = _closeness(sub, sub_cid, sub_starts, fine[sub_cid])
-    theta = fine[np.arange(n), np.argmax(score, axis=1)]
+    fine = offsets[:, None] + best[None, :]  # (k, clusters)
+    per_point = np.repeat(fine.astype(np.float32), sub_counts, axis=1)
+    score = _closeness(sx, sy, sub_counts, np.cos(per_point), np.sin(per_point))
+    theta = fine[np.argmax(score, axis=0), np.arange(n)]
 
-    cos, sin = np.cos(theta)[cid], np.sin(theta)[cid]
-    c1 = pts[:, 0] * cos + pts[:, 1] * sin
-    c2 = pts[:, 1] * cos - pts[:, 0] * sin
-    starts = clusters.starts
+    cos, sin = np.cos(theta), np.sin(theta)
+    pc, ps = np.repeat(cos, counts), np.repeat(sin, counts)
+    c1 = px * pc + py * ps
+    c2 = py * pc - px * ps
     lo1, hi1 = np.minimum.reduceat(c1, starts), np.maximum.reduceat(c1, starts)
     lo2, hi2 = np.minimum.reduceat(c2, starts), np.maximum.reduceat(c2, starts)
     m1, m2 = (lo1 + hi1) / 2, (lo2 + hi2) / 2
-    cos, sin = np.cos(theta), np.sin(theta)
-    cx = mean[:, 0] + m1 * cos - m2 * sin
-    cy = mean[:, 1] + m1 * sin + m2 * cos
+    cx = mx + m1 * cos - m2 * sin
+    cy = my + m1 * sin + m2 * cos
     ext1, ext2 = hi1 - lo1, hi2 - lo2
     long_first = ext1 >= ext2
     yaw = np.where(long_first, theta, theta + math.pi / 2)

@@ -44,8 +44,11 @@ def label_cells(x: Array, y: Array, cell: float, reach: int = 1) -> tuple[IntArr
     i -= i.min() - reach
     j -= j.min() - reach
     width = int(j.max()) + reach + 1
-    cells, point_cell = np.unique(i * width + j, return_inverse=True)
-    ci, cj = np.divmod(cells, width)
+    key = i * width + j
+    # 32-bit keys sort faster; they fit unless the points span tens of kilometres.
+    if int(key.max()) < np.iinfo(np.int32).max:
+        key = key.astype(np.int32)
+    cells, point_cell = np.unique(key, return_inverse=True)
     ids = np.arange(cells.shape[0])
     rows, cols = [ids], [ids]
     # Half of the neighbourhood suffices: the graph is read as undirected.
@@ -53,7 +56,7 @@ def label_cells(x: Array, y: Array, cell: float, reach: int = 1) -> tuple[IntArr
     for di, dj in offsets:
         if di == 0 and dj <= 0:
             continue
-        wanted = (ci + di) * width + (cj + dj)
+        wanted = cells + (di * width + dj)
         pos = np.minimum(np.searchsorted(cells, wanted), cells.shape[0] - 1)
         hit = cells[pos] == wanted
         rows.append(ids[hit])

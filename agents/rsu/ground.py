@@ -12,6 +12,7 @@ Array = NDArray[np.float64]
 
 MIN_GROUND_POINTS = 50
 REFIT_POINTS = 8000  # the least-squares refit needs no more to be exact to a millimetre
+CANDIDATE_CELL = 2.0  # m, squares whose lowest sampled point seeds RANSAC
 
 
 @dataclass(frozen=True, slots=True)
@@ -67,6 +68,25 @@ def _refit(x: Array, y: Array, z: Array, limit: int) -> tuple[Array, Array]:
     return (normal if normal[2] >= 0 else -normal), centroid
 
 
+def _lowest_per_cell(x: Array, y: Array, z: Array, pick: NDArray[np.int64]) -> Array:
+    """The lowest of the picked points in each CANDIDATE_CELL square, as (k, 3).
+
+    Walls and vehicles stand on the road, so the lowest return of a square is road
+    almost everywhere, even where most returns are walls: RANSAC triples drawn from these
+    hit the road, where triples from all points (a quarter road in a street canyon)
+    mostly would not.
+    """
+    px, py, pz = x[pick], y[pick], z[pick]
+    i = np.floor(px / CANDIDATE_CELL).astype(np.int64)
+    j = np.floor(py / CANDIDATE_CELL).astype(np.int64)
+    key = (i - i.min()) * (int(j.max() - j.min()) + 1) + (j - j.min())
+    order = np.lexsort((pz, key))
+    first = np.ones(order.shape[0], bool)
+    first[1:] = key[order[1:]] != key[order[:-1]]
+    low = order[first]
+    return np.column_stack((px[low], py[low], pz[low]))
+
+
 def fit_ground(
     x: Array,
     y: Array,
@@ -75,25 +95,24 @@ def fit_ground(
     tolerance: float = 0.2,
     max_tilt_deg: float = 12.0,
     hypotheses: int = 64,
-    sample_size: int = 2000,
+    sample_size: int = 8000,
     prior: GroundPlane | None = None,
     seed: int = 0,
 ) -> GroundPlane:
     """Fit the dominant near-horizontal plane of map-frame points.
 
-    RANSAC over `hypotheses` random triples from a `sample_size` subsample (the prior plane,
-    e.g. last frame's, competes as one more hypothesis), scored by points within `tolerance`
-    and restricted to normals within `max_tilt_deg` of vertical so walls never win; then a
-    total-least-squares refit on the inliers. Falls back to `prior` (or z = 0) with too little
-    ground. Deterministic for a given `seed`.
+    RANSAC over `hypotheses` random triples from the lowest point of each square of a
+    `sample_size` subsample (the prior plane, e.g. last frame's, competes as one more
+    hypothesis), scored by those points within `tolerance` and restricted to normals within
+    `max_tilt_deg` of vertical; then a total-least-squares refit on all inliers. Falls back
+    to `prior` (or z = 0) with too little ground. Deterministic for a given `seed`.
     """
     fallback = prior if prior is not None else GroundPlane.horizontal(0.0)
     n = x.shape[0]
     if n < MIN_GROUND_POINTS:
         return GroundPlane(fallback.normal, fallback.offset, 0, False)
     rng = np.random.default_rng(seed)
-    pick = rng.integers(0, n, size=min(sample_size, n))
-    sample = np.column_stack((x[pick], y[pick], z[pick]))
+    sample = _lowest_per_cell(x, y, z, rng.integers(0, n, size=min(sample_size, n)))
     normals, offsets = _hypotheses(sample, hypotheses, rng)
     if prior is not None:
         normals = np.vstack((normals, prior.normal))
@@ -108,7 +127,7 @@ def fit_ground(
     )  # fmt: skip
     scores = np.count_nonzero(np.abs(residual) < tolerance, axis=0)
     best = int(np.argmax(scores))
-    if scores[best] * n < MIN_GROUND_POINTS * pick.shape[0]:
+    if scores[best] < min(MIN_GROUND_POINTS, sample.shape[0] // 2):
         return GroundPlane(fallback.normal, fallback.offset, 0, False)
     nx, ny, nz = normals[best]
     inlier = np.abs(nx * x + ny * y + nz * z - offsets[best]) < tolerance

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import time
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 from smdt.agents.rsu.boxfit import fit_footprints
@@ -54,12 +54,14 @@ class DetectorConfig:
 
 @dataclass(frozen=True, slots=True)
 class FrameCounts:
-    """Points received, dropped as non-finite, kept by the crops, on the ground; clusters."""
+    """Points received, dropped as non-finite, kept by the range and region crops, on the
+    ground, in the object height band (the rest are higher); clusters kept."""
 
     points: int
     dropped: int
     cropped: int
     ground: int
+    objects: int
     clusters: int
 
 
@@ -94,13 +96,15 @@ def detect(
         mx, my, mz, tolerance=cfg.ground_tolerance, max_tilt_deg=cfg.max_tilt_deg,
         prior=prior, seed=cfg.seed,
     )  # fmt: skip
-    h = plane.height(mx, my, mz)
-    above = np.flatnonzero((h >= cfg.ground_tolerance) & (h <= cfg.max_object_height))
-    ox, oy, h, src = mx[above], my[above], h[above], keep[above]
+    h_all = plane.height(mx, my, mz)
+    above = np.flatnonzero((h_all >= cfg.ground_tolerance) & (h_all <= cfg.max_object_height))
+    ox, oy, h, src = mx[above], my[above], h_all[above], keep[above]
     t, ring = frame.t[src], frame.ring[src]
     labels, n = label_cells(ox, oy, cfg.cell, cfg.reach)
     n_rings = int(frame.ring.max()) + 1 if len(frame) else 1
-    ring_elev = ring_elevations(x[src], y[src], z[src], ring, n_rings)
+    # Each ring's elevation is one number: a few thousand points pin it down.
+    few = src[:: max(1, src.shape[0] // 4000)]
+    ring_elev = ring_elevations(x[few], y[few], z[few], frame.ring[few], n_rings)
     column, n_columns = azimuth_columns(x[src], y[src], cfg.azimuth_step_deg)
     sensor_h = float(plane.height(*pose.translation))
     image = ScanPoints(ring, column, n_columns, ox, oy, h)
@@ -114,7 +118,8 @@ def detect(
     roof = (h[c] >= top[labels[c]]) & (h[d] >= top[labels[d]])
     labels, n = merge_linked(labels, n, c[roof], d[roof])
     clusters = group(labels, n, cfg.min_points, cfg.max_points)
-    counts = FrameCounts(len(frame), 0, keep.shape[0], keep.shape[0] - src.shape[0], len(clusters))
+    ground = int(np.count_nonzero(h_all < cfg.ground_tolerance))
+    counts = FrameCounts(len(frame), 0, keep.shape[0], ground, src.shape[0], len(clusters))
     if len(clusters) == 0:
         return Detections.empty(), plane, counts
     fp = fit_footprints(ox, oy, clusters)
@@ -164,7 +169,5 @@ class Detector:
             "detect": detected - checked,
             "track": end - detected,
         }
-        counts = FrameCounts(
-            counts.points + dropped, dropped, counts.cropped, counts.ground, counts.clusters
-        )
+        counts = replace(counts, points=counts.points + dropped, dropped=dropped)
         return FrameResult(clean.stamp, objects, det, plane, counts, end - start, stages)

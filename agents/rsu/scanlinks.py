@@ -18,8 +18,18 @@ from numpy.typing import NDArray
 Array = NDArray[np.float64]
 IntArray = NDArray[np.int64]
 
-# (ring step, column step) pairs; the mirrored halves come from the undirected graph.
-OFFSETS = ((0, 1), (0, 2), (1, -1), (1, 0), (1, 1), (2, 0))
+# (ring step, column step) of the neighbours compared, each with the step that must have
+# failed to join first (None: always compared); the mirrored half of the neighbourhood
+# comes from reading the graph as undirected.
+OFFSETS: tuple[tuple[tuple[int, int], tuple[int, int] | None], ...] = (
+    ((0, 1), None),
+    ((1, 0), None),
+    ((0, 2), (0, 1)),
+    ((2, 0), (1, 0)),
+    ((1, -1), None),
+    ((1, 1), None),
+)
+PAD = 2  # largest ring or column step in OFFSETS
 FLAT_SLACK = 1.15  # measured roof gaps beside the flat-surface prediction
 MIN_BEAM_DEPRESSION = 1e-3  # rad: shallower beams never meet a surface below the sensor
 
@@ -86,55 +96,69 @@ def scan_links(
     """Range-image neighbour links between points.
 
     sensor is the sensor's (x, y, height above the road), ring_elev the elevation of each
-    ring (rad, see `ring_elevations`). Neighbours are near when their ground distance is at most
-    `near` (a point sharing its pixel joins that pixel's owner the same way). Points of
+    ring (rad, see `ring_elevations`). Neighbours are near when their ground distance is at
+    most `near` (a point sharing its pixel joins that pixel's owner the same way). Points of
     adjacent rings are flat neighbours when their heights differ by at most `flat_dz` and
     their ground distance is about what the upper ring's extra elevation spans on a
     horizontal surface at that height (capped at `max_gap`): two stripes of one roof, or a
     beam that grazed past one object and hit another behind it.
     """
-    x, y, height = points.x, points.y, points.height
-    column, n_columns = points.column, points.n_columns
     n_rings = ring_elev.shape[0]
-    n = x.shape[0]
+    n = points.x.shape[0]
+    # Ground positions relative to the sensor, small enough for float32 in any map frame.
+    x = (points.x - sensor[0]).astype(np.float32)
+    y = (points.y - sensor[1]).astype(np.float32)
+    height = points.height.astype(np.float32)
+    # Owner image padded by PAD rows above and PAD columns each side (the seam's columns
+    # copied across), so a neighbour is one fixed index step away.
+    width = points.n_columns + 2 * PAD
     ring = points.ring.astype(np.int64)
-    pixel = ring * n_columns + column
-    owner = np.full(n_rings * n_columns, -1, np.int64)
-    owner[pixel] = np.arange(n)
-    mine = owner[pixel]
+    pixel = ring * width + points.column + PAD
+    owner = np.full((n_rings + PAD, width), -1, np.int32)
+    owner.reshape(-1)[pixel] = np.arange(n, dtype=np.int32)
+    owner[:, :PAD] = owner[:, points.n_columns : points.n_columns + PAD]
+    owner[:, -PAD:] = owner[:, PAD : 2 * PAD]
+    flat_owner = owner.reshape(-1)
+    mine = flat_owner[pixel]
     is_owner = mine == np.arange(n)
-    near2 = near * near
+    near2 = np.float32(near * near)
 
     shared = np.flatnonzero(~is_owner)
     o = mine[shared]
     close = (x[shared] - x[o]) ** 2 + (y[shared] - y[o]) ** 2 <= near2
     near_a, near_b = [shared[close]], [o[close]]
-    flat_a: list[IntArray] = []
-    flat_b: list[IntArray] = []
+    flat_a: list[NDArray[np.integer]] = []
+    flat_b: list[NDArray[np.integer]] = []
 
-    src = np.flatnonzero(is_owner)
-    ring_s, col_s = ring[src], column[src]
+    src = np.flatnonzero(is_owner).astype(np.int32)
+    pix_s = pixel[src]
     xs, ys, hs = x[src], y[src], height[src]
-    rise = np.diff(ring_elev, append=ring_elev[-1])[ring_s]
+    rise = np.diff(ring_elev, append=ring_elev[-1])[ring[src]]
     drop = sensor[2] - hs
-    reach = np.sqrt((xs - sensor[0]) ** 2 + (ys - sensor[1]) ** 2)
-    gap = np.minimum(FLAT_SLACK * _flat_gap(drop, reach, rise), max_gap) ** 2
-    for dr, dc in OFFSETS:
-        col2 = col_s + dc
-        col2[col2 >= n_columns] -= n_columns
-        col2[col2 < 0] += n_columns
-        ring2 = ring_s + dr
-        ok = ring2 < n_rings
-        other = np.where(ok, owner[np.where(ok, ring2, 0) * n_columns + col2], -1)
-        found = np.flatnonzero(other >= 0)
-        o = other[found]
-        d2 = (xs[found] - x[o]) ** 2 + (ys[found] - y[o]) ** 2
+    gap = _flat_gap(drop, np.sqrt(xs * xs + ys * ys), rise)
+    gap = np.minimum(FLAT_SLACK * gap, max_gap).astype(np.float32) ** 2
+    # The next pixel right and up are compared for every point; the pixel beyond, and the
+    # diagonals, only where the next one did not join (a lost return, an object's edge).
+    linked = {}
+    for (dr, dc), after in OFFSETS:
+        rows = np.arange(src.shape[0]) if after is None else np.flatnonzero(~linked[after])
+        other = flat_owner[pix_s[rows] + (dr * width + dc)]
+        hit = other >= 0
+        rows, o = rows[hit], other[hit]
+        d2 = (xs[rows] - x[o]) ** 2 + (ys[rows] - y[o]) ** 2
         join = d2 <= near2
-        near_a.append(src[found[join]])
+        near_a.append(src[rows[join]])
         near_b.append(o[join])
         if dr == 1:
-            flat = ~join & (np.abs(hs[found] - height[o]) <= flat_dz) & (d2 <= gap[found])
-            flat_a.append(src[found[flat]])
+            flat = ~join & (np.abs(hs[rows] - height[o]) <= flat_dz) & (d2 <= gap[rows])
+            flat_a.append(src[rows[flat]])
             flat_b.append(o[flat])
-    cat = np.concatenate
+            join |= flat
+        if after is None:
+            linked[dr, dc] = np.zeros(src.shape[0], bool)
+            linked[dr, dc][rows[join]] = True
+
+    def cat(parts: list[NDArray[np.integer]]) -> IntArray:
+        return np.concatenate(parts).astype(np.int64)
+
     return Links(cat(near_a), cat(near_b), cat(flat_a), cat(flat_b))
