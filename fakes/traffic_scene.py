@@ -60,7 +60,7 @@ def _users(rng: np.random.Generator) -> list[SceneObject]:
     users += [_car(rng, x + j(-2, 2), -LANE / 2, east, 11.0) for x in (-70, -48, -26, -4, 18, 40)]
     users += [_car(rng, x + j(-2, 2), LANE / 2, west, 10.0) for x in (-50, -28, -6, 16, 38, 60)]
     # Outer lanes: cyclists eastbound, a bus and cyclists westbound.
-    users += [_cyclist(rng, x + j(-1, 1), -1.6 * LANE, east) for x in (-40, -12, 22)]
+    users += [_cyclist(rng, x + j(-1, 1), -1.6 * LANE, east) for x in (-62, -40, -12, 22)]
     users.append(SceneObject(int(Label.BUS), 45.0, 1.5 * LANE, west, 12.0, 2.5, 3.2, -4.5, 0.0))
     users.append(_cyclist(rng, 20.0 + j(-1, 1), 1.6 * LANE, west))
     # North-south traffic waits at the stop lines; two cars leave northwards.
@@ -80,6 +80,10 @@ def _users(rng: np.random.Generator) -> list[SceneObject]:
         users.append(_walker(rng, x + j(-1, 1), side, east if x < 0 else west))
     for y in (-30.0, -18.0, 24.0):
         users.append(_walker(rng, side + j(-0.3, 0.3), y + j(-1, 1), north))
+    # ... and a few far down the arms.
+    for x in (-52.0, -60.0):
+        users.append(_walker(rng, x + j(-1, 1), side, east))
+    users.append(_walker(rng, -side + j(-0.3, 0.3), 48.0 + j(-1, 1), north))
     return users
 
 

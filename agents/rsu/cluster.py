@@ -84,6 +84,51 @@ def label_top(labels: IntArray, n_labels: int, height: Array) -> Array:
     return top
 
 
+def join_roofs(
+    labels: IntArray,
+    n_labels: int,
+    points: tuple[Array, Array, Array],
+    links: tuple[IntArray, IntArray],
+    *,
+    top_band: float,
+    max_union: float,
+) -> tuple[IntArray, int]:
+    """Join fragments along flat links (points x, y, height; link ends a, b) that meet at
+    the top of both fragments, when both together span at most `max_union` (m) along x
+    and y.
+
+    A flat link between two roof stripes, or a body's top edge and its roof, joins the tops
+    of both; a beam that grazed past one body and hit another lower down does not. Two
+    cars of one height queued nose to tail look like one roof; their union is too long for
+    one car, which is what the span limit catches.
+    """
+    x, y, height = points
+    a, b = links
+    top = label_top(labels, n_labels, height) - top_band
+    la, lb = labels[a], labels[b]
+    ok = (height[a] >= top[la]) & (height[b] >= top[lb]) & (la != lb)
+    if not ok.any():
+        return labels, n_labels
+    pairs = np.unique(np.column_stack((la[ok], lb[ok])), axis=0)
+    involved = np.isin(labels, pairs)
+    lo_x, hi_x = np.full(n_labels, np.inf), np.full(n_labels, -np.inf)
+    lo_y, hi_y = lo_x.copy(), hi_x.copy()
+    sub = labels[involved]
+    np.minimum.at(lo_x, sub, x[involved])
+    np.maximum.at(hi_x, sub, x[involved])
+    np.minimum.at(lo_y, sub, y[involved])
+    np.maximum.at(hi_y, sub, y[involved])
+    p, q = pairs[:, 0], pairs[:, 1]
+    span_x = np.maximum(hi_x[p], hi_x[q]) - np.minimum(lo_x[p], lo_x[q])
+    span_y = np.maximum(hi_y[p], hi_y[q]) - np.minimum(lo_y[p], lo_y[q])
+    fits = np.maximum(span_x, span_y) <= max_union
+    graph = coo_matrix(
+        (np.ones(int(fits.sum()), np.int8), (p[fits], q[fits])), shape=(n_labels, n_labels)
+    )
+    n, joined = connected_components(graph, directed=False)
+    return joined[labels].astype(np.int64), int(n)
+
+
 def group(labels: IntArray, n_labels: int, min_points: int, max_points: int) -> Clusters:
     """Group points by label, keeping labels with min_points..max_points members."""
     counts = np.bincount(labels, minlength=n_labels)

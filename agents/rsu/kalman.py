@@ -31,13 +31,16 @@ def predict(x: Array, p: Array, dt: Array, accel_std: float) -> tuple[Array, Arr
     return x_new, p_new
 
 
-def innovation_cov(p: Array, meas_var: float) -> Array:
-    """(n, 2, 2) covariance of position measurements against predicted states."""
-    return p[:, :2, :2] + meas_var * np.eye(2)
+def innovation_cov(p: Array, meas_var: float | Array) -> Array:
+    """(n, 2, 2) covariance of position measurements (variance per axis: one value, or one
+    per row) against predicted states."""
+    return p[:, :2, :2] + np.reshape(meas_var, (-1, 1, 1)) * np.eye(2)
 
 
-def update(x: Array, p: Array, z: Array, meas_var: float) -> tuple[Array, Array]:
-    """Fold position measurements z (n, 2) into states (n, 4) and covariances (n, 4, 4)."""
+def update(x: Array, p: Array, z: Array, meas_var: float | Array) -> tuple[Array, Array]:
+    """Fold position measurements z (n, 2) of variance `meas_var` (one, or one per row)
+    into states (n, 4) and covariances (n, 4, 4)."""
+    meas_var = np.reshape(meas_var, (-1, 1, 1))
     s = innovation_cov(p, meas_var)
     gain = p[:, :, :2] @ np.linalg.inv(s)
     x_new = x + (gain @ (z - x[:, :2])[:, :, None])[:, :, 0]

@@ -13,7 +13,7 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 from smdt.agents.rsu.boxfit import fit_footprints
 from smdt.agents.rsu.classify import classify, complete_boxes
-from smdt.agents.rsu.cluster import group, label_cells, label_top, merge_linked
+from smdt.agents.rsu.cluster import group, join_roofs, label_cells, merge_linked
 from smdt.agents.rsu.frame import PointFrame, PointFrameLike, validate_frame
 from smdt.agents.rsu.ground import GroundPlane, fit_ground
 from smdt.agents.rsu.pose import SensorPose
@@ -31,6 +31,7 @@ class DetectorConfig:
     square (m) and neighbourhood (squares) of the clustering; min_points, max_points: cluster
     sizes kept; azimuth_step_deg: the sensor's horizontal resolution (range-image columns);
     top_band: how far below a fragment's top (m) a point still counts as its top surface;
+    max_roof_span: the longest (m) two fragments joined at roof level may span together;
     max_length: longer boxes are dropped as structure (m); min_existence: tracks below it
     are not reported."""
 
@@ -44,6 +45,7 @@ class DetectorConfig:
     reach: int = 1
     azimuth_step_deg: float = 0.2
     top_band: float = 0.2
+    max_roof_span: float = 6.5
     min_points: int = 4
     max_points: int = 30000
     max_length: float = 16.0
@@ -110,13 +112,10 @@ def detect(
     image = ScanPoints(ring, column, n_columns, ox, oy, h)
     links = scan_links(image, (pose.x, pose.y, sensor_h), ring_elev)
     labels, n = merge_linked(labels, n, links.near_a, links.near_b)
-    # A flat link between two roof stripes, or a body's top edge and its roof, joins the
-    # tops of both fragments; a beam that grazed past one body and hit another lower down
-    # does not, and is left apart.
-    top = label_top(labels, n, h) - cfg.top_band
-    c, d = links.flat_a, links.flat_b
-    roof = (h[c] >= top[labels[c]]) & (h[d] >= top[labels[d]])
-    labels, n = merge_linked(labels, n, c[roof], d[roof])
+    flat = (links.flat_a, links.flat_b)
+    labels, n = join_roofs(
+        labels, n, (ox, oy, h), flat, top_band=cfg.top_band, max_union=cfg.max_roof_span
+    )
     clusters = group(labels, n, cfg.min_points, cfg.max_points)
     ground = int(np.count_nonzero(h_all < cfg.ground_tolerance))
     counts = FrameCounts(len(frame), 0, keep.shape[0], ground, src.shape[0], len(clusters))

@@ -58,6 +58,13 @@ class Detections:
         f, i = np.empty(0, np.float64), np.empty(0, np.int64)
         return cls(f, f, f, f, f, f, f, i, f, i, f)
 
+    @classmethod
+    def concat(cls, parts: list[Detections]) -> Detections:
+        """All rows of `parts`, in order."""
+        return cls(
+            **{f.name: np.concatenate([getattr(p, f.name) for p in parts]) for f in fields(cls)}
+        )
+
     def select(self, index: NDArray[np.bool_] | NDArray[np.intp]) -> Detections:
         """The rows picked by a boolean mask or an index array."""
         return Detections(**{f.name: getattr(self, f.name)[index] for f in fields(self)})

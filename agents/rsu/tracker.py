@@ -15,6 +15,7 @@ import numpy as np
 from numpy.typing import NDArray
 from scipy.optimize import linear_sum_assignment
 from smdt.agents.rsu import kalman
+from smdt.agents.rsu.fragments import TrackBoxes, merge_fragments
 from smdt.agents.rsu.records import N_LABELS, Detections, Label, TrackedObject
 
 Array = NDArray[np.float64]
@@ -28,7 +29,13 @@ class TrackerConfig:
     Mahalanobis chi-square (2 dof) and a hard distance (m); label_penalty: added cost when
     two known labels differ; accel_std (m/s^2), position_std (m), initial_speed_std (m/s):
     filter noise; smoothing: share of a new measurement in yaw, size, z and existence;
-    heading_min_speed (m/s): above it the velocity decides which way the box faces."""
+    heading_min_speed (m/s): above it the velocity decides which way the box faces;
+    birth_margin (m): a detection this close to a live track's box is a fragment of it and
+    starts no track; fragment_growth (m): pieces inside one reported track's box are
+    merged when their union outgrows the box by at most this; max_pedestrian_speed (m/s):
+    a faster "pedestrian" is reported as a cyclist (seen end-on, a bicycle has a
+    pedestrian's footprint); partial_view_std: measurement noise (m) added per metre a box
+    is shorter than its track; shrink_factor: share of `smoothing` with which sizes shrink."""
 
     birth_hits: int = 3
     max_misses: int = 5
@@ -41,6 +48,11 @@ class TrackerConfig:
     initial_speed_std: float = 5.0
     smoothing: float = 0.3
     heading_min_speed: float = 1.0
+    birth_margin: float = 0.5
+    fragment_growth: float = 1.0
+    partial_view_std: float = 0.5
+    shrink_factor: float = 0.25
+    max_pedestrian_speed: float = 3.0
 
 
 @dataclass(slots=True)
@@ -79,6 +91,11 @@ class _Table:
         return _Table(
             *(np.concatenate((getattr(self, f.name), getattr(other, f.name))) for f in fields(self))
         )
+
+
+def _boxes(tr: _Table) -> TrackBoxes:
+    x, y, vx, vy = tr.state.T
+    return TrackBoxes(x, y, vx, vy, tr.t, tr.yaw, tr.length, tr.width)
 
 
 def _fold_half_turn(angle: Array) -> Array:
@@ -120,6 +137,8 @@ class Tracker:
         self._stamp = stamp
         cfg = self.config
         tr = self._tracks
+        confirmed = tr.hits >= cfg.birth_hits
+        detections = merge_fragments(detections, _boxes(tr.keep(confirmed)), cfg.fragment_growth)
         rows, cols = self._associate(tr, detections)
         matched = np.zeros(len(tr), bool)
         matched[rows] = True
@@ -132,6 +151,7 @@ class Tracker:
         tr = tr.keep(tr.misses <= allowed)
         unmatched = np.ones(len(detections), bool)
         unmatched[cols] = False
+        unmatched &= ~_boxes(tr).contains(detections, cfg.birth_margin).any(axis=0)
         self._tracks = tr.extend(self._births(detections.select(unmatched)))
         return self._report(stamp)
 
@@ -160,15 +180,22 @@ class Tracker:
         cfg = self.config
         a = cfg.smoothing
         x, p = kalman.predict(tr.state[rows], tr.cov[rows], det.t - tr.t[rows], cfg.accel_std)
-        x, p = kalman.update(x, p, np.stack((det.x, det.y), axis=1), cfg.position_std**2)
+        # A box shorter than its track saw part of the object: its centre is off by up to
+        # half of what is missing, so it counts for less.
+        missing = np.maximum(tr.length[rows] - det.length, 0.0)
+        std = cfg.position_std + cfg.partial_view_std * missing
+        x, p = kalman.update(x, p, np.stack((det.x, det.y), axis=1), std * std)
         tr.state[rows], tr.cov[rows], tr.t[rows] = x, p, det.t
         tr.hits[rows] += 1
         tr.misses[rows] = 0
         tr.votes[rows, det.label] += det.probability
         tr.yaw[rows] += a * _fold_half_turn(det.yaw - tr.yaw[rows])
-        for name in ("z", "length", "width", "height"):
+        tr.z[rows] += a * (det.z - tr.z[rows])
+        # Sizes grow quickly and shrink slowly: a partial view under-reports them.
+        for name in ("length", "width", "height"):
             col = getattr(tr, name)
-            col[rows] += a * (getattr(det, name) - col[rows])
+            change = getattr(det, name) - col[rows]
+            col[rows] += np.where(change > 0, a, a * cfg.shrink_factor) * change
         tr.existence[rows] += a * (det.probability - tr.existence[rows])
         # Point the box the way it moves once the motion is clear.
         speed = np.hypot(x[:, 2], x[:, 3])
@@ -204,6 +231,9 @@ class Tracker:
         x = tr.state[shown, 0] + tr.state[shown, 2] * dt
         y = tr.state[shown, 1] + tr.state[shown, 3] * dt
         labels = np.argmax(tr.votes[shown], axis=1)
+        speed = np.hypot(tr.state[shown, 2], tr.state[shown, 3])
+        fast = (labels == Label.PEDESTRIAN) & (speed > self.config.max_pedestrian_speed)
+        labels[fast] = Label.BICYCLE
         return [
             TrackedObject(
                 track_id=int(tr.ids[k]),
