@@ -19,6 +19,7 @@ from smdt.agents.rsu.cluster import Clusters
 Array = NDArray[np.float64]
 
 CLOSENESS_FLOOR = 0.01  # d0 of the criterion (m): points on an edge count alike
+MIN_PREFERRED = 8  # fewer preferred points than this and a cluster searches with all
 
 
 @dataclass(frozen=True, slots=True)
@@ -58,14 +59,16 @@ def fit_footprints(
     y: Array,
     clusters: Clusters,
     *,
+    prefer: NDArray[np.bool_] | None = None,
     coarse_step_deg: float = 3.0,
     fine_step_deg: float = 0.5,
     search_points: int = 64,
 ) -> Footprints:
     """Fit one oriented rectangle to each cluster's points (ground positions x, y).
 
-    The angle search uses at most `search_points` evenly strided points per cluster; the
-    final extents use every point.
+    The angle search uses at most `search_points` evenly strided points per cluster, taken
+    among the `prefer`red points (per input point) of clusters with at least
+    MIN_PREFERRED of them; the final extents use every point.
     """
     n = len(clusters)
     if n == 0:
@@ -79,13 +82,20 @@ def fit_footprints(
     px = px - np.repeat(mx, counts)
     py = py - np.repeat(my, counts)
 
-    stride = -(-counts // search_points)
-    rank = np.arange(px.shape[0]) - np.repeat(starts, counts)
-    pick = rank % np.repeat(stride, counts) == 0
+    usable = np.ones(px.shape[0], bool)
+    if prefer is not None:
+        liked = prefer[clusters.order]
+        enough = np.add.reduceat(liked.astype(np.int64), starts) >= MIN_PREFERRED
+        usable = liked | ~np.repeat(enough, counts)
+    # Number the usable points within each cluster and keep every stride-th.
+    used = np.add.reduceat(usable.astype(np.int64), starts)
+    stride = np.maximum(-(-used // search_points), 1)
+    rank = np.cumsum(usable) - 1 - np.repeat(np.cumsum(used) - used, counts)
+    pick = usable & (rank % np.repeat(stride, counts) == 0)
     # The search runs in float32: centred coordinates need no more, and the (angles x
     # points) arrays then stay in cache.
     sx, sy = px[pick].astype(np.float32), py[pick].astype(np.float32)
-    sub_counts = -(-counts // stride)
+    sub_counts = -(-used // stride)
 
     coarse = np.radians(np.arange(0.0, 90.0, coarse_step_deg))[:, None]
     c32, s32 = np.cos(coarse).astype(np.float32), np.sin(coarse).astype(np.float32)

@@ -40,9 +40,12 @@ TYPICAL_SIZE: dict[Label, tuple[float, float]] = {
     Label.TRUCK: (7.0, 2.4),
     Label.BUS: (11.0, 2.5),
 }
-# Completion only applies below these fractions of the typical size: a box nearly full
-# size is trusted as measured.
+# Completion applies below these fractions of the typical size: a box nearly full size is
+# trusted as measured...
 TRUNCATED_FRACTION = (0.75, 0.8)
+# ... unless the line of sight runs within this angle of the side's axis: then that side's
+# far end is hidden (a car seen from behind shows no front), and any shortfall is grown.
+HIDDEN_END_DEG = 30.0
 END_ON_MAX_LENGTH = 2.3
 
 POINTS_FOR_HALF_CONFIDENCE = 4.0
@@ -86,7 +89,8 @@ def complete_boxes(
     The sensor sees the near sides of a vehicle; a side it did not see lies behind the
     visible one, so the centre moves away from the sensor by half of what was added. A car
     seen end-on (long side no longer than a car is wide) is turned a quarter first: its
-    visible long side is its width.
+    visible long side is its width. A side looked along (within HIDDEN_END_DEG) has its far
+    end hidden and grows to the typical size; others grow only when clearly truncated.
     """
     end_on = (label == int(Label.CAR)) & (boxes.length <= END_ON_MAX_LENGTH)
     x, y = boxes.x.copy(), boxes.y.copy()
@@ -98,14 +102,18 @@ def complete_boxes(
     yaw = np.where(yaw > np.pi / 2, yaw - np.pi, yaw)
     dx, dy = x - sensor_xy[0], y - sensor_xy[1]
     axes = {"length": (np.cos(yaw), np.sin(yaw)), "width": (-np.sin(yaw), np.cos(yaw))}
+    sight = np.hypot(dx, dy) + 1e-9
+    hidden_cos = np.cos(np.radians(HIDDEN_END_DEG))
     for cls, full_size in TYPICAL_SIZE.items():
         mine = label == int(cls)
         for side, full, frac in zip(
             ("length", "width"), full_size, TRUNCATED_FRACTION, strict=True
         ):
             ax, ay = axes[side]
-            grow = np.where(mine & (size[side] < frac * full), full - size[side], 0.0)
-            away = np.where(dx * ax + dy * ay >= 0, 1.0, -1.0)
+            along = (dx * ax + dy * ay) / sight
+            limit = np.where(np.abs(along) >= hidden_cos, 1.0, frac) * full
+            grow = np.where(mine & (size[side] < limit), full - size[side], 0.0)
+            away = np.where(along >= 0, 1.0, -1.0)
             x += away * ax * grow / 2
             y += away * ay * grow / 2
             size[side] = size[side] + grow

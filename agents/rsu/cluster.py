@@ -118,15 +118,47 @@ def join_roofs(
     np.maximum.at(hi_x, sub, x[involved])
     np.minimum.at(lo_y, sub, y[involved])
     np.maximum.at(hi_y, sub, y[involved])
+    return _join_within_span(labels, n_labels, pairs, (lo_x, hi_x, lo_y, hi_y), max_union)
+
+
+def _join_within_span(
+    labels: IntArray,
+    n_labels: int,
+    pairs: IntArray,
+    bounds: tuple[Array, Array, Array, Array],
+    max_union: float,
+) -> tuple[IntArray, int]:
+    """Union-find over label pairs, tightest first, refusing any join whose merged bounds
+    would span more than `max_union`: a limit on chains too, not only on pairs."""
+    lo_x, hi_x, lo_y, hi_y = (b.copy() for b in bounds)
     p, q = pairs[:, 0], pairs[:, 1]
-    span_x = np.maximum(hi_x[p], hi_x[q]) - np.minimum(lo_x[p], lo_x[q])
-    span_y = np.maximum(hi_y[p], hi_y[q]) - np.minimum(lo_y[p], lo_y[q])
-    fits = np.maximum(span_x, span_y) <= max_union
-    graph = coo_matrix(
-        (np.ones(int(fits.sum()), np.int8), (p[fits], q[fits])), shape=(n_labels, n_labels)
+    span = np.maximum(
+        np.maximum(hi_x[p], hi_x[q]) - np.minimum(lo_x[p], lo_x[q]),
+        np.maximum(hi_y[p], hi_y[q]) - np.minimum(lo_y[p], lo_y[q]),
     )
-    n, joined = connected_components(graph, directed=False)
-    return joined[labels].astype(np.int64), int(n)
+    parent = np.arange(n_labels)
+
+    def root(k: int) -> int:
+        while parent[k] != k:
+            parent[k] = parent[parent[k]]
+            k = int(parent[k])
+        return k
+
+    for i in np.argsort(span):
+        if span[i] > max_union:
+            break
+        a, b = root(int(p[i])), root(int(q[i]))
+        if a == b:
+            continue
+        nx0, nx1 = min(lo_x[a], lo_x[b]), max(hi_x[a], hi_x[b])
+        ny0, ny1 = min(lo_y[a], lo_y[b]), max(hi_y[a], hi_y[b])
+        if max(nx1 - nx0, ny1 - ny0) > max_union:
+            continue
+        parent[b] = a
+        lo_x[a], hi_x[a], lo_y[a], hi_y[a] = nx0, nx1, ny0, ny1
+    roots = np.array([root(k) for k in range(n_labels)]) if n_labels else parent
+    _, joined = np.unique(roots, return_inverse=True)
+    return joined[labels].astype(np.int64), int(joined.max(initial=-1)) + 1
 
 
 def group(labels: IntArray, n_labels: int, min_points: int, max_points: int) -> Clusters:

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import numbers
 from dataclasses import dataclass
 from typing import Protocol
 
@@ -82,7 +83,8 @@ def validate_frame(frame: PointFrameLike) -> tuple[PointFrame, int]:
     returns with NaN). Raises FrameError naming the field for anything else that is wrong.
     """
     stamp = getattr(frame, "stamp", None)
-    if not isinstance(stamp, int | float) or isinstance(stamp, bool) or not math.isfinite(stamp):
+    real = isinstance(stamp, numbers.Real) and not isinstance(stamp, bool)
+    if not real or not math.isfinite(float(stamp)):
         raise FrameError("stamp", f"must be a finite number of seconds, got {stamp!r}")
     x = _column(frame, "x", np.float64)
     cols = {

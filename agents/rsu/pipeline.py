@@ -121,8 +121,11 @@ def detect(
     counts = FrameCounts(len(frame), 0, keep.shape[0], ground, src.shape[0], len(clusters))
     if len(clusters) == 0:
         return Detections.empty(), plane, counts
-    fp = fit_footprints(ox, oy, clusters)
     top = np.maximum.reduceat(h[clusters.order], clusters.starts)
+    # Orientation from the faces: roof stripes follow the beams' cones, not the body.
+    faces = np.ones(h.shape[0], bool)
+    faces[clusters.order] = h[clusters.order] < np.repeat(top - cfg.top_band, clusters.counts)
+    fp = fit_footprints(ox, oy, clusters, prefer=faces)
     seen = np.add.reduceat(t[clusters.order], clusters.starts) / clusters.counts
     label, prob = classify(fp.length, fp.width, top, clusters.counts)
     box = complete_boxes(fp, label, (pose.x, pose.y))
