@@ -1,0 +1,32 @@
+"""The detection benchmark runs and reports (its figures are not checked here)."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+from smdt.bench import detect
+
+
+def test_run_scores_both_detectors(capsys: pytest.CaptureFixture[str]) -> None:
+    assert detect.main(["--frames", "3", "--warmup", "1", "--json"]) == 0
+    result = json.loads(capsys.readouterr().out)
+    assert result["frames"] == 3
+    assert set(result["time"]) == {"detector", "baseline"}
+    car = result["detections"]["car"]["0-25"]
+    assert car["visible"] > 0
+    assert 0.0 <= car["recall"] <= 1.0
+    assert set(result["baseline_detections"]) == {"car", "pedestrian", "cyclist"}
+    assert result["tracks"]["warmup_frames"] == 1
+
+
+def test_the_table_names_the_baseline(capsys: pytest.CaptureFixture[str]) -> None:
+    assert detect.main(["--frames", "2", "--warmup", "1"]) == 0
+    out = capsys.readouterr().out
+    assert "baseline: voxel+Euclid+AABB" in out
+    assert "pedestrian 25-50" in out
+
+
+def test_bad_arguments_are_refused() -> None:
+    with pytest.raises(SystemExit):
+        detect.main(["--frames", "2", "--warmup", "5"])
