@@ -84,6 +84,26 @@ def label_top(labels: IntArray, n_labels: int, height: Array) -> Array:
     return top
 
 
+def label_bounds(
+    labels: IntArray, n_labels: int, x: Array, y: Array
+) -> tuple[Array, Array, Array, Array]:
+    """Per label: lowest x, highest x, lowest y, highest y (inf, -inf for empty labels)."""
+    lo_x, hi_x = np.full(n_labels, np.inf), np.full(n_labels, -np.inf)
+    lo_y, hi_y = lo_x.copy(), hi_x.copy()
+    np.minimum.at(lo_x, labels, x)
+    np.maximum.at(hi_x, labels, x)
+    np.minimum.at(lo_y, labels, y)
+    np.maximum.at(hi_y, labels, y)
+    return lo_x, hi_x, lo_y, hi_y
+
+
+def label_spans(labels: IntArray, n_labels: int, x: Array, y: Array) -> Array:
+    """Per label: the longer side of its axis-aligned bounds (never more than the longer
+    side of any rectangle around it)."""
+    lo_x, hi_x, lo_y, hi_y = label_bounds(labels, n_labels, x, y)
+    return np.maximum(hi_x - lo_x, hi_y - lo_y)
+
+
 def join_roofs(
     labels: IntArray,
     n_labels: int,
@@ -111,14 +131,8 @@ def join_roofs(
         return labels, n_labels
     pairs = np.unique(np.column_stack((la[ok], lb[ok])), axis=0)
     involved = np.isin(labels, pairs)
-    lo_x, hi_x = np.full(n_labels, np.inf), np.full(n_labels, -np.inf)
-    lo_y, hi_y = lo_x.copy(), hi_x.copy()
-    sub = labels[involved]
-    np.minimum.at(lo_x, sub, x[involved])
-    np.maximum.at(hi_x, sub, x[involved])
-    np.minimum.at(lo_y, sub, y[involved])
-    np.maximum.at(hi_y, sub, y[involved])
-    return _join_within_span(labels, n_labels, pairs, (lo_x, hi_x, lo_y, hi_y), max_union)
+    bounds = label_bounds(labels[involved], n_labels, x[involved], y[involved])
+    return _join_within_span(labels, n_labels, pairs, bounds, max_union)
 
 
 def _join_within_span(

@@ -80,7 +80,9 @@ def _lowest_per_cell(x: Array, y: Array, z: Array, pick: NDArray[np.int64]) -> A
     i = np.floor(px / CANDIDATE_CELL).astype(np.int64)
     j = np.floor(py / CANDIDATE_CELL).astype(np.int64)
     key = (i - i.min()) * (int(j.max() - j.min()) + 1) + (j - j.min())
-    order = np.lexsort((pz, key))
+    # One float sort instead of a two-key lexsort: the height rides below the key's unit.
+    span = float(pz.max() - pz.min()) + 1.0
+    order = np.argsort(key + (pz - pz.min()) / span)
     first = np.ones(order.shape[0], bool)
     first[1:] = key[order[1:]] != key[order[:-1]]
     low = order[first]

@@ -11,9 +11,17 @@ from collections.abc import Callable
 from dataclasses import dataclass, field, replace
 
 import numpy as np
+from numpy.typing import NDArray
 from smdt.agents.rsu.boxfit import fit_footprints
 from smdt.agents.rsu.classify import classify, complete_boxes
-from smdt.agents.rsu.cluster import group, join_roofs, label_cells, merge_linked
+from smdt.agents.rsu.cluster import (
+    Clusters,
+    group,
+    join_roofs,
+    label_cells,
+    label_spans,
+    merge_linked,
+)
 from smdt.agents.rsu.frame import PointFrame, PointFrameLike, validate_frame
 from smdt.agents.rsu.ground import GroundPlane, fit_ground
 from smdt.agents.rsu.pose import SensorPose
@@ -81,11 +89,22 @@ class FrameResult:
     stage_seconds: dict[str, float]
 
 
-def detect(
-    frame: PointFrame, pose: SensorPose, config: DetectorConfig, prior: GroundPlane | None = None
-) -> tuple[Detections, GroundPlane, FrameCounts]:
-    """Boxes (map frame) in one validated frame; `prior` is a ground plane to start from."""
-    cfg = config
+@dataclass(frozen=True, slots=True)
+class _Above:
+    """The points between the road and the object height limit: frame index, map ground
+    position, height above the road."""
+
+    src: NDArray[np.int64]
+    x: NDArray[np.float64]
+    y: NDArray[np.float64]
+    h: NDArray[np.float64]
+
+
+def _above_ground(
+    frame: PointFrame, pose: SensorPose, cfg: DetectorConfig, prior: GroundPlane | None
+) -> tuple[_Above, GroundPlane, tuple[int, int]]:
+    """Crop, move to the map frame, fit the road; the points above it, the plane, and how
+    many points the crops kept and the road took."""
     x, y, z = frame.x, frame.y, frame.z
     dist2 = x * x + y * y + z * z
     keep = np.flatnonzero((dist2 >= cfg.min_range**2) & (dist2 <= cfg.max_range**2))
@@ -98,18 +117,30 @@ def detect(
         mx, my, mz, tolerance=cfg.ground_tolerance, max_tilt_deg=cfg.max_tilt_deg,
         prior=prior, seed=cfg.seed,
     )  # fmt: skip
-    h_all = plane.height(mx, my, mz)
-    above = np.flatnonzero((h_all >= cfg.ground_tolerance) & (h_all <= cfg.max_object_height))
-    ox, oy, h, src = mx[above], my[above], h_all[above], keep[above]
-    t, ring = frame.t[src], frame.ring[src]
-    labels, n = label_cells(ox, oy, cfg.cell, cfg.reach)
+    h = plane.height(mx, my, mz)
+    road = h < cfg.ground_tolerance
+    above = np.flatnonzero(~road & (h <= cfg.max_object_height))
+    points = _Above(keep[above], mx[above], my[above], h[above])
+    return points, plane, (keep.shape[0], int(np.count_nonzero(road)))
+
+
+def _segment(
+    frame: PointFrame, pose: SensorPose, cfg: DetectorConfig, pts: _Above, plane: GroundPlane
+) -> Clusters:
+    """Clusters of the points above the road (indexing them). Structure longer than any
+    object is set aside first, before the costlier range-image links."""
+    labels, n = label_cells(pts.x, pts.y, cfg.cell, cfg.reach)
+    small = (label_spans(labels, n, pts.x, pts.y) <= cfg.max_length)[labels]
+    idx = np.flatnonzero(small)
+    labels, src = labels[idx], pts.src[idx]
+    ox, oy, h = pts.x[idx], pts.y[idx], pts.h[idx]
     n_rings = int(frame.ring.max()) + 1 if len(frame) else 1
     # Each ring's elevation is one number: a few thousand points pin it down.
-    few = src[:: max(1, src.shape[0] // 4000)]
-    ring_elev = ring_elevations(x[few], y[few], z[few], frame.ring[few], n_rings)
-    column, n_columns = azimuth_columns(x[src], y[src], cfg.azimuth_step_deg)
+    few = pts.src[:: max(1, pts.src.shape[0] // 4000)]
+    ring_elev = ring_elevations(frame.x[few], frame.y[few], frame.z[few], frame.ring[few], n_rings)
+    column, n_columns = azimuth_columns(frame.x[src], frame.y[src], cfg.azimuth_step_deg)
     sensor_h = float(plane.height(*pose.translation))
-    image = ScanPoints(ring, column, n_columns, ox, oy, h)
+    image = ScanPoints(frame.ring[src], column, n_columns, ox, oy, h)
     links = scan_links(image, (pose.x, pose.y, sensor_h), ring_elev)
     labels, n = merge_linked(labels, n, links.near_a, links.near_b)
     flat = (links.flat_a, links.flat_b)
@@ -117,16 +148,27 @@ def detect(
         labels, n, (ox, oy, h), flat, top_band=cfg.top_band, max_union=cfg.max_roof_span
     )
     clusters = group(labels, n, cfg.min_points, cfg.max_points)
-    ground = int(np.count_nonzero(h_all < cfg.ground_tolerance))
-    counts = FrameCounts(len(frame), 0, keep.shape[0], ground, src.shape[0], len(clusters))
+    # Cluster members index the kept points; map them back to all points above the road.
+    return Clusters(idx[clusters.order], clusters.starts, clusters.counts)
+
+
+def detect(
+    frame: PointFrame, pose: SensorPose, config: DetectorConfig, prior: GroundPlane | None = None
+) -> tuple[Detections, GroundPlane, FrameCounts]:
+    """Boxes (map frame) in one validated frame; `prior` is a ground plane to start from."""
+    cfg = config
+    pts, plane, (cropped, ground) = _above_ground(frame, pose, cfg, prior)
+    clusters = _segment(frame, pose, cfg, pts, plane)
+    counts = FrameCounts(len(frame), 0, cropped, ground, pts.src.shape[0], len(clusters))
     if len(clusters) == 0:
         return Detections.empty(), plane, counts
+    h = pts.h
     top = np.maximum.reduceat(h[clusters.order], clusters.starts)
     # Orientation from the faces: roof stripes follow the beams' cones, not the body.
     faces = np.ones(h.shape[0], bool)
     faces[clusters.order] = h[clusters.order] < np.repeat(top - cfg.top_band, clusters.counts)
-    fp = fit_footprints(ox, oy, clusters, prefer=faces)
-    seen = np.add.reduceat(t[clusters.order], clusters.starts) / clusters.counts
+    fp = fit_footprints(pts.x, pts.y, clusters, prefer=faces)
+    seen = np.add.reduceat(frame.t[pts.src[clusters.order]], clusters.starts) / clusters.counts
     label, prob = classify(fp.length, fp.width, top, clusters.counts)
     box = complete_boxes(fp, label, (pose.x, pose.y))
     z = plane.z_at(box.x, box.y) + top / 2

@@ -84,6 +84,19 @@ class ScanPoints:
     height: Array
 
 
+def _owner_image(points: ScanPoints, n_rings: int) -> tuple[NDArray[np.int32], IntArray, int]:
+    """The flattened (rings + PAD) x (columns + 2 PAD) image of point indices (-1: empty),
+    each point's pixel in it, and its width. The PAD columns each side repeat the columns
+    across the seam, so a neighbour is one fixed index step away."""
+    width = points.n_columns + 2 * PAD
+    pixel = points.ring.astype(np.int32) * width + (points.column + PAD).astype(np.int32)
+    owner = np.full((n_rings + PAD, width), -1, np.int32)
+    owner.reshape(-1)[pixel] = np.arange(pixel.shape[0], dtype=np.int32)
+    owner[:, :PAD] = owner[:, points.n_columns : points.n_columns + PAD]
+    owner[:, -PAD:] = owner[:, PAD : 2 * PAD]
+    return owner.reshape(-1), pixel, width
+
+
 def scan_links(
     points: ScanPoints,
     sensor: tuple[float, float, float],
@@ -103,24 +116,13 @@ def scan_links(
     horizontal surface at that height (capped at `max_gap`): two stripes of one roof, or a
     beam that grazed past one object and hit another behind it.
     """
-    n_rings = ring_elev.shape[0]
-    n = points.x.shape[0]
     # Ground positions relative to the sensor, small enough for float32 in any map frame.
     x = (points.x - sensor[0]).astype(np.float32)
     y = (points.y - sensor[1]).astype(np.float32)
     height = points.height.astype(np.float32)
-    # Owner image padded by PAD rows above and PAD columns each side (the seam's columns
-    # copied across), so a neighbour is one fixed index step away.
-    width = points.n_columns + 2 * PAD
-    ring = points.ring.astype(np.int64)
-    pixel = ring * width + points.column + PAD
-    owner = np.full((n_rings + PAD, width), -1, np.int32)
-    owner.reshape(-1)[pixel] = np.arange(n, dtype=np.int32)
-    owner[:, :PAD] = owner[:, points.n_columns : points.n_columns + PAD]
-    owner[:, -PAD:] = owner[:, PAD : 2 * PAD]
-    flat_owner = owner.reshape(-1)
+    flat_owner, pixel, width = _owner_image(points, ring_elev.shape[0])
     mine = flat_owner[pixel]
-    is_owner = mine == np.arange(n)
+    is_owner = mine == np.arange(mine.shape[0], dtype=np.int32)
     near2 = np.float32(near * near)
 
     shared = np.flatnonzero(~is_owner)
@@ -133,27 +135,33 @@ def scan_links(
     src = np.flatnonzero(is_owner).astype(np.int32)
     pix_s = pixel[src]
     xs, ys, hs = x[src], y[src], height[src]
-    rise = np.diff(ring_elev, append=ring_elev[-1])[ring[src]]
-    drop = sensor[2] - hs
-    gap = _flat_gap(drop, np.sqrt(xs * xs + ys * ys), rise)
-    gap = np.minimum(FLAT_SLACK * gap, max_gap).astype(np.float32) ** 2
+    rise = np.diff(ring_elev, append=ring_elev[-1]).astype(np.float32)
+    ring_s = points.ring[src]
     # The next pixel right and up are compared for every point; the pixel beyond, and the
     # diagonals, only where the next one did not join (a lost return, an object's edge).
     linked = {}
     for (dr, dc), after in OFFSETS:
-        rows = np.arange(src.shape[0]) if after is None else np.flatnonzero(~linked[after])
-        other = flat_owner[pix_s[rows] + (dr * width + dc)]
-        hit = other >= 0
-        rows, o = rows[hit], other[hit]
+        if after is None:
+            other = flat_owner[pix_s + (dr * width + dc)]
+            rows = np.flatnonzero(other >= 0)
+            o = other[rows]
+        else:
+            rows = np.flatnonzero(~linked[after])
+            other = flat_owner[pix_s[rows] + (dr * width + dc)]
+            hit = other >= 0
+            rows, o = rows[hit], other[hit]
         d2 = (xs[rows] - x[o]) ** 2 + (ys[rows] - y[o]) ** 2
         join = d2 <= near2
         near_a.append(src[rows[join]])
         near_b.append(o[join])
         if dr == 1:
-            flat = ~join & (np.abs(hs[rows] - height[o]) <= flat_dz) & (d2 <= gap[rows])
-            flat_a.append(src[rows[flat]])
-            flat_b.append(o[flat])
-            join |= flat
+            maybe = np.flatnonzero(~join & (np.abs(hs[rows] - height[o]) <= flat_dz))
+            r = rows[maybe]
+            gap = _flat_gap(sensor[2] - hs[r], np.sqrt(xs[r] ** 2 + ys[r] ** 2), rise[ring_s[r]])
+            ok = d2[maybe] <= np.minimum(FLAT_SLACK * gap, max_gap) ** 2
+            flat_a.append(src[r[ok]])
+            flat_b.append(o[maybe[ok]])
+            join[maybe[ok]] = True
         if after is None:
             linked[dr, dc] = np.zeros(src.shape[0], bool)
             linked[dr, dc][rows[join]] = True
