@@ -10,9 +10,10 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 from smdt.agents.rsu.frame import FrameError
-from smdt.agents.rsu.pipeline import Detector
+from smdt.agents.rsu.pipeline import Detector, DetectorConfig
 from smdt.agents.rsu.pose import SensorPose
 from smdt.agents.rsu.records import Label
+from smdt.agents.rsu.tracker import TrackerConfig
 from smdt.fakes.point_cloud import SceneObject, scan
 
 # An RSU on a 4.5 m pole at the south-east corner of a crossing, in UTM-like coordinates.
@@ -99,3 +100,36 @@ def test_a_malformed_frame_raises_and_leaves_the_tracker_alone() -> None:
         detector.process(bad)
     assert len(detector.tracker) > 0
     assert np.isfinite(detector.process(cast.frame).t_rsu)
+
+
+@pytest.mark.parametrize(
+    ("overrides", "field"),
+    [
+        ({"cell": 0.0}, "cell"),
+        ({"min_range": 200.0}, "min_range"),
+        ({"roi": (10.0, 0.0, 0.0, 10.0)}, "roi"),
+        ({"max_tilt_deg": 60.0}, "max_tilt_deg"),
+    ],
+)
+def test_bad_settings_are_refused_by_name(overrides: dict, field: str) -> None:
+    with pytest.raises(ValueError, match=field):
+        DetectorConfig(**overrides)
+
+
+def test_bad_tracker_settings_are_refused_by_name() -> None:
+    with pytest.raises(ValueError, match="birth_hits"):
+        TrackerConfig(birth_hits=0)
+    with pytest.raises(ValueError, match="accel_std"):
+        TrackerConfig(accel_std=-1.0)
+
+
+def test_empty_and_tiny_frames_give_nothing_and_do_not_fail() -> None:
+    detector = Detector(POSE)
+    for n in (0, 1, 30):
+        frame = SimpleNamespace(
+            x=np.full(n, 5.0), y=np.zeros(n), z=np.full(n, -4.0), intensity=np.zeros(n, np.uint8),
+            ring=np.zeros(n, np.uint16), t=np.full(n, 9.0), stamp=9.0,
+        )  # fmt: skip
+        result = detector.process(frame)
+        assert result.objects == []
+        assert result.counts.points == n

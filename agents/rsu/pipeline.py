@@ -61,6 +61,21 @@ class DetectorConfig:
     seed: int = 0
     tracker: TrackerConfig = field(default_factory=TrackerConfig)
 
+    def __post_init__(self) -> None:
+        positive = ("max_range", "ground_tolerance", "max_object_height", "cell",
+                    "azimuth_step_deg", "top_band", "max_roof_span", "max_length")  # fmt: skip
+        for name in positive:
+            if not getattr(self, name) > 0:
+                raise ValueError(f"DetectorConfig.{name} must be positive")
+        if not 0 <= self.min_range < self.max_range:
+            raise ValueError("DetectorConfig.min_range must be within 0..max_range")
+        if not 0 < self.max_tilt_deg < 45:
+            raise ValueError("DetectorConfig.max_tilt_deg must be within 0..45")
+        if self.reach < 1 or not 1 <= self.min_points <= self.max_points:
+            raise ValueError("DetectorConfig.reach, min_points, max_points must be 1 <= ...")
+        if self.roi is not None and not (self.roi[0] < self.roi[1] and self.roi[2] < self.roi[3]):
+            raise ValueError("DetectorConfig.roi must be (xmin, xmax, ymin, ymax), min < max")
+
 
 @dataclass(frozen=True, slots=True)
 class FrameCounts:

@@ -81,7 +81,7 @@ class TrackedObject:
     """One tracked object in the map frame: the fields of the wire `Object` of DESIGN.md.
 
     track_id: stable per RSU; label: `Label` int; x, y, z: box centre (m, map frame);
-    yaw: heading (rad, map frame, from +x towards +y, in (-pi, pi]); vx, vy: velocity (m/s,
+    yaw: heading (rad, map frame, from +x towards +y, in [-pi, pi)); vx, vy: velocity (m/s,
     map frame); length, width, height (m); existence_probability: 0..1.
     """
 

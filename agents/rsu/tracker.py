@@ -54,6 +54,16 @@ class TrackerConfig:
     shrink_factor: float = 0.25
     max_pedestrian_speed: float = 3.0
 
+    def __post_init__(self) -> None:
+        if self.birth_hits < 1 or self.max_misses < 0 or self.tentative_max_misses < 0:
+            raise ValueError("TrackerConfig.birth_hits must be >= 1, the misses >= 0")
+        for f in fields(self):
+            value = getattr(self, f.name)
+            if isinstance(value, float) and not value >= 0:
+                raise ValueError(f"TrackerConfig.{f.name} must be >= 0")
+        if not 0 < self.smoothing <= 1 or not 0 < self.shrink_factor <= 1:
+            raise ValueError("TrackerConfig.smoothing and shrink_factor must be within 0..1")
+
 
 @dataclass(slots=True)
 class _Table:
