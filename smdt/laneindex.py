@@ -155,8 +155,8 @@ def build_lane_index(
     piece = np.repeat(np.arange(nx.size), nx * ny)
     k = np.arange(piece.size) - np.repeat(np.cumsum(nx * ny) - nx * ny, nx * ny)
     ix, iy = i0[piece, 0] + k // ny[piece], i0[piece, 1] + k % ny[piece]
-    lower, upper = _box_bounds(lo[0] + (ix + 0.5) * cell, lo[1] + (iy + 0.5) * cell,
-                               cell / 2, p, piece)  # fmt: skip
+    centre_x, centre_y = lo[0] + (ix + 0.5) * cell, lo[1] + (iy + 0.5) * cell
+    lower, upper = _box_bounds(centre_x, centre_y, cell / 2, p, piece)
     near = lower <= max_dist
     piece, lower, upper = piece[near], lower[near], upper[near]
     key = ix[near] * shape[1] + iy[near]
