@@ -9,6 +9,7 @@ from collections.abc import Sequence
 BENCHES: dict[str, tuple[str, str]] = {
     "transport": ("smdt.bench.transport", "ObjectList latency via SMDT pub/sub vs raw zenoh"),
     "planner": ("smdt.bench.planner", "full re-plan beside networkx and SUMO's findRoute"),
+    "roadnet": ("smdt.bench.roadnet", "SUMO net loading and map matching beside sumolib/cKDTree"),
     "ingest": ("smdt.bench.ingest", "objects/s through validate, fuse, map-match, link state"),
     "lidar": ("smdt.bench.lidar", "RoboSense decode throughput and detection time per frame"),
     "links": ("smdt.bench.links", "link switch, standalone, resync and T_svc with injected delay"),

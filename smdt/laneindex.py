@@ -1,4 +1,4 @@
-"""The spatial index behind map matching: short lane pieces and per-cell candidate lists.
+"""The spatial index behind map matching: per grid cell, the lane pieces worth projecting on.
 
 Lane shapes are cut into pieces of at most `piece_length` m. For every grid cell near a lane
 and every heading bin (plus one bin for "no heading"), a list keeps only the pieces that can
@@ -15,83 +15,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from smdt.errors import RoadNetError
+from smdt.lanepieces import TWO_PI, Pieces, box_bounds, lane_pieces
 from smdt.roadnet import RoadNet
-
-TWO_PI = 2 * np.pi
-Pieces = dict[str, np.ndarray]
-
-
-def seg_dist(
-    px: np.ndarray, py: np.ndarray, p: Pieces, idx: np.ndarray
-) -> tuple[np.ndarray, np.ndarray]:
-    """Distance from points to pieces `idx`, and the projection parameter t in [0, 1]."""
-    rx, ry = px - p["ax"][idx], py - p["ay"][idx]
-    bx, by = p["bx"][idx], p["by"][idx]
-    t = np.clip((rx * bx + ry * by) * p["inv2"][idx], 0.0, 1.0)
-    gx, gy = rx - t * bx, ry - t * by
-    return np.sqrt(gx * gx + gy * gy), t
-
-
-def _box_bounds(
-    cx: np.ndarray, cy: np.ndarray, h: float, p: Pieces, idx: np.ndarray
-) -> tuple[np.ndarray, np.ndarray]:
-    """Nearest and farthest distance from pieces `idx` to the squares of half-side `h` at
-    (cx, cy): the farthest point of a square is a corner; the nearest is 0 if they overlap."""
-    ax, ay, bx, by = p["ax"][idx], p["ay"][idx], p["bx"][idx], p["by"][idx]
-    # separating axes: x, y and the piece's normal
-    apart = (
-        (np.minimum(ax, ax + bx) > cx + h)
-        | (np.maximum(ax, ax + bx) < cx - h)
-        | (np.minimum(ay, ay + by) > cy + h)
-        | (np.maximum(ay, ay + by) < cy - h)
-        | (np.abs(by * (cx - ax) - bx * (cy - ay)) > h * (np.abs(bx) + np.abs(by)))
-    )
-    ends = [
-        np.hypot(np.maximum(np.abs(ex - cx) - h, 0), np.maximum(np.abs(ey - cy) - h, 0))
-        for ex, ey in ((ax, ay), (ax + bx, ay + by))
-    ]
-    corners = [seg_dist(cx + sx, cy + sy, p, idx)[0] for sx in (-h, h) for sy in (-h, h)]
-    nearest = np.where(apart, np.min([*ends, *corners], axis=0), 0.0)
-    return nearest, np.max(corners, axis=0)
-
-
-def lane_pieces(net: RoadNet, piece_length: float, junctions: bool) -> Pieces:
-    """Every lane-table shape cut into pieces: start (ax, ay), vector (bx, by), unit direction
-    (ux, uy), distance `s0` along the shape, `scale` from shape metres to SUMO lane metres."""
-    pts, n_lanes = net.lane_xy, len(net.lane_ids)
-    lane_of_pt = np.repeat(np.arange(n_lanes), np.diff(net.lane_ptr))
-    is_seg = lane_of_pt[:-1] == lane_of_pt[1:]
-    if not junctions:
-        is_seg &= net.lane_conn[lane_of_pt[:-1]] < 0
-    a, b, seg_lane = pts[:-1][is_seg], pts[1:][is_seg], lane_of_pt[:-1][is_seg]
-    seg_len = np.hypot(*(b - a).T)
-    if seg_len.size == 0:
-        raise RoadNetError(net.file, "no lane has a shape to match against")
-    cum = np.concatenate(([0.0], np.cumsum(seg_len)))
-    seg_s0 = cum[:-1] - cum[np.searchsorted(seg_lane, seg_lane)]
-    shape_len = np.bincount(seg_lane, seg_len, minlength=n_lanes)
-    scale = np.where(shape_len > 0, net.lane_length / np.maximum(shape_len, 1e-9), 1.0)
-    n_sub = np.maximum(1, np.ceil(seg_len / piece_length)).astype(np.int64)
-    rep = np.repeat(np.arange(seg_len.size), n_sub)
-    k = np.arange(rep.size) - np.repeat(np.cumsum(n_sub) - n_sub, n_sub)
-    t0, dt = k / n_sub[rep], 1.0 / n_sub[rep]
-    ab = (b - a)[rep]
-    start = a[rep] + t0[:, None] * ab
-    length = dt * seg_len[rep]
-    unit = ab / np.maximum(np.hypot(*ab.T), 1e-12)[:, None]
-    return {
-        "ax": start[:, 0],
-        "ay": start[:, 1],
-        "bx": dt * ab[:, 0],
-        "by": dt * ab[:, 1],
-        "inv2": np.where(length > 0, 1.0 / np.maximum(length, 1e-12) ** 2, 0.0),
-        "ux": unit[:, 0],
-        "uy": unit[:, 1],
-        "s0": seg_s0[rep] + t0 * seg_len[rep],
-        "len": length,
-        "lane": seg_lane[rep],
-        "scale": scale[seg_lane[rep]],
-    }
 
 
 @dataclass(frozen=True)
@@ -102,7 +27,7 @@ class LaneIndex:
     max_dist: float
     cos_err: float  # cos(max_heading_err): a piece is admissible when u·heading >= this
     cell: float
-    bins: int
+    bins: int  # heading bins; bin `bins` is for positions without a heading
     lo: np.ndarray  # (2,) grid origin, m
     shape: tuple[int, int]  # cells along x, y
     keys: np.ndarray  # sorted (cell * (bins + 1) + bin) of every non-empty list
@@ -131,6 +56,64 @@ class LaneIndex:
         return order, row, cand, count, first
 
 
+_CHUNK = 1 << 18  # (piece, cell) pairs per stripe of columns: bounds the build's memory
+
+
+def _near_pairs(
+    p: Pieces,
+    sel: np.ndarray,
+    cols: tuple[np.ndarray, np.ndarray],
+    rows: tuple[np.ndarray, ...],
+    grid: tuple[np.ndarray, int, float, float],
+) -> tuple[np.ndarray, ...]:
+    """(cell key, piece, nearest, farthest) for pieces `sel` and the cells of their column
+    range `cols` and row range `rows` within reach `r`; `grid` is (origin, rows, cell, r)."""
+    lo, n_rows, cell, r = grid
+    ny = rows[1] - rows[0] + 1
+    n = (cols[1] - cols[0] + 1) * ny
+    k = np.arange(n.sum()) - np.repeat(np.cumsum(n) - n, n)
+    ix = np.repeat(cols[0], n) + k // np.repeat(ny, n)
+    iy = np.repeat(rows[0], n) + k % np.repeat(ny, n)
+    seg = tuple(np.repeat(p[f][sel], n) for f in ("ax", "ay", "bx", "by", "inv2"))
+    lower, upper = box_bounds(lo[0] + (ix + 0.5) * cell, lo[1] + (iy + 0.5) * cell, cell / 2, seg)
+    near = lower <= r
+    key = ix[near] * n_rows + iy[near]
+    order = np.argsort(key, kind="stable")
+    piece = np.repeat(sel.astype(np.int32), n)[near]
+    return key[order], piece[order], lower[near][order], upper[near][order]
+
+
+def _lists(
+    p: Pieces, pairs: tuple[np.ndarray, ...], max_heading_err: float, bins: int
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Per (cell, bin): the pieces that can be the nearest admissible one for some point of
+    the cell and some heading of the bin. Returns list keys (sorted), sizes and pieces."""
+    key, piece, lower, upper = pairs
+    width = TWO_PI / bins
+    # angle to a bin's centre <= e  <=>  cos(angle) >= cos(e), for e in [0, pi]
+    cos_sure = np.cos(max_heading_err - width / 2) + 1e-9 if max_heading_err >= width / 2 else 2
+    cos_maybe = np.cos(min(max_heading_err + width / 2, np.pi)) - 1e-9
+    starts = np.flatnonzero(np.r_[True, key[1:] != key[:-1]])
+    group = np.repeat(np.arange(starts.size), np.diff(np.r_[starts, key.size]))
+    ux, uy = p["ux"][piece], p["uy"][piece]
+    keys, cands = [], []
+    for i in range(bins + 1):
+        if i == bins:  # positions without a heading
+            sure = maybe = np.ones(piece.size, dtype=bool)
+        else:
+            along = ux * np.cos((i + 0.5) * width) + uy * np.sin((i + 0.5) * width)
+            sure, maybe = along >= cos_sure, along >= cos_maybe
+        bound = np.minimum.reduceat(np.where(sure, upper, np.inf), starts)
+        keep = maybe & (lower <= bound[group])
+        keys.append(key[keep] * (bins + 1) + i)
+        cands.append(piece[keep])
+    all_keys = np.concatenate(keys)
+    order = np.argsort(all_keys, kind="stable")
+    all_keys = all_keys[order]
+    first = np.flatnonzero(np.r_[True, all_keys[1:] != all_keys[:-1]])
+    return all_keys[first], np.diff(np.r_[first, all_keys.size]), np.concatenate(cands)[order]
+
+
 def build_lane_index(
     net: RoadNet,
     *,
@@ -141,7 +124,8 @@ def build_lane_index(
     heading_bins: int,
     junctions: bool,
 ) -> LaneIndex:
-    """Cut the lanes into pieces and list each cell's candidates for every heading bin."""
+    """Cut the lanes into pieces and list each cell's candidates, a stripe of columns at a
+    time (stripes run in key order, so their lists concatenate sorted)."""
     if not (min(max_dist, cell, piece_length, heading_bins) > 0 and max_heading_err >= 0):
         raise RoadNetError(net.file, "max_dist, cell, piece_length, heading_bins must be > 0")
     p = lane_pieces(net, piece_length, junctions)
@@ -151,36 +135,28 @@ def build_lane_index(
     i0 = np.floor((np.c_[x0, y0] - max_dist - lo) / cell).astype(np.int64)
     i1 = np.floor((np.c_[x1, y1] + max_dist - lo) / cell).astype(np.int64)
     shape = (int(i1[:, 0].max()) + 2, int(i1[:, 1].max()) + 2)
-    nx, ny = i1[:, 0] - i0[:, 0] + 1, i1[:, 1] - i0[:, 1] + 1
-    piece = np.repeat(np.arange(nx.size), nx * ny)
-    k = np.arange(piece.size) - np.repeat(np.cumsum(nx * ny) - nx * ny, nx * ny)
-    ix, iy = i0[piece, 0] + k // ny[piece], i0[piece, 1] + k % ny[piece]
-    centre_x, centre_y = lo[0] + (ix + 0.5) * cell, lo[1] + (iy + 0.5) * cell
-    lower, upper = _box_bounds(centre_x, centre_y, cell / 2, p, piece)
-    near = lower <= max_dist
-    piece, lower, upper = piece[near], lower[near], upper[near]
-    key = ix[near] * shape[1] + iy[near]
-    order = np.argsort(key, kind="stable")
-    piece, key, lower, upper = piece[order], key[order], lower[order], upper[order]
-    starts = np.flatnonzero(np.r_[True, key[1:] != key[:-1]])
-    group = np.repeat(np.arange(starts.size), np.diff(np.r_[starts, key.size]))
-    direction = np.arctan2(p["uy"][piece], p["ux"][piece])
-    width = TWO_PI / heading_bins
-    keys, cands = [], []
-    for b in range(heading_bins + 1):  # the last bin is for positions without a heading
-        if b == heading_bins:
-            sure = maybe = np.ones(piece.size, dtype=bool)
-        else:
-            err = np.abs((direction - (b + 0.5) * width + np.pi) % TWO_PI - np.pi)
-            sure, maybe = err <= max_heading_err - width / 2, err <= max_heading_err + width / 2
-        bound = np.minimum.reduceat(np.where(sure, upper, np.inf), starts)
-        keep = maybe & (lower <= bound[group])
-        keys.append(key[keep] * (heading_bins + 1) + b)
-        cands.append(piece[keep])
-    all_keys, all_cands = np.concatenate(keys), np.concatenate(cands)
-    order = np.argsort(all_keys, kind="stable")
-    all_keys = all_keys[order]
-    first = np.flatnonzero(np.r_[True, all_keys[1:] != all_keys[:-1]])
+    grid = (lo, shape[1], float(cell), float(max_dist))
+    by_col = np.argsort(i0[:, 0], kind="stable")
+    first_col = i0[by_col, 0]
+    reach = int((i1[:, 0] - i0[:, 0]).max())
+    pairs = int(((i1 - i0 + 1).prod(axis=1)).sum())
+    stripe = max(1, shape[0] * _CHUNK // max(pairs, 1))
+    keys, sizes, cands = [], [], []
+    for c0 in range(0, shape[0], stripe):
+        c1 = c0 + stripe - 1
+        sel = by_col[
+            np.searchsorted(first_col, c0 - reach) : np.searchsorted(first_col, c1, "right")
+        ]
+        sel = sel[i1[sel, 0] >= c0]
+        if sel.size == 0:
+            continue
+        cols = (np.maximum(i0[sel, 0], c0), np.minimum(i1[sel, 0], c1))
+        near = _near_pairs(p, sel, cols, (i0[sel, 1], i1[sel, 1]), grid)
+        k, n, c = _lists(p, near, max_heading_err, heading_bins)
+        keys.append(k)
+        sizes.append(n)
+        cands.append(c)
+    size = np.concatenate(sizes)
     return LaneIndex(
         pieces=p,
         max_dist=float(max_dist),
@@ -189,7 +165,7 @@ def build_lane_index(
         bins=int(heading_bins),
         lo=lo,
         shape=shape,
-        keys=all_keys[first],
-        ptr=np.r_[first, all_keys.size],
-        cand=all_cands[order],
+        keys=np.concatenate(keys),
+        ptr=np.r_[0, np.cumsum(size)].astype(np.int64),
+        cand=np.concatenate(cands),
     )

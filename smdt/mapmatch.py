@@ -18,7 +18,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from smdt.errors import RoadNetError
-from smdt.laneindex import build_lane_index, seg_dist
+from smdt.laneindex import build_lane_index
+from smdt.lanepieces import seg_dist
 from smdt.roadnet import RoadNet
 
 
@@ -50,7 +51,7 @@ class MapMatcher:
         max_heading_err: float = np.pi / 2,
         cell: float = 2.0,
         piece_length: float = 8.0,
-        heading_bins: int = 8,
+        heading_bins: int = 4,
         junctions: bool = True,
     ) -> None:
         self.net = net

@@ -47,7 +47,7 @@ def load_roadnet(
         raise RoadNetError(file, "no such file")
     try:
         lefthand = _root_attrs(file).get("lefthand", "false") == "true"
-        net = sumolib.net.readNet(file, withInternal=True)
+        net = sumolib.net.readNet(file, withInternal=True, withFoes=False)
     except _PARSE_ERRORS as err:
         reason = f"not a readable SUMO network ({type(err).__name__}: {err})"
         raise RoadNetError(file, reason) from err
