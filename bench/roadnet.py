@@ -77,12 +77,14 @@ def main(argv: list[str]) -> int:
     parser.add_argument("--net", type=Path, help="a .net.xml (default: SUMO's DRT city net)")
     parser.add_argument("-n", type=int, default=100_000, help="positions to match")
     parser.add_argument("--repeat", type=int, default=3)
+    parser.add_argument("--all-edges", action="store_true", help="keep non-car edges too")
     parser.add_argument("--json", action="store_true", help="print one JSON object")
     args = parser.parse_args(argv)
     path = args.net or sumo_tools_dir() / "game" / "DRT" / "osm.net.xml"
     max_dist = 5.0
 
-    net = load_roadnet(path)
+    vclass = None if args.all_edges else "passenger"
+    net = load_roadnet(path, vclass=vclass)
     res: dict[str, Any] = {
         "net": str(path),
         "nodes": net.n_nodes,
@@ -90,9 +92,9 @@ def main(argv: list[str]) -> int:
         "conns": net.n_conns,
         "positions": args.n,
     }
-    res["load_s"] = _best(lambda: load_roadnet(path), args.repeat)
+    res["load_s"] = _best(lambda: load_roadnet(path, vclass=vclass), args.repeat)
     res["sumolib_readnet_s"] = _best(
-        lambda: sumolib.net.readNet(str(path), withInternal=True), args.repeat
+        lambda: sumolib.net.readNet(str(path), withInternal=True, withFoes=False), args.repeat
     )
     res["index_build_s"] = _best(lambda: MapMatcher(net, max_dist=max_dist), args.repeat)
     matcher = MapMatcher(net, max_dist=max_dist)
@@ -108,16 +110,20 @@ def main(argv: list[str]) -> int:
     if args.json:
         print(json.dumps(res))
         return 0
-    n = args.n
+    rows = [
+        ("load_roadnet", res["load_s"] * 1e3, ""),
+        ("  baseline sumolib readNet", res["sumolib_readnet_s"] * 1e3, "the parse it wraps"),
+        ("MapMatcher index build", res["index_build_s"] * 1e3, ""),
+        (f"match {args.n} positions", res["match_ms"], "no heading"),
+        (
+            f"match {args.n} with heading",
+            res["match_heading_ms"],
+            f"{100 * res['matched_share']:.1f} % matched",
+        ),
+        ("  baseline cKDTree k=8", res["kdtree_k8_ms"], "inexact, no heading"),
+        ("  baseline sumolib per point", res["sumolib_per_point_ms"], "sample, scaled"),
+    ]
     print(f"network {path.name}: {net.n_nodes} nodes, {net.n_links} links, {net.n_conns} conns")
-    print(f"load_roadnet           {res['load_s'] * 1e3:8.1f} ms")
-    print(f"  baseline sumolib     {res['sumolib_readnet_s'] * 1e3:8.1f} ms  (readNet alone)")
-    print(f"MapMatcher index build {res['index_build_s'] * 1e3:8.1f} ms")
-    print(f"match {n} positions    {res['match_ms']:8.1f} ms  (no heading)")
-    print(
-        f"match {n} with heading {res['match_heading_ms']:8.1f} ms  "
-        f"({100 * res['matched_share']:.1f} % matched)"
-    )
-    print(f"  baseline cKDTree k=8 {res['kdtree_k8_ms']:8.1f} ms  (inexact, no heading)")
-    print(f"  baseline sumolib     {res['sumolib_per_point_ms']:8.0f} ms  (per point, scaled)")
+    for name, ms, note in rows:
+        print(f"{name:<32}{ms:10.1f} ms  {note}")
     return 0

@@ -143,7 +143,7 @@ class RoadNet:
         conns = self.connection(seq[:-1], seq[1:])
         if np.any(conns < 0):
             k = int(np.flatnonzero(conns < 0)[0])
-            a, b = self.link_ids[seq[k]], self.link_ids[seq[k + 1]]
+            a, b = str(self.link_ids[seq[k]]), str(self.link_ids[seq[k + 1]])
             raise RoadNetError(self.file, f"no connection from {a!r} to {b!r}")
         inner = float(self.link_length[seq[:-1]].sum() + self.conn_via_length[conns].sum())
         return inner - start_offset + end
@@ -173,7 +173,7 @@ def build_roadnet(
         raise RoadNetError(file, f"jam density must be positive, got {jam_density}")
     n_nodes, n_links = len(node_ids), len(links["ids"])
     order = np.lexsort((conns["to"], conns["from"]))
-    remap = np.full(len(order) + 1, -1, dtype=np.int32)
+    remap = np.full(len(order) + 1, -1, dtype=np.int32)  # remap[-1] = -1 keeps "no connection"
     remap[order] = np.arange(len(order), dtype=np.int32)
     lane_conn = np.asarray(lanes["conn"], dtype=np.int32)
     link_from = np.asarray(links["from"], dtype=np.int32)
@@ -203,7 +203,7 @@ def build_roadnet(
         succ_ptr=_csr_ptr(conn_from, n_links),
         lane_ids=np.asarray(lanes["ids"], dtype=str),
         lane_link=np.asarray(lanes["link"], dtype=np.int32),
-        lane_conn=np.where(lane_conn >= 0, remap[lane_conn], -1).astype(np.int32),
+        lane_conn=remap[lane_conn],
         lane_length=np.asarray(lanes["length"], dtype=np.float64),
         lane_ptr=np.asarray(lanes["ptr"], dtype=np.int64),
         lane_xy=np.asarray(lanes["xy"], dtype=np.float64).reshape(-1, 2),

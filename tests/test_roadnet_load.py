@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import gzip
 import shutil
+import subprocess
 from pathlib import Path
 
 import numpy as np
@@ -12,7 +13,7 @@ import sumolib
 
 from smdt.errors import RoadNetError
 from smdt.roadnet import RoadNet
-from smdt.sumo_home import sumo_tools_dir
+from smdt.sumo_home import sumo_binary, sumo_tools_dir
 from smdt.sumonet import load_roadnet
 
 FIELD = Path(__file__).resolve().parent.parent / "deploy" / "field.net.xml"
@@ -157,6 +158,36 @@ def test_options(tmp_path: Path) -> None:
     again = load_roadnet(packed)
     assert again.link_ids.tolist() == load_roadnet(FIELD).link_ids.tolist()
     assert again.lefthand
+
+
+def test_a_single_road_without_connections(tmp_path: Path) -> None:
+    (tmp_path / "one.nod.xml").write_text(
+        '<nodes><node id="a" x="0" y="0"/><node id="b" x="80" y="0"/></nodes>'
+    )
+    (tmp_path / "one.edg.xml").write_text(
+        '<edges><edge id="-a2b" from="a" to="b" numLanes="2" speed="10"/></edges>'
+    )
+    net_file = tmp_path / "one.net.xml"
+    subprocess.run(
+        [sumo_binary("netconvert"), "-n", "one.nod.xml", "-e", "one.edg.xml", "-o", net_file.name],
+        cwd=tmp_path,
+        check=True,
+        capture_output=True,
+        timeout=60,
+    )
+    net = load_roadnet(net_file)
+    assert (net.n_nodes, net.n_links, net.n_conns) == (2, 1, 0)
+    i = net.link("-a2b")
+    assert net.link_lanes[i] == 2
+    assert net.link_k_max[i] == pytest.approx(2 / 7.5)
+    assert not net.lefthand
+    assert net.successors(i).size == 0
+    assert net.connection(i, i).item() == -1
+    assert net.route_length([i], 10.0, 30.0) == pytest.approx(20.0)
+    with pytest.raises(RoadNetError, match="no connection from '-a2b' to '-a2b'"):
+        net.route_length([i, i])
+    with pytest.raises(RoadNetError, match="at least one link"):
+        net.route_length([])
 
 
 def _net_xml(body: str) -> str:
