@@ -1,6 +1,8 @@
 # The Tokyo Tech Smart Mobility R&E Field of the paper's Section IV, as a deployment.
-# A square road section (corners A, B, C, D; left-hand traffic, 20 km/h, priority junctions),
+# A square road section (corners A, B, C, D, 76 m a side; left-hand traffic, 20 km/h, priority
+# junctions; see field.nod.xml),
 # RSUs with 80-beam LiDARs at three corners (A, C, D; none at B), two CAVs, and the cloud.
+# Route #1 (default, 206.3 m) runs A-B-C, Route #2 (210.1 m) A-D-C.
 # Map frame = the SUMO network's coordinates (metres). Tokens here are demo values: replace
 # them on a real deployment (they are the CAVs' bearer tokens for the cloud's HTTP API).
 site: tokyotech
@@ -40,12 +42,12 @@ rsus:
     lidar: {model: RS80, source: udp, host: 127.0.0.1, msop_port: 6699, difop_port: 7788}
     perception: {source: builtin}
   - id: rsu-2
-    pose: {x: -106.0, y: 106.0, z: 4.5, yaw_deg: -45}
+    pose: {x: -82.0, y: 82.0, z: 4.5, yaw_deg: -45}
     range_m: 40
     lidar: {model: RS80, source: udp, host: 127.0.0.1, msop_port: 6701, difop_port: 7790}
     perception: {source: builtin}
   - id: rsu-3
-    pose: {x: -106.0, y: -6.0, z: 4.5, yaw_deg: 45}
+    pose: {x: -82.0, y: -10.0, z: 4.5, yaw_deg: 45}
     range_m: 40
     lidar: {model: RS80, source: udp, host: 127.0.0.1, msop_port: 6703, difop_port: 7792}
     perception: {source: builtin}
@@ -65,7 +67,7 @@ cavs:
       - {name: wifi, kind: wifi, priority: 2, http: "http://127.0.0.1:18082", zenoh: "tcp/127.0.0.1:17482"}
       - {name: mmwave, kind: mmwave, priority: 3, http: "http://127.0.0.1:18083", zenoh: "tcp/127.0.0.1:17483"}
     standalone: {after_s: 1.0, queue_dir: /var/lib/smdt/cav-1/queue, queue_max: 10000}
-    destination: {edge: C2E, pos: 35}
+    destination: {edge: C2E, pos: 28.8}
     default_route: route-1
     sensing_range_m: 40
   - id: cav-2
@@ -81,7 +83,7 @@ cavs:
       - {name: wifi, kind: wifi, priority: 2, http: "http://127.0.0.1:18092", zenoh: "tcp/127.0.0.1:17492"}
       - {name: mmwave, kind: mmwave, priority: 3, http: "http://127.0.0.1:18093", zenoh: "tcp/127.0.0.1:17493"}
     standalone: {after_s: 1.0, queue_dir: /var/lib/smdt/cav-2/queue, queue_max: 10000}
-    destination: {edge: C2E, pos: 35}
+    destination: {edge: C2E, pos: 28.8}
     default_route: route-1
     sensing_range_m: 40
 
@@ -90,5 +92,5 @@ routes:
   - {id: route-2, name: "Route #2", edges: [O2A, A2D, D2C, C2E]}
 
 poc:
-  origin: {edge: O2A, pos: 25}
-  destination: {edge: C2E, pos: 35}
+  origin: {edge: O2A, pos: 17.6}     # 15 m before the stop line at A
+  destination: {edge: C2E, pos: 28.8}
