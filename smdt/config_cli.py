@@ -12,12 +12,11 @@ from collections.abc import Sequence
 
 from smdt.config import Deployment, Place, load_deployment, missing_files
 from smdt.errors import ConfigError, RoadNetError
+from smdt.sumonet import load_roadnet
 
 
 def network_problems(dep: Deployment) -> list[tuple[str, str]]:
     """Routes and places of the deployment that its road network cannot drive."""
-    from smdt.sumonet import load_roadnet  # sumolib is slow to import: only when needed
-
     try:
         net = load_roadnet(dep.network.net)
     except RoadNetError as err:
