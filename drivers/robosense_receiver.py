@@ -1,0 +1,95 @@
+"""UDP receiver for a RoboSense unit: MSOP and DIFOP sockets feeding a LidarStream."""
+
+from __future__ import annotations
+
+import selectors
+import socket
+import threading
+from typing import Any
+
+from smdt.drivers.lidar_errors import LidarSourceError
+from smdt.drivers.lidar_source import LidarSource
+from smdt.drivers.robosense_models import DIFOP_PORT, MSOP_PORT, LidarModel
+
+RECV_SIZE = 2048  # > 1248, so an oversized datagram still shows up as the wrong length
+POLL_S = 0.1  # how often the loop looks at the stop flag while the unit is silent
+
+
+class UdpLidarSource(LidarSource):
+    """Binds `host:msop_port` and `host:difop_port` at construction (port 0 picks a free one).
+
+    MSOP datagrams waiting in the socket are drained up to `max_batch` at a time and decoded
+    together, so a busy unit costs one numpy pass per batch rather than per packet.
+    """
+
+    def __init__(
+        self,
+        model: LidarModel | str,
+        *,
+        host: str = "0.0.0.0",
+        msop_port: int = MSOP_PORT,
+        difop_port: int = DIFOP_PORT,
+        rcvbuf: int = 8 << 20,
+        max_batch: int = 128,
+        **options: Any,
+    ) -> None:
+        super().__init__(model, **options)
+        self._max_batch = max(1, max_batch)
+        self._msop = self._bind(host, msop_port, rcvbuf)
+        try:
+            self._difop = self._bind(host, difop_port, 1 << 16)
+        except LidarSourceError:
+            self._msop.close()
+            raise
+
+    @staticmethod
+    def _bind(host: str, port: int, rcvbuf: int) -> socket.socket:
+        sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+        try:
+            sock.setsockopt(socket.SOL_SOCKET, socket.SO_RCVBUF, rcvbuf)
+            sock.bind((host, port))
+        except OSError as err:
+            sock.close()
+            raise LidarSourceError(f"cannot bind LiDAR UDP socket {host}:{port}: {err}") from err
+        sock.setblocking(False)
+        return sock
+
+    @property
+    def msop_address(self) -> tuple[str, int]:
+        return self._msop.getsockname()
+
+    @property
+    def difop_address(self) -> tuple[str, int]:
+        return self._difop.getsockname()
+
+    def _run(self, stop: threading.Event) -> None:
+        with selectors.DefaultSelector() as sel:
+            sel.register(self._msop, selectors.EVENT_READ, self._drain_msop)
+            sel.register(self._difop, selectors.EVENT_READ, self._drain_difop)
+            while not stop.is_set():
+                for key, _ in sel.select(POLL_S):
+                    key.data()
+
+    def _drain_msop(self) -> None:
+        batch: list[bytes] = []
+        while len(batch) < self._max_batch:
+            try:
+                batch.append(self._msop.recv(RECV_SIZE))
+            except BlockingIOError:
+                break
+            except OSError:  # e.g. ICMP errors surfacing on the socket: not ours to die of
+                break
+        if batch:
+            self._handle_msop(batch)
+
+    def _drain_difop(self) -> None:
+        while True:
+            try:
+                payload = self._difop.recv(RECV_SIZE)
+            except OSError:
+                return
+            self._handle_difop(payload)
+
+    def _close(self) -> None:
+        self._msop.close()
+        self._difop.close()

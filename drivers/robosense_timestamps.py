@@ -1,0 +1,56 @@
+"""MSOP packet timestamps: RS32 calendar fields (taken as UTC), RS80 seconds + microseconds."""
+
+from __future__ import annotations
+
+import numpy as np
+from smdt.drivers.robosense_models import LidarModel, TimestampKind
+
+_DAYS_IN_MONTH = np.array([0, 31, 29, 31, 30, 31, 30, 31, 31, 30, 31, 30, 31])
+
+
+def _days_from_civil(year: np.ndarray, month: np.ndarray, day: np.ndarray) -> np.ndarray:
+    """Days since 1970-01-01 of a proleptic Gregorian date (H. Hinnant's algorithm)."""
+    y = year - (month <= 2)
+    era = y // 400
+    yoe = y - era * 400
+    mp = (month + 9) % 12
+    doy = (153 * mp + 2) // 5 + day - 1
+    doe = yoe * 365 + yoe // 4 - yoe // 100 + doy
+    return era * 146097 + doe - 719468
+
+
+def _calendar(rec: np.ndarray) -> tuple[np.ndarray, ...]:
+    cal = rec["calendar"].astype(np.int64)
+    return (*(cal[:, i] for i in range(6)), rec["ms"].astype(np.int64), rec["us"].astype(np.int64))
+
+
+def timestamps_valid(rec: np.ndarray, model: LidarModel) -> np.ndarray:
+    """Per packet: do the timestamp fields hold a real instant?"""
+    if model.timestamp_kind is TimestampKind.SECONDS_US:
+        return rec["usec"] < 1_000_000
+    yy, month, day, hour, minute, second, ms, us = _calendar(rec)
+    month_ok = (month >= 1) & (month <= 12)
+    leap = ((yy % 4) == 0)  # years 2000..2255: 2000 is a leap year, 2100 and 2200 are not
+    leap &= (yy != 100) & (yy != 200)
+    limit = _DAYS_IN_MONTH[np.where(month_ok, month, 0)] - ((month == 2) & ~leap)
+    return (
+        month_ok
+        & (day >= 1)
+        & (day <= limit)
+        & (hour < 24)
+        & (minute < 60)
+        & (second < 60)
+        & (ms < 1000)
+        & (us < 1000)
+    )
+
+
+def packet_times(rec: np.ndarray, model: LidarModel) -> np.ndarray:
+    """Seconds since the epoch (float64) of each packet record's first block."""
+    if model.timestamp_kind is TimestampKind.SECONDS_US:
+        sec = (rec["sec_hi"].astype(np.int64) << 32) | rec["sec_lo"].astype(np.int64)
+        return sec.astype(np.float64) + rec["usec"].astype(np.float64) * 1e-6
+    yy, month, day, hour, minute, second, ms, us = _calendar(rec)
+    days = _days_from_civil(2000 + yy, month, day)
+    whole = days * 86400 + hour * 3600 + minute * 60 + second
+    return whole.astype(np.float64) + ms * 1e-3 + us * 1e-6

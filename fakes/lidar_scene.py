@@ -1,0 +1,120 @@
+"""A fake LiDAR world: a ground plane plus oriented, moving boxes; vectorized ray casting."""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass, field, replace
+
+import numpy as np
+
+GROUND = "ground"
+DEFAULT_INTENSITY: Mapping[str, int] = {
+    GROUND: 12, "car": 90, "truck": 110, "bus": 110, "pedestrian": 45, "cyclist": 70,
+    "bicycle": 70, "building": 150,
+}  # fmt: skip
+
+
+@dataclass(frozen=True)
+class Box:
+    """An oriented box in the sensor frame: centre (m), size (m), yaw (rad, length along +x at 0),
+    constant velocity (m/s) from the scene's reference time."""
+
+    x: float
+    y: float
+    z: float
+    length: float
+    width: float
+    height: float
+    yaw: float = 0.0
+    label: str = "car"
+    vx: float = 0.0
+    vy: float = 0.0
+
+    def at(self, dt: float) -> Box:
+        """The box `dt` seconds after the reference time."""
+        return replace(self, x=self.x + self.vx * dt, y=self.y + self.vy * dt)
+
+    def surface_distance(self, points: np.ndarray) -> np.ndarray:
+        """Distance of each (N, 3) point to the box surface (0 on it, inside or out)."""
+        local = _to_local(points - [self.x, self.y, self.z], self.yaw)
+        q = np.abs(local) - np.array([self.length, self.width, self.height]) / 2
+        outside = np.linalg.norm(np.maximum(q, 0.0), axis=1)
+        inside = np.minimum(q.max(axis=1), 0.0)
+        return np.abs(outside + inside)
+
+
+def _to_local(vectors: np.ndarray, yaw: float | np.ndarray) -> np.ndarray:
+    """Rotate world vectors by -yaw about z (into a box's frame)."""
+    c, s = np.cos(yaw), np.sin(yaw)
+    x, y = vectors[..., 0], vectors[..., 1]
+    return np.stack([c * x + s * y, -s * x + c * y, vectors[..., 2]], axis=-1)
+
+
+@dataclass(frozen=True)
+class Scene:
+    """Ground plane z = `ground_z` (sensor frame; None for no ground) and boxes given at `t_ref`."""
+
+    boxes: tuple[Box, ...] = ()
+    ground_z: float | None = -1.8
+    t_ref: float = 0.0
+    intensity: Mapping[str, int] = field(default_factory=lambda: dict(DEFAULT_INTENSITY))
+
+    def boxes_at(self, t: float) -> list[Box]:
+        """Ground truth: every box where it is at time `t`."""
+        return [box.at(t - self.t_ref) for box in self.boxes]
+
+    def labels(self) -> list[str]:
+        return [GROUND, *(box.label for box in self.boxes)]
+
+    def intensity_of(self, label: str) -> int:
+        return int(self.intensity.get(label, 60))
+
+
+@dataclass(frozen=True, eq=False)
+class Hits:
+    """Per ray: nearest and farthest surface hit (distance in m, inf = none; surface index into
+    `Scene.labels()`, -1 = none)."""
+
+    first: np.ndarray
+    first_surface: np.ndarray
+    last: np.ndarray
+    last_surface: np.ndarray
+
+
+def _box_entry(box: Box, origins: np.ndarray, dirs: np.ndarray, dt: np.ndarray) -> np.ndarray:
+    """Slab test: distance to where each ray enters `box` (moved by dt), inf if it misses."""
+    centre = np.stack([box.x + box.vx * dt, box.y + box.vy * dt, np.full_like(dt, box.z)], axis=1)
+    o = _to_local(origins - centre, box.yaw)
+    d = _to_local(dirs, box.yaw)
+    half = np.array([box.length, box.width, box.height]) / 2
+    with np.errstate(divide="ignore", invalid="ignore"):
+        inv = 1.0 / d
+        t1 = (-half - o) * inv
+        t2 = (half - o) * inv
+    # A ray parallel to a slab gives nan (0 * inf) when it starts on the slab plane: treat as miss.
+    t_near = np.nanmax(np.minimum(t1, t2), axis=1)
+    t_far = np.nanmin(np.maximum(t1, t2), axis=1)
+    hit = (t_near <= t_far) & (t_near > 0.0)
+    return np.where(hit, t_near, np.inf)
+
+
+def cast_rays(scene: Scene, origins: np.ndarray, dirs: np.ndarray, times: np.ndarray) -> Hits:
+    """Cast N rays (origins, unit dirs: (N, 3); times: (N,) s) against the scene."""
+    n = origins.shape[0]
+    dt = np.asarray(times, dtype=np.float64) - scene.t_ref
+    dist = np.full((len(scene.boxes) + 1, n), np.inf)
+    if scene.ground_z is not None:
+        with np.errstate(divide="ignore", invalid="ignore"):
+            t = (scene.ground_z - origins[:, 2]) / dirs[:, 2]
+        dist[0] = np.where((dirs[:, 2] < 0) & (t > 0), t, np.inf)
+    for i, box in enumerate(scene.boxes, start=1):
+        dist[i] = _box_entry(box, origins, dirs, dt)
+    first_surface = np.argmin(dist, axis=0)
+    first = dist[first_surface, np.arange(n)]
+    finite = np.where(np.isfinite(dist), dist, -np.inf)
+    last_surface = np.argmax(finite, axis=0)
+    last = dist[last_surface, np.arange(n)]
+    none = ~np.isfinite(first)
+    first_surface[none] = -1
+    last_surface[none] = -1
+    return Hits(first, first_surface, last, last_surface)
