@@ -55,6 +55,7 @@ class LidarSource(ABC):
         self._on_frame = on_frame
         self._frames: queue.Queue[LidarFrame] = queue.Queue(maxsize=max(1, queue_size))
         self._lock = threading.Lock()
+        self._changed = threading.Condition(self._lock)
         self._stop = threading.Event()
         self._thread: threading.Thread | None = None
         self.finished = threading.Event()
@@ -74,6 +75,13 @@ class LidarSource(ABC):
             snap["frames_dropped"] = self._frames_dropped
             snap["callback_errors"] = self._callback_errors
         return snap
+
+    def wait_for(self, counter: str, value: int, timeout: float | None = None) -> bool:
+        """Block until `counters[counter] >= value` (True) or `timeout` s pass (False)."""
+        with self._changed:
+            return self._changed.wait_for(
+                lambda: getattr(self.stream.counters, counter) >= value, timeout
+            )
 
     def start(self) -> Self:
         if self._thread is None:
@@ -123,19 +131,24 @@ class LidarSource(ABC):
             self.finished.set()
 
     def _handle_difop(self, payload: bytes) -> None:
-        with self._lock:
+        with self._changed:
             self.stream.feed_difop(payload)
+            self._changed.notify_all()
 
     def _handle_msop(self, payloads: Sequence[bytes] | np.ndarray) -> None:
-        with self._lock:
+        with self._changed:
             frames = self.stream.feed_msop(payloads)
         self._deliver(frames)
+        with self._changed:  # after delivery, so a waiter on `frames` finds them queued
+            self._changed.notify_all()
 
     def _handle_end(self) -> None:
         """End of a finite input: hand over the frame in progress."""
-        with self._lock:
+        with self._changed:
             frames = self.stream.flush()
         self._deliver(frames)
+        with self._changed:
+            self._changed.notify_all()
 
     def _deliver(self, frames: list[LidarFrame]) -> None:
         for frame in frames:

@@ -33,7 +33,7 @@ _PROBLEMS: dict[int, tuple[type[PacketError], str]] = {
     BAD_TIMESTAMP: (BadFieldError, "the timestamp fields are out of range"),
 }
 BLIND_ZONE_DIFF = 100  # a block-to-block azimuth step above 1° is a gap, not rotation
-CHUNK_POINTS = 1 << 15  # points decoded per inner step: keeps every temporary in L2
+CHUNK_POINTS = 1 << 16  # points per inner step: big batches stay cache-sized
 
 
 @dataclass(frozen=True, eq=False)
@@ -154,20 +154,7 @@ class MsopDecoder:
         self._lut_offset = np.float32(0.5 - lo)
         self._horiz_lut = self._horiz + self._lut_offset
         angles = np.radians(np.arange(lo, hi) * 0.01)
-        self._cos = np.cos(angles).astype(np.float32)
-        self._sin = np.sin(angles).astype(np.float32)
-        self._chan_tile = np.zeros(0, dtype=np.int32)
-        self._block_tile = np.zeros(0, dtype=np.int32)
-
-    def _block_and_channel(self, sel: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """Block and channel of each flat point index; cached tiles beat integer division."""
-        need = int(sel[-1]) + 1 if sel.size else 0
-        if self._chan_tile.size < need:
-            channels = self.model.channels
-            blocks = -(-need // channels) * 2
-            self._chan_tile = np.tile(np.arange(channels, dtype=np.int32), blocks)
-            self._block_tile = np.repeat(np.arange(blocks, dtype=np.int32), channels)
-        return self._block_tile.take(sel), self._chan_tile.take(sel)
+        self._rot = np.exp(-1j * angles).astype(np.complex64)
 
     def _azimuth_diffs(self, azimuth: np.ndarray) -> np.ndarray:
         step = 2 if self.dual else 1
@@ -222,28 +209,28 @@ class MsopDecoder:
     ) -> None:
         """Append the points of a run of blocks starting at block `first` (sized for cache)."""
         model = self.model
+        channels_n = model.channels
         raw = channels["distance"].astype(np.int32).reshape(-1)
-        sel = np.flatnonzero((raw >= self._raw_min) & (raw <= self._raw_max))
-        blk, chan = self._block_and_channel(sel)
-        blk += first
+        sel = np.flatnonzero((raw >= self._raw_min) & (raw <= self._raw_max)).astype(np.int32)
+        blk = sel // channels_n  # int32 division by a scalar is cheap; int64 divmod is not
+        chan = sel - blk * channels_n
         h = (h_block + diff * self._frac).reshape(-1).take(sel)
         dist = raw.take(sel).astype(np.float32) * np.float32(DISTANCE_UNIT_M)
         h_idx = (h + self._lut_offset).astype(np.int32)
         hf_idx = (h + self._horiz_lut.take(chan)).astype(np.int32)
         dcos = dist * self._cos_v.take(chan)
-        rx = np.float32(model.rx)
+        # One complex table gives (cos, -sin) in one gather: real part is x, imaginary is y.
+        xy = self._rot.take(hf_idx) * dcos
+        xy += self._rot.take(h_idx) * np.float32(model.rx)
         x, y, z, inten, ring, t, block = out.next(sel.size)
-        np.multiply(dcos, self._cos.take(hf_idx), out=x)
-        x += rx * self._cos.take(h_idx)
-        np.multiply(dcos, self._sin.take(hf_idx), out=y)
-        np.negative(y, out=y)
-        y -= rx * self._sin.take(h_idx)
+        x[:] = xy.real
+        y[:] = xy.imag
         np.multiply(dist, self._sin_v.take(chan), out=z)
         z += np.float32(model.rz)
         np.ascontiguousarray(channels["intensity"]).reshape(-1).take(sel, out=inten)
         self._ring.take(chan, out=ring)
-        np.add(block_time.take(blk), self._firing_s.take(chan), out=t)
-        block[:] = blk
+        np.add(block_time.take(blk + first), self._firing_s.take(chan), out=t)
+        np.add(blk, first, out=block)
 
 
 class _Columns:

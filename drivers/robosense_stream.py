@@ -135,8 +135,11 @@ class LidarStream:
         self.counters.bad_block_flag += int(np.count_nonzero(codes == BAD_BLOCK_FLAG))
         self.counters.bad_field += int(np.count_nonzero((codes == BAD_AZIMUTH)
                                                         | (codes == BAD_TIMESTAMP)))  # fmt: skip
-        rows = rows[codes == 0]
-        rows = rows[self._in_order(rows)]
+        if codes.any():
+            rows = rows[codes == 0]
+        keep = self._in_order(rows)
+        if keep is not None:
+            rows = rows[keep]
         if rows.shape[0] == 0:
             return []
         batch = self._get_decoder().decode(rows, check=False)
@@ -169,13 +172,19 @@ class LidarStream:
             )
         return self._decoder
 
-    def _in_order(self, rows: np.ndarray) -> np.ndarray:
-        """Mask of packets to keep: RS32 by packet index, RS80 by timestamp."""
+    def _in_order(self, rows: np.ndarray) -> np.ndarray | None:
+        """Mask of packets to keep (RS32 by packet index, RS80 by timestamp); None = all."""
         rec = as_records(rows, self.model)
         if self.model.packet_index_offset is not None:
             keys, window = rec["index"].astype(np.float64), float(REORDER_WINDOW_PACKETS)
         else:
             keys, window = packet_times(rec, self.model), REORDER_WINDOW_S
+        if keys.size == 0:
+            return None
+        ahead = self._last_key is None or keys[0] > self._last_key
+        if ahead and bool(np.all(keys[1:] > keys[:-1])):  # the usual case, without a loop
+            self._last_key = float(keys[-1])
+            return None
         keep = np.ones(keys.size, dtype=bool)
         last = self._last_key
         for i, key in enumerate(keys.tolist()):

@@ -1,0 +1,197 @@
+"""`smdt bench lidar`: RoboSense decode throughput (packets/s) beside the sensor's own packet rate.
+
+Packets come from the fake unit rendering a street scene; the measured path is the receiver's
+(LidarStream.feed_msop: validate, order, decode, assemble frames) in receiver-sized batches.
+The baseline is a per-point struct.unpack decoder of the same packets, in the same run.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import json
+import math
+import time
+from collections.abc import Callable, Sequence
+from typing import Any
+
+import numpy as np
+from smdt.bench.lidar_naive import decode_naive
+from smdt.drivers.robosense_frames import LidarFrame
+from smdt.drivers.robosense_models import MODELS, LidarModel
+from smdt.drivers.robosense_msop import MsopDecoder
+from smdt.drivers.robosense_stream import LidarStream
+from smdt.fakes.lidar_packets import FakeLidar
+from smdt.fakes.lidar_scene import Box, Scene
+
+# Hook for the detector part: `bench_detector(model_name) -> Callable[[LidarFrame], Any]`.
+# When that module imports, detect_ms_per_frame is measured on the decoded frames; until then
+# it is reported as null, never estimated.
+DETECT_HOOK = "smdt.agents.rsu.detector:bench_detector"
+BATCH_PACKETS = 128  # what UdpLidarSource drains and decodes at a time (its max_batch)
+MOUNT_HEIGHT_M = {"RS32": 1.9, "RS80": 4.5}  # CAV roof, RSU pole
+
+
+def street_scene(model: str) -> Scene:
+    """An intersection: buildings on four corners, moving cars, a cyclist, pedestrians."""
+    ground = -MOUNT_HEIGHT_M.get(model, 2.0)
+
+    # label, x, y, length, width, height, yaw, vx, vy
+    objects = [
+        *(("building", sx * 32.0, sy * 30.0, 40.0, 36.0, 15.0, 0.0, 0.0, 0.0)
+          for sx in (-1, 1) for sy in (-1, 1)),
+        ("car", -18.0, -3.5, 4.6, 1.9, 1.6, 0.0, 8.0, 0.0),
+        ("car", 12.0, 3.5, 4.4, 1.8, 1.5, math.pi, -7.0, 0.0),
+        ("car", 3.5, 20.0, 4.8, 2.0, 1.8, -math.pi / 2, 0.0, -6.0),
+        ("bus", -3.5, -25.0, 12.0, 2.6, 3.2, math.pi / 2, 0.0, 5.0),
+        ("cyclist", 8.0, -7.5, 1.8, 0.6, 1.7, 0.0, 4.0, 0.0),
+        ("pedestrian", -9.0, 9.0, 0.6, 0.6, 1.75, 0.0, 0.0, 1.2),
+        ("pedestrian", -10.0, 9.6, 0.6, 0.6, 1.65, 0.0, 0.0, 1.1),
+    ]  # fmt: skip
+    boxes = tuple(
+        Box(x, y, ground + h / 2, length, w, h, yaw, label, vx, vy)
+        for label, x, y, length, w, h, yaw, vx, vy in objects
+    )
+    return Scene(boxes=boxes, ground_z=ground)
+
+
+def _best_rate(
+    run: Callable[..., int],
+    seconds: float,
+    min_runs: int = 3,
+    setup: Callable[[], Any] | None = None,
+) -> float:
+    """Best (least disturbed) items/s over repeated runs within `seconds`; `setup` (untimed)
+    makes the argument of each run."""
+    best = 0.0
+    deadline = time.perf_counter() + seconds
+    runs = 0
+    while runs < min_runs or time.perf_counter() < deadline:
+        args = () if setup is None else (setup(),)
+        t0 = time.perf_counter()
+        items = run(*args)
+        best = max(best, items / (time.perf_counter() - t0))
+        runs += 1
+    return best
+
+
+def _detect_hook() -> Callable[[str], Callable[[LidarFrame], Any]] | None:
+    module_name, _, attr = DETECT_HOOK.partition(":")
+    try:
+        module = importlib.import_module(module_name)
+    except ModuleNotFoundError as err:
+        if err.name and module_name.startswith(err.name):
+            return None
+        raise
+    return getattr(module, attr, None)
+
+
+def bench_model(model: LidarModel, *, seconds: float, revolutions: int) -> dict[str, Any]:
+    fake = FakeLidar(model, street_scene(model.name))
+    packets = np.concatenate([fake.revolution(r) for r in range(revolutions)])
+    calib = fake.angles
+    warm = fake.packets_per_revolution  # revolution 0 builds the decoder; the rest is timed
+    timed = packets[warm:]
+    frames: list[LidarFrame] = []
+
+    def fresh_stream() -> LidarStream:
+        stream = LidarStream(model, calibration=calib)
+        stream.feed_msop(packets[:warm])
+        return stream
+
+    def pipeline(stream: LidarStream) -> int:
+        frames.clear()
+        for start in range(0, timed.shape[0], BATCH_PACKETS):
+            frames.extend(stream.feed_msop(timed[start : start + BATCH_PACKETS]))
+        return int(timed.shape[0])
+
+    rate = _best_rate(pipeline, seconds, setup=fresh_stream)
+    decoder = MsopDecoder(model, calib)
+    def decode_only() -> int:
+        decoder.decode(timed)
+        return int(timed.shape[0])
+
+    decode_rate = _best_rate(decode_only, seconds / 2)
+    points = len(decoder.decode(timed))
+    sample_rows = timed[:: max(1, timed.shape[0] // 24)][:24]
+    sample = [row.tobytes() for row in sample_rows]
+
+    def naive_decode() -> int:
+        decode_naive(sample, model, calib)
+        return len(sample)
+
+    naive_rate = _best_rate(naive_decode, min(1.0, seconds), min_runs=2)
+    fast = decoder.decode(sample_rows)
+    naive = np.array(decode_naive(sample, model, calib))
+    diff = float(np.abs(naive[:, :3] - np.stack([fast.x, fast.y, fast.z], 1)).max())
+    sensor = model.packets_per_second()
+    total_channels = timed.shape[0] * model.blocks_per_packet * model.channels
+    result: dict[str, Any] = {
+        "packets_per_s": round(rate),
+        "realtime_factor": round(rate / sensor, 2),
+        "sensor_packets_per_s": round(sensor),
+        "decode_only_packets_per_s": round(decode_rate),
+        "points_per_s": round(rate * points / timed.shape[0]),
+        "valid_point_fraction": round(points / total_channels, 3),
+        "batch_packets": BATCH_PACKETS,
+        "packets_timed": int(timed.shape[0]),
+        "baseline_packets_per_s": round(naive_rate, 1),
+        "speedup_vs_baseline": round(rate / naive_rate, 1),
+        "max_abs_diff_vs_baseline_m": round(diff, 4),
+        "detect_ms_per_frame": None,
+    }
+    hook = _detect_hook()
+    complete = [f for f in frames if f.complete][: revolutions - 1]
+    if hook is not None and complete:
+        detect = hook(model.name)
+        t0 = time.perf_counter()
+        for frame in complete:
+            detect(frame)
+        result["detect_ms_per_frame"] = round((time.perf_counter() - t0) / len(complete) * 1e3, 2)
+    return result
+
+
+def main(argv: Sequence[str]) -> int:
+    parser = argparse.ArgumentParser(prog="smdt bench lidar", description=__doc__)
+    parser.add_argument("--json", action="store_true", help="print one JSON object")
+    parser.add_argument("--seconds", type=float, default=2.0, help="time budget per figure")
+    parser.add_argument("--revolutions", type=int, default=4, help="revolutions rendered (>= 2)")
+    parser.add_argument("--models", nargs="+", default=sorted(MODELS), type=str.upper,
+                        choices=sorted(MODELS))  # fmt: skip
+    args = parser.parse_args(list(argv))
+    revolutions = max(2, args.revolutions)
+    results = {
+        name: bench_model(MODELS[name], seconds=args.seconds, revolutions=revolutions)
+        for name in args.models
+    }
+    results["baseline"] = {
+        "method": "per-point struct.unpack + math decoder (bench/lidar_naive.py), same packets",
+        **{
+            name: {
+                "packets_per_s": r["baseline_packets_per_s"],
+                "realtime_factor": round(
+                    r["baseline_packets_per_s"] / r["sensor_packets_per_s"], 3
+                ),
+            }
+            for name, r in results.items()
+        },
+    }
+    results["detect_hook"] = DETECT_HOOK
+    if args.json:
+        print(json.dumps(results, indent=2))
+        return 0
+    print(f"RoboSense decode, one core, batches of {BATCH_PACKETS} packets (noisy shared machine)")
+    columns = ("pkt/s", "sensor", "x real", "decode", "baseline", "speedup")
+    print(f"{'model':6} " + " ".join(f"{c:>9}" for c in columns))
+    for name in args.models:
+        r = results[name]
+        keys = (
+            "packets_per_s", "sensor_packets_per_s", "realtime_factor",
+            "decode_only_packets_per_s", "baseline_packets_per_s", "speedup_vs_baseline",
+        )  # fmt: skip
+        print(f"{name:6} " + " ".join(f"{r[k]:>9}" for k in keys))
+        detect = r["detect_ms_per_frame"]
+        print(f"       valid points {r['valid_point_fraction']:.0%}, "
+              f"max |vectorized - baseline| {r['max_abs_diff_vs_baseline_m']} m, "
+              f"detect_ms_per_frame {'n/a (no detector hook)' if detect is None else detect}")
+    return 0
