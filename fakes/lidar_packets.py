@@ -23,9 +23,9 @@ from smdt.drivers.robosense_models import (
     model_by_name,
 )
 from smdt.fakes.lidar_calibration import default_calibration
-from smdt.fakes.lidar_scene import Box, Scene, cast_rays
+from smdt.fakes.lidar_scene import SCENE_EPOCH, Box, Scene, cast_rays
 
-DEFAULT_T0 = 1_717_000_000.0  # 2024-05-29 16:26:40 UTC
+DEFAULT_T0 = SCENE_EPOCH
 DEFAULT_SERIAL = bytes.fromhex("5A1B2C3D4E5F")
 
 

@@ -8,6 +8,7 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 
 GROUND = "ground"
+SCENE_EPOCH = 1_717_000_000.0  # 2024-05-29 16:26:40 UTC: default scene time and fake start
 DEFAULT_INTENSITY: Mapping[str, int] = {
     GROUND: 12, "car": 90, "truck": 110, "bus": 110, "pedestrian": 45, "cyclist": 70,
     "bicycle": 70, "building": 150,
@@ -52,11 +53,12 @@ def _to_local(vectors: np.ndarray, yaw: float | np.ndarray) -> np.ndarray:
 
 @dataclass(frozen=True)
 class Scene:
-    """Ground plane z = `ground_z` (sensor frame; None for no ground) and boxes given at `t_ref`."""
+    """Ground plane z = `ground_z` (sensor frame; None for no ground) and boxes given at `t_ref`
+    (s since the epoch; by default the time the fake unit starts sending)."""
 
     boxes: tuple[Box, ...] = ()
     ground_z: float | None = -1.8
-    t_ref: float = 0.0
+    t_ref: float = SCENE_EPOCH
     intensity: Mapping[str, int] = field(default_factory=lambda: dict(DEFAULT_INTENSITY))
 
     def boxes_at(self, t: float) -> list[Box]:
