@@ -174,15 +174,17 @@ class LidarSource(ABC):
 
 
 def source_class(kind: str) -> type[LidarSource]:
-    """The LidarSource class registered as `kind` ("udp", "pcap")."""
-    try:
-        target = SOURCES[kind]
-    except KeyError:
+    """The LidarSource class registered as `kind` ("udp", "pcap"), or named "module:Class"."""
+    target = SOURCES.get(kind, kind if ":" in kind else None)
+    if target is None:
         raise LidarSourceError(
-            f"unknown LiDAR source {kind!r}; one of {', '.join(SOURCES)}"
-        ) from None
+            f"unknown LiDAR source {kind!r}; one of {', '.join(SOURCES)} or 'module:Class'"
+        )
     module_name, _, attr = target.partition(":")
-    cls = getattr(importlib.import_module(module_name), attr)
+    try:
+        cls = getattr(importlib.import_module(module_name), attr)
+    except (ImportError, AttributeError) as err:
+        raise LidarSourceError(f"cannot load LiDAR source {target}: {err}") from err
     if not (isinstance(cls, type) and issubclass(cls, LidarSource)):
         raise LidarSourceError(f"{target} is not a LidarSource")
     return cls
