@@ -61,6 +61,53 @@ def magic_value(model: LidarModel) -> int:
     return int.from_bytes(model.msop_magic, "big")
 
 
-def as_records(packets: np.ndarray, model: LidarModel) -> np.ndarray:
-    """View a contiguous (P, 1248) uint8 array as P structured packet records (no copy)."""
-    return np.ascontiguousarray(packets).view(msop_dtype(model)).reshape(-1)
+class PacketView:
+    """Fast strided views of one field across a (P, 1248) packet array.
+
+    Offsets come from the structured dtypes above; building plain ndarray views skips numpy's
+    per-access checks on structured fields, which dominate the cost of a small batch.
+    """
+
+    def __init__(self, packets: np.ndarray, model: LidarModel) -> None:
+        self.packets = np.ascontiguousarray(packets, dtype=np.uint8)
+        self.count = int(self.packets.shape[0])
+        self._dtype = msop_dtype(model)
+        blocks_dt, self._blocks_offset = self._dtype.fields["blocks"][:2]
+        self._block_dt = blocks_dt.subdtype[0]
+        self._blocks = model.blocks_per_packet
+        self._channels = model.channels
+
+    def _view(
+        self, dtype: np.dtype, offset: int, shape: tuple[int, ...], strides: tuple[int, ...]
+    ) -> np.ndarray:
+        if self.count == 0:
+            return np.zeros((0, *shape), dtype=dtype)
+        return np.ndarray(
+            shape=(self.count, *shape), dtype=dtype, buffer=self.packets, offset=offset,
+            strides=(PACKET_LEN, *strides),
+        )  # fmt: skip
+
+    def header(self, name: str) -> np.ndarray:
+        """A header field: (P,) or (P, n) for the byte-array fields."""
+        dtype, offset = self._dtype.fields[name][:2]
+        if dtype.subdtype is not None:
+            base, shape = dtype.subdtype
+            return self._view(base, offset, shape, (base.itemsize,) * len(shape))
+        return self._view(dtype, offset, (), ())
+
+    def block(self, name: str) -> np.ndarray:
+        """A per-block field: (P, blocks)."""
+        dtype, offset = self._block_dt.fields[name][:2]
+        stride = self._block_dt.itemsize
+        return self._view(dtype, self._blocks_offset + offset, (self._blocks,), (stride,))
+
+    def channel(self, name: str) -> np.ndarray:
+        """A per-channel field of every block: (P, blocks, channels)."""
+        channels_dt, channels_offset = self._block_dt.fields["channels"][:2]
+        dtype, offset = CHANNEL.fields[name][:2]
+        return self._view(
+            dtype,
+            self._blocks_offset + channels_offset + offset,
+            (self._blocks, self._channels),
+            (self._block_dt.itemsize, channels_dt.subdtype[0].itemsize),
+        )

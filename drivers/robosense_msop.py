@@ -14,7 +14,7 @@ from smdt.drivers.lidar_errors import (
     WrongLengthError,
 )
 from smdt.drivers.robosense_calibration import Calibration
-from smdt.drivers.robosense_layout import as_records, block_flag_value, magic_value
+from smdt.drivers.robosense_layout import PacketView, block_flag_value, magic_value
 from smdt.drivers.robosense_models import (
     DISTANCE_UNIT_M,
     ONE_TURN,
@@ -77,16 +77,15 @@ def packet_array(packets: bytes | Iterable[bytes] | np.ndarray) -> np.ndarray:
     return np.frombuffer(b"".join(rows), dtype=np.uint8).reshape(len(rows), PACKET_LEN)
 
 
-def classify(packets: np.ndarray, model: LidarModel) -> np.ndarray:
+def classify(packets: np.ndarray | PacketView, model: LidarModel) -> np.ndarray:
     """Per-packet problem code (OK, BAD_MAGIC, ...) of a (P, 1248) array; first problem wins."""
-    rec = as_records(packets, model)
-    blocks = rec["blocks"]
-    code = np.full(rec.size, OK, dtype=np.uint8)
+    view = packets if isinstance(packets, PacketView) else PacketView(packets, model)
+    code = np.full(view.count, OK, dtype=np.uint8)
     checks = (
-        (BAD_TIMESTAMP, ~timestamps_valid(rec, model)),
-        (BAD_AZIMUTH, (blocks["azimuth"] >= ONE_TURN).any(axis=1)),
-        (BAD_BLOCK_FLAG, (blocks["flag"] != block_flag_value(model)).any(axis=1)),
-        (BAD_MAGIC, rec["magic"] != magic_value(model)),
+        (BAD_TIMESTAMP, ~timestamps_valid(view, model)),
+        (BAD_AZIMUTH, (view.block("azimuth") >= ONE_TURN).any(axis=1)),
+        (BAD_BLOCK_FLAG, (view.block("flag") != block_flag_value(model)).any(axis=1)),
+        (BAD_MAGIC, view.header("magic") != magic_value(model)),
     )
     for problem, bad in checks:  # later checks overwrite: magic is reported before the rest
         code[bad] = problem
@@ -169,51 +168,54 @@ class MsopDecoder:
     def decode(self, packets: np.ndarray, *, check: bool = True) -> PointBatch:
         """Points of a (P, 1248) uint8 array. With `check`, a bad packet raises its PacketError;
         without, the caller has already dropped bad packets (see `classify`)."""
-        packets = packet_array(packets)
+        view = PacketView(packet_array(packets), self.model)
         model = self.model
         if check:
-            codes = classify(packets, model)
+            codes = classify(view, model)
             bad = np.flatnonzero(codes)
             if bad.size:
                 raise_for_code(int(codes[bad[0]]), int(bad[0]))
-        rec = as_records(packets, model)
-        blocks = rec["blocks"]
-        azimuth = blocks["azimuth"].astype(np.int32)
+        azimuth = view.block("azimuth").astype(np.int32)
         # float32 throughout: an int32 or float64 operand would silently upcast every array.
         h_block = azimuth.reshape(-1, 1).astype(np.float32)
         diff = self._azimuth_diffs(azimuth).reshape(-1, 1)
-        block_time = (packet_times(rec, model)[:, None] + self._block_offset_s[None, :]).ravel()
-        # Chunks go by packet: a structured view cannot be reshaped across packets without a
+        block_time = (packet_times(view, model)[:, None] + self._block_offset_s[None, :]).ravel()
+        # Chunks go by packet: the strided views cannot be reshaped across packets without a
         # full copy (the packet stride is not a multiple of the block stride).
-        channels = blocks["channels"]
-        out = _Columns(channels.size)
-        per_packet = model.blocks_per_packet * model.channels
-        step = max(1, CHUNK_POINTS // per_packet)
+        distance, intensity = view.channel("distance"), view.channel("intensity")
+        step = max(1, CHUNK_POINTS // (model.blocks_per_packet * model.channels))
         nb = model.blocks_per_packet
-        for first in range(0, channels.shape[0], step):
-            last = first + step
-            rows = slice(first * nb, last * nb)
+        parts = [
             self._decode_blocks(
-                out, first * nb, h_block[rows], diff[rows], channels[first:last], block_time
+                first * nb, h_block[first * nb : (first + step) * nb],
+                diff[first * nb : (first + step) * nb],
+                (distance[first : first + step], intensity[first : first + step]), block_time,
             )
-        return out.batch(azimuth.reshape(-1), block_time)
+            for first in range(0, view.count, step)
+        ]  # fmt: skip
+        if len(parts) == 1:
+            columns = parts[0]
+        else:  # only batches bigger than a chunk pay for one concatenation
+            columns = tuple(np.concatenate(col) for col in zip(*parts, strict=True))
+        return PointBatch(*columns, block_azimuth=azimuth.reshape(-1), block_time=block_time)
 
-    def _decode_blocks(  # noqa: PLR0917 - one private hot-path step, called from one place
+    def _decode_blocks(
         self,
-        out: _Columns,
         first: int,
         h_block: np.ndarray,
         diff: np.ndarray,
-        channels: np.ndarray,
+        channels: tuple[np.ndarray, np.ndarray],
         block_time: np.ndarray,
-    ) -> None:
-        """Append the points of a run of blocks starting at block `first` (sized for cache)."""
+    ) -> tuple[np.ndarray, ...]:
+        """x, y, z, intensity, ring, t, block of a run of blocks from block `first`."""
         model = self.model
         channels_n = model.channels
-        raw = channels["distance"].astype(np.int32).reshape(-1)
+        distance, intensity = channels
+        raw = distance.astype(np.int32).reshape(-1)
         sel = np.flatnonzero((raw >= self._raw_min) & (raw <= self._raw_max)).astype(np.int32)
         blk = sel // channels_n  # int32 division by a scalar is cheap; int64 divmod is not
         chan = sel - blk * channels_n
+        blk += first
         h = (h_block + diff * self._frac).reshape(-1).take(sel)
         dist = raw.take(sel).astype(np.float32) * np.float32(DISTANCE_UNIT_M)
         h_idx = (h + self._lut_offset).astype(np.int32)
@@ -222,37 +224,15 @@ class MsopDecoder:
         # One complex table gives (cos, -sin) in one gather: real part is x, imaginary is y.
         xy = self._rot.take(hf_idx) * dcos
         xy += self._rot.take(h_idx) * np.float32(model.rx)
-        x, y, z, inten, ring, t, block = out.next(sel.size)
-        x[:] = xy.real
-        y[:] = xy.imag
-        np.multiply(dist, self._sin_v.take(chan), out=z)
-        z += np.float32(model.rz)
-        np.ascontiguousarray(channels["intensity"]).reshape(-1).take(sel, out=inten)
-        self._ring.take(chan, out=ring)
-        np.add(block_time.take(blk + first), self._firing_s.take(chan), out=t)
-        np.add(blk, first, out=block)
-
-
-class _Columns:
-    """Preallocated output columns filled chunk by chunk (no concatenation pass at the end)."""
-
-    def __init__(self, capacity: int) -> None:
-        self.size = 0
-        self.x = np.empty(capacity, np.float32)
-        self.y = np.empty(capacity, np.float32)
-        self.z = np.empty(capacity, np.float32)
-        self.intensity = np.empty(capacity, np.uint8)
-        self.ring = np.empty(capacity, np.uint16)
-        self.t = np.empty(capacity, np.float64)
-        self.block = np.empty(capacity, np.int32)
-
-    def _all(self) -> tuple[np.ndarray, ...]:
-        return self.x, self.y, self.z, self.intensity, self.ring, self.t, self.block
-
-    def next(self, n: int) -> tuple[np.ndarray, ...]:
-        lo, self.size = self.size, self.size + n
-        return tuple(col[lo : self.size] for col in self._all())
-
-    def batch(self, block_azimuth: np.ndarray, block_time: np.ndarray) -> PointBatch:
-        x, y, z, intensity, ring, t, block = (col[: self.size] for col in self._all())
-        return PointBatch(x, y, z, intensity, ring, t, block, block_azimuth, block_time)
+        z = dist * self._sin_v.take(chan)
+        if model.rz:
+            z += np.float32(model.rz)
+        return (
+            np.ascontiguousarray(xy.real),
+            np.ascontiguousarray(xy.imag),
+            z,
+            np.ascontiguousarray(intensity).reshape(-1).take(sel),
+            self._ring.take(chan),
+            block_time.take(blk) + self._firing_s.take(chan),
+            blk,
+        )

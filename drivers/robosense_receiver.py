@@ -5,6 +5,7 @@ from __future__ import annotations
 import selectors
 import socket
 import threading
+import time
 from typing import Any
 
 from smdt.drivers.lidar_errors import LidarSourceError
@@ -18,8 +19,8 @@ POLL_S = 0.1  # how often the loop looks at the stop flag while the unit is sile
 class UdpLidarSource(LidarSource):
     """Binds `host:msop_port` and `host:difop_port` at construction (port 0 picks a free one).
 
-    MSOP datagrams waiting in the socket are drained up to `max_batch` at a time and decoded
-    together, so a busy unit costs one numpy pass per batch rather than per packet.
+    MSOP datagrams are collected for up to `batch_window_s` (or `max_batch` packets) and decoded
+    together: one numpy pass per batch rather than per packet, for a few ms of latency.
     """
 
     def __init__(
@@ -31,10 +32,12 @@ class UdpLidarSource(LidarSource):
         difop_port: int = DIFOP_PORT,
         rcvbuf: int = 8 << 20,
         max_batch: int = 128,
+        batch_window_s: float = 0.005,
         **options: Any,
     ) -> None:
         super().__init__(model, **options)
         self._max_batch = max(1, max_batch)
+        self._window = max(0.0, batch_window_s)
         self._msop = self._bind(host, msop_port, rcvbuf)
         try:
             self._difop = self._bind(host, difop_port, 1 << 16)
@@ -63,24 +66,36 @@ class UdpLidarSource(LidarSource):
         return self._difop.getsockname()
 
     def _run(self, stop: threading.Event) -> None:
-        with selectors.DefaultSelector() as sel:
-            sel.register(self._msop, selectors.EVENT_READ, self._drain_msop)
-            sel.register(self._difop, selectors.EVENT_READ, self._drain_difop)
-            while not stop.is_set():
-                for key, _ in sel.select(POLL_S):
-                    key.data()
-
-    def _drain_msop(self) -> None:
         batch: list[bytes] = []
+        deadline = 0.0
+        with selectors.DefaultSelector() as sel:
+            sel.register(self._msop, selectors.EVENT_READ, "msop")
+            sel.register(self._difop, selectors.EVENT_READ, "difop")
+            while not stop.is_set():
+                wait = POLL_S if not batch else max(0.0, deadline - time.monotonic())
+                for key, _ in sel.select(wait):
+                    if key.data == "difop":
+                        self._flush(batch)  # keep MSOP/DIFOP in arrival order
+                        self._drain_difop()
+                        continue
+                    if not batch:
+                        deadline = time.monotonic() + self._window
+                    self._drain_msop(batch)
+                if batch and (len(batch) >= self._max_batch or time.monotonic() >= deadline):
+                    self._flush(batch)
+            self._flush(batch)
+
+    def _flush(self, batch: list[bytes]) -> None:
+        if batch:
+            self._handle_msop(list(batch))
+            batch.clear()
+
+    def _drain_msop(self, batch: list[bytes]) -> None:
         while len(batch) < self._max_batch:
             try:
                 batch.append(self._msop.recv(RECV_SIZE))
-            except BlockingIOError:
-                break
-            except OSError:  # e.g. ICMP errors surfacing on the socket: not ours to die of
-                break
-        if batch:
-            self._handle_msop(batch)
+            except OSError:  # nothing left (BlockingIOError), or an ICMP error: not fatal
+                return
 
     def _drain_difop(self) -> None:
         while True:

@@ -14,7 +14,7 @@ from smdt.drivers.lidar_errors import PacketError
 from smdt.drivers.robosense_calibration import Calibration
 from smdt.drivers.robosense_difop import DifopInfo, decode_difop
 from smdt.drivers.robosense_frames import FrameAssembler, LidarFrame
-from smdt.drivers.robosense_layout import as_records
+from smdt.drivers.robosense_layout import PacketView
 from smdt.drivers.robosense_models import PACKET_LEN, LidarModel, ReturnMode, model_by_name
 from smdt.drivers.robosense_msop import (
     BAD_AZIMUTH,
@@ -174,11 +174,11 @@ class LidarStream:
 
     def _in_order(self, rows: np.ndarray) -> np.ndarray | None:
         """Mask of packets to keep (RS32 by packet index, RS80 by timestamp); None = all."""
-        rec = as_records(rows, self.model)
+        view = PacketView(rows, self.model)
         if self.model.packet_index_offset is not None:
-            keys, window = rec["index"].astype(np.float64), float(REORDER_WINDOW_PACKETS)
+            keys, window = view.header("index").astype(np.float64), float(REORDER_WINDOW_PACKETS)
         else:
-            keys, window = packet_times(rec, self.model), REORDER_WINDOW_S
+            keys, window = packet_times(view, self.model), REORDER_WINDOW_S
         if keys.size == 0:
             return None
         ahead = self._last_key is None or keys[0] > self._last_key

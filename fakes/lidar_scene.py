@@ -83,34 +83,69 @@ class Hits:
     last_surface: np.ndarray
 
 
-def _box_entry(box: Box, origins: np.ndarray, dirs: np.ndarray, dt: np.ndarray) -> np.ndarray:
+Columns = tuple[np.ndarray, np.ndarray, np.ndarray]
+
+
+def _box_entry(box: Box, origins: Columns, dirs: Columns, dt: np.ndarray) -> np.ndarray:
     """Slab test: distance to where each ray enters `box` (moved by dt), inf if it misses."""
-    centre = np.stack([box.x + box.vx * dt, box.y + box.vy * dt, np.full_like(dt, box.z)], axis=1)
-    o = _to_local(origins - centre, box.yaw)
-    d = _to_local(dirs, box.yaw)
-    half = np.array([box.length, box.width, box.height]) / 2
+    dist = np.full(dt.shape, np.inf)
+    near = np.flatnonzero(_near_box(box, origins, dirs, dt))
+    if near.size == 0:
+        return dist
+    dt = dt[near]
+    ox = origins[0][near] - (box.x + box.vx * dt)
+    oy = origins[1][near] - (box.y + box.vy * dt)
+    oz = origins[2][near] - box.z
+    dx, dy, dz = (d[near] for d in dirs)
+    c, s = np.cos(box.yaw), np.sin(box.yaw)
+    local = (
+        (c * ox + s * oy, c * dx + s * dy, box.length / 2),
+        (-s * ox + c * oy, -s * dx + c * dy, box.width / 2),
+        (oz, dz, box.height / 2),
+    )
+    t_near = np.full(near.size, -np.inf)
+    t_far = np.full(near.size, np.inf)
     with np.errstate(divide="ignore", invalid="ignore"):
-        inv = 1.0 / d
-        t1 = (-half - o) * inv
-        t2 = (half - o) * inv
-    # A ray parallel to a slab gives nan (0 * inf) when it starts on the slab plane: treat as miss.
-    t_near = np.nanmax(np.minimum(t1, t2), axis=1)
-    t_far = np.nanmin(np.maximum(t1, t2), axis=1)
+        for o, d, half in local:
+            inv = 1.0 / d
+            t1 = (-half - o) * inv
+            t2 = (half - o) * inv
+            # fmax/fmin skip the nan of a ray lying in a slab plane (0 * inf): no hit from it
+            t_near = np.fmax(t_near, np.minimum(t1, t2))
+            t_far = np.fmin(t_far, np.maximum(t1, t2))
     hit = (t_near <= t_far) & (t_near > 0.0)
-    return np.where(hit, t_near, np.inf)
+    dist[near] = np.where(hit, t_near, np.inf)
+    return dist
+
+
+def _near_box(box: Box, origins: Columns, dirs: Columns, dt: np.ndarray) -> np.ndarray:
+    """Rays that pass within the bounding sphere of the box over the rays' time span (cheap
+    reject before the exact slab test)."""
+    lo, hi = float(dt.min()), float(dt.max())
+    mid = 0.5 * (lo + hi)
+    drift = np.hypot(box.vx, box.vy) * 0.5 * (hi - lo)
+    radius = 0.5 * float(np.linalg.norm([box.length, box.width, box.height])) + drift
+    tx = (box.x + box.vx * mid) - origins[0]
+    ty = (box.y + box.vy * mid) - origins[1]
+    tz = box.z - origins[2]
+    along = tx * dirs[0] + ty * dirs[1] + tz * dirs[2]
+    miss2 = tx * tx + ty * ty + tz * tz - along * along
+    return (miss2 <= radius * radius) & (along > -radius)
 
 
 def cast_rays(scene: Scene, origins: np.ndarray, dirs: np.ndarray, times: np.ndarray) -> Hits:
     """Cast N rays (origins, unit dirs: (N, 3); times: (N,) s) against the scene."""
     n = origins.shape[0]
     dt = np.asarray(times, dtype=np.float64) - scene.t_ref
+    o_cols = tuple(np.ascontiguousarray(origins[:, i]) for i in range(3))
+    d_cols = tuple(np.ascontiguousarray(dirs[:, i]) for i in range(3))
     dist = np.full((len(scene.boxes) + 1, n), np.inf)
     if scene.ground_z is not None:
         with np.errstate(divide="ignore", invalid="ignore"):
             t = (scene.ground_z - origins[:, 2]) / dirs[:, 2]
         dist[0] = np.where((dirs[:, 2] < 0) & (t > 0), t, np.inf)
     for i, box in enumerate(scene.boxes, start=1):
-        dist[i] = _box_entry(box, origins, dirs, dt)
+        dist[i] = _box_entry(box, o_cols, d_cols, dt)  # type: ignore[arg-type]
     first_surface = np.argmin(dist, axis=0)
     first = dist[first_surface, np.arange(n)]
     finite = np.where(np.isfinite(dist), dist, -np.inf)
