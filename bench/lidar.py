@@ -160,7 +160,7 @@ def main(argv: Sequence[str]) -> int:
                         choices=sorted(MODELS))  # fmt: skip
     args = parser.parse_args(list(argv))
     revolutions = max(2, args.revolutions)
-    results = {
+    results: dict[str, Any] = {
         name: bench_model(MODELS[name], seconds=args.seconds, revolutions=revolutions)
         for name in args.models
     }

@@ -6,6 +6,7 @@ import argparse
 import sys
 from collections.abc import Sequence
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 from smdt.drivers.lidar_errors import CaptureError, LidarError, PacketError
@@ -112,7 +113,7 @@ def decode(args: argparse.Namespace) -> int:
 
 
 def _save(out: str, frames: list[LidarFrame], model: LidarModel) -> None:
-    columns = {
+    columns: dict[str, Any] = {
         name: np.concatenate([getattr(f, name) for f in frames]) if frames else np.zeros(0)
         for name in _POINT_FIELDS
     }

@@ -61,6 +61,23 @@ def magic_value(model: LidarModel) -> int:
     return int.from_bytes(model.msop_magic, "big")
 
 
+def _field(dtype: np.dtype, name: str) -> tuple[np.dtype, int]:
+    """(dtype, byte offset) of a field of a structured dtype."""
+    fields = dtype.fields
+    if fields is None or name not in fields:
+        raise KeyError(f"no field {name!r} in {dtype}")
+    field_dtype, offset = fields[name][:2]
+    return field_dtype, int(offset)
+
+
+def _element(dtype: np.dtype) -> tuple[np.dtype, tuple[int, ...]]:
+    """(element dtype, shape) of a sub-array dtype such as (CHANNEL, (32,))."""
+    if dtype.subdtype is None:
+        return dtype, ()
+    base, shape = dtype.subdtype
+    return base, tuple(shape)
+
+
 class PacketView:
     """Fast strided views of one field across a (P, 1248) packet array.
 
@@ -72,8 +89,8 @@ class PacketView:
         self.packets = np.ascontiguousarray(packets, dtype=np.uint8)
         self.count = int(self.packets.shape[0])
         self._dtype = msop_dtype(model)
-        blocks_dt, self._blocks_offset = self._dtype.fields["blocks"][:2]
-        self._block_dt = blocks_dt.subdtype[0]
+        blocks_dt, self._blocks_offset = _field(self._dtype, "blocks")
+        self._block_dt = _element(blocks_dt)[0]
         self._blocks = model.blocks_per_packet
         self._channels = model.channels
 
@@ -89,25 +106,23 @@ class PacketView:
 
     def header(self, name: str) -> np.ndarray:
         """A header field: (P,) or (P, n) for the byte-array fields."""
-        dtype, offset = self._dtype.fields[name][:2]
-        if dtype.subdtype is not None:
-            base, shape = dtype.subdtype
-            return self._view(base, offset, shape, (base.itemsize,) * len(shape))
-        return self._view(dtype, offset, (), ())
+        dtype, offset = _field(self._dtype, name)
+        base, shape = _element(dtype)
+        return self._view(base, offset, shape, (base.itemsize,) * len(shape))
 
     def block(self, name: str) -> np.ndarray:
         """A per-block field: (P, blocks)."""
-        dtype, offset = self._block_dt.fields[name][:2]
+        dtype, offset = _field(self._block_dt, name)
         stride = self._block_dt.itemsize
         return self._view(dtype, self._blocks_offset + offset, (self._blocks,), (stride,))
 
     def channel(self, name: str) -> np.ndarray:
         """A per-channel field of every block: (P, blocks, channels)."""
-        channels_dt, channels_offset = self._block_dt.fields["channels"][:2]
-        dtype, offset = CHANNEL.fields[name][:2]
+        channels_dt, channels_offset = _field(self._block_dt, "channels")
+        dtype, offset = _field(CHANNEL, name)
         return self._view(
             dtype,
             self._blocks_offset + channels_offset + offset,
             (self._blocks, self._channels),
-            (self._block_dt.itemsize, channels_dt.subdtype[0].itemsize),
+            (self._block_dt.itemsize, _element(channels_dt)[0].itemsize),
         )

@@ -197,7 +197,8 @@ class MsopDecoder:
             columns = parts[0]
         else:  # only batches bigger than a chunk pay for one concatenation
             columns = tuple(np.concatenate(col) for col in zip(*parts, strict=True))
-        return PointBatch(*columns, block_azimuth=azimuth.reshape(-1), block_time=block_time)
+        x, y, z, intensity, ring, t, block = columns
+        return PointBatch(x, y, z, intensity, ring, t, block, azimuth.reshape(-1), block_time)
 
     def _decode_blocks(
         self,

@@ -116,8 +116,13 @@ class LidarStream:
     def feed_msop(self, payloads: Sequence[bytes] | np.ndarray) -> list[LidarFrame]:
         """Take MSOP payloads (a list of bytes or a (P, 1248) array); returns finished frames."""
         if isinstance(payloads, np.ndarray):
-            rows = np.ascontiguousarray(payloads, dtype=np.uint8).reshape(-1, PACKET_LEN)
-            total = rows.shape[0]
+            rows = np.ascontiguousarray(payloads, dtype=np.uint8)
+            if rows.ndim == 1:
+                rows = rows.reshape(1, -1)
+            total = rows.shape[0] if rows.ndim == 2 else 1
+            if rows.ndim != 2 or rows.shape[1] != PACKET_LEN:
+                self.counters.wrong_length += total
+                rows = np.zeros((0, PACKET_LEN), dtype=np.uint8)
         else:
             total = len(payloads)
             good = [p for p in payloads if len(p) == PACKET_LEN]

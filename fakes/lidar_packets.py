@@ -7,6 +7,7 @@ firing offset, so the decoder's interpolation is exercised, not mirrored.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 from smdt.drivers.robosense_calibration import Calibration
@@ -220,10 +221,10 @@ def render_revolution(
     scene: Scene,
     *,
     revolution: int = 0,
-    **options: object,
+    **options: Any,
 ) -> np.ndarray:
     """Pure: one revolution of `scene` as (P, 1248) MSOP packets (options as for FakeLidar)."""
-    return FakeLidar(model, scene, **options).revolution(revolution)  # type: ignore[arg-type]
+    return FakeLidar(model, scene, **options).revolution(revolution)
 
 
 def ground_truth(scene: Scene, t: float) -> list[Box]:

@@ -137,15 +137,15 @@ def cast_rays(scene: Scene, origins: np.ndarray, dirs: np.ndarray, times: np.nda
     """Cast N rays (origins, unit dirs: (N, 3); times: (N,) s) against the scene."""
     n = origins.shape[0]
     dt = np.asarray(times, dtype=np.float64) - scene.t_ref
-    o_cols = tuple(np.ascontiguousarray(origins[:, i]) for i in range(3))
-    d_cols = tuple(np.ascontiguousarray(dirs[:, i]) for i in range(3))
+    o_cols: Columns = (origins[:, 0].copy(), origins[:, 1].copy(), origins[:, 2].copy())
+    d_cols: Columns = (dirs[:, 0].copy(), dirs[:, 1].copy(), dirs[:, 2].copy())
     dist = np.full((len(scene.boxes) + 1, n), np.inf)
     if scene.ground_z is not None:
         with np.errstate(divide="ignore", invalid="ignore"):
             t = (scene.ground_z - origins[:, 2]) / dirs[:, 2]
         dist[0] = np.where((dirs[:, 2] < 0) & (t > 0), t, np.inf)
     for i, box in enumerate(scene.boxes, start=1):
-        dist[i] = _box_entry(box, o_cols, d_cols, dt)  # type: ignore[arg-type]
+        dist[i] = _box_entry(box, o_cols, d_cols, dt)
     first_surface = np.argmin(dist, axis=0)
     first = dist[first_surface, np.arange(n)]
     finite = np.where(np.isfinite(dist), dist, -np.inf)

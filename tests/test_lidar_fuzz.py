@@ -110,3 +110,12 @@ def test_stream_counts_every_payload_and_never_raises(model, payloads, structure
     assert dropped <= len(msop) + 1
     wrong = sum(1 for p in [*msop, difop] if len(p) != 1248)
     assert c.wrong_length == wrong
+
+
+def test_stream_counts_arrays_of_the_wrong_shape() -> None:
+    stream = LidarStream(RS32, calibration=_calib(32))
+    assert stream.feed_msop(np.zeros((3, 1000), dtype=np.uint8)) == []
+    assert stream.feed_msop(np.zeros(1248, dtype=np.uint8)) == []  # one packet, bad magic
+    assert stream.counters.wrong_length == 3
+    assert stream.counters.bad_magic == 1
+    assert stream.counters.msop == 4
