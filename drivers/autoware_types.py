@@ -55,21 +55,28 @@ def _service_types(srv: str, request: str, response: str) -> dict[str, Any]:
     }
 
 
-@functools.cache
-def typestore() -> Typestore:
-    """Jazzy's types plus Autoware's, built once per process (rosbags generates code for them)."""
+def build_typestore(messages: dict[str, str] = MESSAGES,
+                    services: dict[str, tuple[str, str]] = SERVICES) -> Typestore:
+    """A new Jazzy store with `messages` (name -> .msg text) and `services` (name -> texts)."""
     store = get_typestore(Stores.ROS2_JAZZY)
     # rosidl hashes a .msg `char` as IDL uint8, rosbags keeps `char`: without this every service
     # hash would differ from ROS 2's. The CDR bytes are the same either way.
     consts, fields = store.fielddefs[SERVICE_EVENT_INFO]
     store.fielddefs[SERVICE_EVENT_INFO] = (consts, [(n, _uint8_for_char(d)) for n, d in fields])
-    messages: dict[str, Any] = {}
-    for name, text in MESSAGES.items():
-        messages.update(get_types_from_msg(text, name))
-    store.register(messages)
-    for srv, (request, response) in SERVICES.items():
+    parsed: dict[str, Any] = {}
+    for name, text in messages.items():
+        parsed.update(get_types_from_msg(text, name))
+    if parsed:
+        store.register(parsed)
+    for srv, (request, response) in services.items():
         store.register(_service_types(srv, request, response))
     return store
+
+
+@functools.cache
+def typestore() -> Typestore:
+    """Jazzy's types plus Autoware's, built once per process (rosbags generates code for them)."""
+    return build_typestore()
 
 
 def is_service(typename: str) -> bool:
