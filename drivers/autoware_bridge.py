@@ -132,8 +132,13 @@ class AutowareBridge(ABC):
             self.report(err)
             raise
 
-    def serve(self, service: str, srvtype: str, handler: ServiceHandler) -> Handle:
-        """Answer requests on `service` with `handler(request) -> response`."""
+    def serve(self, service: str, srvtype: str, handler: ServiceHandler, *,
+              concurrent: bool = False) -> Handle:
+        """Answer requests on `service` with `handler(request) -> response`.
+
+        Requests are handled one at a time unless `concurrent`: then each runs on a worker
+        thread, so a slow handler does not hold back the next request.
+        """
         self._check_open()
         types.check_type(srvtype, service=True)
 
@@ -153,7 +158,7 @@ class AutowareBridge(ABC):
             self.count("requests_served")
             return reply
 
-        return self._track(self._declare_server(service, srvtype, on_request))
+        return self._track(self._declare_server(service, srvtype, on_request, concurrent))
 
     def counters(self) -> dict[str, int]:
         """received, published, malformed, bad_attachment, calls, ... since start."""
@@ -218,7 +223,8 @@ class AutowareBridge(ABC):
     def _request(self, service: str, srvtype: str, data: bytes, timeout: float) -> bytes: ...
 
     @abstractmethod
-    def _declare_server(self, service: str, srvtype: str, on_request: OnRequest) -> Handle: ...
+    def _declare_server(self, service: str, srvtype: str, on_request: OnRequest,
+                        concurrent: bool) -> Handle: ...
 
     @abstractmethod
     def _shutdown(self) -> None: ...

@@ -120,15 +120,20 @@ class RclpyBridge(AutowareBridge):
             raise BridgeTimeoutError(f"{service}: no reply within {timeout:g} s")
         return bytes(self._serial.serialize_message(future.result()))
 
-    def _declare_server(self, service: str, srvtype: str, on_request: OnRequest) -> Handle:
+    def _declare_server(self, service: str, srvtype: str, on_request: OnRequest,
+                        concurrent: bool) -> Handle:
         srv = self._util.get_service(srvtype)
+        group = _import("rclpy.callback_groups")
+        callback_group = (group.ReentrantCallbackGroup() if concurrent
+                          else group.MutuallyExclusiveCallbackGroup())
 
         def callback(request: Any, response: Any) -> Any:
             reply = on_request(service, bytes(self._serial.serialize_message(request)))
             return response if reply is None else self._serial.deserialize_message(
                 reply, srv.Response)
 
-        return _Destroy(self._node, self._node.create_service(srv, service, callback), "service")
+        return _Destroy(self._node, self._node.create_service(
+            srv, service, callback, callback_group=callback_group), "service")
 
     def _shutdown(self) -> None:
         self._executor.shutdown()

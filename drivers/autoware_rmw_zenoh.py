@@ -142,7 +142,8 @@ class RmwZenohBridge(ZenohBridge):
                                   target=zenoh.QueryTarget.ALL_COMPLETE, accept=ours)
         return sample.payload.to_bytes()
 
-    def _declare_server(self, service: str, srvtype: str, on_request: OnRequest) -> Handle:
+    def _declare_server(self, service: str, srvtype: str, on_request: OnRequest,
+                        concurrent: bool) -> Handle:
         key = self.data_key(service, srvtype)
         endpoint = self._endpoint("SS", service, srvtype, DEFAULT_QOS)
 
@@ -158,7 +159,8 @@ class RmwZenohBridge(ZenohBridge):
                 query.reply(key, reply, attachment=wire.pack_attachment(
                     meta.sequence_number, time.time_ns(), meta.gid))
 
-        return Undeclare(endpoint.token, self.zenoh_queryable(key, on_query))
+        return Undeclare(endpoint.token,
+                         self.zenoh_queryable(key, on_query, concurrent=concurrent))
 
     def _shutdown(self) -> None:
         Undeclare(self._node_token, *(c.token for c in self._clients.values())).close()

@@ -56,7 +56,8 @@ class Ros2DdsBridge(ZenohBridge):
         return self.zenoh_query(self.key(service), data, timeout).payload.to_bytes()
 
     @override
-    def _declare_server(self, service: str, srvtype: str, on_request: OnRequest) -> Handle:
+    def _declare_server(self, service: str, srvtype: str, on_request: OnRequest,
+                        concurrent: bool) -> Handle:
         key = self.key(service)
 
         def on_query(query: zenoh.Query) -> None:
@@ -65,4 +66,4 @@ class Ros2DdsBridge(ZenohBridge):
             if reply is not None:
                 query.reply(key, reply)
 
-        return Undeclare(self.zenoh_queryable(key, on_query))
+        return Undeclare(self.zenoh_queryable(key, on_query, concurrent=concurrent))

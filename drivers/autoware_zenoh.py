@@ -11,6 +11,7 @@ import logging
 import re
 import time
 from collections.abc import Callable
+from concurrent.futures import ThreadPoolExecutor
 from typing import TYPE_CHECKING, Any
 
 import zenoh
@@ -72,8 +73,11 @@ class ZenohBridge(AutowareBridge):
         self._own_session = session is None
         self.session = session if session is not None else open_session(
             ZenohConfig(mode="peer", connect=list(cfg.connect) or [DEFAULT_ROUTER]))
+        self._workers: ThreadPoolExecutor | None = None
 
     def _shutdown(self) -> None:
+        if self._workers is not None:
+            self._workers.shutdown(wait=True, cancel_futures=True)
         if self._own_session:
             self.session.close()
 
@@ -137,7 +141,10 @@ class ZenohBridge(AutowareBridge):
         self.count("call_unavailable")
         raise ServiceUnavailableError(f"{key}: no service server answered")
 
-    def zenoh_queryable(self, key: str, on_query: Callable[[zenoh.Query], None]) -> Any:
+    def zenoh_queryable(self, key: str, on_query: Callable[[zenoh.Query], None], *,
+                        concurrent: bool = False) -> Any:
+        """A complete queryable; with `concurrent`, queries are answered on worker threads
+        (a zenoh Query may be replied to after its callback returned)."""
         def guarded(query: zenoh.Query) -> None:
             try:
                 on_query(query)
@@ -145,4 +152,12 @@ class ZenohBridge(AutowareBridge):
                 self.count("handler_errors")
                 log.exception("query handler for %s failed", key)
 
+        if concurrent:
+            with self._lock:
+                if self._workers is None:
+                    self._workers = ThreadPoolExecutor(max_workers=4,
+                                                       thread_name_prefix=f"{self.mapping}-srv")
+                workers = self._workers
+            return self.session.declare_queryable(
+                key, lambda query: workers.submit(guarded, query), complete=True)
         return self.session.declare_queryable(key, guarded, complete=True)

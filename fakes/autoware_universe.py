@@ -34,16 +34,18 @@ class FakeAutowareUniverse:
                  change_delay_s: float = 0.0, clock: Callable[[], float] = time.time) -> None:
         self.bridge = bridge
         self.planner = planner or MissionPlanner()
-        self.planner.on_state = self._publish_state
+        self.planner.on_state = self.publish_state
         self.change_delay_s = change_delay_s
         self.clock = clock
         self.requests: list[tuple[str, Decision]] = []  # (service, what it answered), in order
         self.states: list[RouteState] = []  # every state published, in order
         self._log_lock = threading.Lock()
-        self._publish_state(self.planner.state, clock())
+        self.publish_state(self.planner.state, clock())
         self._servers: list[Handle] = [
             bridge.serve(msgs.SET_ROUTE_POINTS, msgs.SET_ROUTE_POINTS_SRV, self._on_set),
-            bridge.serve(msgs.CHANGE_ROUTE_POINTS, msgs.SET_ROUTE_POINTS_SRV, self._on_change),
+            # concurrent: while one change is planned (CHANGING), other requests get answers
+            bridge.serve(msgs.CHANGE_ROUTE_POINTS, msgs.SET_ROUTE_POINTS_SRV, self._on_change,
+                         concurrent=True),
             bridge.serve(msgs.CLEAR_ROUTE, msgs.CLEAR_ROUTE_SRV, self._on_clear),
         ]
 
@@ -52,7 +54,8 @@ class FakeAutowareUniverse:
         return self.planner.state
 
     # -- routing services ------------------------------------------------------------------
-    def _publish_state(self, state: RouteState, now: float) -> None:
+    def publish_state(self, state: RouteState, now: float) -> None:
+        """Publish RouteState (transient local); the planner calls this on every transition."""
         with self._log_lock:
             self.states.append(state)
         self.bridge.publish(msgs.ROUTE_STATE_TOPIC, msgs.ROUTE_STATE,
