@@ -1,8 +1,9 @@
 """One small interface to Autoware's ROS 2 graph; backends are picked by name, imported lazily.
 
 Like python-can's BusABC: decoding, counting and error reporting live once here, and a backend
-overrides four raw operations (declare a subscriber or publisher, send a request, declare a
-server). Messages are rosbags objects of the types in `autoware_types`; bytes are CDR.
+overrides four raw operations on CDR bytes (declare a subscriber or a publisher, send a
+request, declare a server) and its shutdown. Messages are rosbags objects of the types in
+`autoware_types`.
 """
 
 from __future__ import annotations
