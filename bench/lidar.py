@@ -16,6 +16,7 @@ from collections.abc import Callable, Sequence
 from typing import Any
 
 import numpy as np
+
 from smdt.bench.lidar_naive import decode_naive
 from smdt.drivers.robosense_frames import LidarFrame
 from smdt.drivers.robosense_models import MODELS, LidarModel

@@ -9,6 +9,7 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+
 from smdt.drivers.lidar_errors import CaptureError, LidarError, PacketError
 from smdt.drivers.pcap_reader import Capture, read_capture
 from smdt.drivers.robosense_calibration import Calibration, load_angle_csv

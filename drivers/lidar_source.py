@@ -16,6 +16,7 @@ from types import TracebackType
 from typing import Any, Self
 
 import numpy as np
+
 from smdt.drivers.lidar_errors import LidarSourceError
 from smdt.drivers.robosense_frames import LidarFrame
 from smdt.drivers.robosense_models import LidarModel

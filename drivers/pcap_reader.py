@@ -9,6 +9,7 @@ from pathlib import Path
 from typing import BinaryIO
 
 import dpkt
+
 from smdt.drivers.lidar_errors import CaptureError
 from smdt.drivers.robosense_models import DIFOP_PORT, MSOP_PORT
 

@@ -6,6 +6,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
+
 from smdt.drivers.lidar_errors import CalibrationError
 from smdt.drivers.robosense_models import LidarModel
 

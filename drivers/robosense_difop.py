@@ -5,6 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+
 from smdt.drivers.lidar_errors import BadMagicError, WrongLengthError
 from smdt.drivers.robosense_calibration import ANGLE_MAX_DEG, ANGLE_MIN_DEG, Calibration
 from smdt.drivers.robosense_models import DIFOP_MAGIC, PACKET_LEN, LidarModel, ReturnMode

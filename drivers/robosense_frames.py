@@ -5,6 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 import numpy as np
+
 from smdt.drivers.robosense_models import ONE_TURN
 from smdt.drivers.robosense_msop import PointBatch
 

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import numpy as np
+
 from smdt.drivers.robosense_models import PACKET_LEN, RS32, RS80, LidarModel
 
 CHANNEL = np.dtype([("distance", ">u2"), ("intensity", "u1")])

@@ -10,6 +10,7 @@ from collections.abc import Sequence
 from dataclasses import asdict, dataclass
 
 import numpy as np
+
 from smdt.drivers.lidar_errors import PacketError
 from smdt.drivers.robosense_calibration import Calibration
 from smdt.drivers.robosense_difop import DifopInfo, decode_difop

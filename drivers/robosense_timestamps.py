@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import numpy as np
+
 from smdt.drivers.robosense_layout import PacketView
 from smdt.drivers.robosense_models import LidarModel, TimestampKind
 

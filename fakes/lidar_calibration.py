@@ -9,6 +9,7 @@ from __future__ import annotations
 from importlib import resources
 
 import numpy as np
+
 from smdt.drivers.robosense_calibration import Calibration, parse_angle_csv
 from smdt.drivers.robosense_models import LidarModel
 

@@ -10,6 +10,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import dpkt
+
 from smdt.drivers.robosense_models import DIFOP_PORT, MSOP_PORT
 from smdt.fakes.lidar_packets import FakeLidar
 

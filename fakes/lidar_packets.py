@@ -10,6 +10,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
+
 from smdt.drivers.robosense_calibration import Calibration
 from smdt.drivers.robosense_difop import RETURN_MODE_OFFSET, RPM_OFFSET, SERIAL_OFFSET
 from smdt.drivers.robosense_layout import block_flag_value, magic_value, msop_dtype

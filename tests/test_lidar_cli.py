@@ -8,14 +8,14 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+
+from smdt import cli
 from smdt.drivers.pcap_reader import read_capture
 from smdt.drivers.robosense_calibration import write_angle_csv
 from smdt.drivers.robosense_models import ReturnMode
 from smdt.fakes.lidar_output import TimedPayload, timeline, write_pcap
 from smdt.fakes.lidar_packets import FakeLidar
 from smdt.fakes.lidar_scene import Box, Scene
-
-from smdt import cli
 
 SCENE = Scene(boxes=(Box(8.0, 1.0, -1.0, 4.4, 1.8, 1.6, 0.2, "car", vx=5.0),), ground_z=-1.8)
 

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+
 from smdt.drivers.lidar_errors import BadMagicError, CalibrationError, WrongLengthError
 from smdt.drivers.robosense_calibration import (
     format_angle_csv,

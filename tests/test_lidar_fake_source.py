@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+
 from smdt.drivers.lidar_errors import LidarSourceError
 from smdt.drivers.lidar_source import open_source
 from smdt.drivers.robosense_models import ReturnMode

@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
+
 from smdt.drivers.lidar_errors import PacketError
 from smdt.drivers.robosense_calibration import Calibration
 from smdt.drivers.robosense_difop import decode_difop

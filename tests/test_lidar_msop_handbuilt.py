@@ -7,6 +7,7 @@ import math
 
 import numpy as np
 import pytest
+
 from smdt.drivers.lidar_errors import (
     BadBlockFlagError,
     BadFieldError,

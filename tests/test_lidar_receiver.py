@@ -6,6 +6,7 @@ import threading
 
 import numpy as np
 import pytest
+
 from smdt.drivers.lidar_errors import LidarSourceError
 from smdt.drivers.lidar_source import LidarSource, open_source
 from smdt.drivers.robosense_frames import LidarFrame

@@ -6,6 +6,7 @@ import math
 
 import numpy as np
 import pytest
+
 from smdt.drivers.robosense_difop import decode_difop
 from smdt.drivers.robosense_frames import LidarFrame
 from smdt.drivers.robosense_models import RS32, RS80, LidarModel, ReturnMode
