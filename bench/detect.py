@@ -1,8 +1,8 @@
 """Benchmark of the RSU's built-in detector: time per frame (detection + tracking) on a busy
 intersection and accuracy by range band, beside the Euclidean-cluster baseline of one run.
 
-Run: `python -m smdt.bench.detect [--frames N] [--seed S] [--json]`; the lidar benchmark
-calls `run()` and `format_report()`.
+Run: `python -m smdt.bench.detect [--frames N] [--seed S] [--json]`. For other benchmarks:
+`run()` and `format_report()`, and `bench_detector()`, the lidar benchmark's detect hook.
 """
 
 from __future__ import annotations
@@ -12,11 +12,14 @@ import json
 import os
 import sys
 import time
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from typing import Any
 
 import numpy as np
-from smdt.agents.rsu.pipeline import Detector
+
+from smdt.agents.rsu.frame import PointFrameLike
+from smdt.agents.rsu.pipeline import Detector, FrameResult
+from smdt.agents.rsu.pose import SensorPose
 from smdt.agents.rsu.records import Detections, Label, TrackedObject
 from smdt.bench.detect_baseline import detect_baseline
 from smdt.bench.detect_metrics import CLASSES, Boxes, Scorer
@@ -102,6 +105,14 @@ def run(frames: int = 20, seed: int = 0, warmup: int = 5, baseline: bool = True)
         "tracks": {"warmup_frames": warmup, **tracked.summary()},
         "id_switches": tracked.id_switches,
     }
+
+
+def bench_detector(model_name: str) -> Callable[[PointFrameLike], FrameResult]:
+    """The lidar benchmark's detector hook: `Detector.process` for its street scene, whose
+    sensor sits level at the origin at the model's mounting height above a flat road."""
+    from smdt.bench.lidar import MOUNT_HEIGHT_M
+
+    return Detector(SensorPose(0.0, 0.0, MOUNT_HEIGHT_M.get(model_name, 2.0))).process
 
 
 def _fmt(value: float | None, spec: str) -> str:

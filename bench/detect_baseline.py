@@ -11,6 +11,7 @@ import numpy as np
 from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import connected_components
 from scipy.spatial import cKDTree
+
 from smdt.agents.rsu.classify import classify
 from smdt.agents.rsu.frame import PointFrame
 from smdt.agents.rsu.pose import SensorPose

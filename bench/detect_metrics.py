@@ -9,6 +9,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 from scipy.optimize import linear_sum_assignment
+
 from smdt.agents.rsu.records import Label
 from smdt.fakes.point_cloud import SceneObject
 

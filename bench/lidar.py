@@ -28,7 +28,7 @@ from smdt.fakes.lidar_scene import Box, Scene
 # Hook for the detector part: `bench_detector(model_name) -> Callable[[LidarFrame], Any]`.
 # When that module imports, detect_ms_per_frame is measured on the decoded frames; until then
 # it is reported as null, never estimated.
-DETECT_HOOK = "smdt.agents.rsu.detector:bench_detector"
+DETECT_HOOK = "smdt.bench.detect:bench_detector"
 BATCH_PACKETS = 128  # what UdpLidarSource drains and decodes at a time (its max_batch)
 MOUNT_HEIGHT_M = {"RS32": 1.9, "RS80": 4.5}  # CAV roof, RSU pole
 

@@ -11,6 +11,7 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 from numpy.typing import NDArray
+
 from smdt.agents.rsu.frame import PointFrame
 from smdt.agents.rsu.pose import SensorPose
 

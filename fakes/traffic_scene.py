@@ -7,6 +7,7 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+
 from smdt.agents.rsu.pose import SensorPose
 from smdt.agents.rsu.records import Label
 from smdt.fakes.point_cloud import SceneObject

@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 
 import pytest
+
 from smdt.bench import detect
 
 
@@ -30,3 +31,15 @@ def test_the_table_names_the_baseline(capsys: pytest.CaptureFixture[str]) -> Non
 def test_bad_arguments_are_refused() -> None:
     with pytest.raises(SystemExit):
         detect.main(["--frames", "2", "--warmup", "5"])
+
+
+def test_the_lidar_benchmark_hook_detects_frames() -> None:
+    from smdt.agents.rsu.pipeline import FrameResult
+    from smdt.agents.rsu.pose import SensorPose
+    from smdt.fakes.point_cloud import SceneObject, scan
+
+    process = detect.bench_detector("RS80")
+    car = SceneObject(1, 15.0, 4.0, 0.3, 4.5, 1.8, 1.5)
+    result = process(scan([car], SensorPose(0.0, 0.0, 4.5), 0.0).frame)
+    assert isinstance(result, FrameResult)
+    assert len(result.detections) == 1

@@ -6,6 +6,7 @@ import math
 
 import numpy as np
 import pytest
+
 from smdt.agents.rsu.pose import SensorPose
 from smdt.agents.rsu.records import Label
 from smdt.fakes.point_cloud import GROUND, SceneObject, ruby_like_elevations, scan

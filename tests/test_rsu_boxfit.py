@@ -6,6 +6,7 @@ import math
 
 import numpy as np
 import pytest
+
 from smdt.agents.rsu.boxfit import fit_footprints
 from smdt.agents.rsu.cluster import Clusters
 

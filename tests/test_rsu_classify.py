@@ -6,6 +6,7 @@ import math
 
 import numpy as np
 import pytest
+
 from smdt.agents.rsu.boxfit import Footprints
 from smdt.agents.rsu.classify import classify, complete_boxes
 from smdt.agents.rsu.records import Label

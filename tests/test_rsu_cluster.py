@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import numpy as np
+
 from smdt.agents.rsu.cluster import group, join_roofs, label_cells, merge_linked
 
 

@@ -6,6 +6,7 @@ import math
 
 import numpy as np
 import pytest
+
 from smdt.agents.rsu.frame import validate_frame
 from smdt.agents.rsu.pipeline import DetectorConfig, detect
 from smdt.agents.rsu.pose import SensorPose

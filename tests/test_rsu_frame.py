@@ -6,6 +6,7 @@ from types import SimpleNamespace
 
 import numpy as np
 import pytest
+
 from smdt.agents.rsu.frame import FrameError, PointFrame, validate_frame
 
 

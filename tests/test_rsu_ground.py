@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+
 from smdt.agents.rsu.ground import GroundPlane, fit_ground
 from smdt.agents.rsu.pose import SensorPose
 from smdt.agents.rsu.records import Label

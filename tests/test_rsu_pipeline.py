@@ -9,6 +9,7 @@ from types import SimpleNamespace
 
 import numpy as np
 import pytest
+
 from smdt.agents.rsu.frame import FrameError
 from smdt.agents.rsu.pipeline import Detector, DetectorConfig
 from smdt.agents.rsu.pose import SensorPose

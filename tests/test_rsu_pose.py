@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
+
 from smdt.agents.rsu.pose import SensorPose
 
 angles = st.floats(-179.0, 179.0)

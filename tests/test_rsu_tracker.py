@@ -6,6 +6,7 @@ import math
 
 import numpy as np
 import pytest
+
 from smdt.agents.rsu.records import Detections, Label, TrackedObject
 from smdt.agents.rsu.tracker import Tracker, TrackerConfig
 

@@ -14,6 +14,7 @@ from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import NDArray
+
 from smdt.agents.rsu.cluster import Clusters
 
 Array = NDArray[np.float64]

@@ -7,6 +7,7 @@ from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import NDArray
+
 from smdt.agents.rsu.boxfit import Footprints
 from smdt.agents.rsu.records import Label
 

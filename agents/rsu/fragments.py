@@ -8,6 +8,7 @@ from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import NDArray
+
 from smdt.agents.rsu.records import Detections
 
 Array = NDArray[np.float64]

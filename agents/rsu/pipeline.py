@@ -12,6 +12,7 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 from numpy.typing import NDArray
+
 from smdt.agents.rsu.boxfit import fit_footprints
 from smdt.agents.rsu.classify import classify, complete_boxes
 from smdt.agents.rsu.cluster import (

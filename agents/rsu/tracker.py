@@ -14,6 +14,7 @@ from dataclasses import dataclass, fields
 import numpy as np
 from numpy.typing import NDArray
 from scipy.optimize import linear_sum_assignment
+
 from smdt.agents.rsu import kalman
 from smdt.agents.rsu.fragments import TrackBoxes, merge_fragments
 from smdt.agents.rsu.records import N_LABELS, Detections, Label, TrackedObject
