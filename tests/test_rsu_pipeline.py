@@ -2,11 +2,13 @@
 
 from __future__ import annotations
 
+import dataclasses
 import itertools
 import math
 from dataclasses import replace
 from types import SimpleNamespace
 
+import msgspec
 import numpy as np
 import pytest
 
@@ -16,6 +18,7 @@ from smdt.agents.rsu.pose import SensorPose
 from smdt.agents.rsu.records import Label
 from smdt.agents.rsu.tracker import TrackerConfig
 from smdt.fakes.point_cloud import SceneObject, scan
+from smdt.messages import Object
 
 # An RSU on a 4.5 m pole at the south-east corner of a crossing, in UTM-like coordinates.
 POSE = SensorPose(352010.0, 4012990.0, 4.5, yaw_deg=135.0, pitch_deg=3.0, roll_deg=0.5)
@@ -75,7 +78,7 @@ def test_map_frame_positions_speeds_and_classes(run) -> None:
         assert math.hypot(o.vx - obj.vx, o.vy - obj.vy) < 0.5
         if obj.label == Label.CAR and math.hypot(obj.vx, obj.vy) > 1:
             assert math.cos(o.yaw - obj.yaw) > math.cos(math.radians(5))
-        assert 0.0 < o.existence_probability <= 1.0
+        assert 0.0 < o.existence <= 1.0
 
 
 def test_t_rsu_is_measured_with_the_given_clock() -> None:
@@ -134,3 +137,11 @@ def test_empty_and_tiny_frames_give_nothing_and_do_not_fail() -> None:
         result = detector.process(frame)
         assert result.objects == []
         assert result.counts.points == n
+
+
+def test_tracked_objects_convert_to_the_wire_object(run) -> None:
+    outputs, _, _ = run
+    for obj in outputs[-1]:
+        wire = msgspec.convert(dataclasses.asdict(obj), Object)  # validates every bound
+        assert wire.track_id == obj.track_id
+        assert wire.existence == obj.existence

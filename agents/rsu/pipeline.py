@@ -222,7 +222,7 @@ class Detector:
         if plane.fitted:
             self._ground = plane
         tracks = self.tracker.update(det, clean.stamp)
-        objects = [o for o in tracks if o.existence_probability >= self.config.min_existence]
+        objects = [o for o in tracks if o.existence >= self.config.min_existence]
         end = self._clock()
         stages = {
             "validate": checked - start,

@@ -78,11 +78,12 @@ class Detections:
 
 @dataclass(frozen=True, slots=True)
 class TrackedObject:
-    """One tracked object in the map frame: the fields of the wire `Object` of DESIGN.md.
+    """One tracked object in the map frame, named as the wire `Object` (smdt.messages) so
+    that `Object(**dataclasses.asdict(obj))` converts it.
 
-    track_id: stable per RSU; label: `Label` int; x, y, z: box centre (m, map frame);
-    yaw: heading (rad, map frame, from +x towards +y, in [-pi, pi)); vx, vy: velocity (m/s,
-    map frame); length, width, height (m); existence_probability: 0..1.
+    track_id: stable per RSU, never reused; label: `Label` int; x, y, z: box centre (m,
+    map frame); yaw: heading (rad, map frame, from +x towards +y, in [-pi, pi)); vx, vy:
+    velocity (m/s, map frame); length, width, height (m); existence: probability 0..1.
     """
 
     track_id: int
@@ -96,4 +97,4 @@ class TrackedObject:
     length: float
     width: float
     height: float
-    existence_probability: float
+    existence: float

@@ -258,7 +258,7 @@ class Tracker:
                 length=float(tr.length[k]),
                 width=float(tr.width[k]),
                 height=float(tr.height[k]),
-                existence_probability=float(tr.existence[k]),
+                existence=float(tr.existence[k]),
             )
             for i, k in enumerate(shown)
         ]
