@@ -97,7 +97,7 @@ def tracked(
         object_id=new(
             "unique_identifier_msgs/msg/UUID", uuid=np.frombuffer(uuid, dtype=np.uint8).copy()
         ),
-        existence=existence,
+        existence_probability=existence,
         classification=[
             new("autoware_perception_msgs/msg/ObjectClassification", label=label, probability=p)
             for label, p in classes
