@@ -106,11 +106,8 @@ def ros() -> Iterator[tuple[zenoh.Session, int]]:
 
 
 def bridge_to(port: int, mapping: str, on_bad: Any = None, **cfg: Any) -> AutowareBridge:
-    return open_bridge(
-        AutowareZenoh(mapping=mapping, connect=[f"tcp/127.0.0.1:{port}"], **cfg),
-        node_name="smdt_test",
-        on_bad=on_bad,
-    )
+    return open_bridge(AutowareZenoh(mapping=mapping, connect=[f"tcp/127.0.0.1:{port}"], **cfg),
+                       node_name="smdt_test", on_bad=on_bad)
 
 
 def raw_publisher(session: zenoh.Session, key: str) -> zenoh.Publisher:
@@ -127,31 +124,10 @@ def put(pub: zenoh.Publisher, mapping: str, data: bytes, seq: int) -> None:
 
 
 SCENE = [
-    Object(
-        track_id=1,
-        label=Label.CAR,
-        x=12.0,
-        y=-3.0,
-        yaw=0.4,
-        vx=4.0 * math.cos(0.4),
-        vy=4.0 * math.sin(0.4),
-        length=4.4,
-        width=1.8,
-        height=1.5,
-        existence=0.8,
-    ),
-    Object(
-        track_id=2,
-        label=Label.PEDESTRIAN,
-        x=5.0,
-        y=7.0,
-        yaw=-1.2,
-        vx=0.3,
-        vy=-1.1,
-        length=0.5,
-        width=0.5,
-        height=1.7,
-    ),
+    Object(track_id=1, label=Label.CAR, x=12.0, y=-3.0, yaw=0.4, vx=4.0 * math.cos(0.4),
+           vy=4.0 * math.sin(0.4), length=4.4, width=1.8, height=1.5, existence=0.8),
+    Object(track_id=2, label=Label.PEDESTRIAN, x=5.0, y=7.0, yaw=-1.2, vx=0.3, vy=-1.1,
+           length=0.5, width=0.5, height=1.7),
 ]
 
 
@@ -160,10 +136,8 @@ def test_perception_cdr_into_object_lists(ros: tuple[zenoh.Session, int], mappin
     session, port = ros
     with bridge_to(port, mapping) as bridge:
         got = {kind: Collector() for kind in (msgs.TRACKED_OBJECTS, msgs.DETECTED_OBJECTS)}
-        for topic, kind in (
-            (msgs.TRACKED_OBJECTS_TOPIC, msgs.TRACKED_OBJECTS),
-            (msgs.DETECTED_OBJECTS_TOPIC, msgs.DETECTED_OBJECTS),
-        ):
+        for topic, kind in ((msgs.TRACKED_OBJECTS_TOPIC, msgs.TRACKED_OBJECTS),
+                            (msgs.DETECTED_OBJECTS_TOPIC, msgs.DETECTED_OBJECTS)):
             bridge.subscribe(topic, kind, got[kind])
             key = topic.strip("/") if mapping == "ros2dds" else rmw_key(topic, kind)
             build = msgs.tracked_objects if kind == msgs.TRACKED_OBJECTS else msgs.detected_objects
@@ -179,9 +153,9 @@ def test_perception_cdr_into_object_lists(ros: tuple[zenoh.Session, int], mappin
             for obj, want in zip(converted.objects, SCENE, strict=True):
                 assert obj.label is want.label
                 assert (obj.x, obj.y, obj.yaw, obj.vx, obj.vy) == pytest.approx(
-                    (want.x, want.y, want.yaw, want.vx, want.vy)
-                )
-                assert (obj.length, obj.width, obj.height) == (want.length, want.width, want.height)
+                    (want.x, want.y, want.yaw, want.vx, want.vy))
+                assert (obj.length, obj.width, obj.height) == (want.length, want.width,
+                                                               want.height)
         assert bridge.counters()["received"] == 2
 
 
@@ -198,7 +172,8 @@ def test_rmw_zenoh_samples_carry_the_33_byte_attachment(ros: tuple[zenoh.Session
     def publish_and_wait(bridge: AutowareBridge, value: float, timeout: float) -> bool:
         with arrived:
             before = len(samples)
-        bridge.publish(msgs.VELOCITY_TOPIC, msgs.VELOCITY_REPORT, msgs.velocity_report(value, 10.0))
+        bridge.publish(msgs.VELOCITY_TOPIC, msgs.VELOCITY_REPORT,
+                       msgs.velocity_report(value, 10.0))
         with arrived:
             return arrived.wait_for(lambda: len(samples) > before, timeout)
 
@@ -213,16 +188,13 @@ def test_rmw_zenoh_samples_carry_the_33_byte_attachment(ros: tuple[zenoh.Session
         for _ in range(5):
             published += 1
             assert publish_and_wait(bridge, float(published), 5)
-        tokens = [
-            str(r.ok.key_expr) for r in session.liveliness().get("@ros2_lv/0/**", timeout=2) if r.ok
-        ]
+        tokens = [str(r.ok.key_expr) for r in session.liveliness().get("@ros2_lv/0/**",
+                                                                        timeout=2) if r.ok]
     sub.undeclare()
     publisher_token = next(t for t in tokens if "/MP/" in t)
-    assert publisher_token.endswith(
-        "%vehicle%status%velocity_status/"
-        "autoware_vehicle_msgs::msg::dds_::VelocityReport_/"
-        f"{types.type_hash(msgs.VELOCITY_REPORT)}/::,10:,:,:,,"
-    )
+    assert publisher_token.endswith("%vehicle%status%velocity_status/"
+                                    "autoware_vehicle_msgs::msg::dds_::VelocityReport_/"
+                                    f"{types.type_hash(msgs.VELOCITY_REPORT)}/::,10:,:,:,,")
     seqs = []
     for sample in samples:
         assert str(sample.key_expr) == rmw_key(msgs.VELOCITY_TOPIC, msgs.VELOCITY_REPORT)
@@ -238,7 +210,8 @@ def test_rmw_zenoh_samples_carry_the_33_byte_attachment(ros: tuple[zenoh.Session
     assert seqs[-6:] == list(range(published - 5, published + 1))
 
 
-def test_rmw_zenoh_drops_samples_without_a_valid_attachment(ros: tuple[zenoh.Session, int]) -> None:
+def test_rmw_zenoh_drops_samples_without_a_valid_attachment(
+        ros: tuple[zenoh.Session, int]) -> None:
     session, port = ros
     got = Collector(want=4)
     with bridge_to(port, "rmw_zenoh", on_bad=got.on_bad) as bridge:
@@ -262,9 +235,9 @@ def test_rmw_zenoh_takes_other_type_hashes_that_decode(ros: tuple[zenoh.Session,
     with bridge_to(port, "rmw_zenoh") as bridge:
         bridge.subscribe(msgs.ROUTE_STATE_TOPIC, msgs.ROUTE_STATE, got)
         key = rmw_key(msgs.ROUTE_STATE_TOPIC, msgs.ROUTE_STATE, "RIHS01_" + "ab" * 32)
-        raw_publisher(session, key).put(
-            types.serialize(msgs.route_state(2, 3.0), msgs.ROUTE_STATE), attachment=attachment(1)
-        )
+        raw_publisher(session, key).put(types.serialize(msgs.route_state(2, 3.0),
+                                                        msgs.ROUTE_STATE),
+                                        attachment=attachment(1))
         assert got.done.wait(5)
         assert got.items[0][0].state == 2
         assert bridge.counters()["hash_mismatch"] == 1
@@ -294,11 +267,8 @@ def test_fuzzed_cdr_is_counted_not_raised(ros: tuple[zenoh.Session, int], mappin
     got = Collector(want=len(payloads) + 1)
     with bridge_to(port, mapping, on_bad=got.on_bad) as bridge:
         bridge.subscribe(msgs.TRACKED_OBJECTS_TOPIC, msgs.TRACKED_OBJECTS, got)
-        key = (
-            TRACKED_KEY_ROS2DDS
-            if mapping == "ros2dds"
-            else rmw_key(msgs.TRACKED_OBJECTS_TOPIC, msgs.TRACKED_OBJECTS)
-        )
+        key = (TRACKED_KEY_ROS2DDS if mapping == "ros2dds"
+               else rmw_key(msgs.TRACKED_OBJECTS_TOPIC, msgs.TRACKED_OBJECTS))
         pub = raw_publisher(session, key)
         for seq, data in enumerate([*payloads, valid], start=1):
             put(pub, mapping, data, seq)
@@ -316,8 +286,7 @@ def test_ros2dds_namespace_prefixes_keys(ros: tuple[zenoh.Session, int]) -> None
     with bridge_to(port, "ros2dds", namespace="/robot1") as bridge:
         bridge.subscribe(msgs.ROUTE_STATE_TOPIC, msgs.ROUTE_STATE, got, qos=LATCHED_QOS)
         raw_publisher(session, "robot1/api/routing/state").put(
-            types.serialize(msgs.route_state(1, 2.0), msgs.ROUTE_STATE)
-        )
+            types.serialize(msgs.route_state(1, 2.0), msgs.ROUTE_STATE))
         assert got.done.wait(5)
 
 
@@ -325,31 +294,22 @@ def test_rmw_zenoh_liveliness_tokens(ros: tuple[zenoh.Session, int]) -> None:
     session, port = ros
     with bridge_to(port, "rmw_zenoh") as bridge:
         bridge.subscribe(msgs.ROUTE_STATE_TOPIC, msgs.ROUTE_STATE, Collector(), qos=LATCHED_QOS)
-        bridge.serve(
-            msgs.CLEAR_ROUTE,
-            msgs.CLEAR_ROUTE_SRV,
-            lambda _r: msgs.clear_route_response(msgs.response_status(True)),
-        )
-        assert wait_until(
-            lambda: len(list(session.liveliness().get("@ros2_lv/0/**", timeout=1))) >= 3
-        )
-        tokens = sorted(
-            str(r.ok.key_expr) for r in session.liveliness().get("@ros2_lv/0/**", timeout=1) if r.ok
-        )
+        bridge.serve(msgs.CLEAR_ROUTE, msgs.CLEAR_ROUTE_SRV,
+                     lambda _r: msgs.clear_route_response(msgs.response_status(True)))
+        assert wait_until(lambda: len(list(session.liveliness().get("@ros2_lv/0/**",
+                                                                    timeout=1))) >= 3)
+        tokens = sorted(str(r.ok.key_expr)
+                        for r in session.liveliness().get("@ros2_lv/0/**", timeout=1) if r.ok)
     zid = tokens[0].split("/")[2]
     node, sub, srv = (next(t for t in tokens if f"/{k}/" in t) for k in ("NN", "MS", "SS"))
     assert node == f"@ros2_lv/0/{zid}/0/0/NN/%/%/smdt_test"
     assert sub.startswith(f"@ros2_lv/0/{zid}/0/")
-    assert sub.endswith(
-        "/MS/%/%/smdt_test/%api%routing%state/"
-        "autoware_adapi_v1_msgs::msg::dds_::RouteState_/"
-        f"{types.type_hash(msgs.ROUTE_STATE)}/:1:,1:,:,:,,"
-    )
-    assert srv.endswith(
-        "/SS/%/%/smdt_test/%api%routing%clear_route/"
-        "autoware_adapi_v1_msgs::srv::dds_::ClearRoute_/"
-        f"{types.type_hash(msgs.CLEAR_ROUTE_SRV)}/::,10:,:,:,,"
-    )
+    assert sub.endswith("/MS/%/%/smdt_test/%api%routing%state/"
+                        "autoware_adapi_v1_msgs::msg::dds_::RouteState_/"
+                        f"{types.type_hash(msgs.ROUTE_STATE)}/:1:,1:,:,:,,")
+    assert srv.endswith("/SS/%/%/smdt_test/%api%routing%clear_route/"
+                        "autoware_adapi_v1_msgs::srv::dds_::ClearRoute_/"
+                        f"{types.type_hash(msgs.CLEAR_ROUTE_SRV)}/::,10:,:,:,,")
 
 
 @pytest.mark.parametrize("mapping", MAPPINGS)
@@ -365,21 +325,20 @@ def test_service_call_against_a_raw_server(ros: tuple[zenoh.Session, int], mappi
     def on_query(query: zenoh.Query) -> None:
         att = query.attachment.to_bytes() if query.attachment is not None else None
         seen.append((types.deserialize(query.payload.to_bytes(), request_type, key), att))
-        reply = types.serialize(
-            msgs.route_points_response(
-                msgs.response_status(False, 4, "New route is not safe. Reroute failed.")
-            ),
-            f"{msgs.SET_ROUTE_POINTS_SRV}_Response",
-        )
+        reply = types.serialize(msgs.route_points_response(msgs.response_status(
+            False, 4, "New route is not safe. Reroute failed.")),
+            f"{msgs.SET_ROUTE_POINTS_SRV}_Response")
         if att is None:
             query.reply(key, reply)
         else:  # rmw_zenoh's server echoes the request's sequence number and client GID
             seq, _, _, gid = struct.unpack("<qqB16s", att)
-            query.reply(key, reply, attachment=struct.pack("<qqB16s", seq, time.time_ns(), 16, gid))
+            query.reply(key, reply, attachment=struct.pack("<qqB16s", seq, time.time_ns(), 16,
+                                                           gid))
 
     queryable = session.declare_queryable(key, on_query, complete=True)
     with bridge_to(port, mapping) as bridge:
-        request = msgs.route_points_request(msgs.MapPose(50.0, 0.0), [msgs.MapPose(25.0, 1.0)], 9.0)
+        request = msgs.route_points_request(msgs.MapPose(50.0, 0.0), [msgs.MapPose(25.0, 1.0)],
+                                            9.0)
         first = bridge.call(msgs.SET_ROUTE_POINTS, msgs.SET_ROUTE_POINTS_SRV, request)
         second = bridge.call(msgs.SET_ROUTE_POINTS, msgs.SET_ROUTE_POINTS_SRV, request)
     queryable.undeclare()
@@ -395,7 +354,8 @@ def test_service_call_against_a_raw_server(ros: tuple[zenoh.Session, int], mappi
 
 
 @pytest.mark.parametrize("mapping", MAPPINGS)
-def test_calls_without_or_with_a_slow_server(ros: tuple[zenoh.Session, int], mapping: str) -> None:
+def test_calls_without_or_with_a_slow_server(ros: tuple[zenoh.Session, int],
+                                             mapping: str) -> None:
     _, port = ros
     clear = msgs.clear_route_request()
     with bridge_to(port, mapping) as server, bridge_to(port, mapping) as client:
@@ -414,9 +374,8 @@ def test_calls_without_or_with_a_slow_server(ros: tuple[zenoh.Session, int], map
 
         def answered() -> bool:
             try:
-                return client.call(
-                    msgs.CLEAR_ROUTE, msgs.CLEAR_ROUTE_SRV, clear, timeout=1.0
-                ).status.success
+                return client.call(msgs.CLEAR_ROUTE, msgs.CLEAR_ROUTE_SRV, clear,
+                                   timeout=1.0).status.success
             except ServiceUnavailableError:
                 return False
 
@@ -429,25 +388,16 @@ def test_calls_without_or_with_a_slow_server(ros: tuple[zenoh.Session, int], map
 
 
 def test_rmw_zenoh_server_ignores_requests_without_attachment(
-    ros: tuple[zenoh.Session, int],
-) -> None:
+        ros: tuple[zenoh.Session, int]) -> None:
     session, port = ros
     got = Collector()
     with bridge_to(port, "rmw_zenoh", on_bad=got.on_bad) as bridge:
-        bridge.serve(
-            msgs.CLEAR_ROUTE,
-            msgs.CLEAR_ROUTE_SRV,
-            lambda _r: msgs.clear_route_response(msgs.response_status(True)),
-        )
+        bridge.serve(msgs.CLEAR_ROUTE, msgs.CLEAR_ROUTE_SRV,
+                     lambda _r: msgs.clear_route_response(msgs.response_status(True)))
         key = rmw_key(msgs.CLEAR_ROUTE, msgs.CLEAR_ROUTE_SRV)
         request = types.serialize(msgs.clear_route_request(), f"{msgs.CLEAR_ROUTE_SRV}_Request")
-        assert wait_until(
-            lambda: [
-                r
-                for r in session.get(key, payload=request, timeout=1, attachment=attachment(1))
-                if r.ok
-            ]
-        )
+        assert wait_until(lambda: [r for r in session.get(key, payload=request, timeout=1,
+                                                          attachment=attachment(1)) if r.ok])
         bare = [r for r in session.get(key, payload=request, timeout=0.5) if r.ok]
         assert bare == []
         assert got.done.wait(2)

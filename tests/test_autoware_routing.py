@@ -56,8 +56,7 @@ class Stack:
     def __init__(self, mapping: str, change_delay_s: float = 0.0, **client: Any) -> None:
         port = free_port()
         self.session: zenoh.Session = open_session(
-            ZenohConfig(mode="peer", listen=[f"tcp/127.0.0.1:{port}"])
-        )
+            ZenohConfig(mode="peer", listen=[f"tcp/127.0.0.1:{port}"]))
         cfg = AutowareZenoh(mapping=mapping, connect=[f"tcp/127.0.0.1:{port}"])
         self.fake_bridge = open_bridge(cfg, session=self.session, node_name="mission_planner")
         self.fake = FakeAutowareUniverse(self.fake_bridge, change_delay_s=change_delay_s)
@@ -101,23 +100,16 @@ def test_set_change_and_refused_reroute(stack: Stack) -> None:
     third = client.apply_route(*STRAIGHT)
     assert third.reroute_failed
     assert (third.success, third.operation, third.code) == (
-        False,
-        "change",
-        RouteCode.ERROR_REROUTE_FAILED,
-    )
+        False, "change", RouteCode.ERROR_REROUTE_FAILED)
     assert third.message.startswith("New route is not safe. Reroute failed.")
     assert fake.planner.route.goal == pytest.approx(TURN[0])  # the old route is kept
     assert fake.state is RouteState.SET
     assert [service for service, _ in fake.requests] == [
-        msgs.SET_ROUTE_POINTS,
-        msgs.CHANGE_ROUTE_POINTS,
-        msgs.CHANGE_ROUTE_POINTS,
-    ]
+        msgs.SET_ROUTE_POINTS, msgs.CHANGE_ROUTE_POINTS, msgs.CHANGE_ROUTE_POINTS]
 
 
-def raw_call(
-    bridge: AutowareBridge, service: str, route: tuple[MapPose, tuple[MapPose, ...]]
-) -> Any:
+def raw_call(bridge: AutowareBridge, service: str, route: tuple[MapPose, tuple[MapPose, ...]]
+             ) -> Any:
     request = msgs.route_points_request(route[0], route[1], time.time())
     return bridge.call(service, msgs.SET_ROUTE_POINTS_SRV, request).status
 
@@ -137,7 +129,8 @@ def test_wrong_state_is_refused(mapping: str) -> None:
         assert status.message == "The route is already set."
 
         # while a change is being planned the state is CHANGING: both services refuse
-        changing = threading.Thread(target=raw_call, args=(bridge, msgs.CHANGE_ROUTE_POINTS, TURN))
+        changing = threading.Thread(target=raw_call,
+                                    args=(bridge, msgs.CHANGE_ROUTE_POINTS, TURN))
         changing.start()
         assert wait_until(lambda: fake.state is RouteState.CHANGING)
         for service in (msgs.SET_ROUTE_POINTS, msgs.CHANGE_ROUTE_POINTS):
@@ -164,15 +157,9 @@ def test_arrival_then_a_new_route_clears_first(stack: Stack) -> None:
     assert client.wait_for(lambda s: s is RouteState.ARRIVED, 5) is RouteState.ARRIVED
     result = client.apply_route(*TURN)
     assert (result.success, result.operation, result.state_before) == (
-        True,
-        "set",
-        RouteState.ARRIVED,
-    )
+        True, "set", RouteState.ARRIVED)
     assert [service for service, _ in fake.requests] == [
-        msgs.SET_ROUTE_POINTS,
-        msgs.CLEAR_ROUTE,
-        msgs.SET_ROUTE_POINTS,
-    ]
+        msgs.SET_ROUTE_POINTS, msgs.CLEAR_ROUTE, msgs.SET_ROUTE_POINTS]
 
 
 def test_stale_state_view_retries_once(stack: Stack) -> None:
@@ -202,10 +189,7 @@ def test_no_autoware_or_a_slow_one(mapping: str) -> None:
         client = RoutingClient(lonely, state_timeout_s=0.2)
         result = client.apply_route(*STRAIGHT)
         assert (result.success, result.code, result.operation) == (
-            False,
-            RouteCode.SERVICE_UNREADY,
-            "none",
-        )
+            False, RouteCode.SERVICE_UNREADY, "none")
         cleared = client.clear_route()
         assert (cleared.success, cleared.code) == (False, RouteCode.SERVICE_UNREADY)
         client.close()
@@ -215,10 +199,7 @@ def test_no_autoware_or_a_slow_one(mapping: str) -> None:
         assert stack.client.apply_route(*STRAIGHT).success
         result = stack.client.apply_route(*TURN)
         assert (result.success, result.code, result.operation) == (
-            False,
-            RouteCode.SERVICE_TIMEOUT,
-            "change",
-        )
+            False, RouteCode.SERVICE_TIMEOUT, "change")
         assert result.elapsed_s < 0.6
     finally:
         stack.close()

@@ -32,21 +32,16 @@ def test_hashes_match_the_facts(typename: str, ends: tuple[str, str]) -> None:
 
 def test_service_hash_is_computed_the_way_rosidl_does() -> None:
     # rmw_zenoh's docs/design.md shows example_interfaces/srv/AddTwoInts in a service key.
-    store = types.build_typestore(
-        messages={},
-        services={
-            "example_interfaces/srv/AddTwoInts": ("int64 a\nint64 b\n", "int64 sum\n"),
-        },
-    )
+    store = types.build_typestore(messages={}, services={
+        "example_interfaces/srv/AddTwoInts": ("int64 a\nint64 b\n", "int64 sum\n"),
+    })
     assert store.hash_rihs01("example_interfaces/srv/AddTwoInts") == (
-        "RIHS01_e118de6bf5eeb66a2491b5bda11202e7b68f198d6f67922cf30364858239c81a"
-    )
+        "RIHS01_e118de6bf5eeb66a2491b5bda11202e7b68f198d6f67922cf30364858239c81a")
 
 
 def test_known_message_hash_from_rmw_zenoh_docs() -> None:
     assert types.type_hash("std_msgs/msg/String") == (
-        "RIHS01_df668c740482bbd48fb39d76a70dfd4bd59db1288021743503259e948f6b1a18"
-    )
+        "RIHS01_df668c740482bbd48fb39d76a70dfd4bd59db1288021743503259e948f6b1a18")
 
 
 def test_service_types_are_registered_as_request_response_pairs() -> None:
@@ -56,11 +51,9 @@ def test_service_types_are_registered_as_request_response_pairs() -> None:
         assert f"{srv}_Response" in store.fielddefs
         assert types.type_hash(srv).startswith("RIHS01_")
     assert types.dds_type_name(msgs.SET_ROUTE_POINTS_SRV) == (
-        "autoware_adapi_v1_msgs::srv::dds_::SetRoutePoints_"
-    )
+        "autoware_adapi_v1_msgs::srv::dds_::SetRoutePoints_")
     assert types.dds_type_name(msgs.TRACKED_OBJECTS) == (
-        "autoware_perception_msgs::msg::dds_::TrackedObjects_"
-    )
+        "autoware_perception_msgs::msg::dds_::TrackedObjects_")
 
 
 def test_unknown_types_are_rejected() -> None:
@@ -72,11 +65,8 @@ def test_unknown_types_are_rejected() -> None:
 
 def test_request_round_trip_keeps_every_field() -> None:
     request = msgs.route_points_request(
-        msgs.MapPose(10.0, 20.0, 0.0, 1.0),
-        [msgs.MapPose(1.0, 2.0), msgs.MapPose(3.0, 4.0)],
-        1700000000.25,
-        allow_goal_modification=True,
-    )
+        msgs.MapPose(10.0, 20.0, 0.0, 1.0), [msgs.MapPose(1.0, 2.0), msgs.MapPose(3.0, 4.0)],
+        1700000000.25, allow_goal_modification=True)
     raw = types.serialize(request, f"{msgs.SET_ROUTE_POINTS_SRV}_Request")
     assert raw[:4] == b"\x00\x01\x00\x00"  # little-endian CDR encapsulation header
     back = types.deserialize(raw, f"{msgs.SET_ROUTE_POINTS_SRV}_Request", "test")
@@ -86,8 +76,7 @@ def test_request_round_trip_keeps_every_field() -> None:
     assert back.goal.position.x == 10.0
     assert [w.position.y for w in back.waypoints] == [2.0, 4.0]
     assert types.serialize(msgs.clear_route_request(), f"{msgs.CLEAR_ROUTE_SRV}_Request") == (
-        b"\x00\x01\x00\x00\x00"
-    )
+        b"\x00\x01\x00\x00\x00")
 
 
 def test_truncated_cdr_names_the_place_and_type() -> None:
@@ -99,18 +88,9 @@ def test_truncated_cdr_names_the_place_and_type() -> None:
 
 
 @settings(max_examples=300, deadline=None)
-@given(
-    st.binary(max_size=400),
-    st.sampled_from(
-        [
-            msgs.TRACKED_OBJECTS,
-            msgs.DETECTED_OBJECTS,
-            msgs.ODOMETRY,
-            msgs.ROUTE_STATE,
-            f"{msgs.SET_ROUTE_POINTS_SRV}_Request",
-        ]
-    ),
-)
+@given(st.binary(max_size=400), st.sampled_from(
+    [msgs.TRACKED_OBJECTS, msgs.DETECTED_OBJECTS, msgs.ODOMETRY, msgs.ROUTE_STATE,
+     f"{msgs.SET_ROUTE_POINTS_SRV}_Request"]))
 def test_any_bytes_decode_or_raise_cdr_error(data: bytes, typename: str) -> None:
     with contextlib.suppress(CdrError):  # any other exception fails the test
         types.deserialize(b"\x00\x01\x00\x00" + data, typename, "fuzz")

@@ -10,10 +10,7 @@ import sys
 def test_bench_transport_json() -> None:
     done = subprocess.run(
         [sys.executable, "-m", "smdt.cli", "bench", "transport", "--json", "--messages", "100"],
-        capture_output=True,
-        text=True,
-        check=True,
-        timeout=60,
+        capture_output=True, text=True, check=True, timeout=60,
     )
     result = json.loads(done.stdout)
     for key in ("smdt_p50_ms", "smdt_p99_ms", "raw_p50_ms", "raw_p99_ms", "ratio_p99"):

@@ -106,9 +106,7 @@ def test_missing_file(tmp_path: Path) -> None:
 def _validate(path: Path) -> subprocess.CompletedProcess[str]:
     return subprocess.run(
         [sys.executable, "-m", "smdt.cli", "validate", str(path)],
-        capture_output=True,
-        text=True,
-        check=False,
+        capture_output=True, text=True, check=False,
     )
 
 

@@ -140,14 +140,8 @@ def test_sigterm_drains_and_exits_zero(tmp_path: Path) -> None:
 
 def test_json_lines_formatter() -> None:
     record = logging.makeLogRecord(
-        {
-            "name": "smdt.cloud",
-            "levelname": "WARNING",
-            "msg": "bad message from %s",
-            "args": ("rsu-1",),
-            "src": "rsu-1",
-            "field": "objects[0].x",
-        }
+        {"name": "smdt.cloud", "levelname": "WARNING", "msg": "bad message from %s",
+         "args": ("rsu-1",), "src": "rsu-1", "field": "objects[0].x"}
     )
     line = json.loads(JsonLines().format(record))
     assert line["msg"] == "bad message from rsu-1"

@@ -62,9 +62,8 @@ def test_systemd_analyze_verify(tmp_path: Path) -> None:
 
 
 def install(*args: str) -> subprocess.CompletedProcess[str]:
-    return subprocess.run(
-        ["bash", str(INSTALL), *args], capture_output=True, text=True, check=False, timeout=120
-    )
+    return subprocess.run(["bash", str(INSTALL), *args], capture_output=True, text=True,
+                          check=False, timeout=120)
 
 
 def test_install_dry_run_prints_and_changes_nothing(tmp_path: Path) -> None:
@@ -80,10 +79,8 @@ def test_install_dry_run_prints_and_changes_nothing(tmp_path: Path) -> None:
     assert not prefix.exists()
 
 
-@pytest.mark.parametrize(
-    ("role", "unit"),
-    [(["cloud"], "smdt-cloud.service"), (["rsu", "rsu-3"], "smdt-rsu@rsu-3.service")],
-)
+@pytest.mark.parametrize(("role", "unit"), [(["cloud"], "smdt-cloud.service"),
+                                            (["rsu", "rsu-3"], "smdt-rsu@rsu-3.service")])
 def test_install_into_a_root_is_idempotent(tmp_path: Path, role: list[str], unit: str) -> None:
     first = install("--root", str(tmp_path), "--skip-venv", *role)
     assert first.returncode == 0, first.stderr

@@ -47,52 +47,30 @@ MESSAGES = {
         m.ObjectList, **header(), sensed_at=stamps, objects=st.lists(objects, max_size=20)
     ),
     m.CavState: st.builds(
-        m.CavState,
-        **header(),
-        x=coords,
-        y=coords,
-        yaw=st.floats(-3.2, 3.2),
-        speed=st.floats(0, 100),
-        destination=st.none() | places,
-        mode=st.sampled_from(m.Mode),
-        active_link=st.text(max_size=32),
-        route_id=st.text(max_size=64),
-        route_version=st.integers(0, 1000),
+        m.CavState, **header(), x=coords, y=coords, yaw=st.floats(-3.2, 3.2),
+        speed=st.floats(0, 100), destination=st.none() | places,
+        mode=st.sampled_from(m.Mode), active_link=st.text(max_size=32),
+        route_id=st.text(max_size=64), route_version=st.integers(0, 1000),
     ),
     m.RouteRequest: st.builds(
-        m.RouteRequest,
-        **header(),
-        x=coords,
-        y=coords,
-        destination=places,
+        m.RouteRequest, **header(), x=coords, y=coords, destination=places,
         reason=st.sampled_from(["s_thre", "initial", "resync"]),
     ),
     m.RouteReply: st.builds(
-        m.RouteReply,
-        **header(),
-        cav_id=ids,
+        m.RouteReply, **header(), cav_id=ids,
         status=st.sampled_from(["ok", "degraded", "unreachable"]),
-        links=st.lists(net_ids, max_size=30),
-        nodes=st.lists(net_ids, max_size=31),
-        length_m=st.floats(0, 1e6),
-        eta_s=st.floats(0, 1e6),
+        links=st.lists(net_ids, max_size=30), nodes=st.lists(net_ids, max_size=31),
+        length_m=st.floats(0, 1e6), eta_s=st.floats(0, 1e6),
         sha256=st.sampled_from(["", "0" * 64, "ab" * 32]),
     ),
     m.Event: st.builds(
-        m.Event,
-        **header(),
-        event_id=st.text(min_size=1, max_size=64),
+        m.Event, **header(), event_id=st.text(min_size=1, max_size=64),
         kind=st.sampled_from(["pedestrian_gathering", "accident"]),
-        where=st.sampled_from(["node", "link"]),
-        element=net_ids,
-        x=coords,
-        y=coords,
-        opened_at=stamps,
-        evidence=st.lists(ids, max_size=5),
+        where=st.sampled_from(["node", "link"]), element=net_ids, x=coords, y=coords,
+        opened_at=stamps, evidence=st.lists(ids, max_size=5),
     ),
     m.Health: st.builds(
-        m.Health,
-        **header(),
+        m.Health, **header(),
         rates=st.dictionaries(st.text(max_size=64), st.floats(0, 1e9), max_size=8),
         counters=st.dictionaries(st.text(max_size=64), st.integers(0, 2**40), max_size=8),
         t_rsu_ms=st.floats(0, 1e4),
@@ -122,26 +100,20 @@ def test_any_bytes_decode_or_raise_message_error(msg_type: type[m.Struct], blob:
 
 
 json_values = st.recursive(
-    st.none()
-    | st.booleans()
-    | st.floats()
-    | st.integers(-(2**63), 2**64 - 1)
+    st.none() | st.booleans() | st.floats() | st.integers(-(2**63), 2**64 - 1)
     | st.text(max_size=10),
-    lambda kids: (
-        st.lists(kids, max_size=4) | st.dictionaries(st.text(max_size=8), kids, max_size=4)
-    ),
+    lambda kids: st.lists(kids, max_size=4)
+    | st.dictionaries(st.text(max_size=8), kids, max_size=4),
     max_leaves=20,
 )
 
 
 @pytest.mark.parametrize("msg_type", m.MESSAGE_TYPES, ids=lambda t: t.__name__)
 @settings(max_examples=100)
-@given(
-    value=st.dictionaries(
-        st.sampled_from(["v", "src", "seq", "stamp", "x", "y", "objects", "destination", "kind"]),
-        json_values,
-    )
-)
+@given(value=st.dictionaries(
+    st.sampled_from(["v", "src", "seq", "stamp", "x", "y", "objects", "destination", "kind"]),
+    json_values,
+))
 def test_well_formed_msgpack_of_wrong_shape_raises_message_error(
     msg_type: type[m.Struct], value: dict
 ) -> None:

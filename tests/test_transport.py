@@ -83,13 +83,8 @@ def test_bad_payloads_are_reported_not_raised(sessions) -> None:
         good.append(msg)
         arrived.set()
 
-    sub = subscribe(
-        b,
-        keys.all_of("t", "cav", "state"),
-        CavState,
-        on_good,
-        lambda key, _data, err: bad.append((key, err.field)),
-    )
+    sub = subscribe(b, keys.all_of("t", "cav", "state"), CavState, on_good,
+                    lambda key, _data, err: bad.append((key, err.field)))
     pub: Publisher[CavState] = Publisher(a, keys.cav_state("t", "cav-1"))
     assert wait_until(pub.has_subscribers)
     pub.put_bytes(b"\x00garbage")
