@@ -1,28 +1,18 @@
 """Records the RSU detector passes between its stages: labels, per-frame detections, tracks.
 
-A leaf module: it imports nothing internal, so every stage (and the daemon) can share it.
+Labels are the wire schema's (Autoware `ObjectClassification`); nothing else internal.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass, fields
-from enum import IntEnum
 
 import numpy as np
 from numpy.typing import NDArray
 
+from smdt.messages import Label
 
-class Label(IntEnum):
-    """Autoware `ObjectClassification` labels (autoware_perception_msgs)."""
-
-    UNKNOWN = 0
-    CAR = 1
-    TRUCK = 2
-    BUS = 3
-    TRAILER = 4
-    MOTORCYCLE = 5
-    BICYCLE = 6
-    PEDESTRIAN = 7
+__all__ = ["N_LABELS", "Detections", "Label", "TrackedObject"]
 
 
 N_LABELS = len(Label)
