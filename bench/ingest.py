@@ -17,10 +17,10 @@ from typing import Any
 
 import numpy as np
 from scipy.spatial import cKDTree
+
 from smdt.bench.nets import resolve_net
 from smdt.cloud.engine import DigitalTwin
 from smdt.cloud.settings import EngineConfig
-
 from smdt.config import Thresholds
 from smdt.messages import Label, Object, ObjectList, decode, encode
 from smdt.sumonet import load_roadnet

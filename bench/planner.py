@@ -19,12 +19,12 @@ import time
 from typing import Any
 
 import numpy as np
+
 from smdt.bench.nets import resolve_net
 from smdt.cloud import planner as pl
 from smdt.cloud.events import EventBook
 from smdt.cloud.linkgraph import LinkGraph
 from smdt.cloud.navigation import Navigator, Trip
-
 from smdt.config import Thresholds
 from smdt.roadnet import RoadNet
 from smdt.sumonet import load_roadnet

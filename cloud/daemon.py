@@ -18,10 +18,10 @@ from typing import Any
 
 import uvicorn
 import zenoh
-from smdt.cloud.api import create_app
-from smdt.cloud.service import CloudService
 
 from smdt import keys
+from smdt.cloud.api import create_app
+from smdt.cloud.service import CloudService
 from smdt.config import load_deployment
 from smdt.daemon import Lifecycle, start_metrics
 from smdt.errors import MessageError, TransportError

@@ -14,6 +14,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 from scipy.spatial import cKDTree
+
 from smdt.cloud.coverage import Coverage
 from smdt.cloud.events import EventBook, Kind, Where, conditions
 from smdt.cloud.fusion import Fusion, Reports
@@ -23,7 +24,6 @@ from smdt.cloud.navigation import Navigator, Trip
 from smdt.cloud.routes import RouteVersion
 from smdt.cloud.settings import EngineConfig
 from smdt.cloud.traffic import TrafficState
-
 from smdt.config import Deployment
 from smdt.errors import SmdtError
 from smdt.mapmatch import MapMatcher

@@ -14,6 +14,7 @@ from collections.abc import Callable, Iterator
 from prometheus_client import CollectorRegistry, Counter, Gauge, Histogram
 from prometheus_client.core import CounterMetricFamily, GaugeMetricFamily, Metric
 from prometheus_client.registry import Collector
+
 from smdt.cloud.ingest import IngestStats
 
 TERMS = ("i2c", "rsu_compute", "v2c", "cloud_monitoring", "cloud_planning", "localization")

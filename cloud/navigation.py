@@ -14,12 +14,12 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
+
 from smdt.cloud import planner as pl
 from smdt.cloud.events import EventBook
 from smdt.cloud.linkgraph import LinkGraph
 from smdt.cloud.routes import Facts, RouteStore, RouteVersion, User
 from smdt.cloud.waypoints import Waypoints, build_waypoints
-
 from smdt.config import s_thre
 from smdt.messages import Event
 from smdt.roadnet import RoadNet

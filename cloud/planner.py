@@ -15,6 +15,7 @@ from dataclasses import dataclass
 
 import numpy as np
 from scipy.sparse.csgraph import dijkstra
+
 from smdt.cloud.linkgraph import LinkGraph
 
 OK, DEGRADED, UNREACHABLE = 0, 1, 2

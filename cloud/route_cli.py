@@ -10,9 +10,9 @@ import sys
 from collections.abc import Sequence
 
 import numpy as np
+
 from smdt.cloud import planner as pl
 from smdt.cloud.linkgraph import LinkGraph
-
 from smdt.errors import SmdtError
 from smdt.sumonet import load_roadnet
 

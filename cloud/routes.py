@@ -13,6 +13,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import numpy as np
+
 from smdt.cloud.waypoints import Waypoints
 
 KEEP_VERSIONS = 4

@@ -16,7 +16,6 @@ from smdt.cloud.engine import DigitalTwin
 from smdt.cloud.metrics import CloudMetrics
 from smdt.cloud.routes import RouteVersion
 from smdt.cloud.snapshot import build_snapshot
-
 from smdt.config import Deployment
 from smdt.messages import Event, RouteReply, RouteRequest, Snapshot
 

@@ -10,10 +10,10 @@ import pytest
 from fastapi.testclient import TestClient
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
+
 from smdt.cloud.api import create_app
 from smdt.cloud.service import CloudService
 from smdt.cloud.waypoints import parse_waypoints
-
 from smdt.config import load_deployment
 
 ROOT = Path(__file__).resolve().parents[1]

@@ -4,11 +4,11 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+
 from smdt.cloud.events import Hysteresis
 from smdt.cloud.fusion import Fusion, Reports
 from smdt.cloud.ingest import IngestStats
 from smdt.cloud.traffic import TrafficState, journey_time
-
 from smdt.messages import Label
 
 

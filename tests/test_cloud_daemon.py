@@ -17,9 +17,9 @@ from pathlib import Path
 import pytest
 import requests
 import yaml
-from smdt.cloud.waypoints import parse_waypoints
 
 from smdt import keys
+from smdt.cloud.waypoints import parse_waypoints
 from smdt.config import ZenohConfig
 from smdt.messages import CavState, Event, Label, Object, ObjectList, RouteReply, decode, encode
 from smdt.transport import Publisher, open_session, subscribe

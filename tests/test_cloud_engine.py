@@ -7,9 +7,9 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+
 from smdt.cloud.engine import DigitalTwin, PlaceError
 from smdt.cloud.waypoints import WaypointError, parse_waypoints, turn_flag
-
 from smdt.config import load_deployment
 from smdt.messages import CavState, Label, Object, ObjectList, Place
 

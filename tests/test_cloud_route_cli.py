@@ -7,8 +7,8 @@ import subprocess
 from pathlib import Path
 
 import pytest
-from smdt.cloud.route_cli import main
 
+from smdt.cloud.route_cli import main
 from smdt.sumo_home import sumo_binary
 
 ROOT = Path(__file__).resolve().parents[1]
