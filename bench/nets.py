@@ -1,5 +1,6 @@
 """Networks for the benchmarks, by name: a file, `field`, `city` (SUMO's DRT game: a real OSM
-city), `rand:N` (netgenerate random network of N nodes, seeded) or `grid:K` (K x K grid).
+city), `rand:N` (netgenerate random network of N nodes, seeded) or `grid:K` (K x K grid; above
+K = 100 without junction-internal lanes, which keeps a 50,000-node grid loadable).
 
 Generated networks are cached under the system temp folder, keyed by their parameters.
 """
@@ -46,7 +47,10 @@ def resolve_net(spec: str) -> Path:
                                       "--rand.max-distance", "200", "--rand.min-angle", "45"])
     if kind == "grid" and size.isdigit():
         k = int(size)
-        return _generate(f"grid{k}", ["--grid", "--grid.number", str(k), "--grid.length", "100"])
+        # city-sized grids without junction-internal lanes: a tenth of the file, same routes
+        flat = ["--no-internal-links", "true"] if k > 100 else []
+        return _generate(f"grid{k}", ["--grid", "--grid.number", str(k), "--grid.length", "100",
+                                      *flat])
     path = Path(spec)
     if not path.is_file():
         raise SmdtError(f"no network {spec!r}: give a file, field, city, rand:N or grid:K")

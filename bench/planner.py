@@ -91,7 +91,8 @@ def _sumo(net: RoadNet, net_file: str, graph: LinkGraph, *, t: np.ndarray, block
 
     libsumo.start([sumo_binary("sumo"), "-n", net_file, "--begin", "0", "--end", "10",
                    "--no-step-log", "true", "--no-warnings", "true",
-                   "--weights.minor-penalty", "0"])  # SUMO adds 1.5 s per minor link by default
+                   "--weights.minor-penalty", "0", "--weights.turnaround-penalty", "0",
+                   "--weights.tls-penalty", "0"])  # SUMO adds penalties to plain times by default
     try:
         for i in np.flatnonzero(blocked).tolist():
             for lane in range(libsumo.edge.getLaneNumber(str(net.link_ids[i]))):

@@ -17,6 +17,7 @@ import numpy as np
 
 from smdt.cloud import planner as pl
 from smdt.cloud.events import EventBook
+from smdt.cloud.landmarks import Landmarks
 from smdt.cloud.linkgraph import LinkGraph
 from smdt.cloud.routes import Facts, RouteStore, RouteVersion, User
 from smdt.cloud.waypoints import Waypoints, build_waypoints
@@ -35,6 +36,9 @@ class Trip:
     dest_offset: float
 
 
+ALT_MIN_LINKS = 20_000
+
+
 class Navigator:
     """Plans and re-plans users' routes on the current journey times and blocked links."""
 
@@ -44,6 +48,10 @@ class Navigator:
         self.spacing_m, self.a_comfy = spacing_m, a_comfy
         self.store = RouteStore()
         self.t_free = np.divide(net.link_length, v_free)
+        # goal-directed search pays off on city-sized networks; potentials from the network's
+        # own speed limits stay lower bounds under any cap of v_free
+        self.landmarks = (Landmarks.build(graph, net.link_length / net.link_v_free)
+                          if net.n_links >= ALT_MIN_LINKS else None)
 
     # ---- helpers -------------------------------------------------------------------------
     def eta(self, links: np.ndarray, start: float, end: float, t: np.ndarray) -> float:
@@ -134,7 +142,7 @@ class Navigator:
         t0 = time.perf_counter()
         loop = trip.link == trip.dest_link and trip.dest_offset < trip.offset
         res = pl.plan_routes(self.graph, [trip.link], [trip.dest_link], t, blocked=blocked,
-                             loop=[loop])
+                             loop=[loop], landmarks=self.landmarks)
         links, status = res.route(0), int(res.status[0])
         free = None
         if blocked.any() and status != pl.UNREACHABLE:
@@ -178,7 +186,8 @@ class Navigator:
         origin = np.array([tr.link for tr in trips], dtype=np.int64)
         dest = np.array([tr.dest_link for tr in trips], dtype=np.int64)
         loop = np.array([tr.link == tr.dest_link and tr.dest_offset < tr.offset for tr in trips])
-        res = pl.plan_routes(self.graph, origin, dest, t, blocked=blocked, loop=loop)
+        res = pl.plan_routes(self.graph, origin, dest, t, blocked=blocked, loop=loop,
+                             landmarks=self.landmarks)
         planner_ms = (time.perf_counter() - t0) * 1e3
         index = self.event_index(events)
         out = []
@@ -221,7 +230,8 @@ class Navigator:
         dest = np.array([u.dest_link for u in users], dtype=np.int64)
         loop = np.array([o == u.dest_link and not p and u.dest_offset < u.offset
                          for o, u, p in zip(origin, users, prefix, strict=True)])
-        res = pl.plan_routes(self.graph, origin_a, dest, t, blocked=blocked, loop=loop)
+        res = pl.plan_routes(self.graph, origin_a, dest, t, blocked=blocked, loop=loop,
+                             landmarks=self.landmarks)
         planner_ms = (time.perf_counter() - t0) * 1e3
         index = self.event_index(events)
         changed = []

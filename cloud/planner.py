@@ -16,6 +16,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.sparse.csgraph import dijkstra
 
+from smdt.cloud.landmarks import Landmarks
 from smdt.cloud.linkgraph import LinkGraph
 
 OK, DEGRADED, UNREACHABLE = 0, 1, 2
@@ -144,8 +145,31 @@ def _loops(graph: LinkGraph, weights: np.ndarray, link: np.ndarray
     return cost, np.array(ptr), np.array(links, dtype=np.int64)
 
 
+def _goal_directed(graph: LinkGraph, weights: np.ndarray, origin: np.ndarray,
+                   dest: np.ndarray, landmarks: Landmarks
+                   ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Landmark A* for pairs inside the strongly connected core, trees for the others."""
+    inside = landmarks.in_scc[origin] & landmarks.in_scc[dest]
+    cost = np.full(origin.size, np.inf)
+    parts = []
+    if inside.any():
+        c, routes = landmarks.search(graph, weights, origin[inside], dest[inside])
+        cost[inside] = c
+        ptr = np.concatenate(([0], np.cumsum([r.size for r in routes])))
+        parts.append((np.flatnonzero(inside), ptr,
+                      np.concatenate(routes) if routes else np.zeros(0, np.int64)))
+    if (~inside).any():
+        c, p, r = _trees(graph, weights, origin[~inside], dest[~inside])
+        cost[~inside] = c
+        parts.append((np.flatnonzero(~inside), p, r))
+    return cost, *_assemble(origin.size, parts)
+
+
 def _search(graph: LinkGraph, weights: np.ndarray, origin: np.ndarray, dest: np.ndarray,
-            loop: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+            loop: np.ndarray, landmarks: Landmarks | None = None
+            ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    if landmarks is not None and not loop.any():
+        return _goal_directed(graph, weights, origin, dest, landmarks)
     if not loop.any():
         return _trees(graph, weights, origin, dest)
     cost = np.full(origin.size, np.inf)
@@ -178,11 +202,13 @@ def plan_routes(
     *,
     blocked: np.ndarray | None = None,
     loop: np.ndarray | None = None,
+    landmarks: Landmarks | None = None,
 ) -> PlanResult:
     """Fastest route for each (origin link, destination link) pair on journey times `t_link`.
 
     `blocked` (n_links,) bool: links with +inf journey time. `loop[i]`: user i must leave its
-    link and come back (its destination lies behind it on the same link)."""
+    link and come back (its destination lies behind it on the same link). With `landmarks`
+    (large networks) each pair is searched goal-directed instead of by trees."""
     origin, dest = np.asarray(origin, np.int64), np.asarray(dest, np.int64)
     t_link = np.asarray(t_link, np.float64)
     blocked = np.zeros(graph.n_links, bool) if blocked is None else np.asarray(blocked, bool)
@@ -190,7 +216,9 @@ def plan_routes(
     # one search: a blocked link costs BLOCK_PENALTY_S more than any real route, so a route
     # around the events wins whenever one exists, and otherwise the one crossing fewest of them
     penalised = np.where(blocked, t_link + BLOCK_PENALTY_S, t_link)
-    cost, ptr, links = _search(graph, graph.weights(penalised), origin, dest, loop)
+    if landmarks is not None and not landmarks.usable(penalised):
+        landmarks = None  # journey times below free flow: the potentials would not be exact
+    cost, ptr, links = _search(graph, graph.weights(penalised), origin, dest, loop, landmarks)
     status = np.where(np.isfinite(cost), OK, UNREACHABLE).astype(np.int8)
     seg = np.repeat(np.arange(origin.size), np.diff(ptr))
     crosses = np.bincount(seg, weights=blocked[links], minlength=origin.size) > 0

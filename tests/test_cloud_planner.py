@@ -119,3 +119,24 @@ def test_node_event_blocks_every_link_into_the_node() -> None:
     graph = LinkGraph.build(3, 4, ([0, 2, 1], [1, 1, 3]), ([0, 1], [2, 2], [0.0, 0.0]))
     assert graph.blocked_links(np.array([1]), np.array([], int)).tolist() == [True, True, False]
     assert graph.blocked_links(np.array([], int), np.array([2])).tolist() == [False, False, True]
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_landmark_search_is_exact(seed: int) -> None:
+    from smdt.cloud.landmarks import Landmarks
+
+    rng = np.random.default_rng(100 + seed)
+    graph, t_free = random_graph(rng, 60, 200, keep=0.9)
+    lm = Landmarks.build(graph, t_free, k=4, seed=seed)
+    t = t_free * rng.uniform(1.0, 3.0, t_free.size)  # congestion only slows links down
+    blocked = rng.random(graph.n_links) < 0.05
+    origin, dest = rng.integers(0, graph.n_links, 80), rng.integers(0, graph.n_links, 80)
+    fast = pl.plan_routes(graph, origin, dest, t, blocked=blocked, landmarks=lm)
+    plain = pl.plan_routes(graph, origin, dest, t, blocked=blocked)
+    assert fast.status.tolist() == plain.status.tolist()
+    assert fast.cost == pytest.approx(plain.cost)
+    for i in np.flatnonzero(fast.status != pl.UNREACHABLE):
+        check_route(graph, fast.route(i), int(origin[i]), int(dest[i]))
+    # journey times below free flow would break the potentials: plain trees are used instead
+    low = pl.plan_routes(graph, origin, dest, t_free * 0.5, landmarks=lm)
+    assert low.cost == pytest.approx(pl.plan_routes(graph, origin, dest, t_free * 0.5).cost)
