@@ -165,7 +165,7 @@ def _goal_directed(graph: LinkGraph, weights: np.ndarray, origin: np.ndarray,
     return cost, *_assemble(origin.size, parts)
 
 
-def _search(graph: LinkGraph, weights: np.ndarray, origin: np.ndarray, dest: np.ndarray,
+def _search(graph: LinkGraph, weights: np.ndarray, origin: np.ndarray, dest: np.ndarray, *,
             loop: np.ndarray, landmarks: Landmarks | None = None
             ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     if landmarks is not None and not loop.any():
@@ -218,7 +218,8 @@ def plan_routes(
     penalised = np.where(blocked, t_link + BLOCK_PENALTY_S, t_link)
     if landmarks is not None and not landmarks.usable(penalised):
         landmarks = None  # journey times below free flow: the potentials would not be exact
-    cost, ptr, links = _search(graph, graph.weights(penalised), origin, dest, loop, landmarks)
+    cost, ptr, links = _search(graph, graph.weights(penalised), origin, dest, loop=loop,
+                               landmarks=landmarks)
     status = np.where(np.isfinite(cost), OK, UNREACHABLE).astype(np.int8)
     seg = np.repeat(np.arange(origin.size), np.diff(ptr))
     crosses = np.bincount(seg, weights=blocked[links], minlength=origin.size) > 0
