@@ -39,19 +39,21 @@ def _setup(net: RoadNet, users: int, events: int, seed: int
     book = EventBook(net.node_ids, net.link_ids, net.node_xy, net.node_xy[net.link_to],
                      Thresholds())
     none = np.zeros(net.n_links, dtype=bool)
-    ids, trips = [], []
-    while len(ids) < users:
-        k = 2 * (users - len(ids))
+    made = 0
+    while len(nav.store.users) < users:
+        k = int(1.2 * (users - len(nav.store.users))) + 1
         o, d = rng.integers(0, net.n_links, k), rng.integers(0, net.n_links, k)
-        res = pl.plan_routes(graph, o, d, t)
-        for i in np.flatnonzero((res.status == pl.OK) & (np.diff(res.ptr) >= 3))[
-                : users - len(ids)].tolist():
-            ids.append(f"u{len(ids)}")
-            trips.append(Trip(int(o[i]), 0.0, int(d[i]), float(net.link_length[d[i]])))
-    # v_max 1 m/s: S_thre (0.16 m) never locks a user's next link, so every re-plan starts on
-    # the user's current link, as the per-user baselines do
-    nav.request_many(ids, trips, 0.0, v_max=1.0, t=t, blocked=none,
-                     events=book)
+        ids = [f"u{made + i}" for i in range(k)]
+        made += k
+        trips = [Trip(int(a), 0.0, int(b), float(net.link_length[b]))
+                 for a, b in zip(o.tolist(), d.tolist(), strict=True)]
+        # v_max 1 m/s: S_thre (0.16 m) never locks a user's next link, so every re-plan starts
+        # on the user's current link, as the per-user baselines do
+        routes = nav.request_many(ids, trips, 0.0, v_max=1.0, t=t, blocked=none, events=book)
+        for r in routes:  # keep users with a real trip (3 links or more), up to N
+            if (r.status != "ok" or r.links.size < 3 or len(nav.store.users) > users) and \
+                    r.user_id in nav.store.users:
+                nav.store.remove(r.user_id)
     # events on links inside users' routes (not their first or last link)
     inner = np.unique(np.concatenate([u.current.links[1:-1] for u in nav.store.users.values()]))
     for j, link in enumerate(rng.choice(inner, size=min(events, inner.size), replace=False)):

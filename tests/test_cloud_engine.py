@@ -114,3 +114,23 @@ def test_waypoint_file_follows_the_lanes(dt: DigitalTwin) -> None:
         parse_waypoints(b"1,2,3\n")
     with pytest.raises(WaypointError, match="line 3"):
         parse_waypoints(b"x,y,z,yaw,velocity,change_flag\n1,2,3,4,5,0\n1,2\n")
+
+
+def test_observed_links_follow_rsu_ranges_and_reporting_cavs(dt: DigitalTwin) -> None:
+    now = 1.0
+    dt.step(now)
+    assert not dt.traffic.observed.any()  # nobody reports: nothing is observed
+    dt.ingest_objects(ObjectList(src="rsu-1", seq=0, stamp=now), now)
+    dt.step(now)
+    seen = {str(dt.net.link_ids[i]) for i in np.flatnonzero(dt.traffic.observed)}
+    assert {"O2A", "A2O"} <= seen  # rsu-1 stands at A with a 40 m range
+    assert "B2C" not in seen
+    # a CAV near C reporting its objects observes the links around it
+    dt.ingest_state(CavState(src="cav-2", seq=0, stamp=now, x=-76.0, y=80.0), now)
+    dt.ingest_objects(ObjectList(src="cav-2", seq=0, stamp=now), now, "cav")
+    dt.step(now)
+    seen = {str(dt.net.link_ids[i]) for i in np.flatnonzero(dt.traffic.observed)}
+    assert {"C2E", "E2C"} <= seen
+    # RSU silent for longer than observed_ttl_s: its links fall back to the decayed estimate
+    dt.step(now + 6.0)
+    assert not dt.traffic.observed[dt.net.link("O2A")]
