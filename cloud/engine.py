@@ -234,6 +234,20 @@ class DigitalTwin:
                                 v_max=v_max, speed=speed, t=self.traffic.t_jry,
                                 blocked=self.blocked, events=self.events)
 
+    def request_routes(self, user_ids: list[str], now: float, *, links: np.ndarray,
+                       offsets: np.ndarray, dest_links: np.ndarray, dest_offsets: np.ndarray,
+                       v_max_mps: float) -> list[RouteVersion]:
+        """Initial routes for many new users at once, from known links and offsets (m); the
+        simulation's U_new. Unreachable users get a version with status "unreachable" and are
+        not stored."""
+        trips = [Trip(int(a), float(p), int(b), float(q)) for a, p, b, q in
+                 zip(links, offsets, dest_links, dest_offsets, strict=True)]
+        for user_id in user_ids:
+            self._new_trips.pop(user_id, None)
+        return self.nav.request_many(user_ids, trips, now, v_max=v_max_mps,
+                                     t=self.traffic.t_jry, blocked=self.blocked,
+                                     events=self.events)
+
     def route(self, route_id: str, version: int | None = None) -> RouteVersion | None:
         return self.nav.store.route(route_id, version)
 

@@ -134,3 +134,25 @@ def test_observed_links_follow_rsu_ranges_and_reporting_cavs(dt: DigitalTwin) ->
     # RSU silent for longer than observed_ttl_s: its links fall back to the decayed estimate
     dt.step(now + 6.0)
     assert not dt.traffic.observed[dt.net.link("O2A")]
+
+
+def test_simulation_feeding_in_batches(dt: DigitalTwin) -> None:
+    net = dt.net
+    o2a, c2e = net.link("O2A"), net.link("C2E")
+    routes = dt.request_routes(["s1", "s2"], 0.0, links=np.array([o2a, o2a]),
+                               offsets=np.array([1.0, 5.0]), dest_links=np.array([c2e, c2e]),
+                               dest_offsets=np.array([30.0, 30.0]), v_max_mps=5.0)
+    assert [names(dt, r.links) for r in routes] == [ROUTE_1, ROUTE_1]
+    # stopped cars on A2B seen by a simulated RSU, as arrays, then SUMO-known positions
+    for k in range(40):
+        now = 0.1 * (k + 1)
+        dt.add_reports("sim-rsu", now, np.array([[-1.6, 30.0], [-1.6, 40.0]]))
+        dt.update_user("s1", now, x=0, y=0, link=o2a, offset=2.0, speed=5.0)
+        res = dt.step(now)
+        if res.replanned:
+            break
+    assert sorted(res.replanned_users) == ["s1", "s2"]
+    assert res.opened[0].element == "A2B"
+    assert all(names(dt, r.links) == ROUTE_2 for r in res.replanned)
+    assert res.planning_ms >= 0
+    assert res.monitoring_ms > 0
