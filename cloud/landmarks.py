@@ -23,6 +23,7 @@ from scipy.sparse.csgraph import connected_components, dijkstra
 from smdt.cloud.linkgraph import LinkGraph
 
 N_LANDMARKS = 8
+HINT_MARGIN = 0.1
 FIRST_SLACK = (0.0, 1.0)  # first limit: share of the lower bound + seconds; then x4
 
 
@@ -64,8 +65,13 @@ class Landmarks:
         return bool(np.all(t_link >= self.t_free * (1 - 1e-12)))
 
     def search(self, graph: LinkGraph, weights: np.ndarray, origin: np.ndarray,
-               dest: np.ndarray) -> tuple[np.ndarray, list[np.ndarray]]:
-        """Exact fastest paths for (origin, dest) pairs inside the component: (cost, routes)."""
+               dest: np.ndarray, hint: np.ndarray | None = None
+               ) -> tuple[np.ndarray, list[np.ndarray]]:
+        """Exact fastest paths for (origin, dest) pairs inside the component: (cost, routes).
+
+        `hint`: an expected cost per pair (e.g. of the user's old route); it only sets where
+        the first search stops, so a good hint saves repeated searches, a bad one costs one."""
+        hint = np.full(origin.size, np.nan) if hint is None else np.asarray(hint, np.float64)
         bounds = self.phi[:, origin] - self.phi[:, dest]
         option = np.argmax(bounds, axis=0)
         pi_a = np.maximum(bounds[option, np.arange(origin.size)], 0.0)
@@ -79,12 +85,15 @@ class Landmarks:
             matrix = graph.forward(reduced)
             for i in np.flatnonzero(option == j).tolist():
                 cost[i], routes[i] = self._one(matrix, int(origin[i]), int(dest[i]),
-                                               float(pi_a[i]))
+                                               float(pi_a[i]), float(hint[i]))
         return cost, routes
 
     @staticmethod
-    def _one(matrix: csr_matrix, a: int, b: int, pi_a: float) -> tuple[float, np.ndarray]:
+    def _one(matrix: csr_matrix, a: int, b: int, pi_a: float, hint: float
+             ) -> tuple[float, np.ndarray]:
         limit = FIRST_SLACK[0] * pi_a + FIRST_SLACK[1]
+        if np.isfinite(hint) and hint > pi_a:  # the hint's reduced cost, and 10 % more
+            limit = max(limit, hint - pi_a + HINT_MARGIN * hint)
         while True:
             dist, pred = dijkstra(matrix, directed=True, indices=a, limit=limit,
                                   return_predecessors=True)

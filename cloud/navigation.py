@@ -230,8 +230,12 @@ class Navigator:
         dest = np.array([u.dest_link for u in users], dtype=np.int64)
         loop = np.array([o == u.dest_link and not p and u.dest_offset < u.offset
                          for o, u, p in zip(origin, users, prefix, strict=True)])
+        hint = None
+        if self.landmarks is not None:  # the old route's time: where the new one should be
+            hint = np.array([self.graph.path_cost(r[len(p):], t) for r, p in
+                             zip(remaining, prefix, strict=True)])
         res = pl.plan_routes(self.graph, origin_a, dest, t, blocked=blocked, loop=loop,
-                             landmarks=self.landmarks)
+                             landmarks=self.landmarks, hint=hint)
         planner_ms = (time.perf_counter() - t0) * 1e3
         index = self.event_index(events)
         changed = []

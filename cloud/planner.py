@@ -146,14 +146,15 @@ def _loops(graph: LinkGraph, weights: np.ndarray, link: np.ndarray
 
 
 def _goal_directed(graph: LinkGraph, weights: np.ndarray, origin: np.ndarray,
-                   dest: np.ndarray, landmarks: Landmarks
+                   dest: np.ndarray, *, landmarks: Landmarks, hint: np.ndarray | None
                    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Landmark A* for pairs inside the strongly connected core, trees for the others."""
     inside = landmarks.in_scc[origin] & landmarks.in_scc[dest]
     cost = np.full(origin.size, np.inf)
     parts = []
     if inside.any():
-        c, routes = landmarks.search(graph, weights, origin[inside], dest[inside])
+        c, routes = landmarks.search(graph, weights, origin[inside], dest[inside],
+                                     None if hint is None else hint[inside])
         cost[inside] = c
         ptr = np.concatenate(([0], np.cumsum([r.size for r in routes])))
         parts.append((np.flatnonzero(inside), ptr,
@@ -166,10 +167,10 @@ def _goal_directed(graph: LinkGraph, weights: np.ndarray, origin: np.ndarray,
 
 
 def _search(graph: LinkGraph, weights: np.ndarray, origin: np.ndarray, dest: np.ndarray, *,
-            loop: np.ndarray, landmarks: Landmarks | None = None
-            ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+            loop: np.ndarray, landmarks: Landmarks | None = None,
+            hint: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     if landmarks is not None and not loop.any():
-        return _goal_directed(graph, weights, origin, dest, landmarks)
+        return _goal_directed(graph, weights, origin, dest, landmarks=landmarks, hint=hint)
     if not loop.any():
         return _trees(graph, weights, origin, dest)
     cost = np.full(origin.size, np.inf)
@@ -203,12 +204,14 @@ def plan_routes(
     blocked: np.ndarray | None = None,
     loop: np.ndarray | None = None,
     landmarks: Landmarks | None = None,
+    hint: np.ndarray | None = None,
 ) -> PlanResult:
     """Fastest route for each (origin link, destination link) pair on journey times `t_link`.
 
     `blocked` (n_links,) bool: links with +inf journey time. `loop[i]`: user i must leave its
     link and come back (its destination lies behind it on the same link). With `landmarks`
-    (large networks) each pair is searched goal-directed instead of by trees."""
+    (large networks) each pair is searched goal-directed instead of by trees; `hint` (an
+    expected cost per pair, e.g. of the old route) only speeds that search up."""
     origin, dest = np.asarray(origin, np.int64), np.asarray(dest, np.int64)
     t_link = np.asarray(t_link, np.float64)
     blocked = np.zeros(graph.n_links, bool) if blocked is None else np.asarray(blocked, bool)
@@ -219,7 +222,7 @@ def plan_routes(
     if landmarks is not None and not landmarks.usable(penalised):
         landmarks = None  # journey times below free flow: the potentials would not be exact
     cost, ptr, links = _search(graph, graph.weights(penalised), origin, dest, loop=loop,
-                               landmarks=landmarks)
+                               landmarks=landmarks, hint=hint)
     status = np.where(np.isfinite(cost), OK, UNREACHABLE).astype(np.int8)
     seg = np.repeat(np.arange(origin.size), np.diff(ptr))
     crosses = np.bincount(seg, weights=blocked[links], minlength=origin.size) > 0
