@@ -13,26 +13,21 @@ import time
 from dataclasses import dataclass, field
 
 import numpy as np
-from scipy.spatial import cKDTree
 
-from smdt.cloud.coverage import Coverage
-from smdt.cloud.events import EventBook, Kind, Where, conditions
+from smdt.cloud.events import EventBook, Kind, Where
 from smdt.cloud.fusion import Fusion, Reports
 from smdt.cloud.ingest import IngestStats
 from smdt.cloud.linkgraph import LinkGraph
+from smdt.cloud.monitor import Monitor
 from smdt.cloud.navigation import Navigator, Trip
 from smdt.cloud.routes import RouteVersion
 from smdt.cloud.settings import EngineConfig
-from smdt.cloud.traffic import TrafficState
 from smdt.config import Deployment
 from smdt.errors import SmdtError
-from smdt.mapmatch import MapMatcher
-from smdt.messages import VEHICLE_LABELS, CavState, Event, Label, Object, ObjectList, Place
+from smdt.messages import CavState, Event, Label, Object, ObjectList, Place
 from smdt.roadnet import RoadNet
 from smdt.sumonet import load_roadnet
 
-_VEHICLE = np.zeros(256, dtype=bool)
-_VEHICLE[list(VEHICLE_LABELS)] = True
 CAV_SIZE = (4.5, 1.8)  # m, length and width given to a CAV's own DT object
 
 
@@ -74,11 +69,8 @@ class DigitalTwin:
         self.v_free = np.asarray(net.link_v_free, dtype=np.float64).copy()
         if config.speed_limit_mps is not None:
             self.v_free = np.minimum(self.v_free, config.speed_limit_mps)
-        self.traffic = TrafficState(net.link_length, self.v_free, net.link_k_max,
-                                    floor_speed=th.floor_speed_mps,
-                                    observed_ttl_s=th.observed_ttl_s)
-        self.matcher = MapMatcher(net, max_dist=config.match_max_dist_m)
-        self.coverage = Coverage(net)
+        self.monitor = Monitor(net, self.graph, self.v_free, config)
+        self.traffic, self.matcher = self.monitor.traffic, self.monitor.matcher
         self.fusion = Fusion(th.fusion_gate_m, th.fusion_window_s, th.object_ttl_s)
         link_mid = np.array([_midpoint(net.link_shape(i)) for i in range(net.n_links)])
         self.events = EventBook(net.node_ids, net.link_ids, net.node_xy, link_mid, th,
@@ -86,13 +78,10 @@ class DigitalTwin:
         self.nav = Navigator(net, self.graph, self.v_free, config.waypoint_spacing_m,
                              config.a_comfy)
         self.ingest = IngestStats()
-        self._node_tree = cKDTree(net.node_xy)
         self._sources: list[str] = []
         self._source_index: dict[str, int] = {}
         self._pending: list[Reports] = []
         self._lists: list[tuple[int, float, list[Object]]] = []
-        self._rsu_masks = {r.id: self.coverage.observed([(r.x, r.y)], r.range_m)
-                           for r in config.rsus}
         self._rsu_seen: dict[str, float] = {}
         self._cav_seen: dict[str, tuple[float, float, float]] = {}  # objects: (x, y, time)
         self._cav_pose: dict[str, tuple[float, float]] = {}
@@ -101,7 +90,6 @@ class DigitalTwin:
                                      float]] = {}
         self._new_trips: dict[str, tuple[Place, float]] = {}
         self.blocked = np.zeros(net.n_links, dtype=bool)
-        self._veh: dict[str, np.ndarray] = {}
 
     @staticmethod
     def from_deployment(dep: Deployment) -> DigitalTwin:
@@ -267,8 +255,9 @@ class DigitalTwin:
         t0 = time.perf_counter()
         self.fusion.step(Reports.concat([*self._pending, self._take_lists()]), now)
         self._pending = []
-        self._monitor(now)
-        opened, cleared = self.events.update(self._conditions, now, self._evidence)
+        observed = self.monitor.observed(now, self._rsu_seen, self._cav_seen)
+        cond = self.monitor.update(now, self.fusion.objects, observed)
+        opened, cleared = self.events.update(cond, now, self._evidence)
         self._move_users()
         t1 = time.perf_counter()
         replanned = self._algorithm1(now)
@@ -276,55 +265,9 @@ class DigitalTwin:
         return StepResult(now, replanned, opened, cleared, (t1 - t0) * 1e3, (t2 - t1) * 1e3,
                           len(self.fusion.objects), [r.user_id for r in replanned])
 
-    def _monitor(self, now: float) -> None:
-        th, objs = self.config.thresholds, self.fusion.objects
-        veh = _VEHICLE[objs.label] | (objs.own >= 0)
-        speed = objs.speed
-        moving_dir = np.arctan2(objs.values[:, 4], objs.values[:, 3])
-        # a detector's yaw of a standing car may be off by pi; a CAV's own yaw is not
-        heading = np.where(objs.own >= 0, objs.values[:, 2],
-                           np.where(speed > 1.0, moving_dir, np.nan))
-        res = self.matcher.match(objs.xy[veh], heading[veh])
-        in_junction = res.conn >= 0
-        self._veh = {
-            "index": np.flatnonzero(veh),
-            "link": res.link.astype(np.int64),
-            "on_link": np.where(in_junction, -1, res.link).astype(np.int64),
-            "node": np.where(in_junction, self.graph.link_from[np.maximum(res.link, 0)],
-                             -1).astype(np.int64),
-            "speed": speed[veh],
-        }
-        observed = np.zeros(self.net.n_links, dtype=bool)
-        for rsu_id, mask in self._rsu_masks.items():
-            if now - self._rsu_seen.get(rsu_id, -np.inf) <= th.observed_ttl_s:
-                observed |= mask
-        cavs = [(x, y, self.config.cav_sensing.get(c, th.cav_sensing_range_m))
-                for c, (x, y, t) in self._cav_seen.items() if now - t <= th.observed_ttl_s]
-        if cavs:
-            arr = np.array(cavs)
-            observed |= self.coverage.observed(arr[:, :2], arr[:, 2])
-        self.traffic.update(now, self._veh["link"], self._veh["speed"], observed)
-        ped = objs.label == Label.PEDESTRIAN
-        self._ped_xy = objs.xy[ped]
-        self._ped_index = np.flatnonzero(ped)
-        # a CAV's own pose is not accident evidence: users wait at their start and at junctions
-        other = objs.own[self._veh["index"]] < 0
-        self._conditions = conditions(th, self._node_tree, ped_xy=self._ped_xy,
-                                      veh_link=np.where(other, self._veh["on_link"], -1),
-                                      veh_node=np.where(other, self._veh["node"], -1),
-                                      veh_speed=self._veh["speed"], n_links=self.net.n_links)
-
     def _evidence(self, kind: Kind, where: Where, index: int) -> list[str]:
         """Sources that reported the objects behind an event that is opening."""
-        th = self.config.thresholds
-        if kind == "pedestrian_gathering":
-            d = np.hypot(*(self._ped_xy - self.net.node_xy[index]).T)
-            rows = self._ped_index[d <= th.gathering_radius_m]
-        else:
-            elem = self._veh["on_link"] if where == "link" else self._veh["node"]
-            slow = (elem == index) & (self._veh["speed"] < th.v_thre_mps)
-            rows = self._veh["index"][slow]
-            rows = rows[self.fusion.objects.own[rows] < 0]
+        rows = self.monitor.evidence_rows(kind, where, index)
         srcs = self.fusion.sources_for(self.fusion.objects.dt_id[rows])
         return sorted(self._sources[s] for s in srcs.tolist())
 

@@ -137,6 +137,11 @@ def test_landmark_search_is_exact(seed: int) -> None:
     assert fast.cost == pytest.approx(plain.cost)
     for i in np.flatnonzero(fast.status != pl.UNREACHABLE):
         check_route(graph, fast.route(i), int(origin[i]), int(dest[i]))
+    # a hint only moves where the first search stops: any hint gives the same routes
+    for factor in (0.5, 0.95, 3.0):
+        hinted = pl.plan_routes(graph, origin, dest, t, blocked=blocked, landmarks=lm,
+                                hint=np.where(np.isfinite(plain.cost), plain.cost * factor, 1.0))
+        assert hinted.cost == pytest.approx(plain.cost)
     # journey times below free flow would break the potentials: plain trees are used instead
     low = pl.plan_routes(graph, origin, dest, t_free * 0.5, landmarks=lm)
     assert low.cost == pytest.approx(pl.plan_routes(graph, origin, dest, t_free * 0.5).cost)
