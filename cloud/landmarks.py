@@ -23,7 +23,6 @@ from scipy.sparse.csgraph import connected_components, dijkstra
 from smdt.cloud.linkgraph import LinkGraph
 
 N_LANDMARKS = 8
-HINT_MARGIN = 0.1
 FIRST_SLACK = (0.0, 1.0)  # first limit: share of the lower bound + seconds; then x4
 
 
@@ -92,8 +91,9 @@ class Landmarks:
     def _one(matrix: csr_matrix, a: int, b: int, pi_a: float, hint: float
              ) -> tuple[float, np.ndarray]:
         limit = FIRST_SLACK[0] * pi_a + FIRST_SLACK[1]
-        if np.isfinite(hint) and hint > pi_a:  # the hint's reduced cost, and 10 % more
-            limit = max(limit, hint - pi_a + HINT_MARGIN * hint)
+        if np.isfinite(hint) and hint > pi_a:  # the hint's reduced cost, and a little more
+            limit = max(limit, hint - pi_a + FIRST_SLACK[1])
+        settled = -1
         while True:
             dist, pred = dijkstra(matrix, directed=True, indices=a, limit=limit,
                                   return_predecessors=True)
@@ -104,5 +104,8 @@ class Landmarks:
                 return float(dist[b] + pi_a), np.array(path[::-1], dtype=np.int64)
             if not np.isfinite(limit):
                 return float("inf"), np.zeros(0, np.int64)
-            # past a blocked link's penalty nothing is gained by creeping up: search it all
-            limit = limit * 4 if limit < 1e6 else np.inf
+            # nothing new settled (only blocked links' penalties lie ahead), or past the
+            # range of real routes: search it all at once
+            now_settled = int(np.isfinite(dist).sum())
+            limit = limit * 4 if limit < 1e6 and now_settled > settled else np.inf
+            settled = now_settled
