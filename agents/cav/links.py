@@ -4,7 +4,8 @@ Pure: `LinkTracker.record` takes the probe's send time, its RTT (None = lost) an
 - UP -> DOWN after `down_count` consecutive bad probes; a probe is bad when it was lost, or the
   window's mean RTT exceeds `failure_latency_ms`, or the window's loss exceeds `failure_loss_pct`.
 - DOWN -> UP after `up_count` consecutive good probes (answered within `recovery_latency_ms`);
-  the window then restarts from those probes, so the outage's losses do not pull it down again.
+  the window then restarts from those probes, so the outage's losses do not pull it down again
+  (the same when a new link comes up).
 - *clean* (what the policy needs before it moves traffic onto a link): UP and, for `up_count`
   consecutive probes, mean RTT <= `recovery_latency_ms` and loss <= `recovery_loss_pct`.
   *degraded*: for `down_count` consecutive probes, one of those two limits was exceeded.
@@ -77,16 +78,15 @@ class LinkTracker:
         bad = not ok or rtt_avg > t.failure_latency_ms or loss > t.failure_loss_pct
         good_streak = st.good_streak + 1 if good else 0
         bad_streak = st.bad_streak + 1 if bad else 0
-        if not known and good:
-            up, known, changed_at = True, True, now
-        elif up and bad_streak >= t.down_count:
+        if up and bad_streak >= t.down_count:
             up, known, changed_at = False, True, now
-        elif not up and (bad_streak >= t.down_count or good_streak >= t.up_count):
+        elif not up and (good_streak >= t.up_count or (good and not known)):
+            up, known, changed_at = True, True, now
+            self._restart_window(good_streak)
+            rtt_avg, loss = self._stats()
+            bad_streak = 0
+        elif not up and bad_streak >= t.down_count:
             known = True
-            if good_streak >= t.up_count:
-                up, changed_at = True, now
-                self._restart_window(good_streak)
-                rtt_avg, loss = self._stats()
         within = (not math.isnan(rtt_avg) and rtt_avg <= t.recovery_latency_ms
                   and loss <= t.recovery_loss_pct)
         self._clean_streak = self._clean_streak + 1 if within and ok else 0
