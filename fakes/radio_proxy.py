@@ -195,7 +195,8 @@ class RadioProxy:
             else:
                 self.stats.bytes_down += len(data)
         await queue.put(None)
-        await writer_task
+        with contextlib.suppress(asyncio.CancelledError):
+            await writer_task
 
     async def _deliver(self, queue: asyncio.Queue[tuple[float, bytes] | None],
                        dest: Dest) -> None:

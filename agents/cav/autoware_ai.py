@@ -17,8 +17,8 @@ from pathlib import Path
 from typing import Protocol
 
 import zenoh
-from smdt.agents.cav.install import install_atomically, prune
 
+from smdt.agents.cav.install import install_atomically, prune
 from smdt.errors import SmdtError
 
 CURRENT = "smdt_route.csv"
