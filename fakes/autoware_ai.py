@@ -19,6 +19,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import zenoh
+
 from smdt.agents.cav.autoware_ai import LOAD_KEY, MODE_KEY, prefixed
 
 VER1 = ("x", "y", "z", "velocity")

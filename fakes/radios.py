@@ -18,9 +18,9 @@ from urllib.parse import urlsplit
 import uvicorn
 from fastapi import FastAPI, HTTPException
 from pydantic import BaseModel, ConfigDict
-from smdt.fakes.radio_proxy import Faults, Outage, RadioProxy
 
 from smdt.config import Deployment, load_deployment
+from smdt.fakes.radio_proxy import Faults, Outage, RadioProxy
 
 Kind = Literal["http", "zenoh"]
 

@@ -12,6 +12,7 @@ from dataclasses import dataclass
 
 import can
 from cantools.database.can import Database
+
 from smdt.drivers.can_vehicle import (
     AUTONOMY_FRAME,
     GEAR_FRAME,

@@ -7,10 +7,10 @@ from pathlib import Path
 
 import can
 import pytest
-from smdt.drivers.can_vehicle import CanError, CanVehicle, load_dbc
-from smdt.fakes.vehicle_ecu import FakeEcu
 
 from smdt.config import CanConfig
+from smdt.drivers.can_vehicle import CanError, CanVehicle, load_dbc
+from smdt.fakes.vehicle_ecu import FakeEcu
 
 DBC = Path(__file__).resolve().parents[1] / "deploy" / "field_vehicle.dbc"
 

@@ -7,6 +7,7 @@ import math
 
 from hypothesis import given, settings
 from hypothesis import strategies as st
+
 from smdt.agents.cav.links import LinkThresholds, LinkTracker
 from smdt.agents.cav.policy import choose
 

@@ -6,12 +6,12 @@ import math
 import socket
 
 import pytest
+
 from smdt.agents.cav.autoware_ai import AiWaypointSink, DeliveryError, ZenohLoaderTrigger
 from smdt.agents.cav.install import install_atomically
 from smdt.agents.cav.waypoints import WaypointError, parse_ver3, sha256_hex
-from smdt.fakes.autoware_ai import FakeWaypointLoader, parse_waypoint_file
-
 from smdt.config import ZenohConfig
+from smdt.fakes.autoware_ai import FakeWaypointLoader, parse_waypoint_file
 from smdt.transport import open_session
 
 HEADER = "x,y,z,yaw,velocity,change_flag,steering_flag,accel_flag,stop_flag,event_flag"

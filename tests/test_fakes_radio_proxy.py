@@ -9,6 +9,7 @@ import time
 
 import pytest
 from fastapi.testclient import TestClient
+
 from smdt.fakes.radio_proxy import RadioProxy
 from smdt.fakes.radios import Radio, control_app, host_port
 
