@@ -18,9 +18,12 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 
+import numpy as np
 import zenoh
 
 from smdt.agents.cav.autoware_ai import LOAD_KEY, MODE_KEY, prefixed
+from smdt.drivers import autoware_msgs as msgs
+from smdt.drivers.autoware_bridge import SENSOR_QOS, AutowareBridge
 
 VER1 = ("x", "y", "z", "velocity")
 VER2 = ("x", "y", "z", "yaw", "velocity")
@@ -104,3 +107,32 @@ class FakeWaypointLoader:
     def close(self) -> None:
         self._queryable.undeclare()
         self._sub.undeclare()
+
+
+class FakeAutowareAi:
+    """A fake Autoware.AI vehicle stack: the waypoint loader plus the pose and velocity it
+    publishes (on the ROS names the CAV daemon reads through its bridge)."""
+
+    def __init__(self, bridge: AutowareBridge, session: zenoh.Session, namespace: str = "", *,
+                 load_delay_s: float = 0.0) -> None:
+        self.bridge = bridge
+        self.loader = FakeWaypointLoader(session, namespace, load_delay_s=load_delay_s)
+
+    def lane_xy(self) -> np.ndarray | None:
+        """The path waypoint_loader published last, (N, 2)."""
+        lanes = self.loader.lanes
+        if not lanes:
+            return None
+        return np.array([(p["x"], p["y"]) for p in lanes[-1].points])
+
+    def publish_vehicle(self, pose: msgs.MapPose, speed: float, stamp: float | None = None) -> None:
+        now = time.time() if stamp is None else stamp
+        self.bridge.publish(msgs.NDT_POSE_TOPIC, msgs.POSE_WITH_COVARIANCE_STAMPED,
+                            msgs.pose_with_covariance_stamped(pose, now), qos=SENSOR_QOS)
+        self.bridge.publish(msgs.KINEMATIC_STATE_TOPIC, msgs.ODOMETRY,
+                            msgs.odometry(pose, speed, now), qos=SENSOR_QOS)
+        self.bridge.publish(msgs.VELOCITY_TOPIC, msgs.VELOCITY_REPORT,
+                            msgs.velocity_report(speed, now), qos=SENSOR_QOS)
+
+    def close(self) -> None:
+        self.loader.close()

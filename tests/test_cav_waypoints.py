@@ -7,7 +7,8 @@ import socket
 
 import pytest
 
-from smdt.agents.cav.autoware_ai import AiWaypointSink, DeliveryError, ZenohLoaderTrigger
+from smdt.agents.cav.autoware_ai import AiWaypointSink, ZenohLoaderTrigger
+from smdt.agents.cav.delivery import DeliveryError
 from smdt.agents.cav.install import install_atomically
 from smdt.agents.cav.waypoints import WaypointError, parse_ver3, sha256_hex
 from smdt.config import ZenohConfig
@@ -127,9 +128,10 @@ def test_ai_sink_installs_and_the_loader_loads_it(sessions, tmp_path):
     autoware, agent = sessions
     loader = FakeWaypointLoader(autoware, "vehicle")
     sink = AiWaypointSink(tmp_path, ZenohLoaderTrigger(agent, "vehicle"))
-    out = sink.deliver("route-2", 3, ver3(30))
-    assert out.points == 30
-    assert out.path.name == "route-2_v3.csv"
+    data = ver3(30)
+    out = sink.deliver("route-2", 3, data, parse_ver3(data, "route-2"))
+    assert out.detail == "route-2_v3.csv: 30 points (ver3)"
+    assert (tmp_path / "route-2_v3.csv").read_bytes() == data
     assert loader.lanes[-1].format == "ver3"
     assert loader.lanes[-1].path == str(tmp_path / "smdt_route.csv")
     assert math.isfinite(out.load_ms)

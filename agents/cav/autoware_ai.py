@@ -18,20 +18,13 @@ from typing import Protocol
 
 import zenoh
 
+from smdt.agents.cav.delivery import Delivery, DeliveryError
 from smdt.agents.cav.install import install_atomically, prune
-from smdt.errors import SmdtError
+from smdt.agents.cav.waypoints import Waypoints
 
 CURRENT = "smdt_route.csv"
 LOAD_KEY = "autoware_ai/waypoint_loader/load"
 MODE_KEY = "autoware_ai/smdt/mode"
-
-
-class DeliveryError(SmdtError, RuntimeError):
-    """Autoware did not take the route (loader silent or refusing, planner refusal)."""
-
-    def __init__(self, reason: str, code: str = "failed") -> None:
-        self.reason, self.code = reason, code
-        super().__init__(reason)
 
 
 @dataclass(frozen=True)
@@ -79,16 +72,10 @@ class ZenohLoaderTrigger:
         self.session.put(self.mode_key, json.dumps({"mode": mode, "reason": reason}).encode())
 
 
-@dataclass(frozen=True)
-class AiDelivery:
-    path: Path
-    install_ms: float
-    load_ms: float
-    points: int
-
-
 class AiWaypointSink:
     """Installs validated waypoint bytes and has waypoint_loader load them."""
+
+    flavour = "ai"
 
     def __init__(self, directory: Path, trigger: LoaderTrigger, *, keep: int = 5,
                  load_timeout_s: float = 2.0) -> None:
@@ -101,7 +88,8 @@ class AiWaypointSink:
     def current(self) -> Path:
         return self.directory / CURRENT
 
-    def deliver(self, route_id: str, version: int, data: bytes) -> AiDelivery:
+    def deliver(self, route_id: str, version: int, data: bytes,
+                wp: Waypoints | None = None) -> Delivery:
         """Install and load; on a loader failure the previous file is put back, then it raises."""
         t0 = time.perf_counter()
         previous = self.current.read_bytes() if self.current.is_file() else None
@@ -117,8 +105,10 @@ class AiWaypointSink:
             versioned.unlink(missing_ok=True)
             raise
         t2 = time.perf_counter()
-        return AiDelivery(path=versioned, install_ms=(t1 - t0) * 1e3, load_ms=(t2 - t1) * 1e3,
-                          points=report.points)
+        if wp is not None and report.points != len(wp):
+            raise DeliveryError(f"the loader read {report.points} points of {len(wp)}", "loader")
+        return Delivery(install_ms=(t1 - t0) * 1e3, load_ms=(t2 - t1) * 1e3,
+                        detail=f"{versioned.name}: {report.points} points ({report.format})")
 
     def tell_mode(self, mode: str, reason: str) -> None:
         self.trigger.mode(mode, reason)

@@ -1,0 +1,264 @@
+"""A whole CAV field on loopback: the real `smdt cloud` and `smdt cav` processes, fake radios,
+a fake Autoware (AI loader or Universe AD API) with a vehicle that drives what it was given,
+a fake ECU inside the CAV process, and an observer on the cloud's router.
+
+Used by the integration tests and `smdt bench links`; the demo can drive a CAV the same way:
+start the cloud, the radios (`radios.Radio` or `python -m smdt.fakes.radios`), a fake
+Autoware on the CAV's `autoware.zenoh` endpoint and namespace, feed poses with
+`publish_vehicle`, and run `smdt cav` (or `python -m smdt.fakes.ecu_host` for CAN).
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import signal
+import socket
+import subprocess
+import sys
+import threading
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import requests
+import yaml
+from prometheus_client.parser import text_string_to_metric_families
+
+from smdt import keys
+from smdt.agents.cav.driven import default_route
+from smdt.config import AutowareZenoh, ZenohConfig, load_deployment
+from smdt.drivers.autoware_bridge import open_bridge
+from smdt.fakes.autoware_ai import FakeAutowareAi
+from smdt.fakes.autoware_universe import FakeAutowareUniverse
+from smdt.fakes.ecu_host import mode_key, set_key
+from smdt.fakes.radios import Radio
+from smdt.fakes.vehicle_motion import VehicleFeed
+from smdt.messages import CavState, ObjectList
+from smdt.sumonet import load_roadnet
+from smdt.transport import open_session, subscribe
+
+ROOT = Path(__file__).resolve().parents[1]
+NET = ROOT / "deploy" / "field.net.xml"
+DBC = ROOT / "deploy" / "field_vehicle.dbc"
+SITE = "rig"
+CAV = "cav-1"
+TOKEN = "rig-token-cav-1-0123456789"
+LINKS = (("wimax", "wimax"), ("wifi", "wifi"), ("mmwave", "mmwave"))
+ROUTES = [{"id": "route-1", "edges": ["O2A", "A2B", "B2C", "C2E"], "default": True},
+          {"id": "route-2", "edges": ["O2A", "A2D", "D2C", "C2E"]}]
+
+
+def free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return int(s.getsockname()[1])
+
+
+@dataclass
+class Arrival:
+    received: float
+    seq: int
+    mode: str = ""
+    active_link: str = ""
+    route_id: str = ""
+    route_version: int = 0
+
+
+@dataclass
+class Observer:
+    """What reached the cloud's router on the CAV's keys (a test subscriber)."""
+
+    states: list[Arrival] = field(default_factory=list)
+    objects: list[Arrival] = field(default_factory=list)
+    changed: threading.Condition = field(default_factory=threading.Condition)
+
+    def on_state(self, _key: str, m: CavState) -> None:
+        with self.changed:
+            self.states.append(Arrival(time.time(), m.seq, m.mode.value, m.active_link,
+                                       m.route_id, m.route_version))
+            self.changed.notify_all()
+
+    def on_objects(self, _key: str, m: ObjectList) -> None:
+        with self.changed:
+            self.objects.append(Arrival(time.time(), m.seq))
+            self.changed.notify_all()
+
+    def wait(self, pred: Callable[[Observer], bool], timeout: float) -> bool:
+        with self.changed:
+            return self.changed.wait_for(lambda: pred(self), timeout)
+
+
+@dataclass
+class RigOptions:
+    flavour: str = "ai"
+    probe_interval_s: float = 0.1
+    probe_timeout_s: float = 0.3
+    down_count: int = 3
+    up_count: int = 5
+    after_s: float = 1.0
+    queue_max: int = 10_000
+    can: bool = True
+    load_delay_s: float = 0.0
+    speed_mps: float = 20 / 3.6
+    start_s: float = 2.0  # where on the default route the vehicle starts
+    thresholds: dict[str, Any] = field(default_factory=dict)
+
+
+class CavRig:
+    def __init__(self, workdir: Path, options: RigOptions | None = None) -> None:
+        self.dir, self.o = workdir, options or RigOptions()
+        self.ports = {k: free_port() for k in ("zenoh", "http", "autoware", "metrics")}
+        self.radios = {name: Radio(name, {"http": ("127.0.0.1", self.ports["http"]),
+                                          "zenoh": ("127.0.0.1", self.ports["zenoh"])},
+                                   {"http": free_port(), "zenoh": free_port()})
+                       for name, _ in LINKS}
+        self.config = self.dir / "rig.yaml"
+        self.config.write_text(yaml.safe_dump(self.deployment()))
+        self.dep = load_deployment(self.config)
+        self.observer = Observer()
+        self.procs: dict[str, subprocess.Popen[str]] = {}
+        self.lines: dict[str, list[str]] = {}
+        self.ecu_modes: list[dict[str, Any]] = []
+        self._closers: list[Callable[[], None]] = []
+
+    def deployment(self) -> dict[str, Any]:
+        o, p = self.o, self.ports
+        links = [{"name": name, "kind": kind, "priority": i + 1,
+                  "http": f"http://127.0.0.1:{self.radios[name].port('http')}",
+                  "zenoh": f"tcp/127.0.0.1:{self.radios[name].port('zenoh')}",
+                  "probe_interval_s": o.probe_interval_s, "probe_timeout_s": o.probe_timeout_s,
+                  "down_count": o.down_count, "up_count": o.up_count}
+                 for i, (name, kind) in enumerate(LINKS)]
+        autoware: dict[str, Any] = {"flavour": o.flavour, "zenoh": {
+            "mapping": "ros2dds", "connect": [f"tcp/127.0.0.1:{p['autoware']}"],
+            "namespace": "cav1"}}
+        if o.flavour == "ai":
+            autoware["waypoint_dir"] = str(self.dir / "waypoints")
+        cav: dict[str, Any] = {
+            "id": CAV, "token": TOKEN, "v_max_kmh": 20, "autoware": autoware, "links": links,
+            "standalone": {"after_s": o.after_s, "queue_dir": str(self.dir / "state"),
+                           "queue_max": o.queue_max},
+            "destination": {"edge": "C2E", "pos": 30}, "default_route": "route-1",
+            "metrics_port": p["metrics"]}
+        if o.can:
+            cav["can"] = {"interface": "virtual", "channel": f"rig-{p['zenoh']}",
+                          "dbc": str(DBC)}
+        return {"site": SITE, "network": {"net": str(NET), "speed_limit_kmh": 20},
+                "transport": {"cloud": {"mode": "router",
+                                        "listen": [f"tcp/127.0.0.1:{p['zenoh']}"]}},
+                "cloud": {"http": {"host": "127.0.0.1", "port": p["http"]}, "dt_rate_hz": 10,
+                          "thresholds": o.thresholds},
+                "cavs": [cav], "routes": ROUTES}
+
+    # -- processes ---------------------------------------------------------------------------
+    def _spawn(self, name: str, argv: list[str], ready: str, timeout: float = 60.0) -> None:
+        env = {**os.environ, "PYTHONUNBUFFERED": "1"}
+        proc = subprocess.Popen([sys.executable, "-m", *argv], stdout=subprocess.PIPE,
+                                stderr=subprocess.STDOUT, text=True, env=env)
+        self.procs[name], self.lines[name] = proc, []
+        seen = threading.Event()
+
+        def read() -> None:
+            assert proc.stdout is not None
+            for line in proc.stdout:
+                self.lines[name].append(line)
+                if ready in line:
+                    seen.set()
+
+        threading.Thread(target=read, name=f"read-{name}", daemon=True).start()
+        if not seen.wait(timeout):
+            raise RuntimeError(f"{name} did not get ready:\n{''.join(self.lines[name][-40:])}")
+
+    def start(self) -> CavRig:
+        for radio in self.radios.values():
+            radio.start()
+        self._closers.append(lambda: [r.stop() for r in self.radios.values()])
+        self._spawn("cloud", ["smdt.cli", "cloud", "--config", str(self.config)], ": ready (")
+        self._observe()
+        self._autoware()
+        cav = ["--config", str(self.config), "--id", CAV]
+        if self.o.can:
+            self._spawn("cav", ["smdt.fakes.ecu_host", "--report",
+                                f"tcp/127.0.0.1:{self.ports['autoware']}", "--", *cav],
+                        ": ready (")
+        else:
+            self._spawn("cav", ["smdt.cli", "cav", *cav], ": ready (")
+        return self
+
+    def _observe(self) -> None:
+        s = open_session(ZenohConfig(mode="client", connect=[f"tcp/127.0.0.1:"
+                                                             f"{self.ports['zenoh']}"]))
+        subs = [subscribe(s, keys.cav_state(SITE, CAV), CavState, self.observer.on_state),
+                subscribe(s, keys.cav_objects(SITE, CAV), ObjectList, self.observer.on_objects)]
+        self._closers.append(lambda: ([x.undeclare() for x in subs], s.close()))
+
+    def _autoware(self) -> None:
+        s = open_session(ZenohConfig(mode="peer", listen=[f"tcp/127.0.0.1:"
+                                                          f"{self.ports['autoware']}"]))
+        bridge = open_bridge(AutowareZenoh(mapping="ros2dds", namespace="cav1"), session=s)
+        start = self._default_path()
+        if self.o.flavour == "ai":
+            self.ai = FakeAutowareAi(bridge, s, "cav1", load_delay_s=self.o.load_delay_s)
+            path = lambda: self.ai.lane_xy() if self.ai.loader.lanes else start  # noqa: E731
+            publish = self.ai.publish_vehicle
+        else:
+            self.universe = FakeAutowareUniverse(bridge)
+            path = lambda: start  # noqa: E731  (the demo's world would follow the route)
+            publish = self.universe.publish_vehicle
+        self.feed = VehicleFeed(path, publish, speed_mps=self.o.speed_mps,
+                                start_s=self.o.start_s).start()
+        sub = s.declare_subscriber(mode_key(SITE, CAV), lambda smp: self.ecu_modes.append(
+            json.loads(smp.payload.to_bytes())))
+        self._ecu_set = s.declare_publisher(set_key(SITE, CAV))
+        self._closers.append(lambda: (self.feed.stop(), sub.undeclare(), bridge.close(),
+                                      s.close()))
+
+    def _default_path(self) -> np.ndarray:
+        net = load_roadnet(NET)
+        route = default_route(self.dep, self.dep.cav(CAV), net, 10.0)
+        assert route is not None
+        return route.waypoints.xy
+
+    def set_ecu(self, **values: Any) -> None:
+        self._ecu_set.put(json.dumps(values).encode())
+
+    # -- observation -------------------------------------------------------------------------
+    def metrics(self) -> dict[str, float]:
+        """The CAV daemon's Prometheus samples as {'name{label=value,...}': value}."""
+        text = requests.get(f"http://127.0.0.1:{self.ports['metrics']}/metrics", timeout=2).text
+        out = {}
+        for fam in text_string_to_metric_families(text):
+            for smp in fam.samples:
+                labels = ",".join(f"{k}={v}" for k, v in sorted(smp.labels.items()))
+                out[f"{smp.name}{{{labels}}}" if labels else smp.name] = smp.value
+        return out
+
+    def log_lines(self, name: str, contains: str) -> list[dict[str, Any]]:
+        out = []
+        for line in list(self.lines.get(name, [])):
+            if contains in line and line.startswith("{"):
+                out.append(json.loads(line))
+        return out
+
+    def stop(self) -> dict[str, int | None]:
+        codes: dict[str, int | None] = {}
+        for name in ("cav", "cloud"):
+            proc = self.procs.get(name)
+            if proc is None:
+                continue
+            if proc.poll() is None:
+                proc.send_signal(signal.SIGTERM)
+                try:
+                    proc.wait(timeout=15)
+                except subprocess.TimeoutExpired:
+                    proc.kill()
+                    proc.wait()
+            codes[name] = proc.returncode
+        for closer in reversed(self._closers):
+            closer()
+        self._closers.clear()
+        return codes
