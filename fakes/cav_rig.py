@@ -26,6 +26,7 @@ from typing import Any
 import numpy as np
 import requests
 import yaml
+import zenoh
 from prometheus_client.parser import text_string_to_metric_families
 
 from smdt import keys
@@ -62,6 +63,7 @@ def free_port() -> int:
 class Arrival:
     received: float
     seq: int
+    stamp: float = 0.0
     mode: str = ""
     active_link: str = ""
     route_id: str = ""
@@ -78,13 +80,13 @@ class Observer:
 
     def on_state(self, _key: str, m: CavState) -> None:
         with self.changed:
-            self.states.append(Arrival(time.time(), m.seq, m.mode.value, m.active_link,
-                                       m.route_id, m.route_version))
+            self.states.append(Arrival(time.time(), m.seq, m.stamp, m.mode.value,
+                                       m.active_link, m.route_id, m.route_version))
             self.changed.notify_all()
 
     def on_objects(self, _key: str, m: ObjectList) -> None:
         with self.changed:
-            self.objects.append(Arrival(time.time(), m.seq))
+            self.objects.append(Arrival(time.time(), m.seq, m.stamp))
             self.changed.notify_all()
 
     def wait(self, pred: Callable[[Observer], bool], timeout: float) -> bool:
@@ -122,7 +124,8 @@ class CavRig:
         self.observer = Observer()
         self.procs: dict[str, subprocess.Popen[str]] = {}
         self.lines: dict[str, list[str]] = {}
-        self.ecu_modes: list[dict[str, Any]] = []
+        self.ecu_modes: list[dict[str, Any]] = []  # every SMDT_MODE_CMD the fake ECU decoded
+        self.ecu_changed = threading.Condition()
         self._closers: list[Callable[[], None]] = []
 
     def deployment(self) -> dict[str, Any]:
@@ -211,8 +214,12 @@ class CavRig:
             publish = self.universe.publish_vehicle
         self.feed = VehicleFeed(path, publish, speed_mps=self.o.speed_mps,
                                 start_s=self.o.start_s).start()
-        sub = s.declare_subscriber(mode_key(SITE, CAV), lambda smp: self.ecu_modes.append(
-            json.loads(smp.payload.to_bytes())))
+        def on_ecu(smp: zenoh.Sample) -> None:
+            with self.ecu_changed:
+                self.ecu_modes.append(json.loads(smp.payload.to_bytes()))
+                self.ecu_changed.notify_all()
+
+        sub = s.declare_subscriber(mode_key(SITE, CAV), on_ecu)
         self._ecu_set = s.declare_publisher(set_key(SITE, CAV))
         self._closers.append(lambda: (self.feed.stop(), sub.undeclare(), bridge.close(),
                                       s.close()))
@@ -222,6 +229,10 @@ class CavRig:
         route = default_route(self.dep, self.dep.cav(CAV), net, 10.0)
         assert route is not None
         return route.waypoints.xy
+
+    def wait_ecu(self, pred: Callable[[list[dict[str, Any]]], bool], timeout: float) -> bool:
+        with self.ecu_changed:
+            return self.ecu_changed.wait_for(lambda: pred(self.ecu_modes), timeout)
 
     def set_ecu(self, **values: Any) -> None:
         self._ecu_set.put(json.dumps(values).encode())

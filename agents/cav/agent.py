@@ -38,6 +38,7 @@ class CavAgent:
         self.trackers = {link.name: LinkTracker(link.name, link.priority, LinkThresholds.of(link))
                          for link in self.cav.links}
         self.uplink = Uplink(dict(parts.endpoints), parts.queue)
+        self._lag = {link.name: link.probe_interval_s for link in self.cav.links}
         self.standalone = StandaloneTracker(self.cav.standalone.after_s, time.monotonic())
         self.mode = Mode.AUTONOMOUS
         self.destination: Place | None = parts.destination
@@ -64,7 +65,9 @@ class CavAgent:
                 break
             st = self.trackers[r.link].record(r.sent_at, r.rtt_ms, now)
             if r.rtt_ms is not None:
-                self.uplink.confirm(r.link, st.last_ok_sent_at)
+                # The probe and the data ride different TCP streams of the same radio: only
+                # what was sent a probe interval before the probe counts as carried.
+                self.uplink.confirm(r.link, st.last_ok_sent_at - self._lag[r.link])
         statuses = self._statuses()
         choice = choose(statuses, self.uplink.active)
         if choice.changed(self.uplink.active):

@@ -137,8 +137,10 @@ def open_parts(dep: Deployment, cav_id: str, destination: Place | None = None) -
         for link in cav.links:
             parts.clients[link.name] = CloudClient(link, cav.id, token)
             if link.zenoh:
-                parts.endpoints[link.name] = ZenohLink(link.name, link.zenoh, route_key,
-                                                       parts.route.on_push).start()
+                parts.endpoints[link.name] = ZenohLink(
+                    link.name, link.zenoh, route_key, on_route=parts.route.on_push,
+                    uplink_keys=(keys.cav_state(dep.site, cav.id),
+                                 keys.cav_objects(dep.site, cav.id))).start()
         parts.prober = Prober(list(cav.links), parts.probe_results)
     except BaseException:
         parts.close()

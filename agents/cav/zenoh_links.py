@@ -5,8 +5,10 @@ subscribes to the CAV's route key (the cloud's router delivers a push on each; t
 service drops repeats). A session is opened in the background and retried until its link
 lets it through, so a radio that is down at start-up costs nothing; once open, zenoh
 reconnects by itself (fast retry settings below). `connected()` is true only while the
-session has its router. Publishing never blocks the daemon's loop: congestion drops, and the
-uplink's in-flight accounting sends again whatever was not confirmed.
+session has its router and the router has told it about subscribers of every uplink key (a
+client that just reconnected drops puts until then). Puts block on congestion rather than
+drop (a burst such as a queue flush must not lose messages); only links the probes call up
+are written to, so a dead radio does not hold the loop.
 """
 
 from __future__ import annotations
@@ -43,9 +45,10 @@ def link_zenoh_config(locator: str) -> zenoh.Config:
 class ZenohLink:
     """The uplink endpoint of one link (see uplink.LinkEndpoint)."""
 
-    def __init__(self, name: str, locator: str, route_key: str, on_route: OnRoute,
-                 on_bad: OnBad | None = None) -> None:
+    def __init__(self, name: str, locator: str, route_key: str, *, on_route: OnRoute,
+                 on_bad: OnBad | None = None, uplink_keys: tuple[str, ...] = ()) -> None:
         self.name = name
+        self.uplink_keys = uplink_keys
         self.locator = locator
         self.route_key = route_key
         self.on_route = on_route
@@ -82,6 +85,8 @@ class ZenohLink:
                 return
             self._sub = subscribe(session, self.route_key, RouteReply,
                                   lambda _key, msg: self.on_route(self.name, msg), self.on_bad)
+            for key in self.uplink_keys:
+                self._pubs[key] = self._declare(session, key)
             self.session = session
             self._opened.set()
             log.info("link %s: zenoh session to %s open", self.name, self.locator)
@@ -92,9 +97,15 @@ class ZenohLink:
         if session is None:
             return False
         try:
-            return any(True for _ in session.info.routers_zid())
+            return (any(True for _ in session.info.routers_zid())
+                    and all(self._pubs[k].matching_status.matching for k in self.uplink_keys))
         except zenoh.ZError:
             return False
+
+    @staticmethod
+    def _declare(session: zenoh.Session, key: str) -> zenoh.Publisher:
+        return session.declare_publisher(key, express=True,
+                                         congestion_control=zenoh.CongestionControl.BLOCK)
 
     def put(self, key: str, payload: bytes) -> None:
         session = self.session
@@ -103,8 +114,7 @@ class ZenohLink:
         pub = self._pubs.get(key)
         try:
             if pub is None:
-                pub = self._pubs[key] = session.declare_publisher(
-                    key, express=True, congestion_control=zenoh.CongestionControl.DROP)
+                pub = self._pubs[key] = self._declare(session, key)
             pub.put(payload)
         except zenoh.ZError as err:
             self.put_errors += 1
