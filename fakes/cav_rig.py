@@ -176,11 +176,20 @@ class CavRig:
         if not seen.wait(timeout):
             raise RuntimeError(f"{name} did not get ready:\n{''.join(self.lines[name][-40:])}")
 
+    def start_cloud(self) -> CavRig:
+        """Only the cloud process (for tests that run CAV parts in-process)."""
+        self._spawn("cloud", ["smdt.cli", "cloud", "--config", str(self.config)], ": ready (")
+        return self
+
+    @property
+    def cloud_url(self) -> str:
+        return f"http://127.0.0.1:{self.ports['http']}"
+
     def start(self) -> CavRig:
         for radio in self.radios.values():
             radio.start()
         self._closers.append(lambda: [r.stop() for r in self.radios.values()])
-        self._spawn("cloud", ["smdt.cli", "cloud", "--config", str(self.config)], ": ready (")
+        self.start_cloud()
         self._observe()
         self._autoware()
         cav = ["--config", str(self.config), "--id", CAV]

@@ -1,0 +1,132 @@
+"""A man in the middle for the cloud's HTTP API: forwards to the real cloud and spoils on demand.
+
+Set `TamperModes` at runtime to make route requests fail (5xx, timeout, garbage), lie about
+the waypoint file's sha256, or spoil the file itself (5xx, timeout, corrupt values, a gap in
+the path, garbage). A spoiled file comes with a reply whose sha256 matches it (a cloud that
+signs what it got wrong), so the CAV's own checks of the file are what must catch it. Used to
+check that the CAV keeps its last good route and says why.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import hashlib
+import json
+import threading
+import time
+from dataclasses import dataclass
+from typing import Literal
+from urllib.parse import urlsplit
+
+import requests
+import uvicorn
+from fastapi import FastAPI, Request, Response
+
+SPOILERS = ("corrupt", "gap", "garbage")
+
+RouteMode = Literal["pass", "5xx", "timeout", "garbage", "bad_sha"]
+CsvMode = Literal["pass", "5xx", "timeout", "corrupt", "gap", "garbage"]
+
+
+@dataclass
+class TamperModes:
+    route: RouteMode = "pass"
+    csv: CsvMode = "pass"
+    delay_s: float = 5.0  # how long "timeout" stalls
+
+
+def spoil_csv(data: bytes, mode: CsvMode) -> bytes:
+    lines = data.decode().splitlines()
+    if mode == "corrupt":  # one value becomes NaN, the file is otherwise fine
+        cells = lines[len(lines) // 2].split(",")
+        cells[1] = "nan"
+        lines[len(lines) // 2] = ",".join(cells)
+    elif mode == "gap":  # a chunk of the path is missing
+        lines = lines[: len(lines) // 3] + lines[2 * len(lines) // 3 :]
+    elif mode == "garbage":
+        return b"\x00\xffnot,a,waypoint,file\n"
+    return ("\n".join(lines) + "\n").encode()
+
+
+def tamper_app(upstream: str, modes: TamperModes) -> FastAPI:
+    app = FastAPI(title="cloud tamper")
+    http = requests.Session()
+    spoiled: dict[str, bytes] = {}  # waypoints path -> the spoiled file served for it
+
+    def forward(request: Request, body: bytes) -> requests.Response:
+        headers = {k: v for k, v in request.headers.items()
+                   if k.lower() in ("authorization", "content-type")}
+        url = upstream.rstrip("/") + request.url.path
+        if request.url.query:
+            url += f"?{request.url.query}"
+        return http.request(request.method, url, data=body or None, headers=headers, timeout=10)
+
+    @app.get("/healthz")
+    def healthz(request: Request) -> Response:
+        r = forward(request, b"")
+        return Response(r.content, r.status_code, media_type="application/json")
+
+    @app.post("/v1/cavs/{cav_id}/route")
+    async def route(cav_id: str, request: Request) -> Response:  # noqa: ARG001
+        body = await request.body()
+        if modes.route == "5xx":
+            return Response(b'{"detail": "planner crashed"}', 503, media_type="application/json")
+        if modes.route == "timeout":
+            await asyncio.sleep(modes.delay_s)
+        if modes.route == "garbage":
+            return Response(b'{"route_id": 7', 200, media_type="application/json")
+        r = await asyncio.to_thread(forward, request, body)
+        content = r.content
+        if r.status_code == 200 and (modes.route == "bad_sha" or modes.csv in SPOILERS):
+            reply = json.loads(content)
+            if modes.route == "bad_sha":
+                reply["sha256"] = "0" * 64
+            else:
+                url = urlsplit(reply["waypoints_url"])
+                got = await asyncio.to_thread(http.get, upstream.rstrip("/") + url.path,
+                                              params=url.query, timeout=10, headers={
+                                                  "authorization": request.headers.get(
+                                                      "authorization", "")})
+                bad = spoil_csv(got.content, modes.csv)
+                spoiled[url.path] = bad
+                reply["sha256"] = hashlib.sha256(bad).hexdigest()
+            content = json.dumps(reply).encode()
+        return Response(content, r.status_code, media_type="application/json")
+
+    @app.get("/v1/routes/{route_id}/waypoints.csv")
+    def waypoints(route_id: str, request: Request) -> Response:  # noqa: ARG001
+        if modes.csv == "5xx":
+            return Response(b"internal error", 500)
+        if modes.csv == "timeout":
+            time.sleep(modes.delay_s)
+        if modes.csv in SPOILERS and request.url.path in spoiled:
+            return Response(spoiled[request.url.path], 200, media_type="text/csv")
+        r = forward(request, b"")
+        return Response(r.content, r.status_code, media_type="text/csv")
+
+    return app
+
+
+class TamperServer:
+    """Runs the tamper app with uvicorn on a thread; `url` is its base."""
+
+    def __init__(self, upstream: str, port: int, modes: TamperModes | None = None) -> None:
+        self.modes = modes or TamperModes()
+        self.url = f"http://127.0.0.1:{port}"
+        self.server = uvicorn.Server(uvicorn.Config(tamper_app(upstream, self.modes),
+                                                    host="127.0.0.1", port=port,
+                                                    log_level="warning", lifespan="off"))
+        self._thread = threading.Thread(target=self.server.run, name="tamper", daemon=True)
+
+    def start(self, timeout: float = 10.0) -> TamperServer:
+        self._thread.start()
+        deadline = time.monotonic() + timeout
+        while not self.server.started:
+            if time.monotonic() > deadline or not self._thread.is_alive():
+                raise RuntimeError("tamper server did not start")
+            self._thread.join(0.01)
+        return self
+
+    def stop(self) -> None:
+        self.server.should_exit = True
+        self._thread.join(timeout=5.0)
