@@ -108,36 +108,52 @@ class RigOptions:
     speed_mps: float = 20 / 3.6
     start_s: float = 2.0  # where on the default route the vehicle starts
     thresholds: dict[str, Any] = field(default_factory=dict)
+    # Real networks instead of loopback radios (network namespaces): the cloud listens on
+    # `cloud_host`, each link dials the cloud at its own address, Autoware is at
+    # `autoware_host`, and the CAV process is started through `cav_wrapper`
+    # (e.g. ["ip", "netns", "exec", "vehicle"]).
+    link_hosts: dict[str, str] | None = None
+    cloud_host: str = "127.0.0.1"
+    autoware_host: str = "127.0.0.1"
+    cav_wrapper: tuple[str, ...] = ()
 
 
 class CavRig:
     def __init__(self, workdir: Path, options: RigOptions | None = None) -> None:
         self.dir, self.o = workdir, options or RigOptions()
         self.ports = {k: free_port() for k in ("zenoh", "http", "autoware", "metrics")}
-        self.radios = {name: Radio(name, {"http": ("127.0.0.1", self.ports["http"]),
-                                          "zenoh": ("127.0.0.1", self.ports["zenoh"])},
-                                   {"http": free_port(), "zenoh": free_port()})
-                       for name, _ in LINKS}
+        self.radios = {} if self.o.link_hosts else {
+            name: Radio(name, {"http": ("127.0.0.1", self.ports["http"]),
+                               "zenoh": ("127.0.0.1", self.ports["zenoh"])},
+                        {"http": free_port(), "zenoh": free_port()})
+            for name, _ in LINKS}
         self.config = self.dir / "rig.yaml"
         self.config.write_text(yaml.safe_dump(self.deployment()))
         self.dep = load_deployment(self.config)
         self.observer = Observer()
         self.procs: dict[str, subprocess.Popen[str]] = {}
         self.lines: dict[str, list[str]] = {}
+        self.lines_changed = threading.Condition()
         self.ecu_modes: list[dict[str, Any]] = []  # every SMDT_MODE_CMD the fake ECU decoded
         self.ecu_changed = threading.Condition()
         self._closers: list[Callable[[], None]] = []
 
+    def _link_address(self, name: str) -> tuple[str, str]:
+        if self.o.link_hosts:
+            host = self.o.link_hosts[name]
+            return (f"http://{host}:{self.ports['http']}", f"tcp/{host}:{self.ports['zenoh']}")
+        radio = self.radios[name]
+        return (radio.http_url, radio.zenoh_locator)
+
     def deployment(self) -> dict[str, Any]:
         o, p = self.o, self.ports
         links = [{"name": name, "kind": kind, "priority": i + 1,
-                  "http": f"http://127.0.0.1:{self.radios[name].port('http')}",
-                  "zenoh": f"tcp/127.0.0.1:{self.radios[name].port('zenoh')}",
+                  "http": self._link_address(name)[0], "zenoh": self._link_address(name)[1],
                   "probe_interval_s": o.probe_interval_s, "probe_timeout_s": o.probe_timeout_s,
                   "down_count": o.down_count, "up_count": o.up_count}
                  for i, (name, kind) in enumerate(LINKS)]
         autoware: dict[str, Any] = {"flavour": o.flavour, "zenoh": {
-            "mapping": "ros2dds", "connect": [f"tcp/127.0.0.1:{p['autoware']}"],
+            "mapping": "ros2dds", "connect": [f"tcp/{o.autoware_host}:{p['autoware']}"],
             "namespace": "cav1"}}
         if o.flavour == "ai":
             autoware["waypoint_dir"] = str(self.dir / "waypoints")
@@ -152,15 +168,16 @@ class CavRig:
                           "dbc": str(DBC)}
         return {"site": SITE, "network": {"net": str(NET), "speed_limit_kmh": 20},
                 "transport": {"cloud": {"mode": "router",
-                                        "listen": [f"tcp/127.0.0.1:{p['zenoh']}"]}},
-                "cloud": {"http": {"host": "127.0.0.1", "port": p["http"]}, "dt_rate_hz": 10,
+                                        "listen": [f"tcp/{o.cloud_host}:{p['zenoh']}"]}},
+                "cloud": {"http": {"host": o.cloud_host, "port": p["http"]}, "dt_rate_hz": 10,
                           "thresholds": o.thresholds},
                 "cavs": [cav], "routes": ROUTES}
 
     # -- processes ---------------------------------------------------------------------------
-    def _spawn(self, name: str, argv: list[str], ready: str, timeout: float = 60.0) -> None:
+    def _spawn(self, name: str, argv: list[str], ready: str, timeout: float = 60.0,
+               wrapper: tuple[str, ...] = ()) -> None:
         env = {**os.environ, "PYTHONUNBUFFERED": "1"}
-        proc = subprocess.Popen([sys.executable, "-m", *argv], stdout=subprocess.PIPE,
+        proc = subprocess.Popen([*wrapper, sys.executable, "-m", *argv], stdout=subprocess.PIPE,
                                 stderr=subprocess.STDOUT, text=True, env=env)
         self.procs[name], self.lines[name] = proc, []
         seen = threading.Event()
@@ -168,7 +185,9 @@ class CavRig:
         def read() -> None:
             assert proc.stdout is not None
             for line in proc.stdout:
-                self.lines[name].append(line)
+                with self.lines_changed:
+                    self.lines[name].append(line)
+                    self.lines_changed.notify_all()
                 if ready in line:
                     seen.set()
 
@@ -195,10 +214,10 @@ class CavRig:
         cav = ["--config", str(self.config), "--id", CAV]
         if self.o.can:
             self._spawn("cav", ["smdt.fakes.ecu_host", "--report",
-                                f"tcp/127.0.0.1:{self.ports['autoware']}", "--", *cav],
-                        ": ready (")
+                                f"tcp/{self.o.autoware_host}:{self.ports['autoware']}", "--",
+                                *cav], ": ready (", wrapper=self.o.cav_wrapper)
         else:
-            self._spawn("cav", ["smdt.cli", "cav", *cav], ": ready (")
+            self._spawn("cav", ["smdt.cli", "cav", *cav], ": ready (", wrapper=self.o.cav_wrapper)
         return self
 
     def _observe(self) -> None:
@@ -209,7 +228,7 @@ class CavRig:
         self._closers.append(lambda: ([x.undeclare() for x in subs], s.close()))
 
     def _autoware(self) -> None:
-        s = open_session(ZenohConfig(mode="peer", listen=[f"tcp/127.0.0.1:"
+        s = open_session(ZenohConfig(mode="peer", listen=[f"tcp/{self.o.autoware_host}:"
                                                           f"{self.ports['autoware']}"]))
         bridge = open_bridge(AutowareZenoh(mapping="ros2dds", namespace="cav1"), session=s)
         start = self._default_path()
@@ -256,6 +275,12 @@ class CavRig:
                 labels = ",".join(f"{k}={v}" for k, v in sorted(smp.labels.items()))
                 out[f"{smp.name}{{{labels}}}" if labels else smp.name] = smp.value
         return out
+
+    def wait_log(self, name: str, contains: str, timeout: float) -> bool:
+        """Block until a log line of process `name` contains `contains`."""
+        with self.lines_changed:
+            return self.lines_changed.wait_for(
+                lambda: any(contains in line for line in self.lines.get(name, [])), timeout)
 
     def log_lines(self, name: str, contains: str) -> list[dict[str, Any]]:
         out = []
