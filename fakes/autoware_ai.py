@@ -24,6 +24,7 @@ import zenoh
 from smdt.agents.cav.autoware_ai import LOAD_KEY, MODE_KEY, prefixed
 from smdt.drivers import autoware_msgs as msgs
 from smdt.drivers.autoware_bridge import SENSOR_QOS, AutowareBridge
+from smdt.messages import Object
 
 VER1 = ("x", "y", "z", "velocity")
 VER2 = ("x", "y", "z", "yaw", "velocity")
@@ -133,6 +134,12 @@ class FakeAutowareAi:
                             msgs.odometry(pose, speed, now), qos=SENSOR_QOS)
         self.bridge.publish(msgs.VELOCITY_TOPIC, msgs.VELOCITY_REPORT,
                             msgs.velocity_report(speed, now), qos=SENSOR_QOS)
+
+    def publish_objects(self, objects: list[Object], stamp: float | None = None) -> None:
+        """Onboard perception output (TrackedObjects in the map frame)."""
+        now = time.time() if stamp is None else stamp
+        self.bridge.publish(msgs.TRACKED_OBJECTS_TOPIC, msgs.TRACKED_OBJECTS,
+                            msgs.tracked_objects(objects, now), qos=SENSOR_QOS)
 
     def close(self) -> None:
         self.loader.close()

@@ -10,6 +10,7 @@ Autoware on the CAV's `autoware.zenoh` endpoint and namespace, feed poses with
 
 from __future__ import annotations
 
+import itertools
 import json
 import os
 import signal
@@ -33,12 +34,13 @@ from smdt import keys
 from smdt.agents.cav.driven import default_route
 from smdt.config import AutowareZenoh, ZenohConfig, load_deployment
 from smdt.drivers.autoware_bridge import open_bridge
+from smdt.drivers.autoware_msgs import MapPose
 from smdt.fakes.autoware_ai import FakeAutowareAi
 from smdt.fakes.autoware_universe import FakeAutowareUniverse
 from smdt.fakes.ecu_host import mode_key, set_key
 from smdt.fakes.radios import Radio
 from smdt.fakes.vehicle_motion import VehicleFeed
-from smdt.messages import CavState, ObjectList
+from smdt.messages import CavState, Label, Object, ObjectList
 from smdt.sumonet import load_roadnet
 from smdt.transport import open_session, subscribe
 
@@ -105,6 +107,7 @@ class RigOptions:
     queue_max: int = 10_000
     can: bool = True
     load_delay_s: float = 0.0
+    objects: bool = False  # onboard perception: one pedestrian beside the road, every 2nd pose
     speed_mps: float = 20 / 3.6
     start_s: float = 2.0  # where on the default route the vehicle starts
     thresholds: dict[str, Any] = field(default_factory=dict)
@@ -236,6 +239,8 @@ class CavRig:
             self.ai = FakeAutowareAi(bridge, s, "cav1", load_delay_s=self.o.load_delay_s)
             path = lambda: self.ai.lane_xy() if self.ai.loader.lanes else start  # noqa: E731
             publish = self.ai.publish_vehicle
+            if self.o.objects:
+                publish = self._with_objects(self.ai)
         else:
             self.universe = FakeAutowareUniverse(bridge)
             path = lambda: start  # noqa: E731  (the demo's world would follow the route)
@@ -251,6 +256,19 @@ class CavRig:
         self._ecu_set = s.declare_publisher(set_key(SITE, CAV))
         self._closers.append(lambda: (self.feed.stop(), sub.undeclare(), bridge.close(),
                                       s.close()))
+
+    @staticmethod
+    def _with_objects(fake: FakeAutowareAi) -> Callable[[MapPose, float], None]:
+        ticks = itertools.count()
+
+        def publish(pose: MapPose, speed: float) -> None:
+            fake.publish_vehicle(pose, speed)
+            if next(ticks) % 2 == 0:
+                fake.publish_objects([Object(track_id=7, label=Label.PEDESTRIAN, x=pose.x + 4.0,
+                                             y=pose.y + 4.0, length=0.5, width=0.5,
+                                             height=1.7)])
+
+        return publish
 
     def _default_path(self) -> np.ndarray:
         net = load_roadnet(NET)

@@ -112,3 +112,23 @@ def test_confirm_only_drops_what_was_sent_before_the_probe(tmp_path):
         up.send("state", s, b"1", t)
     assert up.confirm("wimax", 1.45) == 5
     assert up.in_flight("wimax") == 5
+
+
+def test_a_planned_switch_leaves_the_old_links_messages_to_its_probes(tmp_path):
+    up, eps, wire = _setup(tmp_path)
+    up.switch("wifi", 0.0)
+    _send(up, range(5), 1.0)
+    up.switch("wimax", 1.1, old_still_up=True)  # wimax is back and clean: traffic returns
+    _send(up, range(5, 8), 1.2)
+    assert up.in_flight("wifi") == 5
+    assert up.confirm("wifi", 1.05) == 5  # wifi's next probe confirms what it carried
+    assert [s for _, s in wire] == list(range(8))  # nothing sent twice
+    up.confirm("wimax", 1.3)
+    # had the old link died before confirming, its unconfirmed messages go again on the new one
+    _send(up, range(8, 10), 2.0)
+    up.switch("wifi", 2.1, old_still_up=True)
+    eps["wimax"].air = False
+    up.link_down("wimax", 2.5)
+    assert [s for _, s in wire][-2:] == [8, 9]
+    assert [s for _, s in wire].count(8) == 2  # delivered before the loss, and again
+    assert up.counters.resent == 2

@@ -70,12 +70,16 @@ class CavAgent:
                 self.uplink.confirm(r.link, st.last_ok_sent_at - self._lag[r.link])
         statuses = self._statuses()
         choice = choose(statuses, self.uplink.active)
+        up = {st.name for st in statuses if st.up}
         if choice.changed(self.uplink.active):
             old = self.uplink.active
             log.info("link %s -> %s: %s", old, choice.active, choice.reason,
                      extra={"from_link": old, "to_link": choice.active})
             self.p.metrics.switches.labels(old or "none", choice.active or "none").inc()
-            self.uplink.switch(choice.active, now)
+            self.uplink.switch(choice.active, now, old_still_up=old in up)
+        for st in statuses:
+            if st.name not in up:
+                self.uplink.link_down(st.name, now)
         self.p.metrics.links(statuses, self.uplink.active)
 
     # -- standalone --------------------------------------------------------------------------
@@ -123,8 +127,7 @@ class CavAgent:
     def _send(self, key: str, stream: str, build: Callable[[int], CavState | ObjectList],
               now: float) -> None:
         msg = build(self.p.queue.next_seq(stream))
-        where = self.uplink.send(key, msg.seq, encode(msg), now)
-        self.p.metrics.uplink.labels("queued" if where == "queued" else "sent").inc()
+        self.uplink.send(key, msg.seq, encode(msg), now)
 
     def _uplink(self, now: float) -> None:
         pose = self.p.inputs.pose() if self.p.inputs else None
@@ -148,6 +151,7 @@ class CavAgent:
                        ObjectList(src=self.cav.id, seq=seq, stamp=self.clock(),
                                   sensed_at=max(t, 0.0), objects=o), now)
         self.uplink.flush(now)
+        self.p.metrics.uplink_counters(self.uplink.counters)
         self.p.metrics.queue_len.set(len(self.p.queue))
         self.p.metrics.queue_dropped.set(self.p.queue.dropped)
         if self._resync is not None and not len(self.p.queue) \

@@ -35,8 +35,10 @@ class CavMetrics:
         self.queue_len = Gauge("smdt_cav_queue_length", "messages waiting on disk", registry=r)
         self.queue_dropped = Gauge("smdt_cav_queue_dropped", "dropped from the full queue "
                                    "(oldest first), since the queue file was made", registry=r)
-        self.uplink = Counter("smdt_cav_uplink_messages", "uplink messages by what happened",
-                              ["what"], registry=r)
+        self.uplink = Gauge("smdt_cav_uplink_messages", "uplink messages since start: sent, "
+                            "resent (in flight on a link that went), queued, flushed, requeued "
+                            "(in flight when no link was left), dropped (full queue)", ["what"],
+                            registry=r)
         self.route_requests = Counter("smdt_cav_route_requests", "route service rounds",
                                       ["reason", "outcome"], registry=r)
         self.bad_input = Counter("smdt_cav_bad_input", "refused cloud input, by kind",
@@ -56,6 +58,10 @@ class CavMetrics:
             self.link_rtt.labels(st.name).set(st.rtt_ms)
             self.link_loss.labels(st.name).set(st.loss_pct)
             self.active.labels(st.name).set(float(st.name == active))
+
+    def uplink_counters(self, counters: object) -> None:
+        for what, value in vars(counters).items():
+            self.uplink.labels(what).set(value)
 
     def set_mode(self, mode: str) -> None:
         for m in MODES:

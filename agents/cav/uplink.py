@@ -96,13 +96,23 @@ class Uplink:
             n += 1
         return n
 
-    def switch(self, new: str | None, now: float) -> None:
-        """Move traffic to `new` (None: no link); the old link's in-flight messages follow."""
+    def switch(self, new: str | None, now: float, *, old_still_up: bool = False) -> None:
+        """Move traffic to `new` (None: no link). A link that went down hands its in-flight
+        messages to the new one; one that is still up keeps them until its probes confirm
+        them (no duplicates for a planned switch), or until it goes down too (`link_down`)."""
         old, self.active = self.active, new
-        if old is None or old == new:
+        if old is None or old == new or old_still_up:
             return
-        tail = [m for _, m in self._in_flight[old]]
-        self._in_flight[old].clear()
+        self._move(old, now)
+
+    def link_down(self, link: str, now: float) -> None:
+        """A link that no longer carries traffic went down: its unconfirmed messages go again."""
+        if link != self.active and self._in_flight[link]:
+            self._move(link, now)
+
+    def _move(self, link: str, now: float) -> None:
+        tail = [m for _, m in self._in_flight[link]]
+        self._in_flight[link].clear()
         ep = self._usable()
         if ep is not None and not len(self.queue):
             for msg in tail:
