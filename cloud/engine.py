@@ -8,11 +8,13 @@ and then Algorithm 1's event-triggered re-plan, and says which users got a new r
 
 from __future__ import annotations
 
+import gc
 import time
 from dataclasses import dataclass, field
 
 import numpy as np
 from scipy.spatial import cKDTree
+
 from smdt.cloud.coverage import Coverage
 from smdt.cloud.events import EventBook, Kind, Where, conditions
 from smdt.cloud.fusion import Fusion, Reports
@@ -22,11 +24,10 @@ from smdt.cloud.navigation import Navigator, Trip
 from smdt.cloud.routes import RouteVersion
 from smdt.cloud.settings import EngineConfig
 from smdt.cloud.traffic import TrafficState
-
 from smdt.config import Deployment
 from smdt.errors import SmdtError
 from smdt.mapmatch import MapMatcher
-from smdt.messages import VEHICLE_LABELS, CavState, Event, Label, ObjectList, Place
+from smdt.messages import VEHICLE_LABELS, CavState, Event, Label, Object, ObjectList, Place
 from smdt.roadnet import RoadNet
 from smdt.sumonet import load_roadnet
 
@@ -89,12 +90,15 @@ class DigitalTwin:
         self._sources: list[str] = []
         self._source_index: dict[str, int] = {}
         self._pending: list[Reports] = []
+        self._lists: list[tuple[int, float, list[Object]]] = []
         self._rsu_masks = {r.id: self.coverage.observed([(r.x, r.y)], r.range_m)
                            for r in config.rsus}
         self._rsu_seen: dict[str, float] = {}
         self._cav_seen: dict[str, tuple[float, float, float]] = {}  # objects: (x, y, time)
         self._cav_pose: dict[str, tuple[float, float]] = {}
-        self._poses: dict[str, tuple[float, float, float, float, int | None, float | None]] = {}
+        # user id -> (x, y, yaw, speed, link, offset, time) of its last reported position
+        self._poses: dict[str, tuple[float, float, float, float, int | None, float | None,
+                                     float]] = {}
         self._new_trips: dict[str, tuple[Place, float]] = {}
         self.blocked = np.zeros(net.n_links, dtype=bool)
         self._veh: dict[str, np.ndarray] = {}
@@ -103,6 +107,9 @@ class DigitalTwin:
     def from_deployment(dep: Deployment) -> DigitalTwin:
         """Load the deployment's network and build the engine with its parameters."""
         net = load_roadnet(dep.network.net, jam_density=dep.network.jam_density_per_lane)
+        # sumolib's object graph of the file is cyclic garbage by now (a million objects for a
+        # city): free it at once rather than in the first DT steps' GC passes
+        gc.collect()
         return DigitalTwin(net, EngineConfig.from_deployment(dep))
 
     # ---- feeding -------------------------------------------------------------------------
@@ -126,11 +133,21 @@ class DigitalTwin:
         elif msg.src in self._cav_pose:
             x, y = self._cav_pose[msg.src]
             self._cav_seen[msg.src] = (x, y, now)
-        if msg.objects:
-            rows = np.array([(o.x, o.y, o.yaw, o.vx, o.vy, o.length, o.width, o.label)
-                             for o in msg.objects], dtype=np.float64)
-            self._add(self.source_index(msg.src), now, rows[:, :7], rows[:, 7].astype(np.int64))
+        if msg.objects:  # converted to arrays for all lists at once, in step()
+            self._lists.append((self.source_index(msg.src), now, msg.objects))
         return True
+
+    def _take_lists(self) -> Reports:
+        lists, self._lists = self._lists, []
+        if not lists:
+            return Reports.empty()
+        rows = np.array([(o.x, o.y, o.yaw, o.vx, o.vy, o.length, o.width, o.label)
+                         for _, _, objs in lists for o in objs], dtype=np.float64).reshape(-1, 8)
+        counts = [len(objs) for _, _, objs in lists]
+        n = rows.shape[0]
+        return Reports(np.repeat([s for s, _, _ in lists], counts).astype(np.int64),
+                       np.repeat([t for _, t, _ in lists], counts).astype(np.float64),
+                       rows[:, :7], rows[:, 7].astype(np.int64), np.full(n, -1, np.int64))
 
     def add_reports(self, source: str, now: float, xy: np.ndarray, *,
                     label: np.ndarray | int = int(Label.CAR), yaw: np.ndarray | float = 0.0,
@@ -172,14 +189,15 @@ class DigitalTwin:
                     speed: float = 0.0, link: int | None = None,
                     offset: float | None = None) -> None:
         """A user's position; `link`/`offset` (when known, e.g. from SUMO) skip map matching."""
-        self._poses[user_id] = (x, y, yaw, speed, link, offset)
+        self._poses[user_id] = (x, y, yaw, speed, link, offset, now)
 
     def remove_user(self, user_id: str) -> None:
         self.nav.store.remove(user_id)
         self._poses.pop(user_id, None)
 
     # ---- places --------------------------------------------------------------------------
-    def locate(self, x: float, y: float, yaw: float = np.nan, field: str = "x") -> tuple[int, float]:
+    def locate(self, x: float, y: float, yaw: float = np.nan, field: str = "x"
+               ) -> tuple[int, float]:
         """(link, offset) of a map position; a PlaceError naming `field` if it is off the net."""
         res = self.matcher.match(np.array([[x, y]]), np.array([yaw]))
         if res.link[0] < 0 and np.isfinite(yaw):
@@ -197,7 +215,8 @@ class DigitalTwin:
                 raise PlaceError(f"{field}.edge", f"no drivable edge {place.edge!r}") from None
             # like SUMO's arrivalPos, an offset past the end means the end of the edge
             return link, min(place.pos, float(self.net.link_length[link]))
-        assert place.x is not None and place.y is not None
+        if place.x is None or place.y is None:  # Place's own check makes this unreachable
+            raise PlaceError(field, "a place needs an edge id or both x and y")
         return self.locate(place.x, place.y, field=f"{field}.x")
 
     # ---- routes --------------------------------------------------------------------------
@@ -215,6 +234,20 @@ class DigitalTwin:
                                 v_max=v_max, speed=speed, t=self.traffic.t_jry,
                                 blocked=self.blocked, events=self.events)
 
+    def request_routes(self, user_ids: list[str], now: float, *, links: np.ndarray,
+                       offsets: np.ndarray, dest_links: np.ndarray, dest_offsets: np.ndarray,
+                       v_max_mps: float) -> list[RouteVersion]:
+        """Initial routes for many new users at once, from known links and offsets (m); the
+        simulation's U_new. Unreachable users get a version with status "unreachable" and are
+        not stored."""
+        trips = [Trip(int(a), float(p), int(b), float(q)) for a, p, b, q in
+                 zip(links, offsets, dest_links, dest_offsets, strict=True)]
+        for user_id in user_ids:
+            self._new_trips.pop(user_id, None)
+        return self.nav.request_many(user_ids, trips, now, v_max=v_max_mps,
+                                     t=self.traffic.t_jry, blocked=self.blocked,
+                                     events=self.events)
+
     def route(self, route_id: str, version: int | None = None) -> RouteVersion | None:
         return self.nav.store.route(route_id, version)
 
@@ -223,7 +256,7 @@ class DigitalTwin:
                    evidence: list[str] | None = None) -> Event:
         """Open an event on a link or node id (operator, simulation); the next step re-plans."""
         index = self.net.node(element) if where == "node" else self.net.link(element)
-        return self.events.inject(kind, where, index, now, evidence)
+        return self.events.inject(kind, where, index, now, evidence=evidence)
 
     def clear_event(self, event_id: str, now: float) -> Event | None:
         return self.events.clear(event_id, now)
@@ -232,11 +265,11 @@ class DigitalTwin:
     def step(self, now: float) -> StepResult:
         """Run the DT pipeline and Algorithm 1 at time `now` (s)."""
         t0 = time.perf_counter()
-        self.fusion.step(Reports.concat(self._pending), now)
+        self.fusion.step(Reports.concat([*self._pending, self._take_lists()]), now)
         self._pending = []
         self._monitor(now)
         opened, cleared = self.events.update(self._conditions, now, self._evidence)
-        self._move_users(now)
+        self._move_users()
         t1 = time.perf_counter()
         replanned = self._algorithm1(now)
         t2 = time.perf_counter()
@@ -276,10 +309,10 @@ class DigitalTwin:
         self._ped_index = np.flatnonzero(ped)
         # a CAV's own pose is not accident evidence: users wait at their start and at junctions
         other = objs.own[self._veh["index"]] < 0
-        self._conditions = conditions(th, self._node_tree, self._ped_xy,
-                                      np.where(other, self._veh["on_link"], -1),
-                                      np.where(other, self._veh["node"], -1),
-                                      self._veh["speed"], self.net.n_links)
+        self._conditions = conditions(th, self._node_tree, ped_xy=self._ped_xy,
+                                      veh_link=np.where(other, self._veh["on_link"], -1),
+                                      veh_node=np.where(other, self._veh["node"], -1),
+                                      veh_speed=self._veh["speed"], n_links=self.net.n_links)
 
     def _evidence(self, kind: Kind, where: Where, index: int) -> list[str]:
         """Sources that reported the objects behind an event that is opening."""
@@ -292,11 +325,10 @@ class DigitalTwin:
             slow = (elem == index) & (self._veh["speed"] < th.v_thre_mps)
             rows = self._veh["index"][slow]
             rows = rows[self.fusion.objects.own[rows] < 0]
-        ids = set(self.fusion.objects.dt_id[rows].tolist())
-        srcs = {s for (o, s) in self.fusion.provenance if o in ids}
-        return sorted(self._sources[s] for s in srcs)
+        srcs = self.fusion.sources_for(self.fusion.objects.dt_id[rows])
+        return sorted(self._sources[s] for s in srcs.tolist())
 
-    def _move_users(self, now: float) -> None:
+    def _move_users(self) -> None:
         store = self.nav.store
         todo = [(u, p) for u, p in self._poses.items() if u in store.users]
         self._poses = {u: p for u, p in self._poses.items() if u not in store.users}
@@ -305,23 +337,16 @@ class DigitalTwin:
             xy = np.array([(p[0], p[1]) for _, p in need])
             res = self.matcher.match(xy, np.array([p[2] for _, p in need]))
             for i, (u, p) in enumerate(need):
-                store.move(store.users[u], int(res.link[i]), float(res.offset[i]), p[3], now)
+                store.move(store.users[u], int(res.link[i]), float(res.offset[i]), p[3], p[6])
         for u, p in todo:
             if p[4] is not None and p[5] is not None:
-                store.move(store.users[u], int(p[4]), float(p[5]), p[3], now)
+                store.move(store.users[u], int(p[4]), float(p[5]), p[3], p[6])
 
     def _algorithm1(self, now: float) -> list[RouteVersion]:
-        nav = self.nav
         blocked = self.graph.blocked_links(self.events.event_nodes(), self.events.event_links())
-        newly = blocked & ~self.blocked
-        freed = self.blocked & ~blocked
+        changed = self.nav.algorithm1(now, t=self.traffic.t_jry, before=self.blocked,
+                                      blocked=blocked, events=self.events)
         self.blocked = blocked
-        todo: list[str] = nav.store.touching(blocked) if newly.any() else []
-        if freed.any():  # an event cleared: users stuck on a flagged route may do better now
-            todo += [u for u, user in nav.store.users.items()
-                     if user.current is not None and user.current.status != "ok"]
-        changed = nav.replan(sorted(set(todo)), now, t=self.traffic.t_jry, blocked=blocked,
-                             events=self.events) if todo else []
         for user_id, (place, _) in list(self._new_trips.items()):
             pose = self._poses.get(user_id) or self._last_pose(user_id)
             if pose is None:

@@ -11,6 +11,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.typing import ArrayLike
 from scipy.sparse import csr_matrix
 
 from smdt.roadnet import RoadNet
@@ -32,8 +33,11 @@ class LinkGraph:
     rev_ptr: np.ndarray  # (n_links + 1,)
 
     @staticmethod
-    def build(n_links: int, n_nodes: int, link_from: np.ndarray, link_to: np.ndarray, conn_from: np.ndarray,
-              conn_to: np.ndarray, conn_time: np.ndarray) -> LinkGraph:
+    def build(n_links: int, n_nodes: int, links: tuple[ArrayLike, ArrayLike],
+              conns: tuple[ArrayLike, ArrayLike, ArrayLike]) -> LinkGraph:
+        """`links` = (from node, to node) per link; `conns` = (from link, to link, time)."""
+        link_from, link_to = links
+        conn_from, conn_to, conn_time = conns
         cf, ct = np.asarray(conn_from, np.int64), np.asarray(conn_to, np.int64)
         order = np.lexsort((ct, cf))
         cf, ct, tm = cf[order], ct[order], np.asarray(conn_time, np.float64)[order]
@@ -53,8 +57,8 @@ class LinkGraph:
 
     @staticmethod
     def from_roadnet(net: RoadNet) -> LinkGraph:
-        return LinkGraph.build(net.n_links, net.n_nodes, net.link_from, net.link_to, net.conn_from,
-                               net.conn_to, net.conn_via_time)
+        return LinkGraph.build(net.n_links, net.n_nodes, (net.link_from, net.link_to),
+                               (net.conn_from, net.conn_to, net.conn_via_time))
 
     @property
     def n_conns(self) -> int:
@@ -65,18 +69,24 @@ class LinkGraph:
         return self.conn_time + np.asarray(t_link, dtype=np.float64)[self.conn_to]
 
     def forward(self, weights: np.ndarray) -> csr_matrix:
+        """The graph with these connection weights (non-finite weights are no edge)."""
+        if np.isfinite(weights).all():  # the usual case: the CSR structure is the conn order
+            return csr_matrix((weights, self.conn_to, self.fwd_ptr), shape=(self.n_links,) * 2)
         ok = np.isfinite(weights)
         ptr = np.concatenate(([0], np.cumsum(np.bincount(self.conn_from[ok],
                                                          minlength=self.n_links))))
         return csr_matrix((weights[ok], self.conn_to[ok], ptr), shape=(self.n_links,) * 2)
 
     def reverse(self, weights: np.ndarray) -> csr_matrix:
+        """The reversed graph (edges point from a connection's target to its source)."""
         w = weights[self.rev_order]
+        frm = self.conn_from[self.rev_order]
+        if np.isfinite(w).all():
+            return csr_matrix((w, frm, self.rev_ptr), shape=(self.n_links,) * 2)
         ok = np.isfinite(w)
         to = self.conn_to[self.rev_order]
         ptr = np.concatenate(([0], np.cumsum(np.bincount(to[ok], minlength=self.n_links))))
-        return csr_matrix((w[ok], self.conn_from[self.rev_order][ok], ptr),
-                          shape=(self.n_links,) * 2)
+        return csr_matrix((w[ok], frm[ok], ptr), shape=(self.n_links,) * 2)
 
     def conn_index(self, a: np.ndarray, b: np.ndarray) -> np.ndarray:
         """Connection index of each (a, b) link pair; -1 where not connected."""

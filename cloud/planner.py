@@ -3,9 +3,10 @@
 One shortest-path tree per distinct destination (on the reversed graph) or per distinct origin,
 whichever side of the batch has fewer distinct links, computed in chunks by one
 `scipy.sparse.csgraph.dijkstra` call each; routes are read off the predecessor arrays for all
-users at once. Blocked links get +inf. A user whose destination cannot be reached around the
-blocked links gets the route that crosses the fewest of them (status DEGRADED); one that cannot
-be reached at all is UNREACHABLE. A route that starts or ends on a blocked link is DEGRADED too.
+users at once. Blocked links are +inf for a route that can avoid them; a user whose destination
+cannot be reached around them gets the route that crosses the fewest of them (status DEGRADED);
+one that cannot be reached at all is UNREACHABLE. A route that starts or ends on a blocked
+link is DEGRADED too.
 """
 
 from __future__ import annotations
@@ -14,6 +15,8 @@ from dataclasses import dataclass
 
 import numpy as np
 from scipy.sparse.csgraph import dijkstra
+
+from smdt.cloud.landmarks import Landmarks
 from smdt.cloud.linkgraph import LinkGraph
 
 OK, DEGRADED, UNREACHABLE = 0, 1, 2
@@ -39,9 +42,23 @@ class PlanResult:
         return self.status.size
 
 
+PY_WALK_USERS = 64  # below this many users, walking in Python beats numpy's per-step cost
+
+
 def _walk(pred: np.ndarray, row: np.ndarray, start: np.ndarray, stop: np.ndarray
           ) -> tuple[np.ndarray, np.ndarray]:
     """Follow predecessor rows from start until stop for every user; CSR of visited links."""
+    if start.size <= PY_WALK_USERS:
+        out, ptr = [], [0]
+        for r, a, b in zip(row.tolist(), start.tolist(), stop.tolist(), strict=True):
+            p, cur = pred[r], a
+            out.append(cur)
+            while cur != b and cur >= 0:
+                cur = int(p[cur])
+                if cur >= 0:
+                    out.append(cur)
+            ptr.append(len(out))
+        return np.array(ptr, dtype=np.int64), np.array(out, dtype=np.int64)
     steps = [start]
     cur = start.copy()
     active = cur != stop
@@ -128,8 +145,31 @@ def _loops(graph: LinkGraph, weights: np.ndarray, link: np.ndarray
     return cost, np.array(ptr), np.array(links, dtype=np.int64)
 
 
-def _search(graph: LinkGraph, weights: np.ndarray, origin: np.ndarray, dest: np.ndarray,
-            loop: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def _goal_directed(graph: LinkGraph, weights: np.ndarray, origin: np.ndarray,
+                   dest: np.ndarray, landmarks: Landmarks
+                   ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Landmark A* for pairs inside the strongly connected core, trees for the others."""
+    inside = landmarks.in_scc[origin] & landmarks.in_scc[dest]
+    cost = np.full(origin.size, np.inf)
+    parts = []
+    if inside.any():
+        c, routes = landmarks.search(graph, weights, origin[inside], dest[inside])
+        cost[inside] = c
+        ptr = np.concatenate(([0], np.cumsum([r.size for r in routes])))
+        parts.append((np.flatnonzero(inside), ptr,
+                      np.concatenate(routes) if routes else np.zeros(0, np.int64)))
+    if (~inside).any():
+        c, p, r = _trees(graph, weights, origin[~inside], dest[~inside])
+        cost[~inside] = c
+        parts.append((np.flatnonzero(~inside), p, r))
+    return cost, *_assemble(origin.size, parts)
+
+
+def _search(graph: LinkGraph, weights: np.ndarray, origin: np.ndarray, dest: np.ndarray, *,
+            loop: np.ndarray, landmarks: Landmarks | None = None
+            ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    if landmarks is not None and not loop.any():
+        return _goal_directed(graph, weights, origin, dest, landmarks)
     if not loop.any():
         return _trees(graph, weights, origin, dest)
     cost = np.full(origin.size, np.inf)
@@ -159,29 +199,28 @@ def plan_routes(
     origin: np.ndarray,
     dest: np.ndarray,
     t_link: np.ndarray,
+    *,
     blocked: np.ndarray | None = None,
     loop: np.ndarray | None = None,
+    landmarks: Landmarks | None = None,
 ) -> PlanResult:
     """Fastest route for each (origin link, destination link) pair on journey times `t_link`.
 
     `blocked` (n_links,) bool: links with +inf journey time. `loop[i]`: user i must leave its
-    link and come back (its destination lies behind it on the same link)."""
+    link and come back (its destination lies behind it on the same link). With `landmarks`
+    (large networks) each pair is searched goal-directed instead of by trees."""
     origin, dest = np.asarray(origin, np.int64), np.asarray(dest, np.int64)
     t_link = np.asarray(t_link, np.float64)
     blocked = np.zeros(graph.n_links, bool) if blocked is None else np.asarray(blocked, bool)
     loop = np.zeros(origin.size, bool) if loop is None else np.asarray(loop, bool)
-    cost, ptr, links = _search(graph, graph.weights(np.where(blocked, np.inf, t_link)),
-                               origin, dest, loop)
+    # one search: a blocked link costs BLOCK_PENALTY_S more than any real route, so a route
+    # around the events wins whenever one exists, and otherwise the one crossing fewest of them
+    penalised = np.where(blocked, t_link + BLOCK_PENALTY_S, t_link)
+    if landmarks is not None and not landmarks.usable(penalised):
+        landmarks = None  # journey times below free flow: the potentials would not be exact
+    cost, ptr, links = _search(graph, graph.weights(penalised), origin, dest, loop=loop,
+                               landmarks=landmarks)
     status = np.where(np.isfinite(cost), OK, UNREACHABLE).astype(np.int8)
-    retry = np.flatnonzero(~np.isfinite(cost))
-    if retry.size and blocked.any():
-        penalised = graph.weights(np.where(blocked, t_link + BLOCK_PENALTY_S, t_link))
-        c2, p2, l2 = _search(graph, penalised, origin[retry], dest[retry], loop[retry])
-        found = np.isfinite(c2)
-        status[retry[found]] = DEGRADED
-        keep = np.flatnonzero(np.isfinite(cost))
-        ptr, links = _assemble(origin.size, [(keep, *_subset(ptr, links, keep)),
-                                             (retry[found], *_subset(p2, l2, np.flatnonzero(found)))])
     seg = np.repeat(np.arange(origin.size), np.diff(ptr))
     crosses = np.bincount(seg, weights=blocked[links], minlength=origin.size) > 0
     status[(status == OK) & crosses] = DEGRADED
@@ -189,8 +228,3 @@ def plan_routes(
     return PlanResult(status, np.where(status == UNREACHABLE, np.inf, real), ptr, links)
 
 
-def _subset(ptr: np.ndarray, links: np.ndarray, rows: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    lengths = np.diff(ptr)[rows]
-    new_ptr = np.concatenate(([0], np.cumsum(lengths)))
-    seg = np.repeat(np.arange(rows.size), lengths)
-    return new_ptr, links[ptr[rows][seg] + np.arange(int(new_ptr[-1])) - new_ptr[seg]]

@@ -86,7 +86,7 @@ def test_new_trip_from_a_cav_state_and_bad_places(dt: DigitalTwin) -> None:
     assert names(dt, res.replanned[0].links) == ROUTE_1
     assert len(dt.fusion.objects) == 1
     assert dt.fusion.objects.own.tolist() == [dt.source_index("cav-2")]
-    with pytest.raises(PlaceError, match="destination.edge"):
+    with pytest.raises(PlaceError, match=r"destination\.edge"):
         dt.request_route("cav-1", 0.0, x=-1.6, y=-15, destination=Place(edge="X"))
     with pytest.raises(PlaceError, match="x"):
         dt.request_route("cav-1", 0.0, x=500, y=500, destination=DEST)
@@ -114,3 +114,45 @@ def test_waypoint_file_follows_the_lanes(dt: DigitalTwin) -> None:
         parse_waypoints(b"1,2,3\n")
     with pytest.raises(WaypointError, match="line 3"):
         parse_waypoints(b"x,y,z,yaw,velocity,change_flag\n1,2,3,4,5,0\n1,2\n")
+
+
+def test_observed_links_follow_rsu_ranges_and_reporting_cavs(dt: DigitalTwin) -> None:
+    now = 1.0
+    dt.step(now)
+    assert not dt.traffic.observed.any()  # nobody reports: nothing is observed
+    dt.ingest_objects(ObjectList(src="rsu-1", seq=0, stamp=now), now)
+    dt.step(now)
+    seen = {str(dt.net.link_ids[i]) for i in np.flatnonzero(dt.traffic.observed)}
+    assert {"O2A", "A2O"} <= seen  # rsu-1 stands at A with a 40 m range
+    assert "B2C" not in seen
+    # a CAV near C reporting its objects observes the links around it
+    dt.ingest_state(CavState(src="cav-2", seq=0, stamp=now, x=-76.0, y=80.0), now)
+    dt.ingest_objects(ObjectList(src="cav-2", seq=0, stamp=now), now, "cav")
+    dt.step(now)
+    seen = {str(dt.net.link_ids[i]) for i in np.flatnonzero(dt.traffic.observed)}
+    assert {"C2E", "E2C"} <= seen
+    # RSU silent for longer than observed_ttl_s: its links fall back to the decayed estimate
+    dt.step(now + 6.0)
+    assert not dt.traffic.observed[dt.net.link("O2A")]
+
+
+def test_simulation_feeding_in_batches(dt: DigitalTwin) -> None:
+    net = dt.net
+    o2a, c2e = net.link("O2A"), net.link("C2E")
+    routes = dt.request_routes(["s1", "s2"], 0.0, links=np.array([o2a, o2a]),
+                               offsets=np.array([1.0, 5.0]), dest_links=np.array([c2e, c2e]),
+                               dest_offsets=np.array([30.0, 30.0]), v_max_mps=5.0)
+    assert [names(dt, r.links) for r in routes] == [ROUTE_1, ROUTE_1]
+    # stopped cars on A2B seen by a simulated RSU, as arrays, then SUMO-known positions
+    for k in range(40):
+        now = 0.1 * (k + 1)
+        dt.add_reports("sim-rsu", now, np.array([[-1.6, 30.0], [-1.6, 40.0]]))
+        dt.update_user("s1", now, x=0, y=0, link=o2a, offset=2.0, speed=5.0)
+        res = dt.step(now)
+        if res.replanned:
+            break
+    assert sorted(res.replanned_users) == ["s1", "s2"]
+    assert res.opened[0].element == "A2B"
+    assert all(names(dt, r.links) == ROUTE_2 for r in res.replanned)
+    assert res.planning_ms >= 0
+    assert res.monitoring_ms > 0
