@@ -115,6 +115,7 @@ class RigOptions:
     # `cloud_host`, each link dials the cloud at its own address, Autoware is at
     # `autoware_host`, and the CAV process is started through `cav_wrapper`
     # (e.g. ["ip", "netns", "exec", "vehicle"]).
+    notify: bool = False  # give the CAV a NOTIFY_SOCKET (and a 2 s watchdog), record what it says
     link_hosts: dict[str, str] | None = None
     cloud_host: str = "127.0.0.1"
     autoware_host: str = "127.0.0.1"
@@ -137,6 +138,7 @@ class CavRig:
         self.procs: dict[str, subprocess.Popen[str]] = {}
         self.lines: dict[str, list[str]] = {}
         self.lines_changed = threading.Condition()
+        self.notices: list[str] = []  # sd_notify datagrams from the CAV
         self.ecu_modes: list[dict[str, Any]] = []  # every SMDT_MODE_CMD the fake ECU decoded
         self.ecu_changed = threading.Condition()
         self._closers: list[Callable[[], None]] = []
@@ -177,9 +179,9 @@ class CavRig:
                 "cavs": [cav], "routes": ROUTES}
 
     # -- processes ---------------------------------------------------------------------------
-    def _spawn(self, name: str, argv: list[str], ready: str, timeout: float = 60.0,
-               wrapper: tuple[str, ...] = ()) -> None:
-        env = {**os.environ, "PYTHONUNBUFFERED": "1"}
+    def _spawn(self, name: str, argv: list[str], ready: str, *, timeout: float = 60.0,
+               wrapper: tuple[str, ...] = (), env_extra: dict[str, str] | None = None) -> None:
+        env = {**os.environ, "PYTHONUNBUFFERED": "1", **(env_extra or {})}
         proc = subprocess.Popen([*wrapper, sys.executable, "-m", *argv], stdout=subprocess.PIPE,
                                 stderr=subprocess.STDOUT, text=True, env=env)
         self.procs[name], self.lines[name] = proc, []
@@ -214,14 +216,51 @@ class CavRig:
         self.start_cloud()
         self._observe()
         self._autoware()
+        if self.o.notify:
+            self._notify_socket()
+        self.start_cav()
+        return self
+
+    def start_cav(self) -> None:
         cav = ["--config", str(self.config), "--id", CAV]
+        env = ({"NOTIFY_SOCKET": str(self.dir / "notify.sock"), "WATCHDOG_USEC": "2000000"}
+               if self.o.notify else None)
         if self.o.can:
             self._spawn("cav", ["smdt.fakes.ecu_host", "--report",
                                 f"tcp/{self.o.autoware_host}:{self.ports['autoware']}", "--",
-                                *cav], ": ready (", wrapper=self.o.cav_wrapper)
+                                *cav], ": ready (", wrapper=self.o.cav_wrapper, env_extra=env)
         else:
-            self._spawn("cav", ["smdt.cli", "cav", *cav], ": ready (", wrapper=self.o.cav_wrapper)
-        return self
+            self._spawn("cav", ["smdt.cli", "cav", *cav], ": ready (", wrapper=self.o.cav_wrapper,
+                        env_extra=env)
+
+    def stop_cav(self) -> int | None:
+        proc = self.procs.pop("cav")
+        proc.send_signal(signal.SIGTERM)
+        try:
+            return proc.wait(timeout=15)
+        except subprocess.TimeoutExpired:
+            proc.kill()
+            return proc.wait()
+
+    def _notify_socket(self) -> None:
+        sock = socket.socket(socket.AF_UNIX, socket.SOCK_DGRAM)
+        sock.bind(str(self.dir / "notify.sock"))
+        sock.settimeout(0.2)
+
+        def read() -> None:
+            while sock.fileno() >= 0:
+                try:
+                    data = sock.recv(4096)
+                except TimeoutError:
+                    continue
+                except OSError:
+                    return
+                with self.lines_changed:
+                    self.notices.append(data.decode())
+                    self.lines_changed.notify_all()
+
+        threading.Thread(target=read, name="sd-notify", daemon=True).start()
+        self._closers.append(sock.close)
 
     def _observe(self) -> None:
         s = open_session(ZenohConfig(mode="client", connect=[f"tcp/127.0.0.1:"
@@ -233,6 +272,7 @@ class CavRig:
     def _autoware(self) -> None:
         s = open_session(ZenohConfig(mode="peer", listen=[f"tcp/{self.o.autoware_host}:"
                                                           f"{self.ports['autoware']}"]))
+        self.autoware_session = s
         bridge = open_bridge(AutowareZenoh(mapping="ros2dds", namespace="cav1"), session=s)
         start = self._default_path()
         if self.o.flavour == "ai":

@@ -16,7 +16,8 @@ pytestmark = pytest.mark.timeout(120)
 
 @pytest.fixture(scope="module")
 def rig(tmp_path_factory):
-    r = CavRig(tmp_path_factory.mktemp("rig"), RigOptions(start_s=0.0, speed_mps=1.0)).start()
+    r = CavRig(tmp_path_factory.mktemp("rig"), RigOptions(start_s=0.0, speed_mps=1.0,
+                                                          notify=True)).start()
     yield r
     codes = r.stop()
     assert codes == {"cav": 0, "cloud": 0}, "daemons must exit 0 on SIGTERM"
@@ -106,3 +107,44 @@ def test_all_links_cut_goes_standalone_then_resyncs_without_loss(rig):
     assert rig.metrics()["smdt_cav_queue_length"] == 0  # live states only follow a flush
     assert rig.ai.loader.wait(lambda f: f.modes[-1]["mode"] == "autonomous", 5)
     assert any(not e["standalone"] and e["link_up"] for e in rig.ecu_modes[-5:])
+
+
+def test_ready_only_when_serving_and_the_watchdog_from_the_loop(rig):
+    steady(rig)
+    with rig.lines_changed:
+        assert rig.lines_changed.wait_for(
+            lambda: sum("WATCHDOG=1" in n for n in rig.notices) >= 2, 5)
+    ready = next(i for i, n in enumerate(rig.notices) if "READY=1" in n)
+    assert "link wimax" in rig.notices[ready]  # READY says where the traffic goes
+    assert all("WATCHDOG=1" not in n for n in rig.notices[:ready])
+
+
+def test_the_disk_queue_survives_a_restart_while_standalone(rig):
+    start = steady(rig)
+    for radio in rig.radios.values():
+        radio.cut("blackhole")
+    cut = time.time()
+    assert rig.wait_ecu(lambda modes: bool(modes) and modes[-1]["standalone"], 10)
+    assert rig.stop_cav() == 0  # SIGTERM while offline: the queue stays on disk
+    stopped = time.time()
+    rig.start_cav()  # ready again once it knows it is standalone
+    assert rig.metrics()["smdt_cav_queue_length"] >= 5
+    for radio in rig.radios.values():
+        radio.restore()
+    restored = time.time()
+    assert rig.observer.wait(lambda o: o.states[-1].stamp > restored
+                             and o.states[-1].mode == "autonomous", 15)
+    seqs = [a.seq for a in rig.observer.states if a.seq >= start]
+    assert sorted(set(seqs)) == list(range(start, max(seqs) + 1)), "lost across the restart"
+    assert first_arrivals(seqs) == sorted(set(seqs))
+    assert any(cut < a.stamp < stopped for a in rig.observer.states)  # the first run's
+    assert any(stopped < a.stamp < restored for a in rig.observer.states)  # the second run's
+
+
+def test_a_destination_from_the_vehicle_triggers_a_route_request(rig):
+    steady(rig)
+    rig.autoware_session.put("cav1/smdt/destination", b'{"edge": "not an edge/"}')
+    rig.autoware_session.put("cav1/smdt/destination", b'{"edge": "D2C", "pos": 20}')
+    assert rig.wait_log("cav", "new destination from the vehicle", 5)
+    assert rig.wait_log("cav", "route manual", 10)
+    assert any("ignoring a destination command" in line for line in rig.lines["cav"])

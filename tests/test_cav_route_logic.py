@@ -26,7 +26,8 @@ def net():
 
 def geometry(net, links, route_id="r", version=1):
     idx = np.array([net.link(e) for e in links])
-    rows = build_waypoints(net, idx, 0.0, float(net.link_length[idx[-1]]), 1.0, 20.0).rows
+    rows = build_waypoints(net, idx, start_offset=0.0, end_offset=float(net.link_length[idx[-1]]),
+                           spacing_m=1.0, v_max_kmh=20.0).rows
     return build_geometry(net, route_id, version, links, rows[:, :2])
 
 

@@ -99,10 +99,13 @@ def test_queue_and_seq_survive_a_restart(tmp_path):
     q2 = DiskQueue(path, 100)
     assert len(q2) == 3
     assert [e.seq for e in q2.peek(10)] == [0, 1, 2]
-    assert q2.next_seq("cav/state") == SEQ_BLOCK  # never reuses a seq handed out before
+    assert q2.next_seq("cav/state") == 3  # a clean stop kept the exact counter
     assert q2.next_seq("cav/objects") == 0
     assert q2.max_order() == 2
-    q2.close()
+    q2._db.close()  # a crash: no clean close
+    q3 = DiskQueue(path, 100)
+    assert q3.next_seq("cav/state") == 3 + SEQ_BLOCK  # skips ahead, never reuses a seq
+    q3.close()
 
 
 def test_confirm_only_drops_what_was_sent_before_the_probe(tmp_path):

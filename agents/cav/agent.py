@@ -176,7 +176,18 @@ class CavAgent:
         self.p.metrics.can_frames.set(vehicle.frames)
         self.p.metrics.can_bad.set(vehicle.bad_frames)
 
+    def _commands(self) -> None:
+        while True:
+            try:
+                place = self.p.destinations.get_nowait()
+            except queue.Empty:
+                return
+            log.info("new destination from the vehicle: %s", place)
+            self.destination = place
+            self.p.route.request("manual")
+
     def step(self, now: float) -> None:
+        self._commands()
         self._links(now)
         self._mode(now)
         self._uplink(now)

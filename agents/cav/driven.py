@@ -62,7 +62,8 @@ def default_route(dep: Deployment, cav: CavConfig, net: RoadNet,
     end = float(net.link_length[idx[-1]])
     if cav.destination is not None and cav.destination.edge == cfg.edges[-1]:
         end = min(cav.destination.pos, end)
-    rows = build_waypoints(net, idx, 0.0, end, dep.cloud.waypoint_spacing_m, cav.v_max_kmh)
+    rows = build_waypoints(net, idx, start_offset=0.0, end_offset=end,
+                           spacing_m=dep.cloud.waypoint_spacing_m, v_max_kmh=cav.v_max_kmh)
     data = rows.csv()
     wp = parse_ver3(data, f"default route {cfg.id}", max_gap_m=max_gap_m)
     return make_route(net, route_id=cfg.id, version=0, links=tuple(cfg.edges),

@@ -1,8 +1,9 @@
 """The CAV's offline queue on disk (SQLite): bounded, oldest dropped first, kept across restarts.
 
-It also keeps each stream's `seq` high-water mark, reserved in blocks, so that a restarted
-daemon continues its counters instead of starting again at 0 (the cloud would take the new
-messages for duplicates until their seq caught up).
+It also keeps each stream's `seq`, so that a restarted daemon continues its counters instead
+of starting again at 0 (the cloud would take the new messages for duplicates until their seq
+caught up): reserved in blocks while running, the exact next value written on `close()`; after
+a crash the counters skip to the next block (the cloud sees a gap, never a repeat).
 """
 
 from __future__ import annotations
@@ -122,4 +123,6 @@ class DiskQueue:
 
     def close(self) -> None:
         with self._lock:
+            for stream, seq in self._seq_next.items():
+                self._set_meta(f"seq:{stream}", seq)
             self._db.close()

@@ -22,6 +22,7 @@ from smdt.agents.cav.cloud_client import CloudClient
 from smdt.agents.cav.delivery import RouteSink
 from smdt.agents.cav.driven import DrivenRoute, RouteMemory, default_route
 from smdt.agents.cav.inputs import AutowareInputs
+from smdt.agents.cav.local_command import subscribe_destination
 from smdt.agents.cav.metrics import CavMetrics
 from smdt.agents.cav.outbox import DiskQueue
 from smdt.agents.cav.probe import Prober, ProbeResult
@@ -58,6 +59,8 @@ class Parts:
     probe_results: queue.SimpleQueue[ProbeResult] = field(default_factory=queue.SimpleQueue)
     objects: queue.SimpleQueue[tuple[list[Object], float]] = field(
         default_factory=queue.SimpleQueue)
+    destinations: queue.SimpleQueue[Place] = field(default_factory=queue.SimpleQueue)
+    command_sub: zenoh.Subscriber | None = None
     prober: Prober | None = None
     autoware_session: zenoh.Session | None = None
     bridge: AutowareBridge | None = None
@@ -71,6 +74,7 @@ class Parts:
 
     def close(self) -> None:
         for closer in (self.prober and self.prober.stop, self.route and self.route.stop,
+                       self.command_sub and self.command_sub.undeclare,
                        self.inputs and self.inputs.close, self.routing and self.routing.close,
                        self.bridge and self.bridge.close, self.vehicle and self.vehicle.close,
                        self.autoware_session and self.autoware_session.close):
@@ -103,6 +107,9 @@ def _autoware(parts: Parts) -> None:
         parts.sink = AiWaypointSink(Path(parts.cav.autoware.waypoint_dir),
                                     ZenohLoaderTrigger(parts.autoware_session, aw.namespace))
     parts.inputs = AutowareInputs(parts.bridge, lambda objs, t: parts.objects.put((objs, t)))
+    if parts.autoware_session is not None:
+        parts.command_sub = subscribe_destination(parts.autoware_session, aw.namespace,
+                                                  parts.destinations.put)
 
 
 def open_parts(dep: Deployment, cav_id: str, destination: Place | None = None) -> Parts:
