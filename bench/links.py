@@ -9,9 +9,10 @@ Phases, in one run:
 3. Standalone: every radio blackholed; time until the vehicle's ECU gets SMDT_MODE_CMD
    standalone=1. Then all restored; resync = restore -> every queued message delivered, live
    state flowing and the route fetched again.
-Loss and duplicates count every CavState and ObjectList seq at a subscriber on the cloud's
-router over the whole run; the baseline beside them is what the uplink had to send again (lost
-without the in-flight accounting). Timings on a shared 2-core machine are noisy: short run.
+Loss and duplicates count every CavState (and, with --objects, ObjectList) seq at a subscriber
+on the cloud's router over the whole run; the baseline beside them is what the uplink had to
+send again (lost without the in-flight accounting). Timings on a shared 2-core machine are
+noisy: keep runs short and repeat them.
 """
 
 from __future__ import annotations
@@ -113,15 +114,17 @@ def _loss(arrivals: list[int], first: int) -> dict[str, int]:
     return {"lost": lost, "duplicates": dup, "out_of_order": late, "messages": len(seen)}
 
 
-def measure(workdir: Path, *, trials: int, svc_rounds: int, load_delay_ms: float) -> dict[str, Any]:
-    opts = RigOptions(speed_mps=V_FREE, start_s=0.0, objects=True,
+def measure(workdir: Path, *, trials: int, svc_rounds: int, load_delay_ms: float,
+            objects: bool = False) -> dict[str, Any]:
+    opts = RigOptions(speed_mps=V_FREE, start_s=0.0, objects=objects,
                       load_delay_s=load_delay_ms / 1e3)
     rig = CavRig(workdir, opts)
     try:
         rig.start()
         _steady(rig)
         first_state = rig.observer.states[-1].seq
-        rig.observer.wait(lambda o: bool(o.objects), 5)
+        if objects:
+            rig.observer.wait(lambda o: bool(o.objects), 5)
         first_obj = rig.observer.objects[-1].seq if rig.observer.objects else 0
         svc = _phase_t_svc(rig, svc_rounds, timeout_s=60.0)
         switches = _phase_switch(rig, trials)
@@ -129,7 +132,7 @@ def measure(workdir: Path, *, trials: int, svc_rounds: int, load_delay_ms: float
         settle = time.time() + 0.5  # a state made after this one follows every earlier one
         rig.observer.wait(lambda o: o.states[-1].stamp > settle, 5)
         states = _loss([a.seq for a in rig.observer.states], first_state)
-        objects = _loss([a.seq for a in rig.observer.objects], first_obj)
+        lists = _loss([a.seq for a in rig.observer.objects], first_obj)
         m = rig.metrics()
     except RuntimeError as err:
         raise RuntimeError(f"{err}\n{''.join(rig.lines.get('cav', [])[-25:])}") from err
@@ -141,21 +144,23 @@ def measure(workdir: Path, *, trials: int, svc_rounds: int, load_delay_ms: float
         "switch_s": max(switches), "switch_s_mean": statistics.fmean(switches),
         "switch_trials": len(switches),
         "standalone_s": standalone_s, "resync_s": resync_s,
-        "lost": states["lost"] + objects["lost"],
-        "duplicates": states["duplicates"] + objects["duplicates"],
-        "out_of_order": states["out_of_order"] + objects["out_of_order"],
-        "messages": states["messages"] + objects["messages"],
+        "lost": states["lost"] + lists["lost"],
+        "duplicates": states["duplicates"] + lists["duplicates"],
+        "out_of_order": states["out_of_order"] + lists["out_of_order"],
+        "messages": states["messages"] + lists["messages"],
         "resent_by_uplink": int(m.get("smdt_cav_uplink_messages{what=resent}", 0)
                                 + m.get("smdt_cav_uplink_messages{what=requeued}", 0)),
         "t_svc_max_ms": max(t_svc) if t_svc else None,
         "t_svc_mean_ms": statistics.fmean(t_svc) if t_svc else None,
         "t_svc_rounds": len(t_svc),
         "t_svc_terms_max_ms": {k: max(r[k] for r in svc) for k in (
-            "local_ms", "request_ms", "cloud_ms", "v2c_ms", "download_ms", "exe_ms")} if svc
+            "local_ms", "request_ms", "cloud_ms", "comm_ms", "v2c_ms", "download_ms", "exe_ms")}
+        if svc
         else {},
         "budget_ms": service_budget_s(V_FREE) * 1e3, "s_thre_m": s_thre(V_FREE),
         "paper_t_svc_max_ms": PAPER_T_SVC_MAX_MS, "v2c_delay_ms": list(WIMAX_DELAY_MS),
-        "load_delay_ms": load_delay_ms,
+        "load_delay_ms": load_delay_ms, "streams": ["cav/state"] + (["cav/objects"] if objects
+                                                                     else []),
         "settings": {"probe_interval_s": lk.probe_interval_s, "probe_timeout_s":
                      lk.probe_timeout_s, "down_count": lk.down_count, "up_count": lk.up_count,
                      "standalone_after_s": lk.after_s},
@@ -203,11 +208,13 @@ def main(argv: Sequence[str]) -> int:
                         help="S_thre rounds to time (default 3: junctions A, B, C)")
     parser.add_argument("--load-delay-ms", type=float, default=0.0,
                         help="extra time the fake waypoint_loader takes (paper: ~501 ms)")
+    parser.add_argument("--objects", action="store_true",
+                        help="also send onboard perception (ObjectList) and count its seqs")
     args = parser.parse_args(argv)
     with tempfile.TemporaryDirectory(prefix="smdt-bench-links-") as tmp:
         try:
             result = measure(Path(tmp), trials=args.trials, svc_rounds=args.svc_rounds,
-                             load_delay_ms=args.load_delay_ms)
+                             load_delay_ms=args.load_delay_ms, objects=args.objects)
         except RuntimeError as err:
             print(f"smdt bench links: {err}", file=sys.stderr)
             return 1

@@ -144,3 +144,21 @@ def test_mode_goes_to_autoware_diagnostics(world):
     assert status.name == "smdt: cloud navigation"
     assert status.message.startswith("standalone: no radio link")
     assert status.hardware_id == CAV
+
+
+def test_the_daemon_drives_autoware_universe(tmp_path):
+    rig = CavRig(tmp_path, RigOptions(flavour="universe", can=False, start_s=0.0, speed_mps=1.0))
+    try:
+        rig.start()
+        fake = rig.universe
+        assert rig.observer.wait(lambda o: len(o.states) >= 5, 10)
+        assert rig.wait_log("cav", "set_route_points from UNSET", 10)
+        assert fake.state is RouteState.SET
+        assert any(svc == msgs.SET_ROUTE_POINTS and d.success for svc, d in fake.requests)
+        for radio in rig.radios.values():
+            radio.cut("refuse")
+        assert rig.wait_log("cav", "standalone: no link up", 10)
+        assert fake.state is RouteState.SET  # the route Autoware drives is left alone
+    finally:
+        codes = rig.stop()
+    assert codes == {"cav": 0, "cloud": 0}

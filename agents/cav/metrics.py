@@ -73,7 +73,7 @@ class CavMetrics:
             return
         self.t_svc.observe(t.t_svc_ms)
         for term, value in (("local", t.local_ms), ("request", t.request_ms),
-                            ("cloud", t.cloud_ms), ("v2c", t.v2c_ms),
+                            ("cloud", t.cloud_ms), ("comm", t.comm_ms), ("v2c", t.v2c_ms),
                             ("download", t.download_ms), ("exe", t.exe_ms),
                             ("load", t.load_ms), ("t_svc", t.t_svc_ms)):
             self.term.labels(term).set(value)

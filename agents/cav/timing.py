@@ -3,9 +3,12 @@
     T_svc = T_local + T_exe + T_cloud + 2 T_V2C    <=    S_thre / v_free
 
 measured from the moment the request was triggered to the moment Autoware confirmed the route.
-`request_ms` is the HTTP round trip (cloud planning plus both V2C legs), `cloud_ms` the
-planner's own time from the reply, so 2 T_V2C = request_ms - cloud_ms + download_ms; T_exe is
-checking, installing and loading the route on the vehicle.
+`request_ms` is the HTTP round trip of the route request (cloud planning plus two V2C legs),
+`cloud_ms` the planner's own time from the reply, `download_ms` the waypoint file's round trip.
+The CAV makes two round trips (POST the request, GET the file its reply names), so its V2C
+time `comm_ms` = request_ms - cloud_ms + download_ms spans four one-way legs where eq. (8)
+counts two; `v2c_ms` is the one-way estimate comm_ms / 4. T_exe (`exe_ms`) is checking,
+installing and loading the route on the vehicle.
 """
 
 from __future__ import annotations
@@ -37,9 +40,14 @@ class ServiceTiming:
     detail: str = ""
 
     @property
+    def comm_ms(self) -> float:
+        """Time on the radio: both round trips, without the planner's time."""
+        return max(0.0, self.request_ms - self.cloud_ms) + self.download_ms
+
+    @property
     def v2c_ms(self) -> float:
-        """One-way V2C estimate: half of what the two transfers took beyond the planner."""
-        return max(0.0, self.request_ms - self.cloud_ms + self.download_ms) / 2.0
+        """One-way V2C estimate (two round trips = four legs)."""
+        return self.comm_ms / 4.0
 
     @property
     def exe_ms(self) -> float:
@@ -55,7 +63,8 @@ class ServiceTiming:
 
     def as_dict(self) -> dict[str, Any]:
         out = asdict(self)
-        out.update(v2c_ms=self.v2c_ms, exe_ms=self.exe_ms, t_svc_ms=self.t_svc_ms,
+        out.update(comm_ms=self.comm_ms, v2c_ms=self.v2c_ms, exe_ms=self.exe_ms,
+                   t_svc_ms=self.t_svc_ms,
                    within_budget=self.within_budget)
         return {k: (round(v, 3) if math.isfinite(v) else None) if isinstance(v, float) else v
                 for k, v in out.items()}
