@@ -28,7 +28,8 @@ from pathlib import Path
 from typing import Any
 
 from smdt.config import s_thre, service_budget_s
-from smdt.fakes.cav_rig import CavRig, RigOptions
+from smdt.fakes.cav_rig import CavRig
+from smdt.fakes.rig_parts import RigOptions
 
 V_FREE = 20 / 3.6
 WIMAX_DELAY_MS = (20.0, 42.0)

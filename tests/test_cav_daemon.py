@@ -9,7 +9,8 @@ import pytest
 import requests
 from prometheus_client.parser import text_string_to_metric_families
 
-from smdt.fakes.cav_rig import CavRig, RigOptions
+from smdt.fakes.cav_rig import CavRig
+from smdt.fakes.rig_parts import RigOptions
 
 pytestmark = pytest.mark.timeout(120)
 

@@ -15,7 +15,8 @@ import time
 
 import pytest
 
-from smdt.fakes.cav_rig import LINKS, CavRig, RigOptions
+from smdt.fakes.cav_rig import CavRig
+from smdt.fakes.rig_parts import LINKS, RigOptions
 
 pytestmark = pytest.mark.timeout(150)
 

@@ -17,8 +17,9 @@ from smdt.agents.cav.metrics import CavMetrics
 from smdt.agents.cav.route_service import Pose, RouteService
 from smdt.config import LinkConfig, ZenohConfig, s_thre, service_budget_s
 from smdt.fakes.autoware_ai import FakeWaypointLoader
-from smdt.fakes.cav_rig import CAV, NET, TOKEN, CavRig, RigOptions
+from smdt.fakes.cav_rig import CavRig
 from smdt.fakes.cloud_tamper import TamperServer
+from smdt.fakes.rig_parts import CAV, NET, TOKEN, RigOptions
 from smdt.messages import Place, RouteReply, decode_json
 from smdt.sumonet import load_roadnet
 from smdt.transport import open_session

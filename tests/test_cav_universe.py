@@ -26,7 +26,8 @@ from smdt.drivers import autoware_msgs as msgs
 from smdt.drivers.autoware_bridge import open_bridge
 from smdt.drivers.autoware_routing import RouteCode, RouteState, RoutingClient
 from smdt.fakes.autoware_universe import FakeAutowareUniverse
-from smdt.fakes.cav_rig import CAV, NET, TOKEN, CavRig, RigOptions
+from smdt.fakes.cav_rig import CavRig
+from smdt.fakes.rig_parts import CAV, NET, TOKEN, RigOptions
 from smdt.messages import Place
 from smdt.sumonet import load_roadnet
 from smdt.transport import open_session

@@ -20,14 +20,14 @@ from collections import deque
 from collections.abc import Callable
 from dataclasses import dataclass, field
 
-from smdt.agents.cav.cloud_client import CloudClient, CloudError
+from smdt.agents.cav.cloud_client import CloudClient
 from smdt.agents.cav.delivery import DeliveryError, RouteSink
 from smdt.agents.cav.driven import DrivenRoute, RouteMemory, make_route
 from smdt.agents.cav.geometry import Progress
 from smdt.agents.cav.metrics import CavMetrics
+from smdt.agents.cav.route_fetch import RoundOver, ask, fetch
 from smdt.agents.cav.route_logic import RequestTrigger, judge
 from smdt.agents.cav.timing import ServiceTiming
-from smdt.agents.cav.waypoints import WaypointError, parse_ver3
 from smdt.messages import Place, RouteReply, RouteRequest
 from smdt.roadnet import RoadNet
 
@@ -76,6 +76,7 @@ class RouteService:
         self.rounds = 0
         self.trigger = RequestTrigger(s_thre_m)
         self._hint: float | None = None
+        self._initial: DrivenRoute | None = None
         self._lock = threading.Lock()
         self._jobs: queue.Queue[_Job | None] = queue.Queue()
         self._busy = False
@@ -87,9 +88,7 @@ class RouteService:
         """Drive `initial` (restored or default route): delivered once a pose is known."""
         if initial is not None:
             self._set_current(initial)
-            self._initial: DrivenRoute | None = initial
-        else:
-            self._initial = None
+            self._initial = initial
         self._worker.start()
 
     def track(self, pose: Pose) -> None:
@@ -156,14 +155,19 @@ class RouteService:
             with self._lock:
                 self._busy = True
             try:
-                {"request": self._do_request, "push": self._do_push,
-                 "deliver": self._do_deliver}[job.kind](job)
+                outcome, detail = {"request": self._do_request, "push": self._do_push,
+                                   "deliver": self._do_deliver}[job.kind](job)
+            except RoundOver as over:
+                outcome, detail = over.outcome, over.detail
             except Exception as err:  # a bug here must not end the service
                 log.exception("route service round failed")
-                self._finish(job, "failed", f"internal error: {err}")
+                outcome, detail = "failed", f"internal error: {err}"
             finally:
                 with self._lock:
                     self._busy = False
+            self._finish(job, outcome, detail)
+            if outcome == "refused" and not job.keep_path:
+                self.request("reroute_failed")
 
     def _finish(self, job: _Job, outcome: str, detail: str) -> None:
         t = job.timing
@@ -185,108 +189,73 @@ class RouteService:
         link = self.active_link()
         return self.clients.get(link) if link else None
 
-    def _do_request(self, job: _Job) -> None:
+    def _count(self, kind: str) -> None:
+        self.metrics.bad_input.labels(kind).inc()
+
+    def _do_request(self, job: _Job) -> tuple[str, str]:
         pose, dest, t = self.pose, self.destination(), job.timing
         if pose is None or dest is None:
-            self._finish(job, "failed", "no pose yet" if pose is None else "no destination")
-            return
-        tried: set[str] = set()
-        while True:
-            client = self._client()
-            if client is None or client.link in tried:
-                self._finish(job, "failed", "no link up" if client is None else t.detail)
-                return
-            cur = self.current
-            req = RouteRequest(src=self.cav_id, seq=self.next_seq("cav/route"),
-                               stamp=self.clock(), x=pose.x, y=pose.y, yaw=pose.yaw,
-                               speed=max(pose.speed, 0.0), destination=dest, reason=t.reason,
-                               current_route_id=cur.route_id if cur and cur.source != "default"
-                               else "")  # type: ignore[arg-type]
-            try:
-                reply, t.request_ms = client.route(req)
-                break
-            except CloudError as err:
-                self.metrics.bad_input.labels(f"route_{err.kind}").inc()
-                tried.add(client.link)
-                t.detail = str(err)
-                if err.kind not in ("timeout", "connection"):
-                    self._finish(job, "failed", str(err))
-                    return
-        t.link, t.local_ms, t.cloud_ms = client.link, pose.local_ms, reply.planner_ms
-        self._take(job, reply, 0.0)
+            raise RoundOver("failed", "no pose yet" if pose is None else "no destination")
 
-    def _do_push(self, job: _Job) -> None:
+        def build() -> RouteRequest:
+            cur = self.current
+            return RouteRequest(
+                src=self.cav_id, seq=self.next_seq("cav/route"), stamp=self.clock(), x=pose.x,
+                y=pose.y, yaw=pose.yaw, speed=max(pose.speed, 0.0), destination=dest,
+                reason=t.reason,  # type: ignore[arg-type]
+                current_route_id=cur.route_id if cur and cur.source != "default" else "")
+
+        client, reply, t.request_ms = ask(self._client, build, self._count)
+        t.link, t.local_ms, t.cloud_ms = client.link, pose.local_ms, reply.planner_ms
+        return self._take(job, reply, 0.0)
+
+    def _do_push(self, job: _Job) -> tuple[str, str]:
         assert job.reply is not None
         job.timing.cloud_ms = job.reply.planner_ms
-        self._take(job, job.reply, self.s_thre_m)
+        return self._take(job, job.reply, self.s_thre_m)
 
-    def _take(self, job: _Job, reply: RouteReply, min_distance_m: float) -> None:
+    def _judge(self, links: list[str], min_distance_m: float) -> str:
+        cur = self.current
+        verdict = judge(cur.geometry if cur else None, self.progress, links, min_distance_m)
+        if not verdict.apply:
+            raise RoundOver("rejected", verdict.reason)
+        return verdict.reason
+
+    def _take(self, job: _Job, reply: RouteReply, min_distance_m: float) -> tuple[str, str]:
         t, cur = job.timing, self.current
         t.route_id, t.version = reply.route_id, reply.version
         if reply.status == "unreachable" or not reply.route_id:
-            self._finish(job, "failed", f"cloud has no route: {reply.reason or reply.status}")
-            return
+            raise RoundOver("failed", f"cloud has no route: {reply.reason or reply.status}")
         if cur is not None and cur.sha256 == reply.sha256 and cur.links == tuple(reply.links):
             self._adopt(cur, reply)
-            self._finish(job, "same", f"{reply.route_id} v{reply.version}: same file")
-            return
+            return "same", f"{reply.route_id} v{reply.version}: same file"
         if job.keep_path and cur is not None and not judge(
                 cur.geometry, self.progress, reply.links, math.inf).apply:
-            self._finish(job, "rejected", "after a refused reroute only the current path is "
-                         "taken")
-            return
-        verdict = judge(cur.geometry if cur else None, self.progress, reply.links, min_distance_m)
-        if not verdict.apply:
-            self._finish(job, "rejected", verdict.reason)
-            return
-        client = self._client()
-        if client is None:
-            self._finish(job, "failed", "no link up for the download")
-            return
-        try:
-            data, t.download_ms = client.waypoints(reply.waypoints_url)
-        except CloudError as err:
-            self.metrics.bad_input.labels(f"download_{err.kind}").inc()
-            self._finish(job, "failed", str(err))
-            return
-        t0 = time.perf_counter()
-        try:
-            wp = parse_ver3(data, f"{reply.route_id} v{reply.version}", max_gap_m=self.max_gap_m,
-                            expected_sha256=reply.sha256)
-        except WaypointError as err:
-            kind = "sha256" if "sha256" in err.reason else "waypoints"
-            self.metrics.bad_input.labels(kind).inc()
-            self._finish(job, "failed", str(err))
-            return
-        t.validate_ms = (time.perf_counter() - t0) * 1e3
-        verdict = judge(cur.geometry if cur else None, self.progress, reply.links, min_distance_m)
-        if not verdict.apply:  # the vehicle moved on while the file came
-            self._finish(job, "rejected", verdict.reason)
-            return
+            raise RoundOver("rejected", "after a refused reroute only the current path is taken")
+        self._judge(reply.links, min_distance_m)
+        data, wp, t.download_ms, t.validate_ms = fetch(self._client(), reply, self.max_gap_m,
+                                                       self._count)
+        why = self._judge(reply.links, min_distance_m)  # the vehicle moved while the file came
         route = make_route(self.net, route_id=reply.route_id, version=reply.version,
                            links=tuple(reply.links), source="cloud", data=data, wp=wp)
-        self._deliver(job, route, verdict.reason)
+        return self._deliver(job, route, why)
 
-    def _do_deliver(self, job: _Job) -> None:
+    def _do_deliver(self, job: _Job) -> tuple[str, str]:
         assert job.route is not None
-        self._deliver(job, job.route, f"{job.route.source} route")
+        return self._deliver(job, job.route, f"{job.route.source} route")
 
-    def _deliver(self, job: _Job, route: DrivenRoute, why: str) -> None:
+    def _deliver(self, job: _Job, route: DrivenRoute, why: str) -> tuple[str, str]:
         t = job.timing
         try:
             done = self.sink.deliver(route.route_id, route.version, route.data, route.waypoints)
         except DeliveryError as err:
-            if err.code == "reroute_failed" and not job.keep_path:
-                self._finish(job, "refused", str(err))
-                self.request("reroute_failed")
-                return
-            self._finish(job, "failed", str(err))
-            return
+            raise RoundOver("refused" if err.code == "reroute_failed" else "failed",
+                            str(err)) from err
         t.install_ms, t.load_ms = done.install_ms, done.load_ms
         self._set_current(route)
         if route.source == "cloud":
             self.memory.save(route)
-        self._finish(job, "applied", f"{route.route_id} v{route.version} ({why}); {done.detail}")
+        return "applied", f"{route.route_id} v{route.version} ({why}); {done.detail}"
 
     def _set_current(self, route: DrivenRoute) -> None:
         with self._lock:
