@@ -33,6 +33,8 @@ from smdt.drivers.autoware_bridge import AutowareBridge, open_bridge, resolve_ma
 from smdt.drivers.autoware_routing import RoutingClient
 from smdt.drivers.autoware_zenoh import DEFAULT_ROUTER
 from smdt.drivers.can_vehicle import CanVehicle
+from smdt.errors import MessageError
+from smdt.logs import EveryMinute
 from smdt.messages import Object, Place
 from smdt.roadnet import RoadNet
 from smdt.sumonet import load_roadnet
@@ -140,12 +142,20 @@ def open_parts(dep: Deployment, cav_id: str, destination: Place | None = None) -
             net=parts.net, s_thre_m=s_thre(v), budget_ms=service_budget_s(v) * 1e3,
             max_gap_m=gap, memory=parts.memory, metrics=parts.metrics)
         route_key = keys.cav_route(dep.site, cav.id)
+        throttle = EveryMinute()
+
+        def bad_push(key: str, _data: bytes, err: MessageError) -> None:
+            parts.metrics.bad_input.labels("push").inc()
+            if throttle.allow(key):
+                log.warning("bad route push on %s: %s", key, err)
+
         token = cav.token.get_secret_value()
         for link in cav.links:
             parts.clients[link.name] = CloudClient(link, cav.id, token)
             if link.zenoh:
                 parts.endpoints[link.name] = ZenohLink(
                     link.name, link.zenoh, route_key, on_route=parts.route.on_push,
+                    on_bad=bad_push,
                     uplink_keys=(keys.cav_state(dep.site, cav.id),
                                  keys.cav_objects(dep.site, cav.id))).start()
         parts.prober = Prober(list(cav.links), parts.probe_results)
