@@ -1,7 +1,8 @@
 """A fake RoboSense unit: renders a scene into real MSOP packets and a DIFOP, as the sensor would.
 
 The head turns continuously: a channel's true azimuth is block azimuth + rotation during its
-firing offset, so the decoder's interpolation is exercised, not mirrored.
+firing offset, so the decoder's interpolation is exercised, not mirrored. The scene is in the
+sensor frame, or in a map frame when the unit is given its `mount` pose there.
 """
 
 from __future__ import annotations
@@ -11,6 +12,7 @@ from typing import Any
 
 import numpy as np
 
+from smdt.agents.rsu.pose import SensorPose
 from smdt.drivers.robosense_calibration import Calibration
 from smdt.drivers.robosense_difop import RETURN_MODE_OFFSET, RPM_OFFSET, SERIAL_OFFSET
 from smdt.drivers.robosense_layout import block_flag_value, magic_value, msop_dtype
@@ -33,7 +35,11 @@ DEFAULT_SERIAL = bytes.fromhex("5A1B2C3D4E5F")
 
 @dataclass
 class FakeLidar:
-    """One simulated unit. `render` is pure: the same packet numbers give the same bytes."""
+    """One simulated unit. `render` is pure: the same packet numbers give the same bytes.
+
+    `mount`: the sensor's pose in the scene's frame (e.g. an RSU pole in the map frame, tilt
+    included); None when the scene is given in the sensor frame.
+    """
 
     model: LidarModel | str
     scene: Scene
@@ -47,6 +53,7 @@ class FakeLidar:
     temperature_c: float = 41.5
     range_noise_m: float = 0.0
     seed: int = 0
+    mount: SensorPose | None = None
     _model: LidarModel = field(init=False, repr=False)
     _calib: Calibration = field(init=False, repr=False)
 
@@ -116,7 +123,10 @@ class FakeLidar:
             axis=-1,
         )
         times = fire_time[:, None] + model.firing_offsets_s()
-        hits = cast_rays(self.scene, origins.reshape(-1, 3), dirs.reshape(-1, 3), times.ravel())
+        origins, dirs = origins.reshape(-1, 3), dirs.reshape(-1, 3)
+        if self.mount is not None:
+            origins, dirs = _to_scene(self.mount, origins, dirs)
+        hits = cast_rays(self.scene, origins, dirs, times.ravel())
         returns = [(hits.first, hits.first_surface)]
         if self.dual:
             returns.append((hits.last, hits.last_surface))
@@ -193,6 +203,15 @@ class FakeLidar:
                 pkt[offset + 3 * i : offset + 3 * i + 3] = entry
         pkt[1246:1248] = b"\x0f\xf0"
         return bytes(pkt)
+
+
+def _to_scene(mount: SensorPose, origins: np.ndarray, dirs: np.ndarray) -> tuple[np.ndarray, ...]:
+    """Ray origins and directions from the sensor frame to the scene frame of `mount`."""
+    o = np.column_stack(mount.columns_to_map(origins[:, 0], origins[:, 1], origins[:, 2]))
+    r = mount.rotation
+    d = np.column_stack([r[i, 0] * dirs[:, 0] + r[i, 1] * dirs[:, 1] + r[i, 2] * dirs[:, 2]
+                         for i in range(3)])  # element-wise: see SensorPose.columns_to_map
+    return o, d
 
 
 def _calendar_fields(us: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

@@ -84,6 +84,7 @@ class Hits:
 
 
 Columns = tuple[np.ndarray, np.ndarray, np.ndarray]
+CHUNK_RAYS = 512  # rays per cone of the coarse cull (a few firings of a spinning unit)
 
 
 def _box_entry(box: Box, origins: Columns, dirs: Columns, dt: np.ndarray) -> np.ndarray:
@@ -118,40 +119,113 @@ def _box_entry(box: Box, origins: Columns, dirs: Columns, dt: np.ndarray) -> np.
     return dist
 
 
-def _near_box(box: Box, origins: Columns, dirs: Columns, dt: np.ndarray) -> np.ndarray:
-    """Rays that pass within the bounding sphere of the box over the rays' time span (cheap
-    reject before the exact slab test)."""
-    lo, hi = float(dt.min()), float(dt.max())
+def _bounding_sphere(box: Box, lo: float, hi: float) -> tuple[float, float, float, float]:
+    """Centre and radius of a sphere holding the box over the time span lo..hi (s)."""
     mid = 0.5 * (lo + hi)
     drift = np.hypot(box.vx, box.vy) * 0.5 * (hi - lo)
     radius = 0.5 * float(np.linalg.norm([box.length, box.width, box.height])) + drift
-    tx = (box.x + box.vx * mid) - origins[0]
-    ty = (box.y + box.vy * mid) - origins[1]
-    tz = box.z - origins[2]
+    return box.x + box.vx * mid, box.y + box.vy * mid, box.z, radius
+
+
+def _near_box(box: Box, origins: Columns, dirs: Columns, dt: np.ndarray) -> np.ndarray:
+    """Rays that pass within the bounding sphere of the box over the rays' time span (cheap
+    reject before the exact slab test)."""
+    cx, cy, cz, radius = _bounding_sphere(box, float(dt.min()), float(dt.max()))
+    tx, ty, tz = cx - origins[0], cy - origins[1], cz - origins[2]
     along = tx * dirs[0] + ty * dirs[1] + tz * dirs[2]
     miss2 = tx * tx + ty * ty + tz * tz - along * along
     return (miss2 <= radius * radius) & (along > -radius)
 
 
+def _wrap(angle: np.ndarray) -> np.ndarray:
+    return (angle + np.pi) % (2 * np.pi) - np.pi
+
+
+@dataclass(frozen=True, eq=False)
+class _Sectors:
+    """Consecutive runs of CHUNK_RAYS rays as angular sectors seen from their mean origin
+    (azimuth centre and half-width, elevation range, time span): a box whose bounding sphere
+    lies outside a sector skips that run's rays altogether."""
+
+    starts: np.ndarray
+    apex: np.ndarray  # (k, 3) mean origin
+    apex_radius: np.ndarray
+    az_mid: np.ndarray
+    az_half: np.ndarray
+    el_lo: np.ndarray
+    el_hi: np.ndarray
+    t_lo: np.ndarray
+    t_hi: np.ndarray
+    n: int
+
+    @classmethod
+    def of(cls, origins: np.ndarray, dirs: np.ndarray, dt: np.ndarray) -> _Sectors:
+        n = origins.shape[0]
+        starts = np.arange(0, n, CHUNK_RAYS)
+        counts = np.diff(np.append(starts, n))
+        apex = np.add.reduceat(origins, starts, axis=0) / counts[:, None]
+        spread = np.linalg.norm(origins - np.repeat(apex, counts, axis=0), axis=1)
+        sx, sy = np.add.reduceat(dirs[:, 0], starts), np.add.reduceat(dirs[:, 1], starts)
+        az_mid = np.arctan2(sy, sx)
+        off = np.abs(_wrap(np.arctan2(dirs[:, 1], dirs[:, 0]) - np.repeat(az_mid, counts)))
+        az_half = np.maximum.reduceat(off, starts)
+        az_half[np.hypot(sx, sy) < 1e-9] = np.pi  # directions all round: keep every ray
+        el = np.arcsin(np.clip(dirs[:, 2], -1.0, 1.0))
+        return cls(starts, apex, np.maximum.reduceat(spread, starts), az_mid, az_half,
+                   np.minimum.reduceat(el, starts), np.maximum.reduceat(el, starts),
+                   np.minimum.reduceat(dt, starts), np.maximum.reduceat(dt, starts), n)
+
+    def rays_near(self, box: Box) -> np.ndarray:
+        """Indices of the rays in every sector the box's bounding sphere may reach."""
+        cx, cy, cz, radius = _bounding_sphere(box, 0.0, 0.0)
+        mid = 0.5 * (self.t_lo + self.t_hi)
+        reach = (radius + float(np.hypot(box.vx, box.vy)) * 0.5 * (self.t_hi - self.t_lo)
+                 + self.apex_radius)
+        tx = cx + box.vx * mid - self.apex[:, 0]
+        ty = cy + box.vy * mid - self.apex[:, 1]
+        tz = cz - self.apex[:, 2]
+        flat = np.hypot(tx, ty)
+        dist = np.hypot(flat, tz)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            az_slack = np.where(flat > reach, np.arcsin(np.clip(reach / flat, 0.0, 1.0)), np.pi)
+            el_slack = np.arcsin(np.clip(reach / dist, 0.0, 1.0))
+            el = np.arcsin(np.clip(tz / dist, -1.0, 1.0))
+        in_az = np.abs(_wrap(np.arctan2(ty, tx) - self.az_mid)) <= self.az_half + az_slack
+        in_el = (el + el_slack >= self.el_lo) & (el - el_slack <= self.el_hi)
+        hit = np.flatnonzero((dist <= reach) | (in_az & in_el))
+        if hit.size == 0:
+            return hit
+        ends = np.append(self.starts, self.n)
+        return np.concatenate([np.arange(self.starts[k], ends[k + 1]) for k in hit])
+
+
 def cast_rays(scene: Scene, origins: np.ndarray, dirs: np.ndarray, times: np.ndarray) -> Hits:
-    """Cast N rays (origins, unit dirs: (N, 3); times: (N,) s) against the scene."""
+    """Cast N rays (origins, unit dirs: (N, 3); times: (N,) s) against the scene.
+
+    Ties go to the surface listed first (the ground, then the boxes in order).
+    """
     n = origins.shape[0]
     dt = np.asarray(times, dtype=np.float64) - scene.t_ref
-    o_cols: Columns = (origins[:, 0].copy(), origins[:, 1].copy(), origins[:, 2].copy())
-    d_cols: Columns = (dirs[:, 0].copy(), dirs[:, 1].copy(), dirs[:, 2].copy())
-    dist = np.full((len(scene.boxes) + 1, n), np.inf)
+    first, last = np.full(n, np.inf), np.full(n, -np.inf)
+    first_surface, last_surface = np.full(n, -1), np.full(n, -1)
+
+    def take(rows: np.ndarray, dist: np.ndarray, surface: int) -> None:
+        nearer = dist < first[rows]
+        farther = np.isfinite(dist) & (dist > last[rows])
+        first[rows[nearer]], first_surface[rows[nearer]] = dist[nearer], surface
+        last[rows[farther]], last_surface[rows[farther]] = dist[farther], surface
+
     if scene.ground_z is not None:
         with np.errstate(divide="ignore", invalid="ignore"):
             t = (scene.ground_z - origins[:, 2]) / dirs[:, 2]
-        dist[0] = np.where((dirs[:, 2] < 0) & (t > 0), t, np.inf)
-    for i, box in enumerate(scene.boxes, start=1):
-        dist[i] = _box_entry(box, o_cols, d_cols, dt)
-    first_surface = np.argmin(dist, axis=0)
-    first = dist[first_surface, np.arange(n)]
-    finite = np.where(np.isfinite(dist), dist, -np.inf)
-    last_surface = np.argmax(finite, axis=0)
-    last = dist[last_surface, np.arange(n)]
-    none = ~np.isfinite(first)
-    first_surface[none] = -1
-    last_surface[none] = -1
+        take(np.arange(n), np.where((dirs[:, 2] < 0) & (t > 0), t, np.inf), 0)
+    if scene.boxes and n:
+        sectors = _Sectors.of(origins, dirs, dt)
+        for i, box in enumerate(scene.boxes, start=1):
+            rays = sectors.rays_near(box)
+            if rays.size:
+                o_cols: Columns = (origins[rays, 0], origins[rays, 1], origins[rays, 2])
+                d_cols: Columns = (dirs[rays, 0], dirs[rays, 1], dirs[rays, 2])
+                take(rays, _box_entry(box, o_cols, d_cols, dt[rays]), i)
+    last[last_surface < 0] = np.inf
     return Hits(first, first_surface, last, last_surface)

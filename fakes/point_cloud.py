@@ -2,11 +2,11 @@
 
 Not a packet generator (the RoboSense fake makes MSOP bytes): this yields the decoded
 `PointFrame` a driver would hand the detector, plus the ground truth each point came from.
+Rays go through the packet fake's caster (`lidar_scene.cast_rays`), so both see one world.
 """
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, replace
 
 import numpy as np
@@ -14,6 +14,8 @@ from numpy.typing import NDArray
 
 from smdt.agents.rsu.frame import PointFrame
 from smdt.agents.rsu.pose import SensorPose
+from smdt.agents.rsu.records import Label
+from smdt.fakes.lidar_scene import Box, Scene, cast_rays
 
 Array = NDArray[np.float64]
 
@@ -70,22 +72,24 @@ def _azimuth_cw(pose: SensorPose, x: Array, y: Array, z: Array) -> Array:
     return np.degrees(np.arctan2(-s[:, 1], s[:, 0])) % 360.0
 
 
-def _box_hits(obj: SceneObject, ground_z: float, origin: Array, dirs: Array) -> Array:
-    """Ray parameter of the first hit on the box for each ray (inf where missed)."""
-    c, s = math.cos(obj.yaw), math.sin(obj.yaw)
-    ox, oy, oz = origin - (obj.x, obj.y, ground_z + obj.height / 2)
-    o = np.array([c * ox + s * oy, c * oy - s * ox, oz])
-    # element-wise rather than dirs @ rot.T: see SensorPose.columns_to_map
-    d = np.column_stack(
-        (c * dirs[:, 0] + s * dirs[:, 1], c * dirs[:, 1] - s * dirs[:, 0], dirs[:, 2])
-    )
-    half = np.array([obj.length, obj.width, obj.height]) / 2
-    with np.errstate(divide="ignore", invalid="ignore"):
-        t1 = (-half - o) / d
-        t2 = (half - o) / d
-    near = np.nanmax(np.minimum(t1, t2), axis=1)
-    far = np.nanmin(np.maximum(t1, t2), axis=1)
-    return np.where((near <= far) & (near > 0), near, np.inf)
+LIDAR_LABELS = {Label.CAR: "car", Label.TRUCK: "truck", Label.BUS: "bus",
+                Label.BICYCLE: "cyclist", Label.PEDESTRIAN: "pedestrian"}
+
+
+def lidar_boxes(objects: list[SceneObject], t: float, ground_z: float = 0.0) -> tuple[Box, ...]:
+    """The objects as the packet fake's boxes at time `t` (same frame; UNKNOWN is structure)."""
+    boxes = []
+    for o in objects:
+        at = o.at(t)
+        label = LIDAR_LABELS.get(Label(o.label), "building")
+        boxes.append(Box(at.x, at.y, ground_z + o.height / 2, o.length, o.width, o.height,
+                         o.yaw, label, o.vx, o.vy))
+    return tuple(boxes)
+
+
+def lidar_scene(objects: list[SceneObject], t: float, ground_z: float = 0.0) -> Scene:
+    """A packet-fake scene of `objects` standing on the road z = ground_z, referenced at `t`."""
+    return Scene(boxes=lidar_boxes(objects, t, ground_z), ground_z=ground_z, t_ref=t)
 
 
 def scan(
@@ -116,28 +120,14 @@ def scan(
     n_el, n_rays = elev.shape[0], dirs_s.shape[0]
     origin = pose.translation
     dirs = pose.points_to_map(dirs_s) - origin
-    with np.errstate(divide="ignore"):
-        best = np.where(dirs[:, 2] < 0, (ground_z - origin[2]) / dirs[:, 2], np.inf)
-    hit = np.full(n_rays, GROUND, np.int64)
-    seen: list[SceneObject] = []
-    for k, obj in enumerate(objects):
+    t_ray = stamp + period * np.repeat(az_deg, n_el) / 360.0
+    hits = cast_rays(lidar_scene(objects, stamp, ground_z), np.broadcast_to(origin, dirs.shape),
+                     dirs, t_ray)
+    best, hit = hits.first, hits.first_surface - 1  # surface 0 is the road (GROUND = -1)
+    seen = []
+    for obj in objects:
         a0 = _azimuth_cw(pose, np.array([obj.x]), np.array([obj.y]), np.array([ground_z]))[0]
-        moved = obj.at(stamp + period * a0 / 360.0)
-        seen.append(moved)
-        corners = _corners(moved, ground_z)
-        rel = (_azimuth_cw(pose, *corners.T) - a0 + 180.0) % 360.0 - 180.0
-        cols = (
-            np.arange(
-                math.floor((a0 + rel.min()) / azimuth_step_deg) - 1,
-                math.ceil((a0 + rel.max()) / azimuth_step_deg) + 2,
-            )
-            % az_deg.shape[0]
-        )
-        rays = (cols[:, None] * n_el + np.arange(n_el)[None, :]).ravel()
-        t_box = _box_hits(moved, ground_z, origin, dirs[rays])
-        closer = t_box < best[rays]
-        best[rays[closer]] = t_box[closer]
-        hit[rays[closer]] = k
+        seen.append(obj.at(stamp + period * a0 / 360.0))
     rng_m = best + rng.normal(0.0, range_noise, n_rays)
     keep = np.isfinite(best) & (rng_m >= min_range) & (rng_m <= max_range)
     if dropout > 0:
@@ -154,14 +144,3 @@ def scan(
     )
     points_on = np.bincount(hit[hit >= 0], minlength=len(objects)).astype(np.int64)
     return Scan(frame, seen, hit, points_on)
-
-
-def _corners(obj: SceneObject, ground_z: float) -> Array:
-    """The 8 corners (map frame) of an object's box."""
-    c, s = math.cos(obj.yaw), math.sin(obj.yaw)
-    hl, hw = obj.length / 2, obj.width / 2
-    local = np.array([[hl, hw], [hl, -hw], [-hl, -hw], [-hl, hw]])
-    xy = local @ np.array([[c, s], [-s, c]]) + (obj.x, obj.y)
-    bottom = np.column_stack((xy, np.full(4, ground_z)))
-    top = np.column_stack((xy, np.full(4, ground_z + obj.height)))
-    return np.vstack((bottom, top))
