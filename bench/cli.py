@@ -12,6 +12,8 @@ BENCHES: dict[str, tuple[str, str]] = {
     "roadnet": ("smdt.bench.roadnet", "SUMO net loading and map matching beside sumolib/cKDTree"),
     "ingest": ("smdt.bench.ingest", "objects/s through validate, fuse, map-match, link state"),
     "lidar": ("smdt.bench.lidar", "RoboSense decode throughput and detection time per frame"),
+    "detect": ("smdt.bench.detect_chain",
+               "detector recall and error by range band through fake RS80 packets, vs baseline"),
     "links": ("smdt.bench.links", "link switch, standalone, resync and T_svc with injected delay"),
 }
 

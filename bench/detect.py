@@ -12,18 +12,19 @@ import json
 import os
 import sys
 import time
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterable, Iterator, Sequence
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 
-from smdt.agents.rsu.frame import PointFrameLike
+from smdt.agents.rsu.frame import PointFrameLike, validate_frame
 from smdt.agents.rsu.pipeline import Detector, FrameResult
 from smdt.agents.rsu.pose import SensorPose
 from smdt.agents.rsu.records import Detections, Label, TrackedObject
 from smdt.bench.detect_baseline import detect_baseline
 from smdt.bench.detect_metrics import CLASSES, Boxes, Scorer
-from smdt.fakes.point_cloud import scan
+from smdt.fakes.point_cloud import SceneObject, scan
 from smdt.fakes.traffic_scene import intersection
 
 PERIOD = 0.1  # s, an RS80 at 10 Hz
@@ -56,44 +57,56 @@ def _times(wall: list[float], cpu: list[float]) -> dict[str, float]:
     }
 
 
-def run(frames: int = 20, seed: int = 0, warmup: int = 5, baseline: bool = True) -> dict[str, Any]:
-    """Cast `frames` frames of the intersection scene, detect and track them, score both
-    and (with `baseline`) the Euclidean-cluster baseline on the same frames."""
-    scene = intersection(seed)
-    detector = Detector(scene.pose)
-    sensor = (scene.pose.x, scene.pose.y)
+@dataclass(frozen=True)
+class ScoredFrame:
+    """One frame to score: the points, the truth where the sensor saw each object (`seen`),
+    the points that fell on each, and the truth at the frame stamp (for the tracks)."""
+
+    frame: PointFrameLike
+    seen: list[SceneObject]
+    points_on: np.ndarray
+    at_stamp: list[SceneObject]
+
+
+def evaluate(
+    frames: Iterable[ScoredFrame], pose: SensorPose, users: list[SceneObject], *,
+    warmup: int = 5, baseline: bool = True, source: str = "RS80-like point cloud",
+) -> dict[str, Any]:
+    """Detect and track `frames` with a fresh Detector at `pose`, score both (and, with
+    `baseline`, the Euclidean-cluster baseline on the same frames); `users` are the road
+    users whose classes the report counts."""
+    detector = Detector(pose)
+    sensor = (pose.x, pose.y)
     scored = {"ours": Scorer(sensor), "baseline": Scorer(sensor)}
     tracked = Scorer(sensor, directed_yaw=True)
     wall: dict[str, list[float]] = {"ours": [], "baseline": []}
     cpu: dict[str, list[float]] = {"ours": [], "baseline": []}
     stages: dict[str, list[float]] = {}
     points = []
-    for k in range(frames):
-        stamp = k * PERIOD
-        objects = [o.at(stamp) for o in scene.objects()]
-        cast = scan(objects, scene.pose, stamp, dropout=DROPOUT, seed=seed * 1000 + k)
-        points.append(len(cast.frame))
+    for k, item in enumerate(frames):
+        points.append(len(np.asarray(item.frame.x)))
         w0, c0 = time.perf_counter(), time.process_time()
-        result = detector.process(cast.frame)
+        result = detector.process(item.frame)
         wall["ours"].append(time.perf_counter() - w0)
         cpu["ours"].append(time.process_time() - c0)
         for name, seconds in result.stage_seconds.items():
             stages.setdefault(name, []).append(seconds * 1e3)
-        scored["ours"].add(cast.objects, cast.points_on, _boxes(result.detections))
+        scored["ours"].add(item.seen, item.points_on, _boxes(result.detections))
         if k >= warmup:
-            tracked.add(objects, cast.points_on, _track_boxes(result.objects))
+            tracked.add(item.at_stamp, item.points_on, _track_boxes(result.objects))
         if baseline:
+            clean, _ = validate_frame(item.frame)
             w0, c0 = time.perf_counter(), time.process_time()
-            naive = detect_baseline(cast.frame, scene.pose)
+            naive = detect_baseline(clean, pose)
             wall["baseline"].append(time.perf_counter() - w0)
             cpu["baseline"].append(time.process_time() - c0)
-            scored["baseline"].add(cast.objects, cast.points_on, _boxes(naive))
-    users = np.bincount([o.label for o in scene.users], minlength=len(Label))
+            scored["baseline"].add(item.seen, item.points_on, _boxes(naive))
+    counts = np.bincount([o.label for o in users], minlength=len(Label))
     return {
-        "frames": frames,
-        "seed": seed,
+        "frames": len(points),
+        "source": source,
         "points_per_frame": float(np.mean(points)),
-        "objects": {label.name.lower(): int(users[label]) for label in Label if users[label]},
+        "objects": {label.name.lower(): int(counts[label]) for label in Label if counts[label]},
         "target_ms": TARGET_MS,
         "time": {
             "detector": _times(wall["ours"], cpu["ours"]),
@@ -107,12 +120,33 @@ def run(frames: int = 20, seed: int = 0, warmup: int = 5, baseline: bool = True)
     }
 
 
-def bench_detector(model_name: str) -> Callable[[PointFrameLike], FrameResult]:
-    """The lidar benchmark's detector hook: `Detector.process` for its street scene, whose
-    sensor sits level at the origin at the model's mounting height above a flat road."""
+def cast_frames(frames: int, seed: int) -> Iterator[ScoredFrame]:
+    """The intersection scene cast by the point-cloud stand-in, one frame per period."""
+    scene = intersection(seed)
+    for k in range(frames):
+        stamp = k * PERIOD
+        objects = [o.at(stamp) for o in scene.objects()]
+        cast = scan(objects, scene.pose, stamp, dropout=DROPOUT, seed=seed * 1000 + k)
+        yield ScoredFrame(cast.frame, cast.objects, cast.points_on, objects)
+
+
+def run(frames: int = 20, seed: int = 0, warmup: int = 5, baseline: bool = True) -> dict[str, Any]:
+    """Cast `frames` frames of the intersection scene, detect and track them, score both
+    and (with `baseline`) the Euclidean-cluster baseline on the same frames."""
+    scene = intersection(seed)
+    result = evaluate(cast_frames(frames, seed), scene.pose, scene.users, warmup=warmup,
+                      baseline=baseline)
+    return {"frames": result.pop("frames"), "seed": seed, **result}
+
+
+def bench_detector(
+    model_name: str, pose: SensorPose | None = None
+) -> Callable[[PointFrameLike], FrameResult]:
+    """The lidar benchmark's detector hook: `Detector.process` for a sensor at `pose`, by
+    default level at the origin at the model's mounting height above a flat road."""
     from smdt.bench.lidar import MOUNT_HEIGHT_M
 
-    return Detector(SensorPose(0.0, 0.0, MOUNT_HEIGHT_M.get(model_name, 2.0))).process
+    return Detector(pose or SensorPose(0.0, 0.0, MOUNT_HEIGHT_M.get(model_name, 2.0))).process
 
 
 def _fmt(value: float | None, spec: str) -> str:
@@ -124,7 +158,7 @@ def format_report(result: dict[str, Any]) -> str:
     objs = ", ".join(f"{n} {k}" for k, n in result["objects"].items())
     lines = [
         f"detect: {result['frames']} frames of a busy intersection, "
-        f"{result['points_per_frame'] / 1000:.0f}k points/frame (RS80-like), {objs}",
+        f"{result['points_per_frame'] / 1000:.0f}k points/frame ({result['source']}), {objs}",
         f"{'time per frame':<34}{'median':>8}{'p95':>8}{'max':>8}{'cpu med':>9}",
     ]
     names = {"detector": "detector + tracker (this)", "baseline": "baseline: voxel+Euclid+AABB"}

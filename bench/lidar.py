@@ -1,8 +1,12 @@
-"""`smdt bench lidar`: RoboSense decode throughput (packets/s) beside the sensor's own packet rate.
+"""`smdt bench lidar`: RoboSense decode throughput (packets/s) beside the sensor's own packet rate,
+and detection plus tracking time per RS80 frame of a busy intersection.
 
 Packets come from the fake unit rendering a street scene; the measured path is the receiver's
 (LidarStream.feed_msop: validate, order, decode, assemble frames) in receiver-sized batches.
 The baseline is a per-point struct.unpack decoder of the same packets, in the same run.
+Detection runs on frames the driver decodes from the fake RS80 on its pole at the busy
+intersection of fakes/traffic_scene.py (20 cars, a bus, 5 cyclists, 18 pedestrians), beside
+the Euclidean-cluster baseline (bench/detect_baseline.py) on the same frames.
 """
 
 from __future__ import annotations
@@ -13,10 +17,14 @@ import json
 import math
 import time
 from collections.abc import Callable, Sequence
+from dataclasses import replace
 from typing import Any
 
 import numpy as np
 
+from smdt.agents.rsu.frame import validate_frame
+from smdt.agents.rsu.pose import SensorPose
+from smdt.bench.detect_baseline import detect_baseline
 from smdt.bench.lidar_naive import decode_naive
 from smdt.drivers.robosense_frames import LidarFrame
 from smdt.drivers.robosense_models import MODELS, LidarModel
@@ -24,11 +32,15 @@ from smdt.drivers.robosense_msop import MsopDecoder
 from smdt.drivers.robosense_stream import LidarStream
 from smdt.fakes.lidar_packets import FakeLidar
 from smdt.fakes.lidar_scene import Box, Scene
+from smdt.fakes.point_cloud import lidar_scene
+from smdt.fakes.traffic_scene import intersection
 
-# Hook for the detector part: `bench_detector(model_name) -> Callable[[LidarFrame], Any]`.
+# Hook for the detector part: `bench_detector(model_name, pose) -> Callable[[LidarFrame], Any]`.
 # When that module imports, detect_ms_per_frame is measured on the decoded frames; until then
 # it is reported as null, never estimated.
 DETECT_HOOK = "smdt.bench.detect:bench_detector"
+DETECT_TARGET_MS = 50.0
+BUSY_T0 = 1_717_000_000.0  # the fake unit's clock at scene time 0
 BATCH_PACKETS = 128  # what UdpLidarSource drains and decodes at a time (its max_batch)
 MOUNT_HEIGHT_M = {"RS32": 1.9, "RS80": 4.5}  # CAV roof, RSU pole
 
@@ -139,17 +151,59 @@ def bench_model(model: LidarModel, *, seconds: float, revolutions: int) -> dict[
         "baseline_packets_per_s": round(naive_rate, 1),
         "speedup_vs_baseline": round(rate / naive_rate, 1),
         "max_abs_diff_vs_baseline_m": round(diff, 4),
-        "detect_ms_per_frame": None,
     }
-    hook = _detect_hook()
-    complete = [f for f in frames if f.complete][: revolutions - 1]
-    if hook is not None and complete:
-        detect = hook(model.name)
-        t0 = time.perf_counter()
-        for frame in complete:
-            detect(frame)
-        result["detect_ms_per_frame"] = round((time.perf_counter() - t0) / len(complete) * 1e3, 2)
     return result
+
+
+def busy_intersection_frames(frames: int) -> tuple[list[LidarFrame], SensorPose]:
+    """`frames` complete RS80 frames of the busy intersection, decoded by the driver (DIFOP
+    calibration, receiver-sized batches), and the pole's pose in the map frame."""
+    scene = intersection(0)
+    world = replace(lidar_scene(scene.objects(), 0.0), t_ref=BUSY_T0)
+    fake = FakeLidar("RS80", world, mount=scene.pose, t0=BUSY_T0, range_noise_m=0.02)
+    stream = LidarStream("RS80")
+    stream.feed_difop(fake.difop())
+    out: list[LidarFrame] = []
+    for revolution in range(frames + 1):
+        packets = fake.revolution(revolution)
+        for start in range(0, packets.shape[0], BATCH_PACKETS):
+            out += [f for f in stream.feed_msop(packets[start : start + BATCH_PACKETS])
+                    if f.complete]  # fmt: skip
+    return out[:frames], scene.pose
+
+
+def _ms(samples: list[float]) -> dict[str, float]:
+    ms = np.array(samples) * 1e3
+    return {"median_ms": round(float(np.median(ms)), 2), "mean_ms": round(float(ms.mean()), 2),
+            "p95_ms": round(float(np.quantile(ms, 0.95)), 2), "max_ms": round(float(ms.max()), 2)}
+
+
+def bench_detect(frames: int) -> dict[str, Any] | None:
+    """Detection + tracking per busy RS80 frame (all frames timed, tracks build up over the
+    first three), beside the baseline on the same frames; None without a detector hook."""
+    hook = _detect_hook()
+    if hook is None:
+        return None
+    decoded, pose = busy_intersection_frames(frames)
+    detect = hook("RS80", pose)
+    wall, cpu, base = [], [], []
+    for frame in decoded:
+        w0, c0 = time.perf_counter(), time.process_time()
+        detect(frame)
+        wall.append(time.perf_counter() - w0)
+        cpu.append(time.process_time() - c0)
+        clean, _ = validate_frame(frame)
+        w0 = time.perf_counter()
+        detect_baseline(clean, pose)
+        base.append(time.perf_counter() - w0)
+    return {
+        "scene": "busy intersection (fakes/traffic_scene.py), RS80 packets -> driver",
+        "frames": len(decoded),
+        "points_per_frame": round(float(np.mean([len(f) for f in decoded]))),
+        "target_ms": DETECT_TARGET_MS,
+        "detector": {**_ms(wall), "cpu_median_ms": round(float(np.median(cpu)) * 1e3, 2)},
+        "baseline": {"method": "voxel grid + Euclidean clusters + axis-aligned boxes", **_ms(base)},
+    }
 
 
 def main(argv: Sequence[str]) -> int:
@@ -159,6 +213,8 @@ def main(argv: Sequence[str]) -> int:
     parser.add_argument("--revolutions", type=int, default=4, help="revolutions rendered (>= 2)")
     parser.add_argument("--models", nargs="+", default=sorted(MODELS), type=str.upper,
                         choices=sorted(MODELS))  # fmt: skip
+    parser.add_argument("--detect-frames", type=int, default=8,
+                        help="busy RS80 frames to detect on (0: skip detection)")
     args = parser.parse_args(list(argv))
     revolutions = max(2, args.revolutions)
     results: dict[str, Any] = {
@@ -178,6 +234,9 @@ def main(argv: Sequence[str]) -> int:
         },
     }
     results["detect_hook"] = DETECT_HOOK
+    detect = bench_detect(args.detect_frames) if args.detect_frames > 0 else None
+    results["detect"] = detect
+    results["detect_ms_per_frame"] = detect["detector"]["median_ms"] if detect else None
     if args.json:
         print(json.dumps(results, indent=2))
         return 0
@@ -191,8 +250,18 @@ def main(argv: Sequence[str]) -> int:
             "decode_only_packets_per_s", "baseline_packets_per_s", "speedup_vs_baseline",
         )  # fmt: skip
         print(f"{name:6} " + " ".join(f"{r[k]:>9}" for k in keys))
-        detect = r["detect_ms_per_frame"]
         print(f"       valid points {r['valid_point_fraction']:.0%}, "
-              f"max |vectorized - baseline| {r['max_abs_diff_vs_baseline_m']} m, "
-              f"detect_ms_per_frame {'n/a (no detector hook)' if detect is None else detect}")
+              f"max |vectorized - baseline| {r['max_abs_diff_vs_baseline_m']} m")
+    if detect is None:
+        print("detect_ms_per_frame: n/a (no detector hook, or --detect-frames 0)")
+        return 0
+    d, b = detect["detector"], detect["baseline"]
+    print(f"detection + tracking per RS80 frame, {detect['scene']}, {detect['frames']} frames, "
+          f"{detect['points_per_frame'] / 1000:.0f}k points:")
+    for name, t in (("this", d), ("baseline", b)):
+        print(f"  {name:<9} median {t['median_ms']:6.1f}  p95 {t['p95_ms']:6.1f}  "
+              f"max {t['max_ms']:6.1f} ms")
+    print(f"  (this: cpu median {d['cpu_median_ms']:.1f} ms, target <= "
+          f"{detect['target_ms']:.0f} ms; baseline: {b['method']})")
+    print(f"detect_ms_per_frame {results['detect_ms_per_frame']}")
     return 0
