@@ -20,14 +20,16 @@ from pathlib import Path
 from typing import Any
 
 import pytest
+import requests
 import yaml
 from rosbags.rosbag2 import Reader
 
 from smdt.agents.rsu.pose import SensorPose
-from smdt.config import Pose, ZenohConfig
+from smdt.agents.rsu.service import RsuService
+from smdt.config import Pose, ZenohConfig, load_deployment
 from smdt.drivers import autoware_msgs as msgs
 from smdt.drivers import autoware_types as types
-from smdt.fakes.lidar_output import UdpLidarSender
+from smdt.fakes.lidar_output import UdpLidarSender, write_pcap
 from smdt.fakes.lidar_packets import FakeLidar
 from smdt.fakes.lidar_scene import Box, Scene
 from smdt.messages import Health, Label, Object, ObjectList
@@ -53,7 +55,7 @@ def field_copy(tmp_path: Path, zenoh_port: int, **rsu3: Any) -> Path:
     dep["transport"]["edge"] = {"mode": "client", "connect": [f"tcp/127.0.0.1:{zenoh_port}"]}
     (rsu,) = [r for r in dep["rsus"] if r["id"] == "rsu-3"]
     for section, values in rsu3.items():
-        rsu[section] = {**rsu.get(section, {}), **values}
+        rsu[section] = {**rsu.get(section, {}), **values} if isinstance(values, dict) else values
     path = tmp_path / "field.yaml"
     path.write_text(yaml.safe_dump(dep))
     return path
@@ -99,7 +101,7 @@ class Daemon:
         self.notify = socket.socket(socket.AF_UNIX, socket.SOCK_DGRAM)
         self.notify.bind(self.notify_path)
         self.log = (tmp_path / "rsu.log").open("w+")
-        env = {**os.environ, "NOTIFY_SOCKET": self.notify_path}
+        env = {**os.environ, "NOTIFY_SOCKET": self.notify_path, "WATCHDOG_USEC": "1000000"}
         self.proc = subprocess.Popen(
             [sys.executable, "-m", "smdt.cli", "rsu", "--config", str(config), "--id", "rsu-3"],
             stdout=self.log, stderr=subprocess.STDOUT, env=env)
@@ -174,8 +176,9 @@ def test_lidar_packets_become_map_objects_and_health(tmp_path, router, spawn) ->
     port, session = router
     msop, difop = free_port(socket.SOCK_DGRAM), free_port(socket.SOCK_DGRAM)
     bag = tmp_path / "rsu3-bag"
+    metrics_port = free_port()
     config = field_copy(tmp_path, port, lidar={"msop_port": msop, "difop_port": difop},
-                        record={"bag": str(bag), "points": True})
+                        record={"bag": str(bag), "points": True}, metrics_port=metrics_port)
     inbox = Inbox(session)
     daemon = spawn(config)
     fake = fake_rsu3(time.time())
@@ -184,7 +187,9 @@ def test_lidar_packets_become_map_objects_and_health(tmp_path, router, spawn) ->
         ready = daemon.wait_notify("READY", poke=tx.send_difop)
         assert ready["READY"] == "1"
         fake = tx.fake = fake_rsu3(time.time())
-        sending = threading.Thread(target=tx.send, kwargs={"revolutions": 20, "speed": 1.0})
+        done = threading.Event()
+        sending = threading.Thread(target=tx.send, kwargs={"revolutions": 60, "speed": 1.0,
+                                                           "stop": done})
         sending.start()
         try:
             first = inbox.wait_for(ObjectList, lambda m: near(m, Label.CAR, CAR_XY)
@@ -198,6 +203,9 @@ def test_lidar_packets_become_map_objects_and_health(tmp_path, router, spawn) ->
             assert health.counters["frames"] > 0
             assert health.t_rsu_ms > 0
             assert health.rates["t_rsu_max_ms"] >= health.t_rsu_ms
+            scraped = requests.get(f"http://127.0.0.1:{metrics_port}/metrics", timeout=5).text
+            assert 'smdt_rsu_events_total{name="frames",rsu="rsu-3"}' in scraped
+            assert "smdt_rsu_t_rsu_seconds_count" in scraped
 
             # Bad packets on the daemon's MSOP port are counted; the objects keep coming.
             tx.send_msop(b"\x00" * 100)
@@ -210,6 +218,7 @@ def test_lidar_packets_become_map_objects_and_health(tmp_path, router, spawn) ->
             assert later.sensed_at > first.sensed_at
             assert daemon.proc.poll() is None
         finally:
+            done.set()
             sending.join()
 
     assert daemon.stop() == 0
@@ -239,6 +248,7 @@ def test_autoware_objects_through_both_mappings(tmp_path, router, spawn, mapping
     inbox = Inbox(session)
     daemon = spawn(config)
     daemon.wait_notify("READY")
+    daemon.wait_notify("WATCHDOG")  # from the main loop, at half of WATCHDOG_USEC
     topic = msgs.TRACKED_OBJECTS_TOPIC
     key = rmw_key(topic, msgs.TRACKED_OBJECTS) if mapping == "rmw_zenoh" else topic.strip("/")
     publisher = session.declare_publisher(key)
@@ -286,3 +296,42 @@ def test_autoware_objects_through_both_mappings(tmp_path, router, spawn, mapping
     assert health.counters["malformed"] >= 1
     assert health.rates["messages_per_s"] > 0
     assert daemon.stop() == 0
+
+
+def test_a_capture_through_the_service_in_process(tmp_path) -> None:
+    """`lidar.source: pcap` (paced like the sensor), the same service the daemon runs."""
+    capture = tmp_path / "rsu3.pcap"
+    write_pcap(capture, fake_rsu3(time.time()), revolutions=6, msop_port=6703, difop_port=7792)
+    port = free_port()
+    # rsu.zenoh overrides transport.edge: a peer of its own, no router needed in-process
+    config = field_copy(tmp_path, port, lidar={"source": "pcap", "pcap": str(capture)},
+                        zenoh={"mode": "peer", "listen": [f"tcp/127.0.0.1:{port}"]})
+    got: queue.Queue[ObjectList | Health] = queue.Queue()
+    service = RsuService(load_deployment(config), "rsu-3")
+    subs = [subscribe(service.session, f"smdt/tokyotech/rsu/rsu-3/{topic}", kind,
+                      lambda _key, msg: got.put(msg))
+            for topic, kind in (("objects", ObjectList), ("health", Health))]
+    try:
+        service.start()
+        while service.perception.failure() is None:  # until the capture has ended
+            service.step(0.05)
+        while service.step(0.0) is not None:
+            pass
+        assert service.ready()
+        counts = service.counters()
+    finally:
+        service.close()
+        for sub in subs:
+            sub.undeclare()
+    assert counts["frames_partial"] == 1  # the last turn, flushed at the end
+    assert counts["published"] == counts["processed"] >= 4
+    items = []
+    while not got.empty():
+        items.append(got.get())
+    lists = [m for m in items if isinstance(m, ObjectList)]
+    assert [m.seq for m in lists] == list(range(counts["published"]))
+    assert near(lists[-1], Label.CAR, CAR_XY)
+    assert near(lists[-1], Label.PEDESTRIAN, PEDESTRIAN_XY)
+    final = [m for m in items if isinstance(m, Health)][-1]
+    assert final.status == "down"
+    assert final.counters["published"] == counts["published"]

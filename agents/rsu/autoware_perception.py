@@ -29,6 +29,10 @@ if TYPE_CHECKING:
 log = logging.getLogger(__name__)
 
 MAX_LAG_S = 10.0  # a header stamp further back (or ahead) is another clock: not a latency
+# The bridge's and this stage's counters, reported from the start (zero until they happen).
+COUNTERS = ("received", "malformed", "bad_attachment", "callback_errors",
+            "messages_skipped_rate", "messages_skipped_busy", "processed", "convert_errors",
+            "objects_invalid", "objects_out_of_range")
 
 
 def object_type(topic: str) -> str:
@@ -104,17 +108,17 @@ class AutowarePerception:
         now = self._clock()
         lag = now - conv.stamp
         t_rsu = lag if 0.0 <= lag <= MAX_LAG_S else time.perf_counter() - t0
-        dropped = {"out_of_range": far, "invalid": sum(conv.dropped.values())}
         with self._lock:
             self._counts["processed"] += 1
-            for reason, n in dropped.items():
-                self._counts[f"objects_{reason}"] += n
+            self._counts["objects_out_of_range"] += far
+            self._counts["objects_invalid"] += sum(conv.dropped.values())
         sensed_at = conv.stamp if conv.stamp > 0 else now
-        return Perceived(objects, sensed_at, t_rsu, None, dropped)
+        return Perceived(objects, sensed_at, t_rsu)
 
     def counters(self) -> dict[str, int]:
         """The bridge's counters (received, malformed, bad_attachment, ...) and this stage's."""
-        out = self.bridge.counters()
+        out = dict.fromkeys(COUNTERS, 0)
+        out.update(self.bridge.counters())
         with self._lock:
             out.update(self._counts)
         return out

@@ -24,6 +24,10 @@ from smdt.logs import EveryMinute
 
 log = logging.getLogger(__name__)
 
+# This stage's counters, reported from the start (zero until something happens).
+COUNTERS = ("frames_partial", "frames_skipped_rate", "frames_skipped_busy", "processed",
+            "detector_errors", "objects_invalid", "objects_max_objects", "objects_out_of_range")
+
 
 def source_settings(lidar: LidarConfig) -> tuple[str, dict[str, Any]]:
     """`open_source` name and options for the `lidar:` section of an RSU.
@@ -66,7 +70,7 @@ class LidarPerception:
         self._slot: LatestSlot[LidarFrame] = LatestSlot()
         self._clock = clock
         self._lock = threading.Lock()
-        self._counts: Counter[str] = Counter()
+        self._counts: Counter[str] = Counter(dict.fromkeys(COUNTERS, 0))
         self._limiter = EveryMinute()
         kind, options = source_settings(rsu.lidar)
         if source_kind is not None:
@@ -119,7 +123,7 @@ class LidarPerception:
             self._counts["processed"] += 1
             for reason, n in dropped.items():
                 self._counts[f"objects_{reason}"] += n
-        return Perceived(objects, frame.stamp, result.t_rsu, frame, dropped)
+        return Perceived(objects, frame.stamp, result.t_rsu, frame)
 
     def counters(self) -> dict[str, int]:
         """The driver's counters (packets, bad packets, frames, ...) and this stage's."""

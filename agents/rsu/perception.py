@@ -9,7 +9,7 @@ from __future__ import annotations
 import dataclasses
 import math
 from collections.abc import Iterable
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import TYPE_CHECKING, Protocol, TypeVar
 
 import msgspec
@@ -44,7 +44,6 @@ class Perceived:
     sensed_at: float
     t_rsu_s: float
     frame: LidarFrame | None = None
-    dropped: dict[str, int] = field(default_factory=dict)
 
 
 class Perception(Protocol):

@@ -135,10 +135,10 @@ class BagReplay:
             if self.detector is not None:
                 frame = frame_of_cloud(msg)
                 res = self.detector.process(frame)
-                objects, dropped = wire_objects(res.objects)
-                objects, dropped["out_of_range"] = in_range(objects, self.rsu)
+                objects, _ = wire_objects(res.objects)
+                objects, _ = in_range(objects, self.rsu)
                 self.counts["frames"] += 1
-                return Perceived(objects, frame.stamp, res.t_rsu, None, dropped)
+                return Perceived(objects, frame.stamp, res.t_rsu)
             conv = convert_objects(msg, sensor_pose=self.rsu.pose)
         except (BridgeError, CloudError, ValueError) as err:
             self.counts["bad_messages"] += 1
@@ -149,7 +149,7 @@ class BagReplay:
         objects: list[Object] = conv.objects if ids is None else [
             msgspec.structs.replace(o, track_id=i) for o, i in zip(conv.objects, ids, strict=True)]
         self.counts["object_lists"] += 1
-        return Perceived(objects, conv.stamp, 0.0, None, dict(conv.dropped))
+        return Perceived(objects, conv.stamp, 0.0)
 
 
 def play(results: Iterator[tuple[float, Perceived]], send: Callable[[Perceived], None], *,
