@@ -88,7 +88,7 @@ def _best_rate(
     return best
 
 
-def _detect_hook() -> Callable[[str], Callable[[LidarFrame], Any]] | None:
+def _detect_hook() -> Callable[[str, SensorPose], Callable[[LidarFrame], Any]] | None:
     module_name, _, attr = DETECT_HOOK.partition(":")
     try:
         module = importlib.import_module(module_name)

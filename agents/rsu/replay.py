@@ -23,7 +23,7 @@ from smdt.agents.rsu.pipeline import Detector
 from smdt.agents.rsu.pose import SensorPose
 from smdt.agents.rsu.recording import META_PREFIX, OBJECTS_TOPIC, POINTS_TOPIC
 from smdt.agents.rsu.ros_points import POINT_CLOUD2, CloudError, frame_of_cloud
-from smdt.config import LidarConfig, Pose, RsuConfig
+from smdt.config import RsuConfig
 from smdt.drivers.autoware_convert import convert_objects, track_id_of
 from smdt.drivers.autoware_errors import BridgeError
 from smdt.drivers.autoware_msgs import DETECTED_OBJECTS, TRACKED_OBJECTS
@@ -63,11 +63,12 @@ class BagInfo:
     def rsu_config(self) -> RsuConfig:
         """The recorded RSU's pose, range and LiDAR model as a config."""
         try:
-            pose = Pose(**json.loads(self.meta[f"{META_PREFIX}pose"]))
-            return RsuConfig(id=self.meta[f"{META_PREFIX}rsu"], pose=pose,
-                             range_m=float(self.meta.get(f"{META_PREFIX}range_m", 40.0)),
-                             lidar=LidarConfig(model=self.meta.get(f"{META_PREFIX}lidar_model",
-                                                                   "RS80")))
+            return RsuConfig.model_validate({
+                "id": self.meta[f"{META_PREFIX}rsu"],
+                "pose": json.loads(self.meta[f"{META_PREFIX}pose"]),
+                "range_m": self.meta.get(f"{META_PREFIX}range_m", 40.0),
+                "lidar": {"model": self.meta.get(f"{META_PREFIX}lidar_model", "RS80")},
+            })
         except (KeyError, ValueError, TypeError) as err:
             raise ReplayError(self.path, f"no usable RSU metadata ({err}); give --config "
                                          "and --id") from None
@@ -144,12 +145,13 @@ class BagReplay:
             self.counts["bad_messages"] += 1
             log.warning("skipping a message on %s: %s", topic, err)
             return None
-        ids = [recorded_track_id(o.object_id.uuid) for o in msg.objects] if (
-            msgtype == TRACKED_OBJECTS and len(msg.objects) == len(conv.objects)) else None
-        objects: list[Object] = conv.objects if ids is None else [
-            msgspec.structs.replace(o, track_id=i) for o, i in zip(conv.objects, ids, strict=True)]
+        listed: list[Object] = conv.objects
+        if msgtype == TRACKED_OBJECTS and len(msg.objects) == len(listed):
+            ids = [recorded_track_id(o.object_id.uuid) for o in msg.objects]
+            listed = [msgspec.structs.replace(o, track_id=i) for o, i in zip(listed, ids,
+                                                                              strict=True)]
         self.counts["object_lists"] += 1
-        return Perceived(objects, conv.stamp, 0.0)
+        return Perceived(listed, conv.stamp, 0.0)
 
 
 def play(results: Iterator[tuple[float, Perceived]], send: Callable[[Perceived], None], *,

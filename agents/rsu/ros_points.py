@@ -53,9 +53,9 @@ def cloud_msg(frame: LidarFrame, frame_id: str) -> Any:
     for name in POINT_DTYPE.names or ():
         points[name] = getattr(frame, name)
     fields = [
-        new("sensor_msgs/msg/PointField", name=name, offset=POINT_DTYPE.fields[name][1],
-            datatype=_CODES[POINT_DTYPE.fields[name][0].str], count=1)
-        for name in POINT_DTYPE.names or ()
+        new("sensor_msgs/msg/PointField", name=name, offset=offset, datatype=_CODES[dtype.str],
+            count=1)
+        for name, (dtype, offset, *_) in (POINT_DTYPE.fields or {}).items()
     ]
     return new(POINT_CLOUD2, header=header(frame.stamp, frame_id), height=1, width=len(frame),
                fields=fields, is_bigendian=False, point_step=POINT_DTYPE.itemsize,

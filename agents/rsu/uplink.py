@@ -11,6 +11,7 @@ from collections.abc import Callable
 import zenoh
 
 from smdt import keys
+from smdt.agents.rsu.health import Status
 from smdt.messages import Health, Object, ObjectList
 from smdt.transport import Publisher
 
@@ -34,7 +35,7 @@ class Uplink:
         self.objects_seq += 1
         return msg
 
-    def send_health(self, status: str, rates: dict[str, float], counters: dict[str, int],
+    def send_health(self, status: Status, rates: dict[str, float], counters: dict[str, int],
                     t_rsu_ms: float) -> Health:
         msg = Health(src=self.rsu_id, seq=self.health_seq, stamp=self._clock(), status=status,
                      rates=rates, counters=counters, t_rsu_ms=t_rsu_ms)
