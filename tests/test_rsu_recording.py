@@ -17,6 +17,7 @@ from typing import Any
 import msgspec
 import numpy as np
 import pytest
+import yaml
 from rosbags.rosbag2 import Reader
 from scipy.spatial.transform import Rotation
 
@@ -204,33 +205,63 @@ def test_bad_paths_and_clouds_are_named(tmp_path: Path, recorded: dict[str, Any]
         frame_of_cloud(cloud)
 
 
-def test_replay_command_publishes_object_lists(recorded: dict[str, Any]) -> None:
+@pytest.fixture
+def router() -> Any:
     with socket.socket() as s:
         s.bind(("127.0.0.1", 0))
         port = s.getsockname()[1]
-    router = open_session(ZenohConfig(mode="router", listen=[f"tcp/127.0.0.1:{port}"]))
+    session = open_session(ZenohConfig(mode="router", listen=[f"tcp/127.0.0.1:{port}"]))
+    yield port, session
+    session.close()
+
+
+def replay_into(router: Any, key: str, want: int, *args: str) -> list[ObjectList]:
+    """Run `smdt rsu replay ARGS` against the router; the first `want` lists on `key`."""
+    port, session = router
     got: queue.Queue[ObjectList] = queue.Queue()
-    sub = subscribe(router, "smdt/testsite/rsu/rsu-9/objects", ObjectList,
-                    lambda _k, m: got.put(m))
+    sub = subscribe(session, key, ObjectList, lambda _k, m: got.put(m))
     try:
         proc = subprocess.run(
-            [sys.executable, "-m", "smdt.cli", "rsu", "replay", str(recorded["path"]),
-             "--objects", "--speed", "0", "--connect", f"tcp/127.0.0.1:{port}",
-             "--wait-subscribers", "10"],
+            [sys.executable, "-m", "smdt.cli", "rsu", "replay", *args, "--speed", "0",
+             "--wait-subscribers", "10", "--connect", f"tcp/127.0.0.1:{port}"],
             check=False, capture_output=True, text=True, timeout=60)
         assert proc.returncode == 0, proc.stdout + proc.stderr
         received = []
         deadline = time.monotonic() + 10
-        while len(received) < REVOLUTIONS and time.monotonic() < deadline:
+        while len(received) < want and time.monotonic() < deadline:
             received.append(got.get(timeout=max(0.0, deadline - time.monotonic())))
     finally:
         sub.undeclare()
-        router.close()
+    return received
+
+
+def test_replay_command_publishes_object_lists(recorded: dict[str, Any], router: Any) -> None:
+    received = replay_into(router, "smdt/testsite/rsu/rsu-9/objects", REVOLUTIONS,
+                           str(recorded["path"]), "--objects")
     assert [m.seq for m in received] == list(range(REVOLUTIONS))
     for msg, (_, want) in zip(received, recorded["lists"], strict=True):
         assert_same_objects(msg.objects, want)
     assert [m.sensed_at for m in received] == pytest.approx([s for s, _ in recorded["lists"]])
     assert all(m.src == "rsu-9" for m in received)
+
+
+def test_replay_command_detects_as_a_configured_rsu(recorded: dict[str, Any], router: Any,
+                                                    tmp_path: Path) -> None:
+    """--config/--id: the deployment's site, id, pose and zenoh; the points through the
+    detector."""
+    port, _ = router
+    config = tmp_path / "dep.yaml"
+    config.write_text(yaml.safe_dump({
+        "site": "othersite",
+        "network": {"net": str(Path(__file__).resolve().parent.parent / "deploy/field.net.xml")},
+        "transport": {"edge": {"mode": "client", "connect": [f"tcp/127.0.0.1:{port}"]}},
+        "rsus": [{"id": "rsu-9b", "pose": RSU.pose.model_dump(), "lidar": {"model": "RS80"}}],
+    }))
+    received = replay_into(router, "smdt/othersite/rsu/rsu-9b/objects", REVOLUTIONS,
+                           str(recorded["path"]), "--config", str(config), "--id", "rsu-9b")
+    assert [m.src for m in received] == ["rsu-9b"] * REVOLUTIONS
+    car = next(o for o in received[-1].objects if o.label == Label.CAR)
+    assert math.hypot(car.x - CAR_XY[0], car.y - CAR_XY[1]) < 0.5
 
 
 def test_wire_objects_keep_the_schema_bounds() -> None:

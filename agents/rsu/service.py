@@ -48,13 +48,16 @@ class RsuService:
         self.rsu = dep.rsu(rsu_id)
         self.session = open_session(self.rsu.zenoh or dep.transport.edge)
         self.recorder: BagRecorder | None = None
+        opened: Perception | None = None
         try:
             self.uplink = Uplink(self.session, dep.site, rsu_id)
-            self.perception = perception(self.rsu, self.session)
+            self.perception = opened = perception(self.rsu, self.session)
             if self.rsu.record.bag is not None:
                 self.recorder = BagRecorder(self.rsu.record.bag, site=dep.site, rsu=self.rsu,
                                             points=self.rsu.record.points)
         except BaseException:
+            if opened is not None:  # e.g. bound LiDAR sockets
+                opened.close()
             self.session.close()
             raise
         self.metrics = RsuMetrics(rsu_id)
