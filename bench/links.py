@@ -116,9 +116,11 @@ def _loss(arrivals: list[int], first: int) -> dict[str, int]:
 
 
 def measure(workdir: Path, *, trials: int, svc_rounds: int, load_delay_ms: float,
-            objects: bool = False) -> dict[str, Any]:
+            objects: bool = False, probe_interval_s: float = 0.1,
+            probe_timeout_s: float = 0.3) -> dict[str, Any]:
     opts = RigOptions(speed_mps=V_FREE, start_s=0.0, objects=objects,
-                      load_delay_s=load_delay_ms / 1e3)
+                      load_delay_s=load_delay_ms / 1e3, probe_interval_s=probe_interval_s,
+                      probe_timeout_s=probe_timeout_s)
     rig = CavRig(workdir, opts)
     try:
         rig.start()
@@ -209,13 +211,17 @@ def main(argv: Sequence[str]) -> int:
                         help="S_thre rounds to time (default 3: junctions A, B, C)")
     parser.add_argument("--load-delay-ms", type=float, default=0.0,
                         help="extra time the fake waypoint_loader takes (paper: ~501 ms)")
+    parser.add_argument("--probe-interval-s", type=float, default=0.1)
+    parser.add_argument("--probe-timeout-s", type=float, default=0.3)
     parser.add_argument("--objects", action="store_true",
                         help="also send onboard perception (ObjectList) and count its seqs")
     args = parser.parse_args(argv)
     with tempfile.TemporaryDirectory(prefix="smdt-bench-links-") as tmp:
         try:
             result = measure(Path(tmp), trials=args.trials, svc_rounds=args.svc_rounds,
-                             load_delay_ms=args.load_delay_ms, objects=args.objects)
+                             load_delay_ms=args.load_delay_ms, objects=args.objects,
+                             probe_interval_s=args.probe_interval_s,
+                             probe_timeout_s=args.probe_timeout_s)
         except RuntimeError as err:
             print(f"smdt bench links: {err}", file=sys.stderr)
             return 1

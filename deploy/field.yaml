@@ -62,10 +62,12 @@ cavs:
       flavour: ai
       waypoint_dir: /var/lib/smdt/cav-1/waypoints
     can: {interface: socketcan, channel: can0, dbc: field_vehicle.dbc}
+    # Probes every 0.1 s with a 0.3 s timeout: a dead radio is called down within
+    # 0.3 + 2 x 0.1 s and traffic is on the next one in <= 1 s (`smdt bench links`).
     links:
-      - {name: wimax, kind: wimax, priority: 1, http: "http://127.0.0.1:18081", zenoh: "tcp/127.0.0.1:17481"}
-      - {name: wifi, kind: wifi, priority: 2, http: "http://127.0.0.1:18082", zenoh: "tcp/127.0.0.1:17482"}
-      - {name: mmwave, kind: mmwave, priority: 3, http: "http://127.0.0.1:18083", zenoh: "tcp/127.0.0.1:17483"}
+      - {name: wimax, kind: wimax, priority: 1, http: "http://127.0.0.1:18081", zenoh: "tcp/127.0.0.1:17481", probe_interval_s: 0.1, probe_timeout_s: 0.3}
+      - {name: wifi, kind: wifi, priority: 2, http: "http://127.0.0.1:18082", zenoh: "tcp/127.0.0.1:17482", probe_interval_s: 0.1, probe_timeout_s: 0.3}
+      - {name: mmwave, kind: mmwave, priority: 3, http: "http://127.0.0.1:18083", zenoh: "tcp/127.0.0.1:17483", probe_interval_s: 0.1, probe_timeout_s: 0.3}
     standalone: {after_s: 1.0, queue_dir: /var/lib/smdt/cav-1/queue, queue_max: 10000}
     destination: {edge: C2E, pos: 28.8}
     default_route: route-1
@@ -79,9 +81,9 @@ cavs:
       flavour: universe
     can: {interface: socketcan, channel: can0, dbc: field_vehicle.dbc}
     links:
-      - {name: wimax, kind: wimax, priority: 1, http: "http://127.0.0.1:18091", zenoh: "tcp/127.0.0.1:17491"}
-      - {name: wifi, kind: wifi, priority: 2, http: "http://127.0.0.1:18092", zenoh: "tcp/127.0.0.1:17492"}
-      - {name: mmwave, kind: mmwave, priority: 3, http: "http://127.0.0.1:18093", zenoh: "tcp/127.0.0.1:17493"}
+      - {name: wimax, kind: wimax, priority: 1, http: "http://127.0.0.1:18091", zenoh: "tcp/127.0.0.1:17491", probe_interval_s: 0.1, probe_timeout_s: 0.3}
+      - {name: wifi, kind: wifi, priority: 2, http: "http://127.0.0.1:18092", zenoh: "tcp/127.0.0.1:17492", probe_interval_s: 0.1, probe_timeout_s: 0.3}
+      - {name: mmwave, kind: mmwave, priority: 3, http: "http://127.0.0.1:18093", zenoh: "tcp/127.0.0.1:17493", probe_interval_s: 0.1, probe_timeout_s: 0.3}
     standalone: {after_s: 1.0, queue_dir: /var/lib/smdt/cav-2/queue, queue_max: 10000}
     destination: {edge: C2E, pos: 28.8}
     default_route: route-1
