@@ -14,7 +14,13 @@ import threading
 from dataclasses import dataclass
 from pathlib import Path
 
+from smdt.errors import SmdtError
+
 log = logging.getLogger(__name__)
+
+
+class OutboxError(SmdtError, OSError):
+    """The queue file cannot be made or opened (names the path)."""
 
 SEQ_BLOCK = 1000
 _SCHEMA = """
@@ -41,16 +47,18 @@ class DiskQueue:
     def __init__(self, path: Path | None, max_items: int) -> None:
         self.path = path
         self.max_items = max_items
-        if path is not None:
-            path.parent.mkdir(parents=True, exist_ok=True)
-        self._db = sqlite3.connect(str(path) if path else ":memory:", check_same_thread=False,
-                                   isolation_level=None)
         self._lock = threading.Lock()
-        with self._lock:
+        try:
+            if path is not None:
+                path.parent.mkdir(parents=True, exist_ok=True)
+            self._db = sqlite3.connect(str(path) if path else ":memory:",
+                                       check_same_thread=False, isolation_level=None)
             self._db.execute("PRAGMA journal_mode=WAL")
             self._db.execute("PRAGMA synchronous=NORMAL")
             self._db.executescript(_SCHEMA)
             self._count = int(self._db.execute("SELECT COUNT(*) FROM queue").fetchone()[0])
+        except (OSError, sqlite3.Error) as err:
+            raise OutboxError(f"standalone queue {path}: {err}") from err
         self._seq_next: dict[str, int] = {}
         self._seq_limit: dict[str, int] = {}
 

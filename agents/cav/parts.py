@@ -119,9 +119,15 @@ def open_parts(dep: Deployment, cav_id: str, destination: Place | None = None) -
     state_dir = Path(cav.standalone.queue_dir) if cav.standalone.queue_dir else None
     if state_dir is None:
         log.warning("no standalone.queue_dir: the offline queue and route live in memory only")
-    parts = Parts(dep, cav, CavMetrics(cav.id),
-                  DiskQueue(state_dir / "outbox.sqlite" if state_dir else None,
-                            cav.standalone.queue_max), RouteMemory(state_dir))
+    vehicle = CanVehicle.open(cav.can) if cav.can is not None else None  # fails before files
+    try:
+        queue_ = DiskQueue(state_dir / "outbox.sqlite" if state_dir else None,
+                           cav.standalone.queue_max)
+    except BaseException:
+        if vehicle is not None:
+            vehicle.close()
+        raise
+    parts = Parts(dep, cav, CavMetrics(cav.id), queue_, RouteMemory(state_dir), vehicle=vehicle)
     try:
         parts.net = load_roadnet(dep.network.net)
         parts.destination = destination or (Place(edge=cav.destination.edge,
@@ -131,8 +137,7 @@ def open_parts(dep: Deployment, cav_id: str, destination: Place | None = None) -
         parts.initial = parts.memory.load(parts.net, gap) or default_route(dep, cav, parts.net,
                                                                           gap)
         _autoware(parts)
-        if cav.can is not None:
-            parts.vehicle = CanVehicle.open(cav.can)
+        if parts.vehicle is not None:
             parts.vehicle.start()
         v = cav.v_max_mps
         parts.metrics.budget.set(service_budget_s(v) * 1e3)
