@@ -163,3 +163,18 @@ def test_host_port_parses_locators_and_urls():
     assert host_port("tcp/127.0.0.1:7447") == ("127.0.0.1", 7447)
     assert host_port("http://10.0.0.2:8080/x") == ("10.0.0.2", 8080)
     assert host_port("tcp/[::1]:7447") == ("::1", 7447)
+
+
+def test_radios_for_a_cav_of_the_field_listen_on_its_link_ports():
+    from pathlib import Path
+
+    from smdt.config import load_deployment
+    from smdt.fakes.radios import radios_for
+
+    dep = load_deployment(Path(__file__).resolve().parents[1] / "deploy" / "field.yaml")
+    radios = radios_for(dep, "cav-1")
+    assert list(radios) == ["wimax", "wifi", "mmwave"]
+    wimax = radios["wimax"].proxies
+    assert (wimax["http"].port, wimax["zenoh"].port) == (18081, 17481)
+    assert wimax["http"].target == ("127.0.0.1", 8080)
+    assert wimax["zenoh"].target == ("127.0.0.1", 7447)
