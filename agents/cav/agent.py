@@ -15,6 +15,8 @@ import queue
 import time
 from collections.abc import Callable
 
+import zenoh
+
 from smdt import keys
 from smdt.agents.cav.links import LinkStatus, LinkThresholds, LinkTracker
 from smdt.agents.cav.parts import Parts
@@ -111,7 +113,7 @@ class CavAgent:
     def _tell_autoware(self, mode: str, reason: str) -> None:
         try:
             self.p.sink.tell_mode(mode, reason)
-        except (SmdtError, OSError) as err:
+        except (SmdtError, OSError, zenoh.ZError) as err:
             log.warning("could not tell Autoware the mode %s: %s", mode, err)
 
     # -- uplink ------------------------------------------------------------------------------
