@@ -144,3 +144,11 @@ def test_fusion_moves_reports_with_their_velocity() -> None:
     # 0.3 s later the car is 3 m on: beyond the gate from where it was, but it is predicted
     f.step(reports(1, 0.3, [(3.1, 0)], v=(10.0, 0.0)), 0.3)
     assert len(f.objects) == 1
+
+
+def test_fusion_batch_with_nothing_inside_the_gate() -> None:
+    """A CAV reports an object far from everything the DT holds: it starts a new object."""
+    f = Fusion(gate_m=2.0, window_s=0.5, ttl_s=2.0)
+    f.step(reports(0, 0.0, [(0, 0)], own=0), 0.0)  # the CAV's own body, the only DT object
+    f.step(reports(0, 0.1, [(30, 0)], label=Label.PEDESTRIAN), 0.1)
+    assert len(f.objects) == 2
