@@ -85,6 +85,7 @@ class DigitalTwin:
         self._rsu_seen: dict[str, float] = {}
         self._cav_seen: dict[str, tuple[float, float, float]] = {}  # objects: (x, y, time)
         self._cav_pose: dict[str, tuple[float, float]] = {}
+        self._driven: dict[str, tuple[str, int]] = {}  # route id and version each CAV drives
         # user id -> (x, y, yaw, speed, link, offset, time) of its last reported position
         self._poses: dict[str, tuple[float, float, float, float, int | None, float | None,
                                      float]] = {}
@@ -167,6 +168,8 @@ class DigitalTwin:
         self._add(src, now, np.array([[msg.x, msg.y, msg.yaw, vx, vy, *CAV_SIZE]]),
                   np.array([int(Label.CAR)]), own=src)
         self._cav_pose[msg.src] = (msg.x, msg.y)
+        if msg.route_id:
+            self._driven[msg.src] = (msg.route_id, msg.route_version)
         self.update_user(msg.src, now, x=msg.x, y=msg.y, yaw=msg.yaw, speed=msg.speed)
         user = self.nav.store.users.get(msg.src)
         if msg.destination is not None and user is None:
@@ -221,6 +224,18 @@ class DigitalTwin:
         return self.nav.request(user_id, Trip(link, offset, dest_link, dest_offset), now,
                                 v_max=v_max, speed=speed, t=self.traffic.t_jry,
                                 blocked=self.blocked, events=self.events)
+
+    def keep_driven_route(self, user_id: str, now: float) -> RouteVersion | None:
+        """After a refused reroute: the route the CAV's last state says it drives becomes its
+        current route again (a new version), so Algorithm 1 and the replies match the vehicle.
+        None when that route is unknown here (the caller then plans as for any request)."""
+        route_id, version = self._driven.get(user_id, ("", 0))
+        driven = self.nav.store.route(route_id, version) if route_id else None
+        if driven is None or driven.user_id != user_id:
+            return None
+        self._move_users()
+        return self.nav.keep(user_id, driven, now, t=self.traffic.t_jry, blocked=self.blocked,
+                             events=self.events)
 
     def request_routes(self, user_ids: list[str], now: float, *, links: np.ndarray,
                        offsets: np.ndarray, dest_links: np.ndarray, dest_offsets: np.ndarray,

@@ -164,6 +164,27 @@ class Navigator:
             self.store.put(user, route)
         return route
 
+    def keep(self, user_id: str, driven: RouteVersion, now: float, *, t: np.ndarray,
+             blocked: np.ndarray, events: EventBook) -> RouteVersion | None:
+        """The vehicle refused a reroute (Autoware's REROUTE_FAILED) and drives `driven` still:
+        make that path the user's current route again, as a new version from where it is, so
+        the store says what the vehicle does. None when the user or its place on it is gone."""
+        user = self.store.users.get(user_id)
+        if user is None or user.current is None:
+            return None
+        here = np.flatnonzero(driven.links == user.link) if user.link >= 0 else np.zeros(0)
+        if not here.size:
+            return None
+        links = driven.links[int(here[0]):].copy()
+        status = pl.DEGRADED if blocked[links].any() else pl.OK
+        trip = Trip(user.link, user.offset, user.dest_link, user.dest_offset)
+        route = self._version(user, trip, route_id=user.current.route_id,
+                              version=user.current.version + 1, links=links, status=status,
+                              planner_ms=0.0, now=now, t=t, blocked=blocked,
+                              index=self.event_index(events), before=None)
+        self.store.put(user, route)
+        return route
+
     def algorithm1(self, now: float, *, t: np.ndarray, before: np.ndarray, blocked: np.ndarray,
                    events: EventBook) -> list[RouteVersion]:
         """Algorithm 1's event-triggered part: when links became blocked (`before` -> `blocked`),

@@ -67,8 +67,15 @@ class CloudService:
         """Serve a CAV's route request (raises engine.PlaceError for unusable places)."""
         now = self.clock()
         with self.lock:
-            route = self.engine.request_route(cav_id, now, x=req.x, y=req.y, yaw=req.yaw,
-                                              speed=req.speed, destination=req.destination)
+            route = None
+            if req.reason == "reroute_failed":
+                # Autoware kept its old route: the cloud records that instead of a new plan
+                self.engine.update_user(cav_id, now, x=req.x, y=req.y, yaw=req.yaw,
+                                        speed=req.speed)
+                route = self.engine.keep_driven_route(cav_id, now)
+            if route is None:
+                route = self.engine.request_route(cav_id, now, x=req.x, y=req.y, yaw=req.yaw,
+                                                  speed=req.speed, destination=req.destination)
             reply = self.reply(route, now, cav_id)
         self.metrics.observe("cloud_planning", route.planner_ms / 1e3)
         self.metrics.routes.labels(route.status, "http").inc()

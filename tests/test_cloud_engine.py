@@ -9,9 +9,10 @@ import numpy as np
 import pytest
 
 from smdt.cloud.engine import DigitalTwin, PlaceError
+from smdt.cloud.service import CloudService
 from smdt.cloud.waypoints import WaypointError, parse_waypoints, turn_flag
 from smdt.config import load_deployment
-from smdt.messages import CavState, Label, Object, ObjectList, Place
+from smdt.messages import CavState, Label, Object, ObjectList, Place, RouteRequest
 
 ROOT = Path(__file__).resolve().parents[1]
 DEST = Place(edge="C2E", pos=30)
@@ -156,3 +157,27 @@ def test_simulation_feeding_in_batches(dt: DigitalTwin) -> None:
     assert all(names(dt, r.links) == ROUTE_2 for r in res.replanned)
     assert res.planning_ms >= 0
     assert res.monitoring_ms > 0
+
+
+def test_refused_reroute_keeps_the_driven_route(dt: DigitalTwin) -> None:
+    """REROUTE_FAILED: the CAV tells the cloud; the cloud records the route the CAV drives."""
+    service = CloudService(load_deployment(ROOT / "deploy" / "field.yaml"), engine=dt,
+                           clock=lambda: 3.0)
+    first = dt.request_route("cav-1", 0.0, x=-1.6, y=-15, yaw=np.pi / 2, destination=DEST)
+    dt.ingest_state(CavState(src="cav-1", seq=1, stamp=0.5, x=-1.6, y=-30, yaw=np.pi / 2,
+                             speed=5.0, route_id=first.route_id, route_version=first.version),
+                    0.5)
+    pushed = dt.open_event("accident", "link", "A2B", 1.0, evidence=["rsu-1"])
+    assert pushed is not None
+    res = dt.step(1.0)
+    assert [names(dt, r.links) for r in res.replanned] == [ROUTE_2]
+    req = RouteRequest(src="cav-1", seq=2, stamp=3.0, x=-1.6, y=-20, yaw=np.pi / 2, speed=5.0,
+                       destination=DEST, current_route_id=first.route_id,
+                       reason="reroute_failed")
+    reply = service.request_route("cav-1", req)
+    assert reply.links == ROUTE_1  # what the vehicle drives, flagged: it crosses the accident
+    assert reply.status == "degraded"
+    assert reply.version == 3
+    assert dt.nav.store.users["cav-1"].current.version == 3
+    # no new event: Algorithm 1 does not push the refused route again
+    assert dt.step(3.1).replanned == []
