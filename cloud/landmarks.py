@@ -1,15 +1,14 @@
-"""Exact goal-directed search for large networks: A* with landmark potentials (ALT), run by
-scipy's Dijkstra on reduced weights.
+"""Free-flow lower bounds of the time between two links, for the goal-directed planner: exact
+(all pairs) on small networks, from landmarks (ALT) on large ones, and per cell of links.
 
-A landmark L gives every link v a lower bound of its free-flow time to a destination b:
-d(v, b) >= d(v, L) - d(b, L) and d(v, b) >= d(L, b) - d(L, v). With such a potential phi,
-w'(u, v) = w(u, v) - phi(u) + phi(v) >= 0 whenever w >= free-flow weights (Greenshields never
-beats free flow; blocked links only cost more), and the reduced distance to b is the true one
-minus phi(a) - phi(b). One landmark per query makes w' independent of the destination, so one
-reduced graph per landmark serves every user; scipy's `limit` then stops each search once it is
-past b, which settles only the links near the fastest routes instead of the whole network.
-Potentials are built inside the largest strongly connected component, where every landmark
-distance is finite; queries outside it go to the plain trees.
+A landmark L bounds the free-flow time between links: d(x, y) >= d(x, L) - d(y, L) and
+d(x, y) >= d(L, y) - d(L, x). Journey times never beat free flow (Greenshields) and blocked links
+only cost more, so a free-flow bound holds on the current weights too. Up to EXACT_MAX_LINKS
+links the whole free-flow distance table is kept instead (float32, rounded down), which bounds
+best. Links are grouped in cells (graph Voronoi regions around random centres; one link per
+cell with the exact table) with the range of each landmark row over the cell, so the links a
+user's search may need are found per cell. Bounds are built inside the largest strongly
+connected component, where every distance is finite; pairs outside it go to plain trees.
 """
 
 from __future__ import annotations
@@ -23,34 +22,89 @@ from scipy.sparse.csgraph import connected_components, dijkstra
 from smdt.cloud.linkgraph import LinkGraph
 
 N_LANDMARKS = 8
-FIRST_SLACK = (0.0, 1.0)  # first limit: share of the lower bound + seconds; then x4
+EXACT_MAX_LINKS = 4096  # two uint16 tables of at most 32 MB each
+NO_ROUTE = np.iinfo(np.uint16).max
+
+
+def _cells(fwd: csr_matrix, in_scc: np.ndarray, size: int, rng: np.random.Generator
+           ) -> np.ndarray:
+    """Cell of each link: the nearest of random centres (graph Voronoi); -1 outside the SCC."""
+    members = np.flatnonzero(in_scc)
+    if size <= 1:
+        label = np.full(fwd.shape[0], -1, dtype=np.int64)
+        label[members] = np.arange(members.size)
+        return label
+    centres = np.sort(rng.choice(members, size=max(1, members.size // size), replace=False))
+    _, _, source = dijkstra(fwd, indices=centres, min_only=True, return_predecessors=True)
+    label = np.full(fwd.shape[0], -1, dtype=np.int64)
+    label[in_scc] = np.searchsorted(centres, source[in_scc])
+    return label
+
+
+@dataclass(frozen=True, eq=False)
+class Exact:
+    """All-pairs free-flow times, rounded down to steps of max/65534 s (so still lower bounds)
+    in uint16, by row (from) and by column (to); NO_ROUTE where there is none."""
+
+    by_from: np.ndarray  # (n, n) uint16: [a, b] = time a -> b
+    by_to: np.ndarray  # (n, n) uint16: [b, a] = time a -> b
+    step: float
+
+    @staticmethod
+    def build(times: np.ndarray) -> Exact:
+        finite = np.isfinite(times)
+        step = max(float(times[finite].max()) / (NO_ROUTE - 1), 1e-9) if finite.any() else 1.0
+        q = np.where(finite, np.floor(np.where(finite, times, 0.0) / step), NO_ROUTE)
+        q = q.astype(np.uint16)
+        return Exact(q, np.ascontiguousarray(q.T), step)
+
+    def between(self, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+        q = self.by_from[a, b]
+        return np.where(q == NO_ROUTE, np.inf, q * self.step)
+
+    def via(self, origin: np.ndarray, dest: np.ndarray, upper: np.ndarray) -> np.ndarray:
+        """(n, n_links) bool: lb(o, x) + lb(x, d) <= upper for each user's (o, d, upper)."""
+        a, b = self.by_from[origin], self.by_to[dest]
+        limit = np.minimum(np.floor(upper / self.step), 2 * NO_ROUTE)[:, None]
+        return (a != NO_ROUTE) & (b != NO_ROUTE) & (
+            a.astype(np.int32) + b.astype(np.int32) <= limit)
 
 
 @dataclass(frozen=True, eq=False)
 class Landmarks:
-    phi: np.ndarray  # (2K, n_links): potential per option (d(v, L) or -d(L, v)), 0 outside
-    in_scc: np.ndarray  # (n_links,) bool
-    t_free: np.ndarray  # the free-flow times the potentials are valid above
+    phi: np.ndarray  # (R, n_links): rows d(x, L) and -d(L, x) per landmark; 0 outside the SCC
+    in_scc: np.ndarray  # (n_links,) bool: links the bounds cover (all, with the exact table)
+    t_free: np.ndarray  # the free-flow times the bounds are valid above
+    exact: Exact | None
+    cell_of: np.ndarray  # (n_links,) cell of each link; n_cells outside the SCC
+    rank: np.ndarray  # (n_links,) position of a link inside its cell
+    cell_ptr: np.ndarray  # (n_cells + 1,) CSR of the cells' members
+    cell_members: np.ndarray
+    cell_lo: np.ndarray  # (R, n_cells) min of each row over each cell
+    cell_hi: np.ndarray  # (R, n_cells) max
 
     @staticmethod
     def build(graph: LinkGraph, t_free: np.ndarray, k: int = N_LANDMARKS,
-              seed: int = 0) -> Landmarks:
+              seed: int = 0, exact_max_links: int = EXACT_MAX_LINKS) -> Landmarks:
         w = graph.weights(t_free)
         fwd, rev = graph.forward(w), graph.reverse(w)
+        rng = np.random.default_rng(seed)
+        if graph.n_links <= exact_max_links:  # the whole table; every link its own cell
+            exact = Exact.build(dijkstra(fwd))
+            everywhere = np.ones(graph.n_links, dtype=bool)
+            return Landmarks._with_cells(np.zeros((0, graph.n_links)), everywhere, t_free,
+                                         exact, np.arange(graph.n_links))
         _, label = connected_components(fwd, directed=True, connection="strong")
         in_scc = label == np.bincount(label).argmax()
         members = np.flatnonzero(in_scc)
-        rng = np.random.default_rng(seed)
         # farthest-point choice: each landmark far (in time) from the ones before
         start = int(rng.choice(members))
         far = dijkstra(fwd, indices=start) + dijkstra(rev, indices=start)
-        chosen: list[int] = []
         to_l, from_l = [], []
         nearest = np.full(graph.n_links, np.inf)
         cand = np.where(in_scc, far, -np.inf)
         for _ in range(min(k, members.size)):
             lm = int(np.argmax(cand))
-            chosen.append(lm)
             d_to, d_from = dijkstra(rev, indices=lm), dijkstra(fwd, indices=lm)
             to_l.append(d_to)
             from_l.append(d_from)
@@ -58,54 +112,40 @@ class Landmarks:
             cand = np.where(in_scc, nearest, -np.inf)
         phi = np.vstack([np.array(to_l), -np.array(from_l)])
         phi[:, ~in_scc] = 0.0
-        return Landmarks(phi, in_scc, np.asarray(t_free, np.float64))
+        size = max(2, round(np.sqrt(members.size) / 8))
+        return Landmarks._with_cells(phi, in_scc, t_free, None, _cells(fwd, in_scc, size, rng))
+
+    @staticmethod
+    def _with_cells(phi: np.ndarray, covered: np.ndarray, t_free: np.ndarray,
+                    exact: np.ndarray | None, cell_of: np.ndarray) -> Landmarks:
+        members = np.flatnonzero(covered)
+        n_cells = int(cell_of.max()) + 1
+        order = members[np.argsort(cell_of[members], kind="stable")]
+        cell_ptr = np.searchsorted(cell_of[order], np.arange(n_cells + 1))
+        rank = np.zeros(covered.size, dtype=np.int64)
+        rank[order] = np.arange(order.size) - np.repeat(cell_ptr[:-1], np.diff(cell_ptr))
+        cell_of = np.where(covered, cell_of, n_cells)
+        by_cell = phi[:, order]
+        lo = hi = np.zeros((0, n_cells))
+        if phi.size:
+            lo = np.minimum.reduceat(by_cell, cell_ptr[:-1], axis=1)
+            hi = np.maximum.reduceat(by_cell, cell_ptr[:-1], axis=1)
+        return Landmarks(phi, covered, np.asarray(t_free, np.float64), exact, cell_of, rank,
+                         cell_ptr, order, lo, hi)
+
+    @property
+    def n_cells(self) -> int:
+        return self.cell_ptr.size - 1
 
     def usable(self, t_link: np.ndarray) -> bool:
         return bool(np.all(t_link >= self.t_free * (1 - 1e-12)))
 
-    def search(self, graph: LinkGraph, weights: np.ndarray, origin: np.ndarray,
-               dest: np.ndarray, hint: np.ndarray | None = None
-               ) -> tuple[np.ndarray, list[np.ndarray]]:
-        """Exact fastest paths for (origin, dest) pairs inside the component: (cost, routes).
+    def lower_bound(self, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+        """Free-flow lower bound of the time from links a to links b (same shapes, in SCC)."""
+        if self.exact is not None:
+            return self.exact.between(a, b)
+        return np.maximum((self.phi[:, a] - self.phi[:, b]).max(axis=0), 0.0)
 
-        `hint`: an expected cost per pair (e.g. of the user's old route); it only sets where
-        the first search stops, so a good hint saves repeated searches, a bad one costs one."""
-        hint = np.full(origin.size, np.nan) if hint is None else np.asarray(hint, np.float64)
-        bounds = self.phi[:, origin] - self.phi[:, dest]
-        option = np.argmax(bounds, axis=0)
-        pi_a = np.maximum(bounds[option, np.arange(origin.size)], 0.0)
-        cost = np.full(origin.size, np.inf)
-        routes: list[np.ndarray] = [np.zeros(0, np.int64)] * origin.size
-        inside = self.in_scc[graph.conn_from] & self.in_scc[graph.conn_to]
-        for j in np.unique(option).tolist():
-            phi = self.phi[j]
-            reduced = weights - phi[graph.conn_from] + phi[graph.conn_to]
-            reduced = np.where(inside, np.maximum(reduced, 0.0), np.inf)
-            matrix = graph.forward(reduced)
-            for i in np.flatnonzero(option == j).tolist():
-                cost[i], routes[i] = self._one(matrix, int(origin[i]), int(dest[i]),
-                                               float(pi_a[i]), float(hint[i]))
-        return cost, routes
-
-    @staticmethod
-    def _one(matrix: csr_matrix, a: int, b: int, pi_a: float, hint: float
-             ) -> tuple[float, np.ndarray]:
-        limit = FIRST_SLACK[0] * pi_a + FIRST_SLACK[1]
-        if np.isfinite(hint) and hint > pi_a:  # the hint's reduced cost, and a little more
-            limit = max(limit, hint - pi_a + FIRST_SLACK[1])
-        settled = -1
-        while True:
-            dist, pred = dijkstra(matrix, directed=True, indices=a, limit=limit,
-                                  return_predecessors=True)
-            if np.isfinite(dist[b]):
-                path = [b]
-                while path[-1] != a:
-                    path.append(int(pred[path[-1]]))
-                return float(dist[b] + pi_a), np.array(path[::-1], dtype=np.int64)
-            if not np.isfinite(limit):
-                return float("inf"), np.zeros(0, np.int64)
-            # nothing new settled (only blocked links' penalties lie ahead), or past the
-            # range of real routes: search it all at once
-            now_settled = int(np.isfinite(dist).sum())
-            limit = limit * 4 if limit < 1e6 and now_settled > settled else np.inf
-            settled = now_settled
+    def landmark_bound(self, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+        """The landmark bound alone, in float64 (exact enough to prove a route fastest)."""
+        return np.maximum((self.phi[:, a] - self.phi[:, b]).max(axis=0), 0.0)

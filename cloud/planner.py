@@ -16,6 +16,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.sparse.csgraph import dijkstra
 
+from smdt.cloud import pruned
 from smdt.cloud.landmarks import Landmarks
 from smdt.cloud.linkgraph import LinkGraph
 
@@ -146,31 +147,37 @@ def _loops(graph: LinkGraph, weights: np.ndarray, link: np.ndarray
 
 
 def _goal_directed(graph: LinkGraph, weights: np.ndarray, origin: np.ndarray,
-                   dest: np.ndarray, *, landmarks: Landmarks, hint: np.ndarray | None
-                   ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Landmark A* for pairs inside the strongly connected core, trees for the others."""
-    inside = landmarks.in_scc[origin] & landmarks.in_scc[dest]
+                   dest: np.ndarray, *, blocked: np.ndarray, landmarks: Landmarks,
+                   hint: np.ndarray | None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Bounded searches for pairs inside the strongly connected core; trees for the others
+    and for those the bounded rounds leave open."""
+    inside = np.flatnonzero(landmarks.in_scc[origin] & landmarks.in_scc[dest])
     cost = np.full(origin.size, np.inf)
     parts = []
-    if inside.any():
-        c, routes = landmarks.search(graph, weights, origin[inside], dest[inside],
-                                     None if hint is None else hint[inside])
-        cost[inside] = c
-        ptr = np.concatenate(([0], np.cumsum([r.size for r in routes])))
-        parts.append((np.flatnonzero(inside), ptr,
-                      np.concatenate(routes) if routes else np.zeros(0, np.int64)))
-    if (~inside).any():
-        c, p, r = _trees(graph, weights, origin[~inside], dest[~inside])
-        cost[~inside] = c
-        parts.append((np.flatnonzero(~inside), p, r))
+    rest = np.ones(origin.size, dtype=bool)
+    if inside.size:
+        o, d = origin[inside], dest[inside]
+        floor = np.where(blocked[d] & (o != d), BLOCK_PENALTY_S, 0.0)
+        c, p, r, done = pruned.search(landmarks, graph, weights, o, d, blocked=blocked,
+                                      floor=floor, hint=None if hint is None else hint[inside])
+        keep = np.repeat(done, np.diff(p))
+        cost[inside[done]] = c[done]
+        parts.append((inside[done], np.concatenate(([0], np.cumsum(np.diff(p)[done]))),
+                      r[keep]))
+        rest[inside[done]] = False
+    if rest.any():
+        c, p, r = _trees(graph, weights, origin[rest], dest[rest])
+        cost[rest] = c
+        parts.append((np.flatnonzero(rest), p, r))
     return cost, *_assemble(origin.size, parts)
 
 
 def _search(graph: LinkGraph, weights: np.ndarray, origin: np.ndarray, dest: np.ndarray, *,
-            loop: np.ndarray, landmarks: Landmarks | None = None,
+            loop: np.ndarray, blocked: np.ndarray, landmarks: Landmarks | None = None,
             hint: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     if landmarks is not None and not loop.any():
-        return _goal_directed(graph, weights, origin, dest, landmarks=landmarks, hint=hint)
+        return _goal_directed(graph, weights, origin, dest, blocked=blocked,
+                              landmarks=landmarks, hint=hint)
     if not loop.any():
         return _trees(graph, weights, origin, dest)
     cost = np.full(origin.size, np.inf)
@@ -222,7 +229,7 @@ def plan_routes(
     if landmarks is not None and not landmarks.usable(penalised):
         landmarks = None  # journey times below free flow: the potentials would not be exact
     cost, ptr, links = _search(graph, graph.weights(penalised), origin, dest, loop=loop,
-                               landmarks=landmarks, hint=hint)
+                               blocked=blocked, landmarks=landmarks, hint=hint)
     status = np.where(np.isfinite(cost), OK, UNREACHABLE).astype(np.int8)
     seg = np.repeat(np.arange(origin.size), np.diff(ptr))
     crosses = np.bincount(seg, weights=blocked[links], minlength=origin.size) > 0
