@@ -27,7 +27,7 @@ ROWS = 2  # landmark rows per user for the pruning bound: the two best for its p
 SLACK = (0.05, 10.0)  # first upper bound: lb x (1 + a) + b seconds (landmark bounds)
 SLACK_EXACT = (0.0, 20.0)  # (exact bounds)
 GROW = 4.0  # when no route fits under U, its slack above the lower bound grows this much
-ROUNDS = 2  # users still open after this many rounds are left to the caller (plain trees)
+ROUNDS = 3  # users still open after this many rounds are left to the caller (plain trees)
 BLOCK_CELLS = 1_500_000  # links in the blocks of one dijkstra call (memory bound)
 TABLE_CELLS = 4_000_000  # users x cells in one call's lookup table
 DESCENT_USERS = 4096
@@ -35,6 +35,7 @@ MAX_BACKTRACKS = 64  # per user, then the pruned search takes over
 TIGHT_S = 1e-7  # slack of a tight link (float noise of the potentials)
 PROOF = (1e-12, 1e-9)  # a descent route within this of lb(o, d) counts as fastest
 TOL = 1e-9
+PY_WALK_USERS = 64
 
 
 def ranges(start: np.ndarray, count: np.ndarray) -> np.ndarray:
@@ -56,6 +57,17 @@ def _walk(pred: np.ndarray, start: np.ndarray, stop: np.ndarray
           ) -> tuple[np.ndarray, np.ndarray]:
     """Paths stop -> start read backwards off one predecessor array (pred[stop] = stop):
     CSR, in driving order."""
+    if start.size <= PY_WALK_USERS:  # few paths: a walk in Python beats numpy's call costs
+        out: list[int] = []
+        ptr = [0]
+        for a, b in zip(start.tolist(), stop.tolist(), strict=True):
+            path = [a]
+            while a != b:
+                a = int(pred[a])
+                path.append(a)
+            out.extend(reversed(path))
+            ptr.append(len(out))
+        return np.array(ptr, dtype=np.int64), np.array(out, dtype=np.int64)
     steps = [start]
     cur = start
     while not np.array_equal(cur, stop):
@@ -237,7 +249,7 @@ def search(lm: Landmarks, graph: LinkGraph, weights: np.ndarray, origin: np.ndar
         with_hint = hint * (1 + a) + b if lm.exact is not None else hint
         guess = np.where(hint >= lb, with_hint, guess)
     upper = np.maximum(guess, lb) * (1 + TOL) + TOL
-    for _ in range(ROUNDS):
+    for round_ in range(ROUNDS):
         if not todo.size:
             break
         c, ptr, links = _pruned(lm, graph, weights, blocked, origin[todo], dest[todo],
@@ -246,8 +258,12 @@ def search(lm: Landmarks, graph: LinkGraph, weights: np.ndarray, origin: np.ndar
         cost[todo[ok]] = c[ok]
         parts.append((todo[ok], np.concatenate(([0], np.cumsum(np.diff(ptr)[ok]))),
                       links[np.repeat(ok, np.diff(ptr))]))
+        # no route around the events under U: with the exact table the next round searches
+        # all of the user's reachable network, blocked links included (a plain tree, batched)
         grown = lb[todo] + np.maximum((upper[todo] - lb[todo]) * GROW,
                                       lb[todo] * SLACK[0] + SLACK[1])
+        if lm.exact is not None and round_ == ROUNDS - 2:
+            grown[:] = np.inf
         upper[todo] = np.where(np.isfinite(c), c * (1 + TOL) + TOL, grown)
         todo = todo[~ok]
     done = np.ones(n, dtype=bool)
@@ -260,9 +276,18 @@ def _pruned(lm: Landmarks, graph: LinkGraph, weights: np.ndarray, blocked: np.nd
             ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Shortest paths inside each user's pruned subgraph, in calls of bounded size."""
     n = origin.size
-    per_call = max(1, TABLE_CELLS // ((lm.n_cells + 1) * (1 if lm.exact is not None else lm.phi.shape[0])))
     cost = np.full(n, np.inf)
     parts = []
+    if lm.exact is not None:  # dense masks over users x connections
+        per_call = max(1, TABLE_CELLS // max(graph.n_conns, 1))
+        for lo in range(0, n, per_call):
+            at = slice(lo, lo + per_call)
+            c, ptr, links = _dense(lm, graph, weights, blocked, origin[at], dest[at],
+                                   upper[at] - floor[at])
+            cost[at] = c
+            parts.append((np.arange(lo, lo + c.size), ptr, links))
+        return cost, *merge(n, parts)
+    per_call = max(1, TABLE_CELLS // ((lm.n_cells + 1) * lm.phi.shape[0]))
     lo = 0
     while lo < n:
         hi = min(n, lo + per_call)
@@ -273,8 +298,7 @@ def _pruned(lm: Landmarks, graph: LinkGraph, weights: np.ndarray, blocked: np.nd
             last = int(user[np.searchsorted(total, BLOCK_CELLS)])
             hi = lo + max(1, last)
             keep = user < hi - lo
-            user, cell = user[keep], cell[keep]
-            rows = None if rows is None else rows[:, keep]
+            user, cell, rows = user[keep], cell[keep], rows[:, keep]
         c, ptr, links = _solve(lm, graph, weights, blocked, origin[lo:hi], dest[lo:hi],
                                upper[lo:hi] - floor[lo:hi], user, cell, rows)
         cost[lo:hi] = c
@@ -283,33 +307,37 @@ def _pruned(lm: Landmarks, graph: LinkGraph, weights: np.ndarray, blocked: np.nd
     return cost, *merge(n, parts)
 
 
-def _cells_under(lm: Landmarks, origin: np.ndarray, dest: np.ndarray, upper: np.ndarray
-                 ) -> tuple[np.ndarray, np.ndarray, np.ndarray | None]:
-    """Cells that may hold a link of a route of cost <= upper: (user, cell, row pair) by user,
-    where the row pair (2, pairs) names the landmark rows that bound that cell best."""
-    limit = upper[:, None] * (1 + TOL) + TOL
-    if lm.exact is not None:  # one link per cell
-        user, link = np.nonzero(lm.exact.via(origin, dest, limit[:, 0]))
-        return user, lm.cell_of[link], None
-    g = lm.phi[:, origin][:, :, None] - lm.cell_hi[:, None, :]  # (R, n, C)
-    h = lm.cell_lo[:, None, :] - lm.phi[:, dest][:, :, None]
-    best_g, best_h = g.argmax(axis=0), h.argmax(axis=0)
-    user, cell = np.nonzero(np.maximum(g.max(axis=0), 0.0) + np.maximum(h.max(axis=0), 0.0)
-                            <= limit)
-    return user, cell, np.vstack([best_g[user, cell], best_h[user, cell]])
-
-
-def _solve(lm: Landmarks, graph: LinkGraph, weights: np.ndarray, blocked: np.ndarray,
-           origin: np.ndarray, dest: np.ndarray, upper: np.ndarray, user: np.ndarray,
-           cell: np.ndarray, rows: np.ndarray | None
+def _dense(lm: Landmarks, graph: LinkGraph, weights: np.ndarray, blocked: np.ndarray,
+           origin: np.ndarray, dest: np.ndarray, upper: np.ndarray
            ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """One dijkstra call on the disjoint union of the users' pruned subgraphs."""
-    n = origin.size
+    """The pruned search with the exact table: a (users x links) mask, one dijkstra call."""
+    assert lm.exact is not None
+    n, n_links = origin.size, graph.n_links
+    at = np.arange(n)
+    keep = lm.exact.via(origin, dest, upper * (1 + TOL) + TOL)
+    around = np.isfinite(upper)  # around the events (a user's own ends stay); an infinite
+    keep[np.ix_(around, blocked)] = False  # bound is the search of last resort, across them
+    keep[at, origin] = keep[at, dest] = True
+    kept = np.flatnonzero(keep.ravel())
+    position = np.full(n * n_links, -1, dtype=np.int64)
+    position[kept] = np.arange(kept.size)
+    owner, link = np.divmod(kept, n_links)
+    return _search_blocks(graph, weights, owner * n_links, link,
+                          lambda base, x: position[base + x],
+                          position[at * n_links + origin], position[at * n_links + dest])
+
+
+def _search_blocks(graph: LinkGraph, weights: np.ndarray, owner: np.ndarray, link: np.ndarray,
+                   lookup: Callable[[np.ndarray, np.ndarray], np.ndarray], a: np.ndarray,
+                   b: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Dijkstra from a to b for each user on the union of their kept links: `owner` is a key
+    of the user of each kept link, `lookup(key, x)` the position of link x among that user's
+    kept links (-1: not kept); a, b the positions of the users' ends."""
+    n = a.size
     cost = np.full(n, np.inf)
-    owner, link, lookup = _kept(lm, blocked, origin, dest, upper, user, cell, rows)
-    if not link.size:
+    has = np.flatnonzero((a >= 0) & (b >= 0))
+    if not has.size:
         return cost, np.zeros(n + 1, dtype=np.int64), np.zeros(0, np.int64)
-    # out-edges of the kept links whose target is kept for the same user
     first = graph.fwd_ptr[link]
     deg = graph.fwd_ptr[link + 1] - first
     conn = ranges(first, deg)
@@ -318,11 +346,6 @@ def _solve(lm: Landmarks, graph: LinkGraph, weights: np.ndarray, blocked: np.nda
     indptr = np.concatenate(([0], np.cumsum(ok)))[np.concatenate(([0], np.cumsum(deg)))]
     matrix = csr_matrix((weights[conn[ok]], local[ok].astype(np.int32),
                          indptr.astype(np.int32)), shape=(link.size, link.size))
-    at = np.arange(n)
-    a, b = lookup(at, origin), lookup(at, dest)
-    has = np.flatnonzero((a >= 0) & (b >= 0))
-    if not has.size:
-        return cost, np.zeros(n + 1, dtype=np.int64), np.zeros(0, np.int64)
     dist, pred, _ = dijkstra(matrix, directed=True, indices=a[has], min_only=True,
                              return_predecessors=True)
     cost[has] = dist[b[has]]
@@ -334,24 +357,37 @@ def _solve(lm: Landmarks, graph: LinkGraph, weights: np.ndarray, blocked: np.nda
     return cost, np.concatenate(([0], np.cumsum(lengths))), link[local_links]
 
 
+def _cells_under(lm: Landmarks, origin: np.ndarray, dest: np.ndarray, upper: np.ndarray
+                 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Cells that may hold a link of a route of cost <= upper: (user, cell, row pair) by user,
+    where the row pair (2, pairs) names the landmark rows that bound that cell best."""
+    limit = upper[:, None] * (1 + TOL) + TOL
+    g = lm.phi[:, origin][:, :, None] - lm.cell_hi[:, None, :]  # (R, n, C)
+    h = lm.cell_lo[:, None, :] - lm.phi[:, dest][:, :, None]
+    best_g, best_h = g.argmax(axis=0), h.argmax(axis=0)
+    user, cell = np.nonzero(np.maximum(g.max(axis=0), 0.0) + np.maximum(h.max(axis=0), 0.0)
+                            <= limit)
+    return user, cell, np.vstack([best_g[user, cell], best_h[user, cell]])
+
+
+def _solve(lm: Landmarks, graph: LinkGraph, weights: np.ndarray, blocked: np.ndarray,
+           origin: np.ndarray, dest: np.ndarray, upper: np.ndarray, user: np.ndarray,
+           cell: np.ndarray, rows: np.ndarray
+           ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """One dijkstra call on the disjoint union of the users' pruned subgraphs."""
+    owner, link, lookup = _kept(lm, blocked, origin, dest, upper, user, cell, rows)
+    at = np.arange(origin.size)
+    return _search_blocks(graph, weights, owner, link, lookup, lookup(at, origin),
+                          lookup(at, dest))
+
+
 def _kept(lm: Landmarks, blocked: np.ndarray, origin: np.ndarray, dest: np.ndarray,
-          upper: np.ndarray, user: np.ndarray, cell: np.ndarray, rows: np.ndarray | None
+          upper: np.ndarray, user: np.ndarray, cell: np.ndarray, rows: np.ndarray
           ) -> tuple[np.ndarray, np.ndarray, Callable[[np.ndarray, np.ndarray], np.ndarray]]:
     """The links of each user's pruned subgraph: (owner, link) by owner, and a lookup of the
     position of (user, link) in them (-1 where not kept). Blocked links are left out, but a
     user's own origin and destination."""
     n, n_links = origin.size, blocked.size
-    if rows is None:  # exact table: the candidate cells are single links
-        mask = np.zeros((n, n_links), dtype=bool)
-        mask[user, cell] = True
-        mask[:, blocked] = False
-        at = np.arange(n)
-        mask[at, origin] = mask[at, dest] = True
-        flat = mask.ravel()
-        position = np.cumsum(flat) - 1
-        owner, link = np.divmod(np.flatnonzero(flat), n_links)
-        return owner, link, lambda u, x: np.where(flat[u * n_links + x],
-                                                  position[u * n_links + x], -1)
     size = np.diff(lm.cell_ptr)[cell]
     offset = np.concatenate(([0], np.cumsum(size)))
     table = np.full((n, lm.n_cells + 1), -1, dtype=np.int64)
