@@ -13,7 +13,7 @@ connected component, where every distance is finite; pairs outside it go to plai
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 from scipy.sparse import csr_matrix
@@ -39,6 +39,15 @@ def _cells(fwd: csr_matrix, in_scc: np.ndarray, size: int, rng: np.random.Genera
     label = np.full(fwd.shape[0], -1, dtype=np.int64)
     label[in_scc] = np.searchsorted(centres, source[in_scc])
     return label
+
+
+def _padded(ptr: np.ndarray, values: np.ndarray) -> np.ndarray:
+    """CSR rows padded with -1 to the longest, as int32."""
+    deg = np.diff(ptr)
+    out = np.full((deg.size, max(int(deg.max(initial=0)), 1)), -1, dtype=np.int32)
+    row = np.repeat(np.arange(deg.size), deg)
+    out[row, np.arange(values.size) - ptr[row]] = values
+    return out
 
 
 @dataclass(frozen=True, eq=False)
@@ -72,7 +81,7 @@ class Exact:
 
 @dataclass(frozen=True, eq=False)
 class Landmarks:
-    phi: np.ndarray  # (R, n_links): rows d(x, L) and -d(L, x) per landmark; 0 outside the SCC
+    phi: np.ndarray  # (R, n_links): d(x, L) and -d(L, x) per landmark L; 0 outside the SCC
     in_scc: np.ndarray  # (n_links,) bool: links the bounds cover (all, with the exact table)
     t_free: np.ndarray  # the free-flow times the bounds are valid above
     exact: Exact | None
@@ -82,6 +91,11 @@ class Landmarks:
     cell_members: np.ndarray
     cell_lo: np.ndarray  # (R, n_cells) min of each row over each cell
     cell_hi: np.ndarray  # (R, n_cells) max
+    # walks: (2 n_links, max degree) connection index of each out-edge, forward for rows
+    # below n_links, backward (the connections into the link) above; -1 where none
+    walk_conn: np.ndarray | None = None
+    walk_next: np.ndarray | None = None  # the link each of those edges leads to (+ n_links
+    # above: a backward walk's links are shifted by n_links)
 
     @staticmethod
     def build(graph: LinkGraph, t_free: np.ndarray, k: int = N_LANDMARKS,
@@ -110,10 +124,17 @@ class Landmarks:
             from_l.append(d_from)
             nearest = np.minimum(nearest, d_to + d_from)
             cand = np.where(in_scc, nearest, -np.inf)
-        phi = np.vstack([np.array(to_l), -np.array(from_l)])
+        phi = np.vstack([*to_l, *(-d for d in from_l)])
         phi[:, ~in_scc] = 0.0
         size = max(2, round(np.sqrt(members.size) / 8))
-        return Landmarks._with_cells(phi, in_scc, t_free, None, _cells(fwd, in_scc, size, rng))
+        lm = Landmarks._with_cells(phi, in_scc, t_free, None, _cells(fwd, in_scc, size, rng))
+        conn = np.vstack([_padded(graph.fwd_ptr, np.arange(graph.n_conns)),
+                          _padded(graph.rev_ptr, graph.rev_order)])
+        nxt = np.where(conn >= 0, np.concatenate([graph.conn_to, graph.conn_from])[
+            conn + np.where(np.arange(conn.shape[0]) < graph.n_links, 0,
+                            graph.n_conns)[:, None]], -1)
+        nxt[graph.n_links :][nxt[graph.n_links :] >= 0] += graph.n_links
+        return replace(lm, walk_conn=conn, walk_next=nxt.astype(np.int32))
 
     @staticmethod
     def _with_cells(phi: np.ndarray, covered: np.ndarray, t_free: np.ndarray,
@@ -125,7 +146,7 @@ class Landmarks:
         rank = np.zeros(covered.size, dtype=np.int64)
         rank[order] = np.arange(order.size) - np.repeat(cell_ptr[:-1], np.diff(cell_ptr))
         cell_of = np.where(covered, cell_of, n_cells)
-        by_cell = phi[:, order]
+        by_cell = np.take(phi, order, axis=1)
         lo = hi = np.zeros((0, n_cells))
         if phi.size:
             lo = np.minimum.reduceat(by_cell, cell_ptr[:-1], axis=1)
@@ -140,12 +161,17 @@ class Landmarks:
     def usable(self, t_link: np.ndarray) -> bool:
         return bool(np.all(t_link >= self.t_free * (1 - 1e-12)))
 
+    def at(self, links: np.ndarray) -> np.ndarray:
+        """(R, *links.shape): the landmark potentials of links (a C-ordered gather, so that
+        the max over R runs over whole rows)."""
+        return np.take(self.phi, links, axis=1)
+
     def lower_bound(self, a: np.ndarray, b: np.ndarray) -> np.ndarray:
         """Free-flow lower bound of the time from links a to links b (same shapes, in SCC)."""
         if self.exact is not None:
             return self.exact.between(a, b)
-        return np.maximum((self.phi[:, a] - self.phi[:, b]).max(axis=0), 0.0)
+        return np.maximum((self.at(a) - self.at(b)).max(axis=0), 0.0)
 
     def landmark_bound(self, a: np.ndarray, b: np.ndarray) -> np.ndarray:
         """The landmark bound alone, in float64 (exact enough to prove a route fastest)."""
-        return np.maximum((self.phi[:, a] - self.phi[:, b]).max(axis=0), 0.0)
+        return np.maximum((self.at(a) - self.at(b)).max(axis=0), 0.0)

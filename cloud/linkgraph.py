@@ -8,7 +8,7 @@ the end of its first link to the end of its last one.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -31,6 +31,11 @@ class LinkGraph:
     fwd_ptr: np.ndarray  # (n_links + 1,) CSR over conn order
     rev_order: np.ndarray  # (n_conns,) conn indices sorted by (to, from)
     rev_ptr: np.ndarray  # (n_links + 1,)
+    # the CSR index arrays as scipy's csgraph takes them (int32), so no call copies them
+    csr_fwd: tuple[np.ndarray, np.ndarray] = field(default=(np.zeros(0, np.int32),) * 2,
+                                                   repr=False)
+    csr_rev: tuple[np.ndarray, np.ndarray] = field(default=(np.zeros(0, np.int32),) * 2,
+                                                   repr=False)
 
     @staticmethod
     def build(n_links: int, n_nodes: int, links: tuple[ArrayLike, ArrayLike],
@@ -44,15 +49,20 @@ class LinkGraph:
         keep = np.r_[True, (cf[1:] != cf[:-1]) | (ct[1:] != ct[:-1])]  # one edge per pair
         cf, ct, tm = cf[keep], ct[keep], tm[keep]
         rev = np.lexsort((cf, ct))
+        fwd_ptr = np.searchsorted(cf, np.arange(n_links + 1))
+        rev_ptr = np.searchsorted(ct[rev], np.arange(n_links + 1))
+        i32 = np.int32 if max(n_links, cf.size) < 2**31 else np.int64
         return LinkGraph(
             n_links=n_links,
             n_nodes=n_nodes,
             link_from=np.asarray(link_from, np.int64),
             link_to=np.asarray(link_to, np.int64),
             conn_from=cf, conn_to=ct, conn_time=tm,
-            fwd_ptr=np.searchsorted(cf, np.arange(n_links + 1)),
+            fwd_ptr=fwd_ptr,
             rev_order=rev,
-            rev_ptr=np.searchsorted(ct[rev], np.arange(n_links + 1)),
+            rev_ptr=rev_ptr,
+            csr_fwd=(ct.astype(i32), fwd_ptr.astype(i32)),
+            csr_rev=(cf[rev].astype(i32), rev_ptr.astype(i32)),
         )
 
     @staticmethod
@@ -71,7 +81,7 @@ class LinkGraph:
     def forward(self, weights: np.ndarray) -> csr_matrix:
         """The graph with these connection weights (non-finite weights are no edge)."""
         if np.isfinite(weights).all():  # the usual case: the CSR structure is the conn order
-            return csr_matrix((weights, self.conn_to, self.fwd_ptr), shape=(self.n_links,) * 2)
+            return csr_matrix((weights, *self.csr_fwd), shape=(self.n_links,) * 2)
         ok = np.isfinite(weights)
         ptr = np.concatenate(([0], np.cumsum(np.bincount(self.conn_from[ok],
                                                          minlength=self.n_links))))
@@ -82,7 +92,7 @@ class LinkGraph:
         w = weights[self.rev_order]
         frm = self.conn_from[self.rev_order]
         if np.isfinite(w).all():
-            return csr_matrix((w, frm, self.rev_ptr), shape=(self.n_links,) * 2)
+            return csr_matrix((w, *self.csr_rev), shape=(self.n_links,) * 2)
         ok = np.isfinite(w)
         to = self.conn_to[self.rev_order]
         ptr = np.concatenate(([0], np.cumsum(np.bincount(to[ok], minlength=self.n_links))))

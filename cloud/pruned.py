@@ -20,202 +20,18 @@ import numpy as np
 from scipy.sparse import csr_matrix
 from scipy.sparse.csgraph import dijkstra
 
+from smdt.cloud import descent
+from smdt.cloud import routecsr as rc
 from smdt.cloud.landmarks import Landmarks
 from smdt.cloud.linkgraph import LinkGraph
 
-ROWS = 2  # landmark rows per user for the pruning bound: the two best for its pair
 SLACK = (0.05, 10.0)  # first upper bound: lb x (1 + a) + b seconds (landmark bounds)
 SLACK_EXACT = (0.0, 20.0)  # (exact bounds)
 GROW = 4.0  # when no route fits under U, its slack above the lower bound grows this much
 ROUNDS = 3  # users still open after this many rounds are left to the caller (plain trees)
 BLOCK_CELLS = 1_500_000  # links in the blocks of one dijkstra call (memory bound)
 TABLE_CELLS = 4_000_000  # users x cells in one call's lookup table
-DESCENT_USERS = 4096
-MAX_BACKTRACKS = 64  # per user, then the pruned search takes over
-TIGHT_S = 1e-7  # slack of a tight link (float noise of the potentials)
-PROOF = (1e-12, 1e-9)  # a descent route within this of lb(o, d) counts as fastest
 TOL = 1e-9
-PY_WALK_USERS = 64
-
-
-def ranges(start: np.ndarray, count: np.ndarray) -> np.ndarray:
-    """Concatenation of arange(start[i], start[i] + count[i])."""
-    ends = np.cumsum(count)
-    return np.arange(int(ends[-1]) if ends.size else 0) - np.repeat(ends - count - start, count)
-
-
-def _csr(rows: list[np.ndarray], n: int) -> tuple[np.ndarray, np.ndarray]:
-    """Routes from per-step arrays (one entry per user, -1 = no step): CSR by user."""
-    if not rows:
-        return np.zeros(n + 1, dtype=np.int64), np.zeros(0, np.int64)
-    table = np.column_stack(rows)
-    mask = table >= 0
-    return np.concatenate(([0], np.cumsum(mask.sum(axis=1)))), table[mask].astype(np.int64)
-
-
-def _walk(pred: np.ndarray, start: np.ndarray, stop: np.ndarray
-          ) -> tuple[np.ndarray, np.ndarray]:
-    """Paths stop -> start read backwards off one predecessor array (pred[stop] = stop):
-    CSR, in driving order."""
-    if start.size <= PY_WALK_USERS:  # few paths: a walk in Python beats numpy's call costs
-        out: list[int] = []
-        ptr = [0]
-        for a, b in zip(start.tolist(), stop.tolist(), strict=True):
-            path = [a]
-            while a != b:
-                a = int(pred[a])
-                path.append(a)
-            out.extend(reversed(path))
-            ptr.append(len(out))
-        return np.array(ptr, dtype=np.int64), np.array(out, dtype=np.int64)
-    steps = [start]
-    cur = start
-    while not np.array_equal(cur, stop):
-        cur = pred[cur]
-        steps.append(cur)
-    table = np.column_stack(steps[::-1])
-    # reversed, each row begins with its stop repeated: keep from the last of those on
-    last = table.shape[1] - 1 - np.argmax(table[:, ::-1] == stop[:, None], axis=1)
-    mask = np.arange(table.shape[1]) >= last[:, None]
-    return np.concatenate(([0], np.cumsum(mask.sum(axis=1)))), table[mask].astype(np.int64)
-
-
-def descent(lm: Landmarks, graph: LinkGraph, weights: np.ndarray, origin: np.ndarray,
-            dest: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Routes of tight links (proven fastest) where a walk gets through: (ok, ptr, links).
-    Forward from the origin first; users it leaves get a backward walk from the destination
-    (the bound that misleads one walk is often exact for the other)."""
-    n = origin.size
-    ok = np.zeros(n, dtype=bool)
-    parts = []
-    rev_to = graph.conn_from[graph.rev_order]
-    rev_w = weights[graph.rev_order]
-    for lo in range(0, n, DESCENT_USERS):
-        o, d = origin[lo : lo + DESCENT_USERS], dest[lo : lo + DESCENT_USERS]
-        users = np.arange(lo, lo + o.size)
-        good, ptr, links = _descend(graph.fwd_ptr, graph.conn_to, weights, o, d,
-                                    lambda y, i, d=d: lm.landmark_bound(y, d[i]))
-        ok[users[good]] = True
-        parts.append((users[good], ptr, links))
-        left = np.flatnonzero(~good)
-        o2, d2 = o[left], d[left]
-        good, ptr, links = _descend(graph.rev_ptr, rev_to, rev_w, d2, o2,
-                                    lambda y, i, o2=o2: lm.landmark_bound(o2[i], y))
-        ok[users[left[good]]] = True
-        parts.append((users[left[good]], ptr, _reverse(ptr, links)))
-    return ok, *merge(n, parts)
-
-
-def _reverse(ptr: np.ndarray, links: np.ndarray) -> np.ndarray:
-    """Each CSR segment in reverse order."""
-    seg = np.repeat(np.arange(ptr.size - 1), np.diff(ptr))
-    return links[ptr[seg + 1] - 1 - (np.arange(links.size) - ptr[seg])]
-
-
-def _descend(ptr: np.ndarray, nbr: np.ndarray, ew: np.ndarray, start: np.ndarray,
-             goal: np.ndarray, bound: Callable[[np.ndarray, np.ndarray], np.ndarray]
-             ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Depth-first walks over exactly tight edges (w = bound(x) - bound(y)) from start to goal,
-    all users at once; `bound(y, i)`: bound of links y for users i. A link from which no tight
-    path reaches the goal is dead for that user (tightness does not depend on the way there):
-    the walk steps back from it and never enters it again. Returns (ok, ptr, links) with the
-    routes in walking order, for the users whose walk cost what the bound promised."""
-    n, n_links = start.size, ptr.size - 1
-    out_deg = np.diff(ptr)
-    width = int(out_deg.max()) if out_deg.size else 0
-    k = np.arange(width)
-    stack = np.zeros((n, 64), dtype=np.int64)
-    hstack = np.zeros((n, 64))
-    stack[:, 0], hstack[:, 0] = start, bound(start, np.arange(n))
-    depth = np.zeros(n, dtype=np.int64)
-    backs = np.zeros(n, dtype=np.int64)
-    active = start != goal
-    dead = np.zeros((n, (n_links + 7) // 8), dtype=np.uint8)  # bitmap of dead links per user
-    for step in range(n_links + 2 * MAX_BACKTRACKS):
-        idx = np.flatnonzero(active)
-        if not idx.size:
-            break
-        x, hx = stack[idx, depth[idx]], hstack[idx, depth[idx]]
-        first = ptr[x]
-        valid = k < out_deg[x][:, None]
-        edge = np.where(valid, first[:, None] + k, 0)
-        y = nbr[edge]
-        hy = bound(y.ravel(), np.repeat(idx, width)).reshape(y.shape)
-        w = ew[edge]
-        tight = valid & (w > 2 * TIGHT_S) & (np.abs(hx[:, None] - w - hy) <= TIGHT_S)
-        tight &= (dead[idx[:, None], y >> 3] >> (y & 7).astype(np.uint8)) & 1 == 0
-        moves = tight.any(axis=1)
-        # alternate the first and the last choice: a staircase through a grid's rectangle of
-        # tied routes stays off its edges, where one blocked link ends every tight path
-        pick = (np.argmax(tight, axis=1) if step % 2 == 0
-                else width - 1 - np.argmax(tight[:, ::-1], axis=1))
-        go, rows = idx[moves], np.flatnonzero(moves)
-        if go.size and int(depth[go].max()) + 1 >= stack.shape[1]:
-            stack = np.hstack([stack, np.zeros_like(stack)])
-            hstack = np.hstack([hstack, np.zeros_like(hstack)])
-        depth[go] += 1
-        stack[go, depth[go]] = y[rows, pick[rows]]
-        hstack[go, depth[go]] = hy[rows, pick[rows]]
-        active[go] = stack[go, depth[go]] != goal[go]
-        stuck = idx[~moves]
-        if stuck.size:  # step back; a stuck start, or too many steps back, ends the walk
-            at = stack[stuck, depth[stuck]]
-            dead[stuck, at >> 3] |= (1 << (at & 7)).astype(np.uint8)
-            backs[stuck] += 1
-            depth[stuck] -= 1
-            active[stuck] = (depth[stuck] >= 0) & (backs[stuck] <= MAX_BACKTRACKS)
-            depth[stuck] = np.maximum(depth[stuck], 0)
-    reached = stack[np.arange(n), depth] == goal
-    lengths = np.where(reached, depth + 1, 0)
-    out_ptr = np.concatenate(([0], np.cumsum(lengths)))
-    links = stack[np.repeat(np.arange(n), lengths), ranges(np.zeros(n, np.int64), lengths)]
-    cost = _segment_sums(ptr, nbr, ew, out_ptr, links)
-    good = reached & (cost <= hstack[:, 0] * (1 + PROOF[0]) + PROOF[1])
-    keep = np.repeat(good, lengths)
-    return good, np.concatenate(([0], np.cumsum(lengths[good]))), links[keep]
-
-
-def _segment_sums(ptr: np.ndarray, nbr: np.ndarray, ew: np.ndarray, out_ptr: np.ndarray,
-                  links: np.ndarray) -> np.ndarray:
-    """Weight of each walked CSR route on the (ptr, nbr, ew) graph it was walked on."""
-    n = out_ptr.size - 1
-    seg = np.repeat(np.arange(n), np.diff(out_ptr))
-    step = np.flatnonzero(seg[1:] == seg[:-1]) if links.size > 1 else np.zeros(0, np.int64)
-    a, b = links[step], links[step + 1]
-    total = np.zeros(n)
-    if step.size:  # the edge a -> b: nbr is sorted inside each row of a LinkGraph's CSR
-        lo, hi = ptr[a], ptr[a + 1]
-        width = int((hi - lo).max())
-        cand = np.minimum(lo[:, None] + np.arange(width), nbr.size - 1)
-        hit = (nbr[cand] == b[:, None]) & (np.arange(width) < (hi - lo)[:, None])
-        w = np.where(hit.any(axis=1), ew[cand[np.arange(step.size), hit.argmax(axis=1)]],
-                     np.inf)
-        total = np.bincount(seg[step + 1], weights=w, minlength=n)
-    return total
-
-
-def route_weights(graph: LinkGraph, weights: np.ndarray, ptr: np.ndarray, links: np.ndarray
-                  ) -> np.ndarray:
-    """Sum of connection weights along each CSR route (inf where a step is no connection)."""
-    n = ptr.size - 1
-    seg = np.repeat(np.arange(n), np.diff(ptr))
-    step = np.flatnonzero(seg[1:] == seg[:-1]) if links.size > 1 else np.zeros(0, np.int64)
-    conn = graph.conn_index(links[step], links[step + 1])
-    w = np.where(conn >= 0, weights[np.maximum(conn, 0)], np.inf)
-    return np.bincount(seg[step + 1], weights=w, minlength=n) if n else np.zeros(0)
-
-
-def merge(n: int, parts: list[tuple[np.ndarray, np.ndarray, np.ndarray]]
-          ) -> tuple[np.ndarray, np.ndarray]:
-    """Per-part CSR routes (users, ptr, links) into one CSR ordered by user."""
-    lengths = np.zeros(n, dtype=np.int64)
-    for users, ptr, _ in parts:
-        lengths[users] = np.diff(ptr)
-    out_ptr = np.concatenate(([0], np.cumsum(lengths)))
-    out = np.empty(int(out_ptr[-1]), dtype=np.int64)
-    for users, ptr, links in parts:
-        out[ranges(out_ptr[users], np.diff(ptr))] = links
-    return out_ptr, out
 
 
 def search(lm: Landmarks, graph: LinkGraph, weights: np.ndarray, origin: np.ndarray,
@@ -232,13 +48,12 @@ def search(lm: Landmarks, graph: LinkGraph, weights: np.ndarray, origin: np.ndar
     cost = np.full(n, np.inf)
     parts = []
     todo = np.flatnonzero(np.isfinite(lb))  # no free-flow route: none at all (unreachable)
-    if lm.exact is None:  # landmark bounds: try the tight descent first
-        free = todo[floor[todo] == 0]
-        ok, ptr, links = descent(lm, graph, weights, origin[free], dest[free])
-        cost[free[ok]] = route_weights(graph, weights, ptr, links)[ok]
-        parts.append((free[ok], np.concatenate(([0], np.cumsum(np.diff(ptr)[ok]))),
-                      links[np.repeat(ok, np.diff(ptr))]))
-        todo = np.setdiff1d(todo, free[ok])
+    if lm.exact is None:  # landmark bounds: routes proven by tight walks first
+        ok, ptr, links = descent.prove(lm, graph, weights, origin[todo], dest[todo])
+        ptr, links = rc.select(ptr, links, ok)
+        cost[todo[ok]] = rc.route_weights(graph, weights, ptr, links)
+        parts.append((todo[ok], ptr, links))
+        todo = todo[~ok]
     # the first upper bound: with exact bounds, pruned subgraphs are small and a generous
     # bound saves rounds; with landmarks every second of slack widens them, so a hint (the
     # old route, often as fast as the new one on a grid's many tied routes) is taken as is
@@ -268,7 +83,7 @@ def search(lm: Landmarks, graph: LinkGraph, weights: np.ndarray, origin: np.ndar
         todo = todo[~ok]
     done = np.ones(n, dtype=bool)
     done[todo] = False
-    return cost, *merge(n, parts), done
+    return cost, *rc.merge(n, parts), done
 
 
 def _pruned(lm: Landmarks, graph: LinkGraph, weights: np.ndarray, blocked: np.ndarray,
@@ -286,7 +101,7 @@ def _pruned(lm: Landmarks, graph: LinkGraph, weights: np.ndarray, blocked: np.nd
                                    upper[at] - floor[at])
             cost[at] = c
             parts.append((np.arange(lo, lo + c.size), ptr, links))
-        return cost, *merge(n, parts)
+        return cost, *rc.merge(n, parts)
     per_call = max(1, TABLE_CELLS // ((lm.n_cells + 1) * lm.phi.shape[0]))
     lo = 0
     while lo < n:
@@ -304,7 +119,7 @@ def _pruned(lm: Landmarks, graph: LinkGraph, weights: np.ndarray, blocked: np.nd
         cost[lo:hi] = c
         parts.append((np.arange(lo, hi), ptr, links))
         lo = hi
-    return cost, *merge(n, parts)
+    return cost, *rc.merge(n, parts)
 
 
 def _dense(lm: Landmarks, graph: LinkGraph, weights: np.ndarray, blocked: np.ndarray,
@@ -340,7 +155,7 @@ def _search_blocks(graph: LinkGraph, weights: np.ndarray, owner: np.ndarray, lin
         return cost, np.zeros(n + 1, dtype=np.int64), np.zeros(0, np.int64)
     first = graph.fwd_ptr[link]
     deg = graph.fwd_ptr[link + 1] - first
-    conn = ranges(first, deg)
+    conn = rc.ranges(first, deg)
     local = lookup(np.repeat(owner, deg), graph.conn_to[conn])
     ok = local >= 0
     indptr = np.concatenate(([0], np.cumsum(ok)))[np.concatenate(([0], np.cumsum(deg)))]
@@ -351,7 +166,8 @@ def _search_blocks(graph: LinkGraph, weights: np.ndarray, owner: np.ndarray, lin
     cost[has] = dist[b[has]]
     found = np.flatnonzero(np.isfinite(cost))
     pred[a[has]] = a[has]  # sources point at themselves: walks stop there
-    ptr, local_links = _walk(pred, b[found], a[found])
+    ptr, local_links = rc.walk(pred, b[found], a[found])
+    local_links = rc.reverse(ptr, local_links)
     lengths = np.zeros(n, dtype=np.int64)
     lengths[found] = np.diff(ptr)
     return cost, np.concatenate(([0], np.cumsum(lengths))), link[local_links]
@@ -362,8 +178,8 @@ def _cells_under(lm: Landmarks, origin: np.ndarray, dest: np.ndarray, upper: np.
     """Cells that may hold a link of a route of cost <= upper: (user, cell, row pair) by user,
     where the row pair (2, pairs) names the landmark rows that bound that cell best."""
     limit = upper[:, None] * (1 + TOL) + TOL
-    g = lm.phi[:, origin][:, :, None] - lm.cell_hi[:, None, :]  # (R, n, C)
-    h = lm.cell_lo[:, None, :] - lm.phi[:, dest][:, :, None]
+    g = lm.at(origin)[:, :, None] - lm.cell_hi[:, None, :]  # (R, n, C)
+    h = lm.cell_lo[:, None, :] - lm.at(dest)[:, :, None]
     best_g, best_h = g.argmax(axis=0), h.argmax(axis=0)
     user, cell = np.nonzero(np.maximum(g.max(axis=0), 0.0) + np.maximum(h.max(axis=0), 0.0)
                             <= limit)
@@ -392,7 +208,7 @@ def _kept(lm: Landmarks, blocked: np.ndarray, origin: np.ndarray, dest: np.ndarr
     offset = np.concatenate(([0], np.cumsum(size)))
     table = np.full((n, lm.n_cells + 1), -1, dtype=np.int64)
     table[user, cell] = offset[:-1]
-    link = lm.cell_members[ranges(lm.cell_ptr[cell], size)]
+    link = lm.cell_members[rc.ranges(lm.cell_ptr[cell], size)]
     owner = np.repeat(user, size)
     alive = ~blocked[link] | (link == dest[owner]) | (link == origin[owner])
     # each link against the landmark rows that bound its cell best
