@@ -25,6 +25,7 @@ BALL_S = 20.0  # radius (s) of the exact balls around both ends of a trip
 MAX_BACKTRACKS = 32  # per user and walk; then the pruned search takes over
 TIGHT_S = 1e-7  # slack of a tight link (float noise of the potentials)
 PROOF = (1e-12, 1e-9)  # a route within this of the lower bound counts as fastest
+WALK_USERS = 2048
 PAIR_CELLS = 2_000_000  # users x exits x entries per bound evaluation (memory)
 
 
@@ -111,7 +112,21 @@ class Balls:
 
 def prove(lm: Landmarks, graph: LinkGraph, weights: np.ndarray, origin: np.ndarray,
           dest: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Routes proven fastest by the sharpened bound: (ok, ptr, links) for pairs in the SCC."""
+    """Routes proven fastest by the sharpened bound: (ok, ptr, links) for pairs in the SCC,
+    in batches of WALK_USERS (the walks' stacks grow with users x route length)."""
+    n = origin.size
+    ok = np.zeros(n, dtype=bool)
+    parts = []
+    for lo in range(0, n, WALK_USERS):
+        users = np.arange(lo, min(n, lo + WALK_USERS))
+        good, ptr, links = _prove(lm, graph, weights, origin[users], dest[users])
+        ok[users] = good
+        parts.append((users[good], *rc.select(ptr, links, good)))
+    return ok, *rc.merge(n, parts)
+
+
+def _prove(lm: Landmarks, graph: LinkGraph, weights: np.ndarray, origin: np.ndarray,
+           dest: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     n = origin.size
     out = Balls(graph.forward(weights), graph.fwd_ptr, graph.conn_to, weights, origin)
     into = Balls(graph.reverse(weights), graph.rev_ptr, graph.conn_from[graph.rev_order],

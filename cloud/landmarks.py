@@ -75,8 +75,10 @@ class Exact:
         """(n, n_links) bool: lb(o, x) + lb(x, d) <= upper for each user's (o, d, upper)."""
         a, b = self.by_from[origin], self.by_to[dest]
         limit = np.minimum(np.floor(upper / self.step), 2 * NO_ROUTE)[:, None]
-        return (a != NO_ROUTE) & (b != NO_ROUTE) & (
-            a.astype(np.int32) + b.astype(np.int32) <= limit)
+        inside = np.add(a, b, dtype=np.int32) <= limit
+        if (limit >= NO_ROUTE).any():  # a sum with NO_ROUTE in it could pass such a limit
+            inside &= (a != NO_ROUTE) & (b != NO_ROUTE)
+        return inside
 
 
 @dataclass(frozen=True, eq=False)

@@ -16,6 +16,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from smdt.cloud import planner as pl
+from smdt.cloud import routecsr as rc
 from smdt.cloud.events import EventBook
 from smdt.cloud.landmarks import Landmarks
 from smdt.cloud.linkgraph import LinkGraph
@@ -36,9 +37,6 @@ class Trip:
     dest_offset: float
 
 
-ALT_MIN_LINKS = 20_000
-
-
 class Navigator:
     """Plans and re-plans users' routes on the current journey times and blocked links."""
 
@@ -48,10 +46,9 @@ class Navigator:
         self.spacing_m, self.a_comfy = spacing_m, a_comfy
         self.store = RouteStore()
         self.t_free = np.divide(net.link_length, v_free)
-        # goal-directed search pays off on city-sized networks; potentials from the network's
-        # own speed limits stay lower bounds under any cap of v_free
-        self.landmarks = (Landmarks.build(graph, net.link_length / net.link_v_free)
-                          if net.n_links >= ALT_MIN_LINKS else None)
+        # bounds for the goal-directed planner, from the network's own speed limits: they stay
+        # lower bounds under any cap of v_free
+        self.landmarks = Landmarks.build(graph, net.link_length / net.link_v_free)
 
     # ---- helpers -------------------------------------------------------------------------
     def eta(self, links: np.ndarray, start: float, end: float, t: np.ndarray) -> float:
@@ -232,50 +229,70 @@ class Navigator:
         users = [self.store.users[u] for u in user_ids if self.store.users[u].current]
         if not users:
             return []
-        origin, prefix, start, remaining = [], [], [], []
-        for u in users:
-            links = u.current.links  # type: ignore[union-attr]
-            here = u.link if u.link >= 0 else int(links[u.index])
-            rest = links[u.index :] if not u.off_route else np.array([here])
-            lock = s_thre(min(float(self.v_free[here]), u.v_max), self.a_comfy)
-            left = float(self.net.link_length[here]) - u.offset
-            if left < lock and rest.size > 1 and rest[0] == here:
-                origin.append(int(rest[1]))
-                prefix.append([here])
-            else:
-                origin.append(here)
-                prefix.append([])
-            start.append(u.offset)
-            remaining.append(rest)
-        origin_a = np.array(origin, dtype=np.int64)
+        routes = [u.current.links for u in users]  # type: ignore[union-attr]
+        at = np.array([u.index for u in users], dtype=np.int64)
+        link = np.array([u.link for u in users], dtype=np.int64)
+        offset = np.array([u.offset for u in users])
+        off_route = np.array([u.off_route for u in users])
+        v_max = np.array([u.v_max for u in users])
         dest = np.array([u.dest_link for u in users], dtype=np.int64)
-        loop = np.array([o == u.dest_link and not p and u.dest_offset < u.offset
-                         for o, u, p in zip(origin, users, prefix, strict=True)])
-        hint = None
-        if self.landmarks is not None:  # the old route's time: where the new one should be
-            hint = np.array([self.graph.path_cost(r[len(p):], t) for r, p in
-                             zip(remaining, prefix, strict=True)])
-        res = pl.plan_routes(self.graph, origin_a, dest, t, blocked=blocked, loop=loop,
+        dest_offset = np.array([u.dest_offset for u in users])
+        r_ptr = np.concatenate(([0], np.cumsum([r.size for r in routes])))
+        r_links = np.concatenate(routes)
+        here = np.where(link >= 0, link, r_links[r_ptr[:-1] + at])
+        # the remaining route: from the user's link on (just that link when off its route)
+        rest_ptr = np.where(off_route, 0, r_ptr[:-1] + at)
+        rest_len = np.where(off_route, 1, r_ptr[1:] - r_ptr[:-1] - at)
+        rest = np.where(np.repeat(off_route, rest_len), np.repeat(here, rest_len),
+                        r_links[rc.ranges(rest_ptr, rest_len)])
+        rest_ptr = np.concatenate(([0], np.cumsum(rest_len)))
+        # closer than S_thre to the end of its link, a user keeps its next link
+        lock = s_thre(np.minimum(self.v_free[here], v_max), self.a_comfy)
+        second = rest[np.minimum(rest_ptr[:-1] + 1, rest.size - 1)]
+        keep = ((self.net.link_length[here] - offset < lock) & (rest_len > 1)
+                & (rest[rest_ptr[:-1]] == here))
+        origin = np.where(keep, second, here)
+        loop = (origin == dest) & ~keep & (dest_offset < offset)
+        # the old route's time from the new origin on: where the new one should be
+        hint_ptr = rest_ptr[:-1] + keep
+        hint = rc.route_weights(self.graph, self.graph.weights(t), np.concatenate(
+            ([0], np.cumsum(rest_len - keep))), rest[rc.ranges(hint_ptr, rest_len - keep)])
+        res = pl.plan_routes(self.graph, origin, dest, t, blocked=blocked, loop=loop,
                              landmarks=self.landmarks, hint=hint)
         planner_ms = (time.perf_counter() - t0) * 1e3
+        # the new routes with the kept link in front, against the remaining old ones
+        new_ptr, new_links = rc.concat([
+            (np.concatenate(([0], np.cumsum(keep))), here[keep]), (res.ptr, res.links)])
+        same = _same_routes(new_ptr, new_links, rest_ptr, rest)
+        flagged = np.bincount(np.repeat(np.arange(len(users)), np.diff(new_ptr)),
+                              weights=blocked[new_links], minlength=len(users)) > 0
+        status = np.where((res.status == pl.OK) & flagged, pl.DEGRADED, res.status)
         index = self.event_index(events)
         changed = []
-        for i, u in enumerate(users):
-            status = int(res.status[i])
-            if status == pl.UNREACHABLE:
-                continue
-            links = np.concatenate([np.array(prefix[i], dtype=np.int64), res.route(i)])
+        for i in np.flatnonzero(~same & (res.status != pl.UNREACHABLE)).tolist():
+            u = users[i]
             old = u.current
             assert old is not None
-            if np.array_equal(links, remaining[i]):
-                continue
-            if blocked[links].any() and status == pl.OK:
-                status = pl.DEGRADED
-            trip = Trip(int(links[0]), start[i], u.dest_link, u.dest_offset)
+            links = new_links[new_ptr[i] : new_ptr[i + 1]]
+            trip = Trip(int(links[0]), float(offset[i]), u.dest_link, u.dest_offset)
             route = self._version(u, trip, route_id=old.route_id, version=old.version + 1,
-                                  links=links, status=status, planner_ms=planner_ms, now=now,
-                                  t=t, blocked=blocked, index=index, before=remaining[i])
+                                  links=links, status=int(status[i]), planner_ms=planner_ms,
+                                  now=now, t=t, blocked=blocked, index=index,
+                                  before=rest[rest_ptr[i] : rest_ptr[i + 1]])
             self.store.put(u, route)
             u.link = int(links[0])
             changed.append(route)
         return changed
+
+
+def _same_routes(a_ptr: np.ndarray, a: np.ndarray, b_ptr: np.ndarray, b: np.ndarray
+                 ) -> np.ndarray:
+    """Per user: are routes a and b the same links?"""
+    la, lb = np.diff(a_ptr), np.diff(b_ptr)
+    same = la == lb
+    users = np.flatnonzero(same)
+    seg = np.repeat(users, la[users])
+    pos = rc.ranges(np.zeros(users.size, np.int64), la[users])
+    differ = a[a_ptr[seg] + pos] != b[b_ptr[seg] + pos]
+    same[np.unique(seg[differ])] = False
+    return same

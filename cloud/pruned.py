@@ -28,6 +28,7 @@ from smdt.cloud.linkgraph import LinkGraph
 SLACK = (0.05, 10.0)  # first upper bound: lb x (1 + a) + b seconds (landmark bounds)
 SLACK_EXACT = (0.0, 20.0)  # (exact bounds)
 GROW = 4.0  # when no route fits under U, its slack above the lower bound grows this much
+TREE_LINKS = 20_000  # see search()
 ROUNDS = 3  # users still open after this many rounds are left to the caller (plain trees)
 BLOCK_CELLS = 1_500_000  # links in the blocks of one dijkstra call (memory bound)
 TABLE_CELLS = 4_000_000  # users x cells in one call's lookup table
@@ -64,23 +65,31 @@ def search(lm: Landmarks, graph: LinkGraph, weights: np.ndarray, origin: np.ndar
         with_hint = hint * (1 + a) + b if lm.exact is not None else hint
         guess = np.where(hint >= lb, with_hint, guess)
     upper = np.maximum(guess, lb) * (1 + TOL) + TOL
-    for round_ in range(ROUNDS):
+    left = [np.zeros(0, dtype=np.int64)]
+    for _ in range(ROUNDS):
         if not todo.size:
             break
         c, ptr, links = _pruned(lm, graph, weights, blocked, origin[todo], dest[todo],
                                 upper[todo], floor[todo])
         ok = c <= upper[todo]
         cost[todo[ok]] = c[ok]
-        parts.append((todo[ok], np.concatenate(([0], np.cumsum(np.diff(ptr)[ok]))),
-                      links[np.repeat(ok, np.diff(ptr))]))
-        # no route around the events under U: with the exact table the next round searches
-        # all of the user's reachable network, blocked links included (a plain tree, batched)
+        parts.append((todo[ok], *rc.select(ptr, links, ok)))
+        found = np.isfinite(c)
+        # no route around the events under U: with the exact table (small networks) a plain
+        # tree is cheaper than more rounds; with landmarks, U grows. Few users on a small
+        # network: trees for all of them cost less than a round's fixed costs
+        if lm.exact is not None:
+            left.append(todo[~ok & ~found])
+            todo, c = todo[~ok & found], c[~ok & found]
+            if todo.size * graph.n_links <= TREE_LINKS:
+                left.append(todo)
+                todo, c = todo[:0], c[:0]
+        else:
+            todo, c = todo[~ok], c[~ok]
         grown = lb[todo] + np.maximum((upper[todo] - lb[todo]) * GROW,
                                       lb[todo] * SLACK[0] + SLACK[1])
-        if lm.exact is not None and round_ == ROUNDS - 2:
-            grown[:] = np.inf
         upper[todo] = np.where(np.isfinite(c), c * (1 + TOL) + TOL, grown)
-        todo = todo[~ok]
+    todo = np.concatenate([todo, *left])
     done = np.ones(n, dtype=bool)
     done[todo] = False
     return cost, *rc.merge(n, parts), done
@@ -130,8 +139,7 @@ def _dense(lm: Landmarks, graph: LinkGraph, weights: np.ndarray, blocked: np.nda
     n, n_links = origin.size, graph.n_links
     at = np.arange(n)
     keep = lm.exact.via(origin, dest, upper * (1 + TOL) + TOL)
-    around = np.isfinite(upper)  # around the events (a user's own ends stay); an infinite
-    keep[np.ix_(around, blocked)] = False  # bound is the search of last resort, across them
+    keep[:, blocked] = False  # around the events; a user's own ends stay
     keep[at, origin] = keep[at, dest] = True
     kept = np.flatnonzero(keep.ravel())
     position = np.full(n * n_links, -1, dtype=np.int64)

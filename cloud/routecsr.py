@@ -8,6 +8,7 @@ import numpy as np
 from smdt.cloud.linkgraph import LinkGraph
 
 PY_WALK_USERS = 64  # below this many paths, walking in Python beats numpy's call costs
+PY_WALK_LINKS = 50_000  # and a list of the predecessors beats indexing the array
 
 
 def ranges(start: np.ndarray, count: np.ndarray) -> np.ndarray:
@@ -66,11 +67,12 @@ def walk(pred: np.ndarray, start: np.ndarray, stop: np.ndarray
     if start.size <= PY_WALK_USERS:
         out: list[int] = []
         ptr = [0]
+        step = pred.tolist() if pred.size <= PY_WALK_LINKS else pred
         for a, b in zip(start.tolist(), stop.tolist(), strict=True):
             cur = a
             out.append(cur)
             while cur != b:
-                cur = int(pred[cur])
+                cur = int(step[cur])
                 out.append(cur)
             ptr.append(len(out))
         return np.array(ptr, dtype=np.int64), np.array(out, dtype=np.int64)
