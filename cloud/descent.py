@@ -174,7 +174,6 @@ def _walk_between(lm: Landmarks, graph: LinkGraph, weights: np.ndarray, start: n
     """Tight walks start -> goal, forward and backward side by side (the bound that misleads
     one is often exact for the other): (ok, routes); a failed walk's route is empty."""
     n, n_links = start.size, graph.n_links
-    assert lm.walk_conn is not None
     ends = np.concatenate([start, goal + n_links]), np.concatenate([goal, start + n_links])
     ok, p, links = _descend(lm, weights, *ends, graph)
     fwd, bwd = ok[:n], ok[n:] & ~ok[:n]
@@ -234,6 +233,60 @@ def _best_pairs(lm: Landmarks, out: Balls, into: Balls, fo: np.ndarray, bd: np.n
     return best, exit_at, entry_at, into_at >= 0
 
 
+class _Walks:
+    """The state of many depth-first walks: a stack of links (and potentials) per walk."""
+
+    def __init__(self, start: np.ndarray, h: np.ndarray, goal: np.ndarray, n_links: int
+                 ) -> None:
+        n = start.size
+        self.stack, self.hstack = np.zeros((n, 64), dtype=np.int64), np.zeros((n, 64))
+        self.stack[:, 0], self.hstack[:, 0] = start, h
+        self.cur, self.h, self.goal = start.copy(), h.copy(), goal
+        self.depth, self.backs = np.zeros(n, dtype=np.int64), np.zeros(n, dtype=np.int64)
+        self.active = start != goal
+        self.dead = np.zeros(0, dtype=np.int64)  # sorted walk * n_links + link
+        self.n_links = n_links
+        self.partner = (np.arange(n) + n // 2) % n  # the walk the other way for the same trip
+
+    def alive(self, walk: np.ndarray, link: np.ndarray) -> np.ndarray:
+        if not self.dead.size:
+            return np.ones(link.shape, dtype=bool)
+        key = walk[:, None] * self.n_links + link
+        at = np.minimum(np.searchsorted(self.dead, key), self.dead.size - 1)
+        return self.dead[at] != key
+
+    def advance(self, walk: np.ndarray, link: np.ndarray, h: np.ndarray) -> None:
+        if int(self.depth[walk].max()) + 1 >= self.stack.shape[1]:
+            self.stack = np.hstack([self.stack, np.zeros_like(self.stack)])
+            self.hstack = np.hstack([self.hstack, np.zeros_like(self.hstack)])
+        self.depth[walk] += 1
+        self.cur[walk], self.h[walk] = link, h
+        self.stack[walk, self.depth[walk]], self.hstack[walk, self.depth[walk]] = link, h
+        there = link == self.goal[walk]
+        self.active[walk] = ~there
+        self.active[self.partner[walk[there]]] = False  # the trip has its route
+
+    def step_back(self, walk: np.ndarray) -> None:
+        """The walks' links are dead ends: back one link; a stuck start, or too many steps
+        back, ends the walk."""
+        new = np.sort(walk * self.n_links + self.cur[walk])
+        self.dead = np.insert(self.dead, np.searchsorted(self.dead, new), new)
+        self.backs[walk] += 1
+        self.depth[walk] = np.maximum(self.depth[walk] - 1, 0)
+        self.active[walk] = ((self.stack[walk, 0] != self.cur[walk])
+                             & (self.backs[walk] <= MAX_BACKTRACKS))
+        self.cur[walk] = self.stack[walk, self.depth[walk]]
+        self.h[walk] = self.hstack[walk, self.depth[walk]]
+
+    def routes(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        n = self.cur.size
+        reached = self.cur == self.goal
+        lengths = np.where(reached, self.depth + 1, 0)
+        links = self.stack[np.repeat(np.arange(n), lengths),
+                           rc.ranges(np.zeros(n, np.int64), lengths)]
+        return reached, np.concatenate(([0], np.cumsum(lengths))), links
+
+
 def _descend(lm: Landmarks, weights: np.ndarray, start: np.ndarray, goal: np.ndarray,
              graph: LinkGraph) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Depth-first walks over exactly tight edges from start to goal, all at once. A walk is
@@ -241,65 +294,35 @@ def _descend(lm: Landmarks, weights: np.ndarray, start: np.ndarray, goal: np.nda
     (links shifted by n_links, potential lb(goal, y)). A link from which no tight path reaches
     the goal is dead for that walk (tightness does not depend on the way there): the walk
     steps back from it and never enters it again. Returns (reached, ptr, links)."""
-    assert lm.walk_conn is not None and lm.walk_next is not None
-    n, n_links = start.size, graph.n_links
-    nbr, conn = lm.walk_next, lm.walk_conn
+    nbr, conn, n_links = lm.walk_next, lm.walk_conn, graph.n_links
+    if nbr is None or conn is None:
+        raise ValueError("walks need landmarks built with walk tables")
     weight = np.where(conn >= 0, weights[conn], np.inf)
     weight[weight <= 2 * TIGHT_S] = np.inf  # a walk must lose height at every step
-    partner = (np.arange(n) + n // 2) % n  # the walk the other way for the same trip
     sign = np.where(start < n_links, 1.0, -1.0)
-    top = lm.at(goal % n_links) * sign  # (R, n)
+    top = lm.at(goal % n_links) * sign  # (R, walks)
 
     def potential(y: np.ndarray, i: np.ndarray) -> np.ndarray:
         gap = lm.at(y % n_links) * sign[i][:, None] - top[:, i][:, :, None]
         return np.maximum(gap.max(axis=0), 0.0)
 
-    stack = np.zeros((n, 64), dtype=np.int64)
-    hstack = np.zeros((n, 64))
-    cur = start.copy()
-    h = potential(start[:, None], np.arange(n))[:, 0]
-    stack[:, 0], hstack[:, 0] = cur, h
-    depth = np.zeros(n, dtype=np.int64)
-    backs = np.zeros(n, dtype=np.int64)
-    active = cur != goal
-    dead = np.zeros(0, dtype=np.int64)  # sorted walk * 2 n_links + link
+    walks = _Walks(start, potential(start[:, None], np.arange(start.size))[:, 0], goal,
+                   2 * n_links)
     for step in range(2 * n_links + 2 * MAX_BACKTRACKS):
-        idx = np.flatnonzero(active)
+        idx = np.flatnonzero(walks.active)
         if not idx.size:
             break
-        x = cur[idx]
-        y, w = nbr[x], weight[x]
+        y, w = nbr[walks.cur[idx]], weight[walks.cur[idx]]
         hy = potential(y, idx)
-        tight = np.abs(h[idx, None] - w - hy) <= TIGHT_S
-        if dead.size:
-            key = idx[:, None] * (2 * n_links) + y
-            at = np.minimum(np.searchsorted(dead, key), dead.size - 1)
-            tight &= dead[at] != key
+        tight = (np.abs(walks.h[idx, None] - w - hy) <= TIGHT_S) & walks.alive(idx, y)
         moves = tight.any(axis=1)
         # alternate the first and the last choice: a staircase through a grid's rectangle of
         # tied routes stays off its edges, where one blocked link ends every tight path
         pick = (np.argmax(tight, axis=1) if step % 2 == 0
                 else tight.shape[1] - 1 - np.argmax(tight[:, ::-1], axis=1))
         rows = np.flatnonzero(moves)
-        go = idx[rows]
-        if go.size:
-            if int(depth[go].max()) + 1 >= stack.shape[1]:
-                stack = np.hstack([stack, np.zeros_like(stack)])
-                hstack = np.hstack([hstack, np.zeros_like(hstack)])
-            depth[go] += 1
-            cur[go], h[go] = y[rows, pick[rows]], hy[rows, pick[rows]]
-            stack[go, depth[go]], hstack[go, depth[go]] = cur[go], h[go]
-            active[go] = cur[go] != goal[go]
-            active[partner[go[cur[go] == goal[go]]]] = False  # the trip has its route
-        if rows.size < idx.size:  # step back; a stuck start, or too many steps back, ends it
-            stuck = idx[~moves]
-            new = np.sort(stuck * (2 * n_links) + cur[stuck])
-            dead = np.insert(dead, np.searchsorted(dead, new), new)
-            backs[stuck] += 1
-            depth[stuck] = np.maximum(depth[stuck] - 1, 0)
-            active[stuck] = (stack[stuck, 0] != cur[stuck]) & (backs[stuck] <= MAX_BACKTRACKS)
-            cur[stuck], h[stuck] = stack[stuck, depth[stuck]], hstack[stuck, depth[stuck]]
-    reached = cur == goal
-    lengths = np.where(reached, depth + 1, 0)
-    links = stack[np.repeat(np.arange(n), lengths), rc.ranges(np.zeros(n, np.int64), lengths)]
-    return reached, np.concatenate(([0], np.cumsum(lengths))), links
+        if rows.size:
+            walks.advance(idx[rows], y[rows, pick[rows]], hy[rows, pick[rows]])
+        if rows.size < idx.size:
+            walks.step_back(idx[~moves])
+    return walks.routes()

@@ -41,10 +41,10 @@ def _cells(fwd: csr_matrix, in_scc: np.ndarray, size: int, rng: np.random.Genera
     return label
 
 
-def _padded(ptr: np.ndarray, values: np.ndarray) -> np.ndarray:
-    """CSR rows padded with -1 to the longest, as int32."""
+def _padded(ptr: np.ndarray, values: np.ndarray, width: int) -> np.ndarray:
+    """CSR rows padded with -1 to `width`, as int32."""
     deg = np.diff(ptr)
-    out = np.full((deg.size, max(int(deg.max(initial=0)), 1)), -1, dtype=np.int32)
+    out = np.full((deg.size, width), -1, dtype=np.int32)
     row = np.repeat(np.arange(deg.size), deg)
     out[row, np.arange(values.size) - ptr[row]] = values
     return out
@@ -130,8 +130,10 @@ class Landmarks:
         phi[:, ~in_scc] = 0.0
         size = max(2, round(np.sqrt(members.size) / 8))
         lm = Landmarks._with_cells(phi, in_scc, t_free, None, _cells(fwd, in_scc, size, rng))
-        conn = np.vstack([_padded(graph.fwd_ptr, np.arange(graph.n_conns)),
-                          _padded(graph.rev_ptr, graph.rev_order)])
+        width = max(int(np.diff(graph.fwd_ptr).max(initial=1)),
+                    int(np.diff(graph.rev_ptr).max(initial=1)))
+        conn = np.vstack([_padded(graph.fwd_ptr, np.arange(graph.n_conns), width),
+                          _padded(graph.rev_ptr, graph.rev_order, width)])
         nxt = np.where(conn >= 0, np.concatenate([graph.conn_to, graph.conn_from])[
             conn + np.where(np.arange(conn.shape[0]) < graph.n_links, 0,
                             graph.n_conns)[:, None]], -1)

@@ -15,6 +15,7 @@ origin, so a call costs what its blocks hold, not the size of the network.
 from __future__ import annotations
 
 from collections.abc import Callable
+from dataclasses import dataclass
 
 import numpy as np
 from scipy.sparse import csr_matrix
@@ -35,16 +36,46 @@ TABLE_CELLS = 4_000_000  # users x cells in one call's lookup table
 TOL = 1e-9
 
 
+@dataclass(frozen=True)
+class Network:
+    """What every pruned search of one plan shares."""
+
+    lm: Landmarks
+    graph: LinkGraph
+    weights: np.ndarray  # (n_conns,) penalised
+    blocked: np.ndarray  # (n_links,) bool
+
+
+@dataclass(frozen=True)
+class Trips:
+    """Users of one pruned call: their ends and the budget (upper bound less the floor)."""
+
+    origin: np.ndarray
+    dest: np.ndarray
+    budget: np.ndarray
+
+    def __getitem__(self, at: slice | np.ndarray) -> Trips:
+        return Trips(self.origin[at], self.dest[at], self.budget[at])
+
+    @property
+    def size(self) -> int:
+        return self.origin.size
+
+
+Lookup = Callable[[np.ndarray, np.ndarray], np.ndarray]
+
+
 def search(lm: Landmarks, graph: LinkGraph, weights: np.ndarray, origin: np.ndarray,
            dest: np.ndarray, *, blocked: np.ndarray, floor: np.ndarray,
            hint: np.ndarray | None) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """Fastest routes for pairs inside the SCC: (cost, ptr, links, done); users not done are
     left to a search of the whole network. The pruned searches leave out blocked links (but a
-    user's own destination): a route around them is fastest whenever there is one, and users
-    without one in the rounds are left to the caller. `floor`: cost every route pays beyond
-    the bounds (a blocked destination's penalty).
-    `hint`: an expected cost (the old route's); it only sets the first upper bound."""
+    user's own ends): a route around them is fastest whenever there is one, and users without
+    one in the rounds are left to the caller. `floor`: cost every route pays beyond the bounds
+    (a blocked destination's penalty). `hint`: an expected cost (the old route's); it only
+    sets the first upper bound."""
     n = origin.size
+    net = Network(lm, graph, weights, blocked)
     lb = lm.lower_bound(origin, dest) + floor
     cost = np.full(n, np.inf)
     parts = []
@@ -55,22 +86,13 @@ def search(lm: Landmarks, graph: LinkGraph, weights: np.ndarray, origin: np.ndar
         cost[todo[ok]] = rc.route_weights(graph, weights, ptr, links)
         parts.append((todo[ok], ptr, links))
         todo = todo[~ok]
-    # the first upper bound: with exact bounds, pruned subgraphs are small and a generous
-    # bound saves rounds; with landmarks every second of slack widens them, so a hint (the
-    # old route, often as fast as the new one on a grid's many tied routes) is taken as is
-    a, b = SLACK_EXACT if lm.exact is not None else SLACK
-    guess = lb * (1 + a) + b
-    if hint is not None:
-        hint = np.where(np.isfinite(hint), np.asarray(hint, np.float64) + floor, -np.inf)
-        with_hint = hint * (1 + a) + b if lm.exact is not None else hint
-        guess = np.where(hint >= lb, with_hint, guess)
-    upper = np.maximum(guess, lb) * (1 + TOL) + TOL
+    upper = _first_bound(lm, lb, floor, hint)
     left = [np.zeros(0, dtype=np.int64)]
     for _ in range(ROUNDS):
         if not todo.size:
             break
-        c, ptr, links = _pruned(lm, graph, weights, blocked, origin[todo], dest[todo],
-                                upper[todo], floor[todo])
+        c, ptr, links = _pruned(net, Trips(origin[todo], dest[todo],
+                                           upper[todo] - floor[todo]))
         ok = c <= upper[todo]
         cost[todo[ok]] = c[ok]
         parts.append((todo[ok], *rc.select(ptr, links, ok)))
@@ -89,85 +111,91 @@ def search(lm: Landmarks, graph: LinkGraph, weights: np.ndarray, origin: np.ndar
         grown = lb[todo] + np.maximum((upper[todo] - lb[todo]) * GROW,
                                       lb[todo] * SLACK[0] + SLACK[1])
         upper[todo] = np.where(np.isfinite(c), c * (1 + TOL) + TOL, grown)
-    todo = np.concatenate([todo, *left])
     done = np.ones(n, dtype=bool)
-    done[todo] = False
+    done[np.concatenate([todo, *left])] = False
     return cost, *rc.merge(n, parts), done
 
 
-def _pruned(lm: Landmarks, graph: LinkGraph, weights: np.ndarray, blocked: np.ndarray,
-            origin: np.ndarray, dest: np.ndarray, upper: np.ndarray, floor: np.ndarray
-            ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def _first_bound(lm: Landmarks, lb: np.ndarray, floor: np.ndarray, hint: np.ndarray | None
+                 ) -> np.ndarray:
+    """The first upper bound. With the exact table pruned subgraphs are small and some slack
+    saves rounds; with landmarks every second of slack widens them, so a hint (the old route,
+    often as fast as the new one on a grid's many tied routes) is taken as it is."""
+    a, b = SLACK_EXACT if lm.exact is not None else SLACK
+    guess = lb * (1 + a) + b
+    if hint is not None:
+        hint = np.where(np.isfinite(hint), np.asarray(hint, np.float64) + floor, -np.inf)
+        with_hint = hint * (1 + a) + b if lm.exact is not None else hint
+        guess = np.where(hint >= lb, with_hint, guess)
+    return np.maximum(guess, lb) * (1 + TOL) + TOL
+
+
+def _pruned(net: Network, trips: Trips) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Shortest paths inside each user's pruned subgraph, in calls of bounded size."""
-    n = origin.size
+    lm, n = net.lm, trips.size
     cost = np.full(n, np.inf)
     parts = []
-    if lm.exact is not None:  # dense masks over users x connections
-        per_call = max(1, TABLE_CELLS // max(graph.n_conns, 1))
+    if lm.exact is not None:  # dense masks over users x links
+        per_call = max(1, TABLE_CELLS // max(net.graph.n_links, 1))
         for lo in range(0, n, per_call):
-            at = slice(lo, lo + per_call)
-            c, ptr, links = _dense(lm, graph, weights, blocked, origin[at], dest[at],
-                                   upper[at] - floor[at])
-            cost[at] = c
-            parts.append((np.arange(lo, lo + c.size), ptr, links))
+            part = trips[lo : lo + per_call]
+            c, ptr, links = _search_blocks(net, part, _dense(net, part))
+            cost[lo : lo + part.size] = c
+            parts.append((np.arange(lo, lo + part.size), ptr, links))
         return cost, *rc.merge(n, parts)
     per_call = max(1, TABLE_CELLS // ((lm.n_cells + 1) * lm.phi.shape[0]))
     lo = 0
     while lo < n:
         hi = min(n, lo + per_call)
-        user, cell, rows = _cells_under(lm, origin[lo:hi], dest[lo:hi],
-                                        upper[lo:hi] - floor[lo:hi])
+        user, cell, rows = _cells_under(lm, trips[lo:hi])
         total = np.cumsum(np.diff(lm.cell_ptr)[cell])
         if hi - lo > 1 and total.size and total[-1] > BLOCK_CELLS:  # too big: fewer users
             last = int(user[np.searchsorted(total, BLOCK_CELLS)])
             hi = lo + max(1, last)
             keep = user < hi - lo
             user, cell, rows = user[keep], cell[keep], rows[:, keep]
-        c, ptr, links = _solve(lm, graph, weights, blocked, origin[lo:hi], dest[lo:hi],
-                               upper[lo:hi] - floor[lo:hi], user, cell, rows)
+        part = trips[lo:hi]
+        c, ptr, links = _search_blocks(net, part, _kept(net, part, (user, cell, rows)))
         cost[lo:hi] = c
         parts.append((np.arange(lo, hi), ptr, links))
         lo = hi
     return cost, *rc.merge(n, parts)
 
 
-def _dense(lm: Landmarks, graph: LinkGraph, weights: np.ndarray, blocked: np.ndarray,
-           origin: np.ndarray, dest: np.ndarray, upper: np.ndarray
-           ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """The pruned search with the exact table: a (users x links) mask, one dijkstra call."""
-    assert lm.exact is not None
-    n, n_links = origin.size, graph.n_links
+def _dense(net: Network, trips: Trips) -> tuple[np.ndarray, np.ndarray, Lookup]:
+    """The links of each user's pruned subgraph with the exact table, from a (users x links)
+    mask: (owner key, link) by owner, and the lookup of a link's position among its user's."""
+    assert net.lm.exact is not None
+    n, n_links = trips.size, net.graph.n_links
     at = np.arange(n)
-    keep = lm.exact.via(origin, dest, upper * (1 + TOL) + TOL)
-    keep[:, blocked] = False  # around the events; a user's own ends stay
-    keep[at, origin] = keep[at, dest] = True
+    keep = net.lm.exact.via(trips.origin, trips.dest, trips.budget * (1 + TOL) + TOL)
+    keep[:, net.blocked] = False  # around the events; a user's own ends stay
+    keep[at, trips.origin] = keep[at, trips.dest] = True
     kept = np.flatnonzero(keep.ravel())
     position = np.full(n * n_links, -1, dtype=np.int64)
     position[kept] = np.arange(kept.size)
     owner, link = np.divmod(kept, n_links)
-    return _search_blocks(graph, weights, owner * n_links, link,
-                          lambda base, x: position[base + x],
-                          position[at * n_links + origin], position[at * n_links + dest])
+    return owner, link, lambda u, x: position[u * n_links + x]
 
 
-def _search_blocks(graph: LinkGraph, weights: np.ndarray, owner: np.ndarray, link: np.ndarray,
-                   lookup: Callable[[np.ndarray, np.ndarray], np.ndarray], a: np.ndarray,
-                   b: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Dijkstra from a to b for each user on the union of their kept links: `owner` is a key
-    of the user of each kept link, `lookup(key, x)` the position of link x among that user's
-    kept links (-1: not kept); a, b the positions of the users' ends."""
-    n = a.size
+def _search_blocks(net: Network, trips: Trips, kept: tuple[np.ndarray, np.ndarray, Lookup]
+                   ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Dijkstra from origin to destination for each user on the union of their kept links
+    (one scipy call): (cost, ptr, links); inf where no route inside."""
+    graph, (owner, link, lookup) = net.graph, kept
+    n, at = trips.size, np.arange(trips.size)
+    a, b = lookup(at, trips.origin), lookup(at, trips.dest)
     cost = np.full(n, np.inf)
     has = np.flatnonzero((a >= 0) & (b >= 0))
     if not has.size:
-        return cost, np.zeros(n + 1, dtype=np.int64), np.zeros(0, np.int64)
+        return cost, *rc.empty(n)
     first = graph.fwd_ptr[link]
     deg = graph.fwd_ptr[link + 1] - first
     conn = rc.ranges(first, deg)
     local = lookup(np.repeat(owner, deg), graph.conn_to[conn])
     ok = local >= 0
     indptr = np.concatenate(([0], np.cumsum(ok)))[np.concatenate(([0], np.cumsum(deg)))]
-    matrix = csr_matrix((weights[conn[ok]], local[ok].astype(np.int32),
+    matrix = csr_matrix((net.weights[conn[ok]], local[ok].astype(np.int32),
                          indptr.astype(np.int32)), shape=(link.size, link.size))
     dist, pred, _ = dijkstra(matrix, directed=True, indices=a[has], min_only=True,
                              return_predecessors=True)
@@ -175,56 +203,42 @@ def _search_blocks(graph: LinkGraph, weights: np.ndarray, owner: np.ndarray, lin
     found = np.flatnonzero(np.isfinite(cost))
     pred[a[has]] = a[has]  # sources point at themselves: walks stop there
     ptr, local_links = rc.walk(pred, b[found], a[found])
-    local_links = rc.reverse(ptr, local_links)
     lengths = np.zeros(n, dtype=np.int64)
     lengths[found] = np.diff(ptr)
-    return cost, np.concatenate(([0], np.cumsum(lengths))), link[local_links]
+    return cost, np.concatenate(([0], np.cumsum(lengths))), link[rc.reverse(ptr, local_links)]
 
 
-def _cells_under(lm: Landmarks, origin: np.ndarray, dest: np.ndarray, upper: np.ndarray
-                 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Cells that may hold a link of a route of cost <= upper: (user, cell, row pair) by user,
+def _cells_under(lm: Landmarks, trips: Trips) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Cells that may hold a link of a route within budget: (user, cell, row pair) by user,
     where the row pair (2, pairs) names the landmark rows that bound that cell best."""
-    limit = upper[:, None] * (1 + TOL) + TOL
-    g = lm.at(origin)[:, :, None] - lm.cell_hi[:, None, :]  # (R, n, C)
-    h = lm.cell_lo[:, None, :] - lm.at(dest)[:, :, None]
+    limit = trips.budget[:, None] * (1 + TOL) + TOL
+    g = lm.at(trips.origin)[:, :, None] - lm.cell_hi[:, None, :]  # (R, n, C)
+    h = lm.cell_lo[:, None, :] - lm.at(trips.dest)[:, :, None]
     best_g, best_h = g.argmax(axis=0), h.argmax(axis=0)
     user, cell = np.nonzero(np.maximum(g.max(axis=0), 0.0) + np.maximum(h.max(axis=0), 0.0)
                             <= limit)
     return user, cell, np.vstack([best_g[user, cell], best_h[user, cell]])
 
 
-def _solve(lm: Landmarks, graph: LinkGraph, weights: np.ndarray, blocked: np.ndarray,
-           origin: np.ndarray, dest: np.ndarray, upper: np.ndarray, user: np.ndarray,
-           cell: np.ndarray, rows: np.ndarray
-           ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """One dijkstra call on the disjoint union of the users' pruned subgraphs."""
-    owner, link, lookup = _kept(lm, blocked, origin, dest, upper, user, cell, rows)
-    at = np.arange(origin.size)
-    return _search_blocks(graph, weights, owner, link, lookup, lookup(at, origin),
-                          lookup(at, dest))
-
-
-def _kept(lm: Landmarks, blocked: np.ndarray, origin: np.ndarray, dest: np.ndarray,
-          upper: np.ndarray, user: np.ndarray, cell: np.ndarray, rows: np.ndarray
-          ) -> tuple[np.ndarray, np.ndarray, Callable[[np.ndarray, np.ndarray], np.ndarray]]:
-    """The links of each user's pruned subgraph: (owner, link) by owner, and a lookup of the
-    position of (user, link) in them (-1 where not kept). Blocked links are left out, but a
-    user's own origin and destination."""
-    n, n_links = origin.size, blocked.size
+def _kept(net: Network, trips: Trips, cells: tuple[np.ndarray, np.ndarray, np.ndarray]
+          ) -> tuple[np.ndarray, np.ndarray, Lookup]:
+    """The links of each user's pruned subgraph from its candidate cells, each link checked
+    against the landmark rows that bound its cell best: (owner, link) by owner, and the
+    lookup of a link's position among its user's kept links (-1: not kept)."""
+    lm, (user, cell, rows) = net.lm, cells
+    n, n_links = trips.size, net.graph.n_links
     size = np.diff(lm.cell_ptr)[cell]
     offset = np.concatenate(([0], np.cumsum(size)))
     table = np.full((n, lm.n_cells + 1), -1, dtype=np.int64)
     table[user, cell] = offset[:-1]
     link = lm.cell_members[rc.ranges(lm.cell_ptr[cell], size)]
     owner = np.repeat(user, size)
-    alive = ~blocked[link] | (link == dest[owner]) | (link == origin[owner])
-    # each link against the landmark rows that bound its cell best
+    o, d = trips.origin[owner], trips.dest[owner]
+    alive = ~net.blocked[link] | (link == d) | (link == o)
     phi = lm.phi.ravel()
     rg, rh = np.repeat(rows[0], size) * n_links, np.repeat(rows[1], size) * n_links
-    g = phi[rg + origin[owner]] - phi[rg + link]
-    h = phi[rh + link] - phi[rh + dest[owner]]
-    alive &= np.maximum(g, 0.0) + np.maximum(h, 0.0) <= upper[owner] * (1 + TOL) + TOL
+    g, h = phi[rg + o] - phi[rg + link], phi[rh + link] - phi[rh + d]
+    alive &= np.maximum(g, 0.0) + np.maximum(h, 0.0) <= trips.budget[owner] * (1 + TOL) + TOL
     index = np.cumsum(alive) - 1
     index[~alive] = -1
     flat_table = table.ravel()
