@@ -1,0 +1,75 @@
+"""PNG plots of the paper's Fig. 10 (a)-(d) from a sweep, with the baselines as extra lines
+(matplotlib, Agg backend: no display needed)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+from matplotlib.axes import Axes
+from smdt.fakes.sim_config import SimConfig
+from smdt.fakes.sim_metrics import mean_ci
+from smdt.fakes.sim_report import PANELS, SERIES
+
+STYLE = {  # series label -> (colour, line style, marker)
+    "DT navigation: CAV users": ("tab:blue", "-", "o"),
+    "DT navigation: unconnected": ("tab:red", "-", "s"),
+    "DT navigation: all": ("tab:gray", "-", "^"),
+    "DT, full sensing: CAV users": ("tab:cyan", "none", "D"),
+    "rerouting device: equipped": ("tab:green", "--", "v"),
+    "rerouting device: all": ("tab:olive", "--", "x"),
+    "static: the CAV users' trips": ("tab:purple", ":", "."),
+    "static: all": ("black", ":", "+"),
+}
+YLABEL = {"travel": "mean travel time (s)", "encounters": "event encounters per vehicle"}
+
+
+def _draw(ax: Axes, cfg: SimConfig, values: dict[tuple[str, str, str, int], list[float]],
+          sweep: str, metric: str) -> None:
+    for label, *_ in SERIES:
+        xs = sorted(x for (s, m, lab, x) in values if (s, m, lab) == (sweep, metric, label))
+        if not xs:
+            continue
+        stats = [mean_ci(values[(sweep, metric, label, x)]) for x in xs]
+        if sweep == "users":
+            xs_plot = [100.0 * x / cfg.demand.vehicles for x in xs]
+        else:
+            xs_plot = [float(x) for x in xs]
+        colour, line, marker = STYLE[label]
+        ax.errorbar(xs_plot, [s[0] for s in stats], yerr=[s[1] for s in stats], color=colour,
+                    linestyle=line, marker=marker, capsize=3, label=label)
+    ax.set_xlabel("CAV share P_user (%)" if sweep == "users" else "number of events E")
+    ax.set_ylabel(YLABEL[metric])
+    ax.grid(alpha=0.3)
+
+
+def plot_panels(cfg: SimConfig, values: dict[tuple[str, str, str, int], list[float]],
+                out: Path) -> list[Path]:
+    """fig10a.png ... fig10d.png, and all four in fig10.png."""
+    sw = cfg.sweep
+    titles = {"users": f"E = {sw.events_at}",
+              "events": f"P_user = {100 * sw.users_at / cfg.demand.vehicles:.1f} %"}
+    paths = []
+    for panel, (sweep, metric) in PANELS.items():
+        fig, ax = plt.subplots(figsize=(6.4, 4.4))
+        _draw(ax, cfg, values, sweep, metric)
+        ax.set_title(f"({panel}) {titles[sweep]}")
+        ax.legend(fontsize=7)
+        fig.tight_layout()
+        paths.append(out / f"fig10{panel}.png")
+        fig.savefig(paths[-1], dpi=110)
+        plt.close(fig)
+    fig, axes = plt.subplots(2, 2, figsize=(12, 8.8))
+    for ax, (panel, (sweep, metric)) in zip(axes.flat, PANELS.items(), strict=True):
+        _draw(ax, cfg, values, sweep, metric)
+        ax.set_title(f"({panel}) {titles[sweep]}")
+    handles, labels = axes.flat[0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="lower center", ncol=4, fontsize=8)
+    fig.tight_layout(rect=(0, 0.07, 1, 1))
+    paths.append(out / "fig10.png")
+    fig.savefig(paths[-1], dpi=100)
+    plt.close(fig)
+    return paths
