@@ -15,6 +15,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy.spatial import cKDTree
 from smdt.cloud.coverage import Coverage
+from smdt.cloud.event_hold import EventHold, observed_nodes
 from smdt.cloud.events import EventBook, Kind, Where, conditions
 from smdt.cloud.fusion import Fusion, Reports
 from smdt.cloud.ingest import IngestStats
@@ -83,6 +84,7 @@ class DigitalTwin:
         link_mid = np.array([_midpoint(net.link_shape(i)) for i in range(net.n_links)])
         self.events = EventBook(net.node_ids, net.link_ids, net.node_xy, link_mid, th,
                                 src=config.src)
+        self.hold = EventHold(net, config.event_hold_s)
         self.nav = Navigator(net, self.graph, self.v_free, config.waypoint_spacing_m,
                              config.a_comfy)
         self.ingest = IngestStats()
@@ -295,6 +297,10 @@ class DigitalTwin:
                                       np.where(other, self._veh["on_link"], -1),
                                       np.where(other, self._veh["node"], -1),
                                       self._veh["speed"], self.net.n_links)
+        circles = [(r.x, r.y, r.range_m) for r in self.config.rsus
+                   if now - self._rsu_seen.get(r.id, -np.inf) <= th.observed_ttl_s] + cavs
+        self._conditions = self.hold.apply(self._conditions, self.events, now, observed,
+                                           observed_nodes(self._node_tree, np.array(circles)))
 
     def _evidence(self, kind: Kind, where: Where, index: int) -> list[str]:
         """Sources that reported the objects behind an event that is opening."""

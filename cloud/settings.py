@@ -28,6 +28,7 @@ class EngineConfig:
     cav_sensing: Mapping[str, float] = field(default_factory=dict)  # CAV id -> sensing range m
     cav_v_max: Mapping[str, float] = field(default_factory=dict)  # CAV id -> v_max m/s
     match_max_dist_m: float = 5.0  # objects farther from every lane are off the network
+    event_hold_s: float = 0.0  # keep an event this long while its place is unobserved
     src: str = "cloud"  # sender id of what the cloud publishes
 
     @staticmethod

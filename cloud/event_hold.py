@@ -1,0 +1,63 @@
+"""Events stay open while nobody can see their place: absence of evidence is not evidence of
+absence.
+
+An event clears once its condition has been absent for event_clear_s. On a link or junction
+that no RSU and no reporting CAV observes, nothing is seen at all, so the condition reads as
+absent and an accident a passing CAV reported would clear as soon as that CAV drove on. With
+`hold_s` > 0, an active event's condition is held true while its place is unobserved, for at
+most `hold_s` since the place was last observed; observed places clear as before. hold_s = 0
+keeps the plain hysteresis.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+from scipy.spatial import cKDTree
+from smdt.cloud.events import Conditions, EventBook
+
+from smdt.roadnet import RoadNet
+
+
+def observed_nodes(tree: cKDTree, circles: np.ndarray) -> np.ndarray:
+    """(n_nodes,) bool: junction centres inside any (x, y, radius) circle."""
+    seen = np.zeros(tree.n, dtype=bool)
+    circles = np.asarray(circles, dtype=np.float64).reshape(-1, 3)
+    if circles.shape[0]:
+        hits = tree.query_ball_point(circles[:, :2], r=circles[:, 2])
+        seen[np.concatenate([np.asarray(h, dtype=np.int64) for h in hits])] = True
+    return seen
+
+
+class EventHold:
+    """Remembers when each link and junction was last observed; holds unobserved events."""
+
+    def __init__(self, net: RoadNet, hold_s: float) -> None:
+        self.net, self.hold_s = net, hold_s
+        self.link_seen = np.full(net.n_links, -np.inf)
+        self.node_seen = np.full(net.n_nodes, -np.inf)
+
+    def apply(self, cond: Conditions, book: EventBook, now: float, link_observed: np.ndarray,
+              node_observed: np.ndarray) -> Conditions:
+        self.link_seen[link_observed] = now
+        self.node_seen[node_observed] = now
+        if self.hold_s <= 0 or not book.active():
+            return cond
+        gathering, slow_link, slow_node = (cond.gathering.copy(), cond.slow_link.copy(),
+                                           cond.slow_node.copy())
+        for ev in book.active():
+            node = ev.where == "node"
+            i = self.net.node(ev.element) if node else self.net.link(ev.element)
+            seen, last = ((node_observed[i], self.node_seen[i]) if node
+                          else (link_observed[i], self.link_seen[i]))
+            if seen or now - last > self.hold_s:
+                continue
+            if ev.kind == "pedestrian_gathering":
+                gathering[i] = True
+            elif node:
+                slow_node[i] = True
+            else:
+                slow_link[i] = True
+        return dataclasses.replace(cond, gathering=gathering, slow_link=slow_link,
+                                   slow_node=slow_node)
