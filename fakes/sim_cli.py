@@ -8,7 +8,6 @@ from pathlib import Path
 from typing import Any
 
 from smdt.fakes.sim_config import load_sim_config, users_for_share
-from smdt.fakes.sim_run import RunSpec, run_isolated, run_to
 
 BASELINE_KEYS = ("groups", "sim_s", "wall_s", "teleports", "unfinished", "navigation")
 
@@ -50,6 +49,9 @@ def _print_groups(title: str, body: dict[str, Any]) -> None:
 
 def _run(args: argparse.Namespace) -> int:
     base = load_sim_config(args.config)
+    from smdt.fakes.sim_run import RunSpec, run_isolated, run_to  # noqa: PLC0415  (after the
+    # config is known good: a bad one fails fast, before SUMO and the engine load)
+
     users = args.cav_users
     if args.cav_share is not None:
         users = users_for_share(args.cav_share, base.demand.vehicles)
@@ -84,15 +86,21 @@ def _sweep(args: argparse.Namespace) -> int:
     from smdt.fakes.sim_sweep import sweep  # noqa: PLC0415
 
     cfg = load_sim_config(args.config)
-    if args.report_only:
-        paths = write_report(cfg, args.out)
-        failures: list[str] = []
-    else:
-        _, failures = sweep(cfg, args.out, seeds=args.seeds, jobs=args.jobs)
-        paths = write_report(cfg, args.out)
-    for path in paths:
+    failures: list[str] = []
+    if not args.report_only:
+        ran, failures = sweep(cfg, args.out, seeds=args.seeds, jobs=args.jobs)
+        if not ran and _report_is_current(args.out):
+            print(f"{args.out / 'summary.md'} is up to date")
+            return 1 if failures else 0
+    for path in write_report(cfg, args.out):
         print(f"wrote {path}")
     return 1 if failures else 0
+
+
+def _report_is_current(out: Path) -> bool:
+    summary = out / "summary.md"
+    results = [p.stat().st_mtime for p in (out / "runs").glob("*/results.json")]
+    return summary.is_file() and summary.stat().st_mtime >= max(results, default=0.0)
 
 
 def main(argv: list[str]) -> int:

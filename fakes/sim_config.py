@@ -100,6 +100,7 @@ class SensingSpec(Model):
 class CloudSpec(Model):
     thresholds: Thresholds = Thresholds()
     a_comfy_mps2: Positive = 3.048
+    event_hold_s: NonNeg = 0.0  # keep events open this long while nobody observes their place
 
 
 class ReroutingSpec(Model):

@@ -35,7 +35,8 @@ class Fleet:
     def __init__(self, dt: DigitalTwin, world: SumoWorld, a_comfy: float) -> None:
         self.dt, self.world, self.net = dt, world, dt.net
         self.lock_m = np.array([s_thre(float(v), a_comfy) for v in dt.v_free])
-        self.routes: dict[str, list[int]] = {}  # each user's route in SUMO, link indices
+        # each user's route as SUMO holds it (driven links included), as link indices
+        self.routes: dict[str, list[int]] = {}
         self.dest: dict[str, Place] = {}
         self.counts: Counter[str] = Counter()
         self._seq: dict[str, Iterator[int]] = {}
@@ -127,7 +128,7 @@ class Fleet:
         if new == old[idx:]:
             return
         if self.world.set_route(vid, new):
-            self.routes[vid] = new
+            self.routes[vid] = old[:idx] + new  # SUMO keeps the links already driven
             self.counts["applied"] += 1
         else:
             self.counts["rejected"] += 1

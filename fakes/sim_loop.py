@@ -49,7 +49,8 @@ def engine_config(net: RoadNet, cfg: SimConfig, nodes: np.ndarray) -> EngineConf
     else:
         rsus = tuple(RsuSite(rsu_id(net, n), float(net.node_xy[n, 0]), float(net.node_xy[n, 1]),
                              cfg.sensing.rsu_range_m) for n in nodes.tolist())
-    return EngineConfig(thresholds=th, a_comfy=cfg.cloud.a_comfy_mps2, rsus=rsus)
+    return EngineConfig(thresholds=th, a_comfy=cfg.cloud.a_comfy_mps2, rsus=rsus,
+                        event_hold_s=cfg.cloud.event_hold_s)
 
 
 class DtLoop:
@@ -116,11 +117,15 @@ class DtLoop:
 
     # ---- what the engine detected ---------------------------------------------------------
     def _near(self, ev: WorldEvent) -> tuple[set[int], set[int]]:
-        """(nodes, links) where an engine event counts as seeing world event `ev`."""
+        """(nodes, links) where an engine event counts as seeing world event `ev`: its place,
+        and where its queue spills back (the links into it and the links into those)."""
         net = self.net
+        into = net.link_to == (ev.index if ev.where == "node" else net.link_from[ev.index])
+        upstream = np.isin(net.link_to, net.link_from[into])
         if ev.where == "node":
-            return {ev.index}, set(np.flatnonzero(net.link_to == ev.index).tolist())
-        return {int(net.link_to[ev.index])}, {ev.index}
+            return {ev.index}, set(np.flatnonzero(into | upstream).tolist())
+        return {int(net.link_to[ev.index]), int(net.link_from[ev.index])}, set(
+            np.flatnonzero(into).tolist()) | {ev.index}
 
     def detection(self, sim_s: float) -> dict[str, Any]:
         """Per world event: when the engine first opened an event there; and the engine's

@@ -12,7 +12,7 @@ from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 
 import numpy as np
-from scipy import stats
+from scipy.special import stdtrit
 from smdt.fakes.sim_events import WorldEvent
 from smdt.fakes.sumo_world import Vehicles
 
@@ -24,7 +24,7 @@ class Encounters:
 
     def __init__(self, net: RoadNet, events: Sequence[WorldEvent]) -> None:
         self.net, self.events = net, list(events)
-        self.pairs: set[tuple[str, str]] = set()
+        self.pairs: dict[tuple[str, str], float] = {}  # (vehicle, event) -> when first met
         self._road: dict[str, str] = {}
         self._link: dict[str, int] = {}  # last normal link of each vehicle
 
@@ -43,12 +43,12 @@ class Encounters:
                 passed.append(node)
             elif link >= 0 and link != prev:
                 if link in on_link:
-                    self.pairs.add((vid, on_link[link]))
+                    self.pairs.setdefault((vid, on_link[link]), t)
                 if prev is not None:
                     passed += [int(self.net.link_to[prev]), int(self.net.link_from[link])]
             for n in passed:
                 if n in at_node:
-                    self.pairs.add((vid, at_node[n]))
+                    self.pairs.setdefault((vid, at_node[n]), t)
             if link >= 0:
                 self._link[vid] = link
 
@@ -67,7 +67,7 @@ def mean_ci(values: Iterable[float], level: float = 0.95) -> tuple[float, float]
         return math.nan, math.nan
     if x.size == 1:
         return float(x[0]), 0.0
-    half = stats.t.ppf(0.5 + level / 2, x.size - 1) * x.std(ddof=1) / math.sqrt(x.size)
+    half = stdtrit(x.size - 1, 0.5 + level / 2) * x.std(ddof=1) / math.sqrt(x.size)
     return float(x.mean()), float(half)
 
 

@@ -13,6 +13,7 @@ import json
 import multiprocessing
 import sys
 import time
+import traceback
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
 from dataclasses import dataclass
 from pathlib import Path
@@ -102,7 +103,7 @@ class Progress:
 def sweep(base: SimConfig, out: Path, *, seeds: int | None = None, jobs: int = 1,
           stream: TextIO = sys.stderr) -> tuple[list[Point], list[str]]:
     """Run every missing point with `jobs` worker processes (one libsumo run per process);
-    returns (all points, failures as "key: error")."""
+    returns (the points run now, failures as "key: error")."""
     runs = out / "runs"
     todo_all = points(base, seeds or base.sweep.seeds)
     todo = [p for p in todo_all
@@ -126,8 +127,9 @@ def sweep(base: SimConfig, out: Path, *, seeds: int | None = None, jobs: int = 1
                 point = futures[fut]
                 err = fut.exception()
                 if err is not None:
-                    failures.append(f"{point.key}: {type(err).__name__}: {err}")
+                    trace = "".join(traceback.format_exception(err))
+                    failures.append(f"{point.key}: {type(err).__name__}: {err}\n{trace}")
                 progress.advance(point.key)
     for line in failures:
         stream.write(f"failed: {line}\n")
-    return todo_all, failures
+    return todo, failures

@@ -52,7 +52,7 @@ class SumoWorld:
         self.net = net
         self.args = [sumo_binary("sumo"), "-n", net.file, "--step-length", str(step_s),
                      "--seed", str(seed), "--time-to-teleport", str(time_to_teleport_s),
-                     "--no-step-log", "true", "--no-warnings", "false",
+                     "--no-step-log", "true", "--no-warnings", "true",
                      "--duration-log.disable", "true"]
         if tripinfo is not None:
             self.args += ["--tripinfo-output", str(tripinfo),
@@ -88,13 +88,15 @@ class SumoWorld:
                             departPos="base", departSpeed="max", arrivalPos="max")
 
     def set_route(self, vid: str, links: Sequence[int]) -> bool:
-        """Replace a vehicle's route (its first link must be the current one); False if SUMO
-        refuses it."""
+        """Replace the rest of a vehicle's route (links[0] must be its current link); False if
+        SUMO refuses it (it may only warn, so the route it keeps is checked)."""
+        edges = self.edges(links)
         try:
-            libsumo.vehicle.setRoute(vid, self.edges(links))
+            libsumo.vehicle.setRoute(vid, edges)
         except libsumo.TraCIException:
             return False
-        return True
+        held = libsumo.vehicle.getRoute(vid)
+        return list(held[len(held) - len(edges):]) == edges
 
     def step(self) -> float:
         libsumo.simulation.step()
