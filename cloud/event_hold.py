@@ -15,8 +15,8 @@ import dataclasses
 
 import numpy as np
 from scipy.spatial import cKDTree
-from smdt.cloud.events import Conditions, EventBook
 
+from smdt.cloud.events import Conditions, EventBook
 from smdt.roadnet import RoadNet
 
 

@@ -8,6 +8,7 @@ step: fuse, match, link state, events), cloud_planning (route planning), localiz
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable, Iterator
 
 from prometheus_client import CollectorRegistry, Counter, Gauge, Histogram
@@ -29,7 +30,8 @@ class IngestCollector(Collector):
     def collect(self) -> Iterator[Metric]:
         labels = ["topic", "source"]
         fams = {
-            "messages": CounterMetricFamily("smdt_ingest_messages", "accepted messages", labels=labels),
+            "messages": CounterMetricFamily("smdt_ingest_messages", "accepted messages",
+                                            labels=labels),
             "bad": CounterMetricFamily("smdt_ingest_bad_messages", "messages failing validation",
                                        labels=labels),
             "duplicates": CounterMetricFamily("smdt_ingest_duplicates", "duplicate seqs dropped",
@@ -80,7 +82,7 @@ class CloudMetrics:
                                   registry=self.registry)
 
     def observe(self, term: str, seconds: float) -> None:
-        if seconds != seconds or seconds < 0:  # NaN or clock skew: not a latency
+        if math.isnan(seconds) or seconds < 0:  # clock skew: not a latency
             return
         self.latency.labels(term).observe(seconds)
         lo, hi = self._extremes.get(term, (seconds, seconds))

@@ -11,11 +11,11 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
+
 from smdt.cloud import planner
 from smdt.cloud.linkgraph import LinkGraph
-from smdt.fakes.sim_config import DemandSpec
-
 from smdt.errors import SmdtError
+from smdt.fakes.sim_config import DemandSpec
 from smdt.roadnet import RoadNet
 
 DEMAND_STREAM = 1  # numpy SeedSequence spawn keys: one independent stream per purpose

@@ -12,9 +12,9 @@ from dataclasses import dataclass, field
 from typing import Literal
 
 import numpy as np
+
 from smdt.fakes.sim_config import EventSpec, GatheringSpec
 from smdt.fakes.sim_demand import Flow
-
 from smdt.roadnet import RoadNet
 
 EVENT_STREAM = 3

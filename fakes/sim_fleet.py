@@ -14,13 +14,13 @@ from collections import Counter
 from collections.abc import Iterator
 
 import numpy as np
+
 from smdt.cloud.engine import DigitalTwin
 from smdt.cloud.routes import RouteVersion
+from smdt.config import s_thre
 from smdt.fakes.sim_demand import Trip
 from smdt.fakes.sim_sensing import Detections, Truth
 from smdt.fakes.sumo_world import SumoWorld, Vehicles
-
-from smdt.config import s_thre
 from smdt.messages import CavState, Label, Object, ObjectList, Place
 
 

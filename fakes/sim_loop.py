@@ -12,6 +12,7 @@ import math
 from typing import Any
 
 import numpy as np
+
 from smdt.cloud.engine import DigitalTwin
 from smdt.cloud.settings import EngineConfig, RsuSite
 from smdt.fakes.sim_config import SensingSpec, SimConfig
@@ -20,7 +21,6 @@ from smdt.fakes.sim_events import WorldEvent
 from smdt.fakes.sim_fleet import Fleet, wrap
 from smdt.fakes.sim_sensing import Sensors, Truth, busiest_nodes
 from smdt.fakes.sumo_world import SumoWorld, Vehicles
-
 from smdt.messages import Event, Label
 from smdt.roadnet import RoadNet
 

@@ -13,9 +13,9 @@ from dataclasses import dataclass
 
 import numpy as np
 from scipy.special import stdtrit
+
 from smdt.fakes.sim_events import WorldEvent
 from smdt.fakes.sumo_world import Vehicles
-
 from smdt.roadnet import RoadNet
 
 

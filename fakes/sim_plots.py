@@ -10,6 +10,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 from matplotlib.axes import Axes
+
 from smdt.fakes.sim_config import SimConfig
 from smdt.fakes.sim_metrics import mean_ci
 from smdt.fakes.sim_report import PANELS, SERIES

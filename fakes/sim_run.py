@@ -19,6 +19,7 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+
 from smdt.cloud.engine import DigitalTwin
 from smdt.cloud.linkgraph import LinkGraph
 from smdt.fakes.sim_config import Mode, SimConfig
@@ -27,7 +28,6 @@ from smdt.fakes.sim_events import WorldEvent, make_events
 from smdt.fakes.sim_loop import DtLoop, engine_config, rsu_nodes
 from smdt.fakes.sim_metrics import Encounters, VehicleRecord, groups, timing
 from smdt.fakes.sumo_world import SumoWorld, read_tripinfo
-
 from smdt.roadnet import RoadNet
 from smdt.sumonet import load_roadnet
 

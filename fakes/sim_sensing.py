@@ -13,9 +13,9 @@ from dataclasses import dataclass
 
 import numpy as np
 from scipy.spatial import cKDTree
+
 from smdt.fakes.sim_config import SensingSpec
 from smdt.fakes.sim_demand import Flow
-
 from smdt.roadnet import RoadNet
 
 SENSING_STREAM = 4

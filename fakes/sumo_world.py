@@ -15,8 +15,8 @@ from types import TracebackType
 
 import libsumo
 import numpy as np
-from smdt.fakes.sim_events import WorldEvent
 
+from smdt.fakes.sim_events import WorldEvent
 from smdt.roadnet import RoadNet
 from smdt.sumo_home import sumo_binary, sumo_home
 

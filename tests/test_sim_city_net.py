@@ -8,6 +8,7 @@ import sys
 from pathlib import Path
 
 import sumolib
+
 from smdt.fakes.sim_config import load_sim_config
 
 SIM = Path(__file__).resolve().parents[1] / "deploy" / "sim"

@@ -7,15 +7,15 @@ from pathlib import Path
 import numpy as np
 import pytest
 from scipy import stats
+
 from smdt.cloud.linkgraph import LinkGraph
+from smdt.errors import ConfigError
 from smdt.fakes.sim_config import DemandSpec, EventSpec, SensingSpec, parse_sim_config
 from smdt.fakes.sim_demand import make_demand, route_flow
 from smdt.fakes.sim_events import WorldEvent, make_events
 from smdt.fakes.sim_metrics import Encounters, mean_ci
 from smdt.fakes.sim_sensing import Sensors, Truth, busiest_nodes
 from smdt.fakes.sumo_world import Vehicles
-
-from smdt.errors import ConfigError
 from smdt.roadnet import RoadNet
 from smdt.sumonet import load_roadnet
 

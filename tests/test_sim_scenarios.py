@@ -9,13 +9,13 @@ from typing import Any
 
 import numpy as np
 import pytest
+
 from smdt.cloud.linkgraph import LinkGraph
 from smdt.fakes.sim_config import SimConfig, parse_sim_config
 from smdt.fakes.sim_demand import Trip, static_routes
 from smdt.fakes.sim_events import WorldEvent, gathering
 from smdt.fakes.sim_nets import grid_net
 from smdt.fakes.sim_run import RunSpec, run_isolated
-
 from smdt.roadnet import RoadNet
 from smdt.sumonet import load_roadnet
 

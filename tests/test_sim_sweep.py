@@ -11,6 +11,7 @@ from pathlib import Path
 
 import pytest
 import yaml
+
 from smdt.fakes.sim_nets import grid_net
 
 PNG = b"\x89PNG\r\n\x1a\n"
