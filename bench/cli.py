@@ -13,6 +13,7 @@ BENCHES: dict[str, tuple[str, str]] = {
     "ingest": ("smdt.bench.ingest", "objects/s through validate, fuse, map-match, link state"),
     "lidar": ("smdt.bench.lidar", "RoboSense decode throughput and detection time per frame"),
     "links": ("smdt.bench.links", "link switch, standalone, resync and T_svc with injected delay"),
+    "sim": ("smdt.bench.sim", "a paper-scale SUMO run with the DT in the loop beside SUMO alone"),
 }
 
 
