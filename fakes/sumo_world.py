@@ -142,12 +142,19 @@ class SumoWorld:
         """A car standing on lane `ev.lane` of the link at `ev.pos`, until `end_accident`
         (held by a speed of 0, not a stop: a stop the car cannot reach would be aborted)."""
         vid, edge = ACCIDENT_PREFIX + ev.eid, str(self.net.link_ids[ev.index])
+        lane = self.car_lane(ev.index, ev.lane)
         libsumo.route.add(f"route-{vid}", [edge])
-        libsumo.vehicle.add(vid, f"route-{vid}", depart="now", departLane=str(ev.lane),
+        libsumo.vehicle.add(vid, f"route-{vid}", depart="now", departLane=str(lane),
                             departPos=f"{ev.pos:.2f}", departSpeed="0")
         libsumo.vehicle.setSpeed(vid, 0.0)
         libsumo.vehicle.setLaneChangeMode(vid, 0)
         libsumo.vehicle.setColor(vid, (255, 0, 0, 255))
+
+    def car_lane(self, link: int, k: int) -> int:
+        """SUMO's index of the k-th lane of a link that cars may use (not a sidewalk)."""
+        rows = np.flatnonzero(self.net.lane_link == link)
+        index = sorted(int(str(self.net.lane_ids[r]).rsplit("_", 1)[1]) for r in rows)
+        return index[k % len(index)] if index else 0
 
     def end_accident(self, ev: WorldEvent) -> None:
         vid = ACCIDENT_PREFIX + ev.eid
