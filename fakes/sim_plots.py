@@ -1,9 +1,14 @@
-"""PNG plots of the paper's Fig. 10 (a)-(d) from a sweep, with the baselines as extra lines
-(matplotlib, Agg backend: no display needed)."""
+"""PNG plots of the paper's Fig. 10 (a)-(d) from a sweep, with the baselines as extra lines,
+and the paired differences on the CAV users' own trips (matplotlib, Agg backend).
+
+Means over seeds; the DT series carry their 95 % confidence band (between-seed spread, large
+because every seed is another demand and other events). The paired plot removes that spread.
+"""
 
 from __future__ import annotations
 
 from pathlib import Path
+from typing import Any
 
 import matplotlib
 
@@ -13,7 +18,7 @@ from matplotlib.axes import Axes
 
 from smdt.fakes.sim_config import SimConfig
 from smdt.fakes.sim_metrics import mean_ci
-from smdt.fakes.sim_report import PANELS, SERIES
+from smdt.fakes.sim_report import PAIRS, PANELS, SERIES, paired
 
 STYLE = {  # series label -> (colour, line style, marker)
     "DT navigation: CAV users": ("tab:blue", "-", "o"),
@@ -26,6 +31,7 @@ STYLE = {  # series label -> (colour, line style, marker)
     "static: all": ("black", ":", "+"),
 }
 YLABEL = {"travel": "mean travel time (s)", "encounters": "event encounters per vehicle"}
+BANDS = {"DT navigation: CAV users", "DT navigation: unconnected"}
 
 
 def _draw(ax: Axes, cfg: SimConfig, values: dict[tuple[str, str, str, int], list[float]],
@@ -40,11 +46,47 @@ def _draw(ax: Axes, cfg: SimConfig, values: dict[tuple[str, str, str, int], list
         else:
             xs_plot = [float(x) for x in xs]
         colour, line, marker = STYLE[label]
-        ax.errorbar(xs_plot, [s[0] for s in stats], yerr=[s[1] for s in stats], color=colour,
-                    linestyle=line, marker=marker, capsize=3, label=label)
+        mean = [s[0] for s in stats]
+        ax.plot(xs_plot, mean, color=colour, linestyle=line, marker=marker, label=label)
+        if label in BANDS:
+            ax.fill_between(xs_plot, [m - s[1] for m, s in zip(mean, stats, strict=True)],
+                            [m + s[1] for m, s in zip(mean, stats, strict=True)],
+                            color=colour, alpha=0.12, linewidth=0)
+    _axes(ax, sweep, YLABEL[metric])
+
+
+def _axes(ax: Axes, sweep: str, ylabel: str) -> None:
     ax.set_xlabel("CAV share P_user (%)" if sweep == "users" else "number of events E")
-    ax.set_ylabel(YLABEL[metric])
+    ax.set_ylabel(ylabel)
     ax.grid(alpha=0.3)
+
+
+def plot_paired(cfg: SimConfig, runs: list[dict[str, Any]], out: Path) -> Path:
+    """paired.png: per sweep and metric, the CAV group's mean in DT runs minus the same
+    vehicles' under each baseline (and rsu+cav minus full sensing), mean ± 95 % CI."""
+    fig, axes = plt.subplots(2, 2, figsize=(12, 8.4))
+    colours = ("tab:purple", "tab:green", "tab:cyan")
+    for ax, (panel, (sweep, metric)) in zip(axes.flat, PANELS.items(), strict=True):
+        for k, ((name, a, b), colour) in enumerate(zip(PAIRS, colours, strict=True)):
+            diffs = paired(cfg, runs, metric, a, b)
+            xs = sorted(x for s, x in diffs if s == sweep)
+            if not xs:
+                continue
+            stats = [mean_ci(diffs[(sweep, x)]) for x in xs]
+            scale = 100.0 / cfg.demand.vehicles if sweep == "users" else 1.0
+            shift = (k - 1) * (0.6 if sweep == "users" else 0.12)  # keep error bars apart
+            ax.errorbar([x * scale + shift for x in xs], [s[0] for s in stats],
+                        yerr=[s[1] for s in stats], color=colour, marker="o", capsize=3,
+                        label=f"CAV users' trips: {name}")
+        ax.axhline(0.0, color="black", linewidth=0.8)
+        _axes(ax, sweep, f"difference in {YLABEL[metric]}")
+        ax.set_title(f"({panel}) paired, same vehicles and events")
+    axes.flat[0].legend(fontsize=8)
+    fig.tight_layout()
+    path = out / "paired.png"
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+    return path
 
 
 def plot_panels(cfg: SimConfig, values: dict[tuple[str, str, str, int], list[float]],

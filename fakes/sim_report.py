@@ -32,6 +32,11 @@ PANELS = {  # Fig. 10 panel -> (sweep, metric)
     "a": ("users", "travel"), "b": ("events", "travel"),
     "c": ("users", "encounters"), "d": ("events", "encounters"),
 }
+PAIRS = (  # (name, (mode, sensing) of a, of b): a - b on the same seed
+    ("DT − static", ("dt", "rsu+cav"), ("static", "none")),
+    ("DT − rerouting", ("dt", "rsu+cav"), ("rerouting", "none")),
+    ("rsu+cav − full", ("dt", "rsu+cav"), ("dt", "full")),
+)
 RUN_FIELDS = ("run_key", "mode", "sensing", "cav_users", "events", "seed")
 GROUP_FIELDS = ("vehicles", "finished", "mean_travel_time_s", "travel_time_ci95_s",
                 "mean_route_length_m", "encounters_per_vehicle", "share_encountering")
@@ -146,9 +151,7 @@ def markdown(cfg: SimConfig, runs: list[dict[str, Any]]) -> str:
     lines += ["## Paired: the CAV users' own trips under each navigation", "",
               "Difference of the CAV group's mean between two runs of the same seed (same "
               "vehicles, trips and events); negative = DT better.", ""]
-    pairs = (("DT − static", ("dt", "rsu+cav"), ("static", "none")),
-             ("DT − rerouting", ("dt", "rsu+cav"), ("rerouting", "none")),
-             ("rsu+cav − full", ("dt", "rsu+cav"), ("dt", "full")))
+    pairs = PAIRS
     for metric, digits in (("travel", 1), ("encounters", 3)):
         diffs = {name: paired(cfg, runs, metric, a, b) for name, a, b in pairs}
         keys = sorted({k for d in diffs.values() for k in d})
@@ -179,7 +182,7 @@ def markdown(cfg: SimConfig, runs: list[dict[str, Any]]) -> str:
 
 def write_report(cfg: SimConfig, out: Path) -> list[Path]:
     """sweep.csv, summary.csv, summary.md and the PNG plots, from every finished run."""
-    from smdt.fakes.sim_plots import plot_panels  # noqa: PLC0415  (matplotlib only here)
+    from smdt.fakes.sim_plots import plot_paired, plot_panels  # noqa: PLC0415  (matplotlib)
 
     runs = load_runs(out)
     write_sweep_csv(runs, out / "sweep.csv")
@@ -187,4 +190,4 @@ def write_report(cfg: SimConfig, out: Path) -> list[Path]:
     write_summary_csv(values, out / "summary.csv")
     (out / "summary.md").write_text(markdown(cfg, runs))
     return [out / "sweep.csv", out / "summary.csv", out / "summary.md",
-            *plot_panels(cfg, values, out)]
+            *plot_panels(cfg, values, out), plot_paired(cfg, runs, out)]
