@@ -81,7 +81,8 @@ def plot_paired(cfg: SimConfig, runs: list[dict[str, Any]], out: Path) -> Path:
         ax.axhline(0.0, color="black", linewidth=0.8)
         _axes(ax, sweep, f"difference in {YLABEL[metric]}")
         ax.set_title(f"({panel}) paired, same vehicles and events")
-    axes.flat[0].legend(fontsize=8)
+    if axes.flat[0].get_legend_handles_labels()[0]:
+        axes.flat[0].legend(fontsize=8)
     fig.tight_layout()
     path = out / "paired.png"
     fig.savefig(path, dpi=100)

@@ -60,7 +60,9 @@ def points(cfg: SimConfig, seeds: int) -> list[Point]:
 
 
 def config_hash(cfg: SimConfig) -> str:
-    text = json.dumps(cfg.model_dump(mode="json"), sort_keys=True)
+    """What makes a run: its config without the sweep's grid and the setup's name (adding
+    points or seeds to a sweep keeps the runs already done)."""
+    text = json.dumps(cfg.model_dump(mode="json", exclude={"sweep", "name"}), sort_keys=True)
     return hashlib.sha256(text.encode()).hexdigest()[:16]
 
 

@@ -83,9 +83,15 @@ def test_sweep_of_two_tiny_runs_writes_tables_and_plots_and_resumes(tiny: Path,
     for panel in "abcd":
         assert (out / f"fig10{panel}.png").read_bytes()[:8] == PNG
     assert (out / "fig10.png").stat().st_size > 10_000
-    again = smdt("sim", "sweep", "--config", tiny, "--out", out, "--jobs", "2")
+    # another name and the grid's modes in another order: the same runs, already done
+    doc = yaml.safe_load(tiny.read_text())
+    doc["name"], doc["sweep"]["modes"] = "renamed", ["static", "dt"]
+    renamed = tiny.with_name("renamed.yaml")
+    renamed.write_text(yaml.safe_dump(doc))
+    again = smdt("sim", "sweep", "--config", renamed, "--out", out, "--jobs", "2")
     assert again.returncode == 0, again.stderr
     assert "2 runs, 2 already done" in again.stderr
+    assert "up to date" in again.stdout
 
 
 def test_bad_config_names_the_field(tiny: Path, tmp_path: Path) -> None:

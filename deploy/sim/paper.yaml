@@ -1,6 +1,6 @@
 # The paper's large-scale evaluation (Section V-A, Table VI, Fig. 10) on a generated city.
 #   smdt sim run --config deploy/sim/paper.yaml --out out/run
-#   smdt sim sweep --config deploy/sim/paper.yaml --out out/sweep --seeds 5 --jobs 2
+#   smdt sim sweep --config deploy/sim/paper.yaml --out out/sweep --jobs 2   (results: docs/sim/)
 # Table VI: sampling 1 s, 600 s, 90 nodes, 300 vehicles, 10-100 CAV users, 0-10 events.
 name: paper
 seed: 1  # sweeps use seeds seed, seed + 1, ...
@@ -67,7 +67,7 @@ sweep:
   events_at: 5
   events: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10]  # at users_at CAV users
   users_at: 50
-  seeds: 5
+  seeds: 10
   modes: [dt, static, rerouting]
   full_sensing:  # the ground-truth sensing ablation at these points
     cav_users: [10, 50, 100]
