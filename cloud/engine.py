@@ -14,6 +14,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from smdt.cloud.event_hold import EventHold
 from smdt.cloud.events import EventBook, Kind, Where
 from smdt.cloud.fusion import Fusion, Reports
 from smdt.cloud.ingest import IngestStats
@@ -70,6 +71,7 @@ class DigitalTwin:
         if config.speed_limit_mps is not None:
             self.v_free = np.minimum(self.v_free, config.speed_limit_mps)
         self.monitor = Monitor(net, self.graph, self.v_free, config)
+        self.hold = EventHold(net, config)
         self.traffic, self.matcher = self.monitor.traffic, self.monitor.matcher
         self.fusion = Fusion(th.fusion_gate_m, th.fusion_window_s, th.object_ttl_s)
         link_mid = np.array([_midpoint(net.link_shape(i)) for i in range(net.n_links)])
@@ -272,6 +274,8 @@ class DigitalTwin:
         self._pending = []
         observed = self.monitor.observed(now, self._rsu_seen, self._cav_seen)
         cond = self.monitor.update(now, self.fusion.objects, observed)
+        cond = self.hold.apply(cond, self.events, now, link_observed=observed,
+                               rsu_seen=self._rsu_seen, cav_seen=self._cav_seen)
         opened, cleared = self.events.update(cond, now, self._evidence)
         self._move_users()
         t1 = time.perf_counter()
