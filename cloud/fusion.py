@@ -176,7 +176,7 @@ class Fusion:
         order = np.lexsort((cand_d, rep.src[cand_r], cand_o))
         cand_r, cand_o = cand_r[order], cand_o[order]
         key = cand_o * (int(rep.src.max()) + 1) + rep.src[cand_r]
-        first = np.r_[True, key[1:] != key[:-1]]
+        first = np.r_[True, key[1:] != key[:-1]] if key.size else np.zeros(0, dtype=bool)
         match[cand_r[first]] = cand_o[first]
 
     def _update(self, objs: Objects, rep: Reports, rep_xy: np.ndarray, match: np.ndarray,
