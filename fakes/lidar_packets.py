@@ -27,7 +27,8 @@ from smdt.drivers.robosense_models import (
     model_by_name,
 )
 from smdt.fakes.lidar_calibration import default_calibration
-from smdt.fakes.lidar_scene import SCENE_EPOCH, Box, Scene, cast_rays
+from smdt.fakes.lidar_scene import SCENE_EPOCH, Box, Scene
+from smdt.fakes.lidar_spin import Head, cast_spinning
 
 DEFAULT_T0 = SCENE_EPOCH
 DEFAULT_SERIAL = bytes.fromhex("5A1B2C3D4E5F")
@@ -112,21 +113,11 @@ class FakeLidar:
         firing = np.arange(first_packet * fpp, (first_packet + count) * fpp)
         az_true = self.phase_deg * 100.0 + firing * self.azimuth_step
         frac = np.asarray(model.firing_us) / model.block_period_us
-        h = np.radians((az_true[:, None] + self.azimuth_step * frac) * 0.01)
-        hf = h + np.radians(calib.horiz_deg)
-        v = np.radians(calib.vert_deg)
-        origins = np.stack(
-            [model.rx * np.cos(h), -model.rx * np.sin(h), np.full_like(h, model.rz)], axis=-1
-        )
-        dirs = np.stack(
-            [np.cos(v) * np.cos(hf), -np.cos(v) * np.sin(hf), np.broadcast_to(np.sin(v), h.shape)],
-            axis=-1,
-        )
+        head = Head(turn=np.radians(self.azimuth_step * frac * 0.01),
+                    horiz=np.radians(calib.horiz_deg), vert=np.radians(calib.vert_deg),
+                    rx=model.rx, rz=model.rz)
         times = fire_time[:, None] + model.firing_offsets_s()
-        origins, dirs = origins.reshape(-1, 3), dirs.reshape(-1, 3)
-        if self.mount is not None:
-            origins, dirs = _to_scene(self.mount, origins, dirs)
-        hits = cast_rays(self.scene, origins, dirs, times.ravel())
+        hits = cast_spinning(self.scene, head, np.radians(az_true * 0.01), times, self.mount)
         returns = [(hits.first, hits.first_surface)]
         if self.dual:
             returns.append((hits.last, hits.last_surface))
@@ -203,15 +194,6 @@ class FakeLidar:
                 pkt[offset + 3 * i : offset + 3 * i + 3] = entry
         pkt[1246:1248] = b"\x0f\xf0"
         return bytes(pkt)
-
-
-def _to_scene(mount: SensorPose, origins: np.ndarray, dirs: np.ndarray) -> tuple[np.ndarray, ...]:
-    """Ray origins and directions from the sensor frame to the scene frame of `mount`."""
-    o = np.column_stack(mount.columns_to_map(origins[:, 0], origins[:, 1], origins[:, 2]))
-    r = mount.rotation
-    d = np.column_stack([r[i, 0] * dirs[:, 0] + r[i, 1] * dirs[:, 1] + r[i, 2] * dirs[:, 2]
-                         for i in range(3)])  # element-wise: see SensorPose.columns_to_map
-    return o, d
 
 
 def _calendar_fields(us: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
