@@ -67,7 +67,8 @@ def load_dbc(path: str) -> Database:
 
 
 def open_bus(cfg: CanConfig) -> can.BusABC:
-    """The configured python-can bus (socketcan on the vehicle, virtual in tests)."""
+    """The configured python-can bus (socketcan on the vehicle, virtual or udp_multicast with a
+    fake ECU)."""
     try:
         return can.Bus(interface=cfg.interface, channel=cfg.channel, bitrate=cfg.bitrate)
     except (can.CanError, OSError, ValueError) as err:

@@ -192,7 +192,11 @@ class RsuConfig(Model):
 
 
 class CanConfig(Model):
-    interface: Literal["socketcan", "virtual"] = "socketcan"
+    """python-can bus of the vehicle: socketcan on the car; `virtual` (one process) or
+    `udp_multicast` (channel = an IPv4/IPv6 multicast group, one per vehicle; between
+    processes of one host) where a fake ECU stands in for the car."""
+
+    interface: Literal["socketcan", "virtual", "udp_multicast"] = "socketcan"
     channel: str = "can0"
     dbc: RelPath
     bitrate: Annotated[int, Field(ge=10_000, le=8_000_000)] = 500_000
