@@ -117,7 +117,35 @@ class Fusion:
         self._match_gate(objs, rep, rep_xy, obj_xy, match)
         objs = self._update(objs, rep, rep_xy, match, now)
         self.objects = self._new_objects(objs, rep, rep_xy, match, now)
+        self._absorb()
         self._merge_provenance(now)
+
+    def _absorb(self) -> None:
+        """Unowned objects within the gate of a CAV's own object (compatible class) are that
+        CAV as others saw it, e.g. an RSU's track made before the CAV's first pose came: they
+        merge into it, provenance and all, so a waiting CAV is never also a standing stranger."""
+        objs = self.objects
+        owned, free = np.flatnonzero(objs.own >= 0), np.flatnonzero(objs.own < 0)
+        if not owned.size or not free.size:
+            return
+        d, j = cKDTree(objs.xy[owned]).query(objs.xy[free], distance_upper_bound=self.gate_m)
+        hit = np.isfinite(d)
+        hit[hit] = compatible(objs.label[free[hit]], objs.label[owned[j[hit]]])
+        if not hit.any():
+            return
+        gone, into = objs.dt_id[free[hit]], objs.dt_id[owned[j[hit]]]
+        order = np.argsort(gone)
+        gone, into = gone[order], into[order]
+
+        def remap(ids: np.ndarray) -> np.ndarray:
+            pos = np.minimum(np.searchsorted(gone, ids), gone.size - 1)
+            return np.where(gone[pos] == ids, into[pos], ids)
+
+        self.prov_obj = remap(self.prov_obj)
+        self._new_prov = [(remap(o), s) for o, s in self._new_prov]
+        keep = np.ones(len(objs), dtype=bool)
+        keep[free[hit]] = False
+        self.objects = objs.take(keep)
 
     def _merge_provenance(self, now: float) -> None:
         """Keep, per (object, source), the last report time; drop dead objects and old ones."""
@@ -172,10 +200,14 @@ class Fusion:
         rows = np.arange(todo.size)
         hit = np.isfinite(d[rows, col])
         cand_r, cand_o, cand_d = todo[hit], jj[rows, col][hit], d[rows, col][hit]
-        # one report per (object, source): the nearest
-        order = np.lexsort((cand_d, rep.src[cand_r], cand_o))
-        cand_r, cand_o = cand_r[order], cand_o[order]
-        key = cand_o * (int(rep.src.max()) + 1) + rep.src[cand_r]
+        # one report per (object, source, list): the nearest. Two lists of one source in a
+        # step are the same track at two times and both update the object; two reports in one
+        # list are two things that source saw, and only the nearer may take the object.
+        when = np.unique(rep.t[cand_r], return_inverse=True)[1].reshape(-1)
+        order = np.lexsort((cand_d, when, rep.src[cand_r], cand_o))
+        cand_r, cand_o, when = cand_r[order], cand_o[order], when[order]
+        key = ((cand_o * (int(rep.src.max()) + 1) + rep.src[cand_r]) * (int(when.max(initial=0))
+                                                                       + 1) + when)
         first = np.r_[True, key[1:] != key[:-1]] if key.size else np.zeros(0, dtype=bool)
         match[cand_r[first]] = cand_o[first]
 

@@ -11,6 +11,8 @@ from __future__ import annotations
 
 import argparse
 import dataclasses
+import signal
+import threading
 from collections.abc import Sequence
 from typing import Any, Literal
 from urllib.parse import urlsplit
@@ -155,9 +157,19 @@ def main(argv: Sequence[str]) -> int:
     host, port = host_port(args.control)
     server = uvicorn.Server(uvicorn.Config(control_app(radios), host=host, port=port,
                                            log_level="warning"))
-    try:  # uvicorn handles SIGTERM/SIGINT itself
-        server.run()
+    # uvicorn re-raises a SIGTERM it caught in the main thread once it has shut down (exit
+    # 143): serve from a thread and stop it on our own signal handler, so SIGTERM exits 0.
+    stop = threading.Event()
+    signal.signal(signal.SIGTERM, lambda *_: stop.set())
+    signal.signal(signal.SIGINT, lambda *_: stop.set())
+    thread = threading.Thread(target=server.run, name="radio-control", daemon=True)
+    thread.start()
+    try:
+        while not stop.wait(0.5) and thread.is_alive():
+            pass
     finally:
+        server.should_exit = True
+        thread.join(timeout=5.0)
         for radio in radios.values():
             radio.stop()
     return 0
