@@ -1,0 +1,38 @@
+"""`smdt demo` itself, as CI runs it: both proof-of-concept cases on real processes (the
+cloud, three RSUs, two CAVs, radios, LiDARs and the SUMO world), JSON summary and report."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+pytestmark = pytest.mark.slow
+
+
+def test_both_cases_pass_through_smdt_demo(tmp_path: Path) -> None:
+    out = tmp_path / "report"
+    proc = subprocess.run([sys.executable, "-m", "smdt.cli", "demo", "--json", "--out", str(out)],
+                          capture_output=True, text=True, timeout=280, check=False)
+    assert proc.returncode == 0, proc.stderr[-4000:]
+    report = json.loads(proc.stdout)
+    cases = {c["case"]: c for c in report["cases"]}
+    assert cases[1]["pass"], report["cases"]
+    assert cases[2]["pass"], report["cases"]
+    assert cases[1]["route_given"] == "route-2"
+    assert "cav-2" in cases[1]["detected_by"]
+    assert cases[2]["route_given"] == "route-1"
+    assert "rsu-3" in cases[2]["detected_by"]
+    assert report["budget_ms"] == pytest.approx(911.1, abs=0.5)
+    assert 0 < report["t_svc_max_ms"] <= report["budget_ms"]
+    assert report["t_dt_max_ms"] > 0
+    stages = {row["stage"]: row for row in report["latency"]}
+    assert all(stages[s]["n"] > 0 for s in ("I2C comm.", "V2C comm.", "Route loading"))
+    assert (out / "report.md").is_file()
+    assert (out / "case-1.png").is_file()
+    assert (out / "case-2.png").stat().st_size > 10_000
+    assert "case 1" in proc.stderr
+    assert "arrives at the destination" in proc.stderr
