@@ -5,7 +5,8 @@ and HTTP), with fake radios, a SUMO world that drives the RSUs' fake RS80 LiDARs
 fake Autoware and CAN, for Case #1 (a pedestrian gathering seen by CAV #2: CAV #1 must be given
 Route #2) and Case #2 (a parked car seen by RSU #3: CAV #1 must be given Route #1), each on
 fresh processes. Prints the cases table and the paper's Table VII from its own measurements,
-writes a report (markdown, one PNG per case) and exits 0 only if both cases pass.
+writes a report (markdown, one PNG per case) and exits 0 only if every case run (both by
+default) passes.
 """
 
 from __future__ import annotations

@@ -87,7 +87,7 @@ def summary(results: list[dict[str, Any]], *, wall_s: float, options: RunOptions
         "options": {"lidar_rpm": options.lidar_rpm, "rsu_rate_hz": options.rsu_rate_hz,
                     "v2c_delay_ms": options.v2c_delay_ms},
         "wall_s": round(wall_s, 1),
-        "pass": bool(results) and all(r["pass"] for r in results) and len(results) == 2,
+        "pass": bool(results) and all(r["pass"] for r in results),
     }
 
 
@@ -128,6 +128,9 @@ def text_tables(report: dict[str, Any]) -> str:
               f"from the terms' maxima (paper {report['paper']['t_svc_max_ms']}); budget "
               f"0.164 v_max = {budget:.1f} ms: "
               f"{'within' if (report['t_svc_max_ms'] or math.inf) <= budget else 'OVER'}",
+              f"RSU detector alone (Health, max T_RSU per second): max "
+              f"{_ms(report['t_rsu_health_ms']['max_ms'])}, mean "
+              f"{_ms(report['t_rsu_health_ms']['mean_ms'])} ms",
               f"T_dt {'<' if report['t_dt_max_ms'] < (report['t_svc_max_ms'] or 0) else '>='} "
               f"T_svc; V2C delay injected: {report['options']['v2c_delay_ms'] or 'none'} ms",
               *[f"case {c['case']}: {c['wall_s']:.1f} s wall ({c['startup_s']:.1f} s start-up), "
