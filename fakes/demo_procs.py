@@ -14,6 +14,7 @@ import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import BinaryIO
 
 from smdt.errors import SmdtError
 
@@ -113,12 +114,12 @@ class Supervisor:
                 child.ready.set()
 
     @staticmethod
-    def _lines(child: Child, out: object, on_line: Callable[[str], None]) -> None:
+    def _lines(child: Child, out: BinaryIO, on_line: Callable[[str], None]) -> None:
         assert child.proc.stdout is not None
-        with out:  # type: ignore[attr-defined]
+        with out:
             for raw in child.proc.stdout:
-                out.write(raw)  # type: ignore[attr-defined]
-                out.flush()  # type: ignore[attr-defined]
+                out.write(raw)
+                out.flush()
                 on_line(raw.decode(errors="replace").rstrip("\n"))
 
     def wait_ready(self, names: list[str], timeout: float) -> None:

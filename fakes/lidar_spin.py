@@ -15,7 +15,15 @@ from dataclasses import dataclass
 import numpy as np
 
 from smdt.agents.rsu.pose import SensorPose
-from smdt.fakes.lidar_scene import Box, Hits, Scene, _bounding_sphere, _box_entry, _wrap
+from smdt.fakes.lidar_scene import (
+    Box,
+    Columns,
+    Hits,
+    Scene,
+    _bounding_sphere,
+    _box_entry,
+    _wrap,
+)
 
 
 @dataclass(frozen=True, eq=False)
@@ -42,7 +50,7 @@ class _Rays:
     rot: np.ndarray
     move: np.ndarray
 
-    def columns(self, rows: np.ndarray) -> tuple[tuple[np.ndarray, ...], tuple[np.ndarray, ...]]:
+    def columns(self, rows: np.ndarray) -> tuple[Columns, Columns]:
         """(origins, directions) as x, y, z columns for the flat ray indices `rows`."""
         head, channels = self.head, self.head.vert.size
         c = rows % channels
@@ -52,11 +60,11 @@ class _Rays:
         sensor_o = (head.rx * np.cos(h), -head.rx * np.sin(h), np.full(rows.size, head.rz))
         sensor_d = (cv * np.cos(hf), -cv * np.sin(hf), np.sin(head.vert[c]))
         r, t = self.rot, self.move
-        o = tuple(r[i, 0] * sensor_o[0] + r[i, 1] * sensor_o[1] + r[i, 2] * sensor_o[2] + t[i]
-                  for i in range(3))
-        d = tuple(r[i, 0] * sensor_d[0] + r[i, 1] * sensor_d[1] + r[i, 2] * sensor_d[2]
-                  for i in range(3))
-        return o, d
+        o = [r[i, 0] * sensor_o[0] + r[i, 1] * sensor_o[1] + r[i, 2] * sensor_o[2] + t[i]
+             for i in range(3)]
+        d = [r[i, 0] * sensor_d[0] + r[i, 1] * sensor_d[1] + r[i, 2] * sensor_d[2]
+             for i in range(3)]
+        return (o[0], o[1], o[2]), (d[0], d[1], d[2])
 
 
 def _ground(ground_z: float, head: Head, azimuth: np.ndarray, rot: np.ndarray,
@@ -115,7 +123,7 @@ def cast_spinning(scene: Scene, head: Head, azimuth: np.ndarray, times: np.ndarr
             if not rows.size:
                 continue
             o_cols, d_cols = rays.columns(rows)
-            dist = _box_entry(box, o_cols, d_cols, dt[rows])  # type: ignore[arg-type]
+            dist = _box_entry(box, o_cols, d_cols, dt[rows])
             nearer = dist < first[rows]
             farther = np.isfinite(dist) & (dist > last[rows])
             first[rows[nearer]], first_surface[rows[nearer]] = dist[nearer], i
