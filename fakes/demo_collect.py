@@ -1,7 +1,7 @@
 """What one demo case produced, gathered while its processes still run: the cloud's /metrics
-(Prometheus text) and /v1/events, the route the ego was given (its waypoint file from the
-cloud, map-matched), the CAVs' ServiceTiming log lines and CAN counters, the RSUs' Health, and
-the world's record; then the case's checks."""
+(Prometheus text) and /v1/events, the CAVs' ServiceTiming log lines and CAN counters, the RSUs'
+Health, and the world's record (which gives the route the ego was given: what its Autoware held
+once its route round at A was over, map-matched); then the case's checks."""
 
 from __future__ import annotations
 
@@ -10,19 +10,14 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 import msgspec
-import numpy as np
 import requests
 from prometheus_client.parser import text_string_to_metric_families
-
-from smdt.fakes.autoware_ai import parse_waypoint_file
-from smdt.fakes.demo_vehicles import path_edges
-from smdt.mapmatch import MapMatcher
-from smdt.sumonet import load_roadnet
 
 if TYPE_CHECKING:
     from smdt.fakes.demo_run import CaseRun
 
 REQUEST_REASONS = ("initial", "s_thre")
+LOAD_SEEN_S = 0.5  # the world looks at Autoware's loaded path every 0.1 s
 
 
 def latency_terms(text: str) -> dict[str, dict[str, float]]:
@@ -75,6 +70,16 @@ def route_name(dep_routes: list[Any], edges: list[str]) -> str | None:
     return None
 
 
+def loaded_after(loads: list[dict[str, Any]], asked: dict[str, Any] | None) -> list[str]:
+    """The edges of what the vehicle's Autoware held once the route round `asked` was over:
+    the file it applied, or (outcome "same") the one it already had."""
+    if asked is None:
+        return []
+    over = asked["triggered_at"] + asked["total_ms"] / 1e3 + LOAD_SEEN_S
+    held = [load for load in loads if load["wall"] <= over]
+    return list(held[-1]["edges"]) if held else []
+
+
 def collect(run: CaseRun) -> dict[str, Any]:
     spec, dep = run.spec, run.dep
     base = f"http://127.0.0.1:{run.ports.http}"
@@ -92,16 +97,8 @@ def collect(run: CaseRun) -> dict[str, Any]:
         can_frames[c.id] = metric_value(text, "smdt_cav_can_frames")
     asked = next((t for t in rounds[spec.ego] if t["reason"] in REQUEST_REASONS
                   and t["junction"] == "A" and t["outcome"] in ("applied", "same")), None)
-    given_edges: list[str] = []
-    if asked is not None:
-        csv = requests.get(f"{base}/v1/routes/{asked['route_id']}/waypoints.csv",
-                           params={"version": asked["version"]}, headers=auth, timeout=5)
-        csv.raise_for_status()
-        _, points = parse_waypoint_file(csv.text)
-        net = load_roadnet(dep.network.net)
-        path = np.array([(p["x"], p["y"], p["yaw"]) for p in points])
-        given_edges = path_edges(net, MapMatcher(net), path)
     world = json.loads((run.run / "world.json").read_text(encoding="utf-8"))
+    given_edges = loaded_after(world["loads"].get(spec.ego, []), asked)
     driven = world["driven"].get(spec.ego, [])
     given = route_name(dep.routes, given_edges)
     driven_route = route_name(dep.routes, driven)

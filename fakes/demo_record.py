@@ -3,6 +3,7 @@ track, the paths its Autoware loaded, where it stopped, when it left and arrived
 
 from __future__ import annotations
 
+import time
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -35,7 +36,7 @@ class WorldRecord:
 
     def load(self, vid: str, t: float | None, edges: list[str]) -> None:
         self.loads.setdefault(vid, []).append({"t": None if t is None else round(t, 2),
-                                               "edges": edges})
+                                               "wall": time.time(), "edges": edges})
 
     def as_dict(self) -> dict[str, Any]:
         return dict(vars(self))
