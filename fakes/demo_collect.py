@@ -18,6 +18,7 @@ if TYPE_CHECKING:
 
 REQUEST_REASONS = ("initial", "s_thre")
 LOAD_SEEN_S = 0.5  # the world looks at Autoware's loaded path every 0.1 s
+HTTP_S = 30.0  # a busy 2-core machine can keep the cloud's HTTP thread waiting for seconds
 
 
 def latency_terms(text: str) -> dict[str, dict[str, float]]:
@@ -85,15 +86,15 @@ def collect(run: CaseRun) -> dict[str, Any]:
     base = f"http://127.0.0.1:{run.ports.http}"
     ego = dep.cav(spec.ego)
     auth = {"Authorization": f"Bearer {ego.token.get_secret_value()}"}
-    metrics = requests.get(f"{base}/metrics", timeout=5).text
-    events = requests.get(f"{base}/v1/events", headers=auth, timeout=5).json()
+    metrics = requests.get(f"{base}/metrics", timeout=HTTP_S).text
+    events = requests.get(f"{base}/v1/events", headers=auth, timeout=HTTP_S).json()
     seen = [*events.get("active", []), *events.get("cleared", [])]
     event = next((e for e in seen if e["kind"] == spec.expected_kind
                   and e["element"] == spec.expected_element), None)
     rounds = {c.id: timings(run.run / "logs" / f"{c.id}.log") for c in dep.cavs}
     can_frames = {}
     for c in dep.cavs:
-        text = requests.get(f"http://127.0.0.1:{c.metrics_port}/metrics", timeout=5).text
+        text = requests.get(f"http://127.0.0.1:{c.metrics_port}/metrics", timeout=HTTP_S).text
         can_frames[c.id] = metric_value(text, "smdt_cav_can_frames")
     asked = next((t for t in rounds[spec.ego] if t["reason"] in REQUEST_REASONS
                   and t["junction"] == "A" and t["outcome"] in ("applied", "same")), None)
