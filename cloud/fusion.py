@@ -200,12 +200,6 @@ class Fusion:
         rows = np.arange(todo.size)
         hit = np.isfinite(d[rows, col])
         cand_r, cand_o, cand_d = todo[hit], jj[rows, col][hit], d[rows, col][hit]
-<<<<<<< HEAD
-        # one report per (object, source): the nearest
-        order = np.lexsort((cand_d, rep.src[cand_r], cand_o))
-        cand_r, cand_o = cand_r[order], cand_o[order]
-        key = cand_o * (int(rep.src.max()) + 1) + rep.src[cand_r]
-=======
         # one report per (object, source, list): the nearest. Two lists of one source in a
         # step are the same track at two times and both update the object; two reports in one
         # list are two things that source saw, and only the nearer may take the object.
@@ -214,7 +208,6 @@ class Fusion:
         cand_r, cand_o, when = cand_r[order], cand_o[order], when[order]
         key = ((cand_o * (int(rep.src.max()) + 1) + rep.src[cand_r]) * (int(when.max(initial=0))
                                                                        + 1) + when)
->>>>>>> demo
         first = np.r_[True, key[1:] != key[:-1]] if key.size else np.zeros(0, dtype=bool)
         match[cand_r[first]] = cand_o[first]
 
