@@ -3,11 +3,13 @@
 Bodies are decoded with msgspec (`decode_json`), so a bad body gets a 422 naming the field, and
 the OpenAPI document carries the msgspec JSON schemas of the bodies. Every /v1 endpoint needs a
 CAV's bearer token (401 without or unknown); a route request for another CAV, or another CAV's
-waypoint file, is 403.
+waypoint file, is 403. Beyond DESIGN.md's table, `GET /v1/latency?since=T` gives the Table VII
+terms (max / min / mean ms, count) over the samples since T, e.g. over one test drive.
 """
 
 from __future__ import annotations
 
+import math
 from typing import Any
 
 import msgspec
@@ -107,6 +109,14 @@ def _operations(app: FastAPI, service: CloudService) -> None:
             service.metrics.events.set(len(service.engine.events.active()))
             service.metrics.users.set(len(service.engine.nav.store.users))
         return Response(generate_latest(service.metrics.registry), media_type=CONTENT_TYPE_LATEST)
+
+    @app.get("/v1/latency")
+    def latency(request: Request, since: float = 0.0) -> JSONResponse:
+        """Table VII terms over the samples since `since` (epoch s): max/min/mean ms, count."""
+        _caller(service, request)
+        if not math.isfinite(since):
+            raise ApiError(422, "since", "must be a finite time in seconds since the epoch")
+        return JSONResponse(service.metrics.window(since))
 
 
 def _v1(app: FastAPI, service: CloudService) -> None:

@@ -3,12 +3,15 @@
 Latency terms (seconds): i2c (receive - stamp of RSU object lists), rsu_compute (stamp -
 sensed_at, T_RSU), v2c (receive - stamp of CAV messages, one way), cloud_monitoring (one engine
 step: fuse, match, link state, events), cloud_planning (route planning), localization
-(CavState.localization_ms). Each is a histogram plus min/max gauges, as Table VII reports them.
+(CavState.localization_ms). Each is a histogram plus min/max gauges, as Table VII reports them,
+and the recent samples are kept (bounded) so `window(since)` can give max / min / mean of any
+recent period, e.g. one test drive (`GET /v1/latency?since=`).
 """
 
 from __future__ import annotations
 
 import math
+from collections import deque
 from collections.abc import Callable, Iterator
 
 from prometheus_client import CollectorRegistry, Counter, Gauge, Histogram
@@ -18,6 +21,7 @@ from prometheus_client.registry import Collector
 from smdt.cloud.ingest import IngestStats
 
 TERMS = ("i2c", "rsu_compute", "v2c", "cloud_monitoring", "cloud_planning", "localization")
+RECENT_SAMPLES = 100_000  # per term: minutes of samples at the field's rates
 BUCKETS = (0.0005, 0.001, 0.002, 0.005, 0.01, 0.02, 0.05, 0.1, 0.2, 0.5, 1.0, 2.0, 5.0)
 
 
@@ -70,6 +74,9 @@ class CloudMetrics:
         self.latency_min = Gauge("smdt_latency_min_seconds", "smallest value of a term", ["term"],
                                  registry=self.registry)
         self._extremes: dict[str, tuple[float, float]] = {}
+        self.clock = clock
+        self._recent: dict[str, deque[tuple[float, float]]] = {
+            term: deque(maxlen=RECENT_SAMPLES) for term in TERMS}
         self.objects = Gauge("smdt_dt_objects", "fused DT objects", registry=self.registry)
         self.events = Gauge("smdt_events_active", "active traffic events", registry=self.registry)
         self.users = Gauge("smdt_users", "CAV users with a route", registry=self.registry)
@@ -90,3 +97,18 @@ class CloudMetrics:
         self._extremes[term] = (lo, hi)
         self.latency_min.labels(term).set(lo)
         self.latency_max.labels(term).set(hi)
+        recent = self._recent.get(term)
+        if recent is not None:
+            recent.append((self.clock(), seconds))
+
+    def window(self, since: float) -> dict[str, dict[str, float]]:
+        """max / min / mean (ms) and count of each term's samples observed at or after `since`
+        (a sample older than the kept window is not counted)."""
+        out: dict[str, dict[str, float]] = {}
+        for term, recent in self._recent.items():
+            values = [v for t, v in list(recent) if t >= since]
+            if values:
+                out[term] = {"max_ms": max(values) * 1e3, "min_ms": min(values) * 1e3,
+                             "mean_ms": sum(values) / len(values) * 1e3,
+                             "count": float(len(values))}
+        return out

@@ -1,7 +1,8 @@
-"""What one demo case produced, gathered while its processes still run: the cloud's /metrics
-(Prometheus text) and /v1/events, the CAVs' ServiceTiming log lines and CAN counters, the RSUs'
-Health, and the world's record (which gives the route the ego was given: what its Autoware held
-once its route round at A was over, map-matched); then the case's checks."""
+"""What one demo case produced, gathered while its processes still run: the cloud's Table VII
+terms over the drive (/v1/latency since the case began; /metrics for the whole run),
+/v1/events, the CAVs' ServiceTiming log lines and CAN counters, the RSUs' Health, and the
+world's record (which gives the route the ego was given: what its Autoware held once its route
+round at A was over, map-matched); then the case's checks."""
 
 from __future__ import annotations
 
@@ -39,6 +40,13 @@ def latency_terms(text: str) -> dict[str, dict[str, float]]:
             elif s.name == "smdt_latency_min_seconds":
                 row["min"] = s.value * 1e3
     return out
+
+
+def window_terms(window: dict[str, dict[str, float]]) -> dict[str, dict[str, float]]:
+    """The cloud's /v1/latency answer in the shape of `latency_terms` (ms)."""
+    return {term: {"max": row["max_ms"], "min": row["min_ms"],
+                   "sum": row["mean_ms"] * row["count"], "count": row["count"]}
+            for term, row in window.items()}
 
 
 def metric_value(text: str, name: str) -> float | None:
@@ -88,6 +96,9 @@ def collect(run: CaseRun) -> dict[str, Any]:
     auth = {"Authorization": f"Bearer {ego.token.get_secret_value()}"}
     metrics = requests.get(f"{base}/metrics", timeout=HTTP_S).text
     events = requests.get(f"{base}/v1/events", headers=auth, timeout=HTTP_S).json()
+    # Table VII over the drive itself (from "begin"), not over the processes' start-up
+    window = requests.get(f"{base}/v1/latency", params={"since": run.begun_at}, headers=auth,
+                          timeout=HTTP_S).json()
     seen = [*events.get("active", []), *events.get("cleared", [])]
     event = next((e for e in seen if e["kind"] == spec.expected_kind
                   and e["element"] == spec.expected_element), None)
@@ -124,7 +135,8 @@ def collect(run: CaseRun) -> dict[str, Any]:
         "expected": {"kind": spec.expected_kind, "element": spec.expected_element,
                      "source": spec.expected_source, "route": spec.expected_route},
         "checks": checks, "pass": all(checks.values()),
-        "latency": latency_terms(metrics),
+        "latency": window_terms(window),
+        "latency_lifetime": latency_terms(metrics),
         "timings": rounds, "request": asked,
         "t_rsu_ms": [h.t_rsu_ms for h in run.health if h.t_rsu_ms > 0],
         "t_rsu_max_ms": [h.rates.get("t_rsu_max_ms", 0.0) for h in run.health],

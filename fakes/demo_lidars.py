@@ -37,12 +37,16 @@ DIFOP_S = 1.0
 Snapshot = Callable[[], tuple[tuple[Box, ...], float]]  # boxes (map frame) and their time
 
 
+MAX_BEHIND_S = 0.1  # one revolution at 600 rpm
+
+
 @dataclass
 class LidarStats:
     packets: int = 0
     chunks: int = 0
     render_cpu_s: float = 0.0
     max_lag_s: float = 0.0
+    skipped_packets: int = 0  # packets a lagging render dropped instead of sending stale data
 
 
 class LidarStream:
@@ -69,6 +73,13 @@ class LidarStream:
         chunk = max(BURST, round(per_s * CHUNK_S))
         first, next_difop = 0, 0.0
         while not self._stop.is_set():
+            # A real unit never sends old data: when rendering fell behind the wall clock (a
+            # busy machine), the revolutions it missed are dropped, not sent late.
+            behind = time.time() - float(fake.packet_time([first])[0])
+            if behind > MAX_BEHIND_S:
+                skip = int(behind * per_s)
+                first += skip
+                self.stats.skipped_packets += skip
             boxes, stamp = self.snapshot()
             fake.scene = Scene(boxes=boxes, ground_z=0.0, t_ref=stamp)
             t0 = time.thread_time()

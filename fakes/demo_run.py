@@ -49,6 +49,7 @@ class CaseRun:
         self.events: list[Event] = []
         self.health: list[Health] = []
         self._t0 = time.monotonic()
+        self.begun_at = time.time()  # set again when the case begins
 
     def _stamp(self) -> str:
         return f"[case {self.spec.number} {time.monotonic() - self._t0:5.1f} s]"
@@ -139,6 +140,7 @@ class CaseRun:
 
     def play(self) -> dict[str, Any]:
         """Begin the case, wait for its end, collect; the processes still run."""
+        self.begun_at = time.time()
         self.sup.send("world", "begin")
         self.say(f"{self._stamp()} case {self.spec.number} begins: {self.spec.title}")
         if not self.done.wait(self.spec.timeout_s + 30.0):

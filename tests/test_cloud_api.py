@@ -130,7 +130,8 @@ def test_dt_events_health_metrics_openapi(client: TestClient, service: CloudServ
     assert {"RouteRequest", "RouteReply", "Snapshot", "Event", "Place"} <= set(
         spec["components"]["schemas"])
     assert set(spec["paths"]) == {"/healthz", "/metrics", "/v1/cavs/{cav_id}/route",
-                                  "/v1/routes/{route_id}/waypoints.csv", "/v1/dt", "/v1/events"}
+                                  "/v1/routes/{route_id}/waypoints.csv", "/v1/dt", "/v1/events",
+                                  "/v1/latency"}
 
 
 def test_events_on_the_route_are_flagged(client: TestClient, service: CloudService) -> None:
@@ -173,3 +174,23 @@ def test_malformed_bodies_never_give_a_500(client: TestClient, body: str | bytes
     assert r.status_code in {200, 413, 422}, r.text
     if r.status_code != 200:
         assert "field" in r.json()["detail"]
+
+
+def test_latency_window() -> None:
+    """Table VII terms over a recent period: only the samples since `since` count."""
+    clock = [1000.0]
+    svc = CloudService(load_deployment(ROOT / "deploy" / "field.yaml"), clock=lambda: clock[0])
+    local = TestClient(create_app(svc))
+    svc.metrics.observe("i2c", 0.050)  # before the drive: a start-up outlier
+    clock[0] = 1010.0
+    for seconds in (0.001, 0.002, 0.003):
+        svc.metrics.observe("i2c", seconds)
+    svc.metrics.observe("v2c", 0.030)
+    assert local.get("/v1/latency").status_code == 401
+    got = local.get("/v1/latency", params={"since": 1005}, headers=T1).json()
+    assert got["i2c"] == {"max_ms": pytest.approx(3.0), "min_ms": pytest.approx(1.0),
+                          "mean_ms": pytest.approx(2.0), "count": 3}
+    assert got["v2c"]["count"] == 1
+    assert local.get("/v1/latency", params={"since": 0}, headers=T1).json()["i2c"]["count"] == 4
+    assert local.get("/v1/latency", params={"since": "soon"}, headers=T1).status_code == 422
+    assert local.get("/v1/latency", params={"since": "nan"}, headers=T1).status_code == 422
