@@ -9,10 +9,18 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Annotated, Literal, Self
 
-import yaml
-from pydantic import Field, ValidationError, model_validator
+from pydantic import Field, model_validator
 
-from smdt.config import Model, NetId, NonNeg, Positive, RelPath, Thresholds, problems_of
+from smdt.config import (
+    Model,
+    NetId,
+    NonNeg,
+    Positive,
+    RelPath,
+    Thresholds,
+    load_model,
+    parse_model,
+)
 from smdt.errors import ConfigError
 
 Count = Annotated[int, Field(ge=0, le=100_000)]
@@ -183,24 +191,13 @@ def users_for_share(share: float, vehicles: int) -> int:
 
 def parse_sim_config(data: object, file: str = "<memory>", base_dir: Path | None = None
                      ) -> SimConfig:
-    if not isinstance(data, dict):
-        raise ConfigError(file, [("", "the document must be a mapping of top-level keys")])
-    try:
-        return SimConfig.model_validate(data, context={"base_dir": base_dir})
-    except ValidationError as err:
-        raise ConfigError(file, problems_of(err)) from None
+    return parse_model(SimConfig, data, file, base_dir)
 
 
 def load_sim_config(path: str | Path) -> SimConfig:
     """Read and validate a simulation YAML; raises ConfigError listing every problem."""
     path = Path(path)
-    try:
-        data = yaml.safe_load(path.read_text(encoding="utf-8"))
-    except OSError as err:
-        raise ConfigError(str(path), [("", f"cannot read: {err.strerror or err}")]) from None
-    except yaml.YAMLError as err:
-        raise ConfigError(str(path), [("", f"not valid YAML: {err}")]) from None
-    config = parse_sim_config(data, str(path), path.parent.resolve())
+    config = load_model(SimConfig, path)
     if not config.network.net.is_file():
         raise ConfigError(str(path), [("network.net", f"no such file: {config.network.net}")])
     return config

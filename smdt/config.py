@@ -9,7 +9,7 @@ from __future__ import annotations
 import math
 import re
 from pathlib import Path
-from typing import Annotated, Any, Literal, Self
+from typing import Annotated, Any, Literal, Self, TypeVar
 
 import yaml
 from pydantic import (
@@ -372,28 +372,46 @@ def problems_of(err: ValidationError) -> list[tuple[str, str]]:
     return found
 
 
-def parse_deployment(data: Any, file: str = "<memory>", base_dir: Path | None = None) -> Deployment:
-    """Validate an already-parsed YAML document."""
+M = TypeVar("M", bound=BaseModel)
+
+
+def parse_model(model: type[M], data: Any, file: str = "<memory>",
+                base_dir: Path | None = None) -> M:
+    """Validate an already-parsed YAML document as `model`; relative paths against base_dir."""
     if not isinstance(data, dict):
         raise ConfigError(file, [("", "the document must be a mapping of top-level keys")])
     try:
-        return Deployment.model_validate(data, context={"base_dir": base_dir})
+        return model.model_validate(data, context={"base_dir": base_dir})
     except ValidationError as err:
         raise ConfigError(file, problems_of(err)) from None
 
 
-def load_deployment(path: str | Path) -> Deployment:
-    """Read and validate a deployment YAML; raises ConfigError listing every problem."""
-    path = Path(path)
+def read_yaml(path: Path) -> Any:
+    """A YAML file's document; unreadable files and syntax errors are ConfigErrors."""
     try:
         text = path.read_text(encoding="utf-8")
     except OSError as err:
         raise ConfigError(str(path), [("", f"cannot read: {err.strerror or err}")]) from None
     try:
-        data = yaml.safe_load(text)
+        return yaml.safe_load(text)
     except yaml.YAMLError as err:
         mark = getattr(err, "problem_mark", None)
         where = f"line {mark.line + 1}, column {mark.column + 1}: " if mark else ""
         problem = getattr(err, "problem", None) or str(err)
         raise ConfigError(str(path), [("", f"not valid YAML: {where}{problem}")]) from None
-    return parse_deployment(data, str(path), path.parent.resolve())
+
+
+def load_model(model: type[M], path: str | Path) -> M:
+    """Read and validate a YAML file as `model`; raises ConfigError listing every problem."""
+    path = Path(path)
+    return parse_model(model, read_yaml(path), str(path), path.parent.resolve())
+
+
+def parse_deployment(data: Any, file: str = "<memory>", base_dir: Path | None = None) -> Deployment:
+    """Validate an already-parsed deployment document."""
+    return parse_model(Deployment, data, file, base_dir)
+
+
+def load_deployment(path: str | Path) -> Deployment:
+    """Read and validate a deployment YAML; raises ConfigError listing every problem."""
+    return load_model(Deployment, path)
