@@ -72,7 +72,8 @@ def test_balls_are_exact_even_where_they_touch() -> None:
         p, links = balls.path(np.full(members.size, b), members)
         for j, m in enumerate(members.tolist()):
             route = links[p[j] : p[j + 1]][::-1]  # source ... member
-            assert route[0] == s and route[-1] == m
+            assert route[0] == s
+            assert route[-1] == m
             assert graph.path_cost(route, np.full(graph.n_links, 7.0)) == pytest.approx(
                 dist[i, m])
 
@@ -92,7 +93,8 @@ def test_tight_walks_on_a_grid_prove_fastest_routes(seed: int) -> None:
     cost = rc.route_weights(graph, w, ptr, links)
     for i in np.flatnonzero(ok):
         route = links[ptr[i] : ptr[i + 1]]
-        assert route[0] == origin[i] and route[-1] == dest[i]
+        assert route[0] == origin[i]
+        assert route[-1] == dest[i]
         assert cost[i] == pytest.approx(want[i])
 
 
@@ -127,9 +129,11 @@ def test_route_csr_helpers() -> None:
     ptr, links = np.array([0, 2, 2, 5]), np.array([1, 2, 3, 4, 5])
     assert rc.reverse(ptr, links).tolist() == [2, 1, 5, 4, 3]
     p, x = rc.concat([(ptr, links), (np.array([0, 1, 2, 2]), np.array([9, 8]))])
-    assert p.tolist() == [0, 3, 4, 7] and x.tolist() == [1, 2, 9, 8, 3, 4, 5]
+    assert p.tolist() == [0, 3, 4, 7]
+    assert x.tolist() == [1, 2, 9, 8, 3, 4, 5]
     p, x = rc.merge(4, [(np.array([3, 0]), np.array([0, 1, 3]), np.array([7, 6, 6]))])
-    assert p.tolist() == [0, 2, 2, 2, 3] and x.tolist() == [6, 6, 7]
+    assert p.tolist() == [0, 2, 2, 2, 3]
+    assert x.tolist() == [6, 6, 7]
     pred = np.array([0, 0, 1, 2, 3, 4, 5, 6, 7, 8])
     for many in (1, 100):  # the Python walk and the numpy one
         start = np.tile([9, 3, 0], many)
