@@ -11,6 +11,8 @@ from __future__ import annotations
 import gc
 import time
 from dataclasses import dataclass, field
+from itertools import chain
+from operator import attrgetter
 
 import numpy as np
 
@@ -28,6 +30,9 @@ from smdt.errors import SmdtError
 from smdt.messages import CavState, Event, Label, Object, ObjectList, Place
 from smdt.roadnet import RoadNet
 from smdt.sumonet import load_roadnet
+
+_ROW_FIELDS = ("x", "y", "yaw", "vx", "vy", "length", "width", "label")
+_ROW = attrgetter(*_ROW_FIELDS)
 
 CAV_SIZE = (4.5, 1.8)  # m, length and width given to a CAV's own DT object
 
@@ -132,10 +137,12 @@ class DigitalTwin:
         lists, self._lists = self._lists, []
         if not lists:
             return Reports.empty()
-        rows = np.array([(o.x, o.y, o.yaw, o.vx, o.vy, o.length, o.width, o.label)
-                         for _, _, objs in lists for o in objs], dtype=np.float64).reshape(-1, 8)
         counts = [len(objs) for _, _, objs in lists]
-        n = rows.shape[0]
+        n = sum(counts)
+        # attrgetter and fromiter stay in C: a tuple per object built in Python costs twice
+        every = chain.from_iterable(objs for _, _, objs in lists)
+        rows = np.fromiter(chain.from_iterable(map(_ROW, every)), dtype=np.float64,
+                           count=n * len(_ROW_FIELDS)).reshape(n, len(_ROW_FIELDS))
         return Reports(np.repeat([s for s, _, _ in lists], counts).astype(np.int64),
                        np.repeat([t for _, t, _ in lists], counts).astype(np.float64),
                        rows[:, :7], rows[:, 7].astype(np.int64), np.full(n, -1, np.int64))
