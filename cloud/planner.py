@@ -175,7 +175,9 @@ def _goal_directed(graph: LinkGraph, weights: np.ndarray, origin: np.ndarray,
 def _search(graph: LinkGraph, weights: np.ndarray, origin: np.ndarray, dest: np.ndarray, *,
             loop: np.ndarray, blocked: np.ndarray, landmarks: Landmarks | None = None,
             hint: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    if landmarks is not None and not loop.any():
+    # a few trees on a small network cost less than the bounded search's fixed steps
+    few = min(np.unique(origin).size, np.unique(dest).size) * graph.n_links <= pruned.TREE_LINKS
+    if landmarks is not None and not loop.any() and not few:
         return _goal_directed(graph, weights, origin, dest, blocked=blocked,
                               landmarks=landmarks, hint=hint)
     if not loop.any():

@@ -29,7 +29,7 @@ from smdt.cloud.linkgraph import LinkGraph
 SLACK = (0.05, 10.0)  # first upper bound: lb x (1 + a) + b seconds (landmark bounds)
 SLACK_EXACT = (0.0, 20.0)  # (exact bounds)
 GROW = 4.0  # when no route fits under U, its slack above the lower bound grows this much
-TREE_LINKS = 20_000  # see search()
+TREE_LINKS = 20_000  # roots x links below which plain trees are cheaper (search(), planner)
 ROUNDS = 3  # users still open after this many rounds are left to the caller (plain trees)
 BLOCK_CELLS = 1_500_000  # links in the blocks of one dijkstra call (memory bound)
 TABLE_CELLS = 4_000_000  # users x cells in one call's lookup table
