@@ -17,6 +17,7 @@ import numpy as np
 from scipy.sparse.csgraph import dijkstra
 
 from smdt.cloud import pruned
+from smdt.cloud import routecsr as rc
 from smdt.cloud.landmarks import Landmarks
 from smdt.cloud.linkgraph import LinkGraph
 
@@ -100,30 +101,9 @@ def _trees(graph: LinkGraph, weights: np.ndarray, origin: np.ndarray, dest: np.n
             ptr, links = _walk(pred, row[ok], origin[users][ok], dest[users][ok])
         else:  # walk back from the destination, then reverse each route
             ptr, links = _walk(pred, row[ok], dest[users][ok], origin[users][ok])
-            links = _reverse_segments(ptr, links)
+            links = rc.reverse(ptr, links)
         parts.append((users[ok], ptr, links))
-    return cost, *_assemble(n, parts)
-
-
-def _reverse_segments(ptr: np.ndarray, links: np.ndarray) -> np.ndarray:
-    seg = np.repeat(np.arange(ptr.size - 1), np.diff(ptr))
-    pos = np.arange(links.size) - ptr[seg]
-    return links[ptr[seg] + (np.diff(ptr)[seg] - 1 - pos)]
-
-
-def _assemble(n: int, parts: list[tuple[np.ndarray, np.ndarray, np.ndarray]]
-              ) -> tuple[np.ndarray, np.ndarray]:
-    """Merge per-chunk CSR pieces into one CSR ordered by user."""
-    lengths = np.zeros(n, dtype=np.int64)
-    for users, ptr, _ in parts:
-        lengths[users] = np.diff(ptr)
-    out_ptr = np.concatenate(([0], np.cumsum(lengths)))
-    out = np.empty(int(out_ptr[-1]), dtype=np.int64)
-    for users, ptr, links in parts:
-        if users.size:
-            seg = np.repeat(np.arange(users.size), np.diff(ptr))
-            out[out_ptr[users][seg] + np.arange(links.size) - ptr[seg]] = links
-    return out_ptr, out
+    return cost, *rc.merge(n, parts)
 
 
 def _loops(graph: LinkGraph, weights: np.ndarray, link: np.ndarray
@@ -169,7 +149,7 @@ def _goal_directed(graph: LinkGraph, weights: np.ndarray, origin: np.ndarray,
         c, p, r = _trees(graph, weights, origin[rest], dest[rest])
         cost[rest] = c
         parts.append((np.flatnonzero(rest), p, r))
-    return cost, *_assemble(origin.size, parts)
+    return cost, *rc.merge(origin.size, parts)
 
 
 def _search(graph: LinkGraph, weights: np.ndarray, origin: np.ndarray, dest: np.ndarray, *,
@@ -189,19 +169,7 @@ def _search(graph: LinkGraph, weights: np.ndarray, origin: np.ndarray, dest: np.
         c, p, r = fn()
         cost[mask] = c
         parts.append((np.flatnonzero(mask), p, r))
-    return cost, *_assemble(origin.size, parts)
-
-
-def route_costs(graph: LinkGraph, t_link: np.ndarray, ptr: np.ndarray, links: np.ndarray
-                ) -> np.ndarray:
-    """Weight of each CSR route on `t_link` (inf where a step is not a connection)."""
-    n = ptr.size - 1
-    seg = np.repeat(np.arange(n), np.diff(ptr))
-    step = np.flatnonzero(seg[1:] == seg[:-1]) if links.size > 1 else np.zeros(0, np.int64)
-    conn = graph.conn_index(links[step], links[step + 1])
-    w = np.where(conn >= 0, graph.conn_time[np.maximum(conn, 0)] + t_link[links[step + 1]],
-                 np.inf)
-    return np.bincount(seg[step + 1], weights=w, minlength=n) if n else np.zeros(0)
+    return cost, *rc.merge(origin.size, parts)
 
 
 def plan_routes(
@@ -236,7 +204,7 @@ def plan_routes(
     seg = np.repeat(np.arange(origin.size), np.diff(ptr))
     crosses = np.bincount(seg, weights=blocked[links], minlength=origin.size) > 0
     status[(status == OK) & crosses] = DEGRADED
-    real = route_costs(graph, t_link, ptr, links)
+    real = rc.route_weights(graph, graph.weights(t_link), ptr, links)
     return PlanResult(status, np.where(status == UNREACHABLE, np.inf, real), ptr, links)
 
 
