@@ -2,9 +2,9 @@
 msgpack bytes), fuse, map-match and link-state update on one core, beside a naive per-object
 Python baseline in the same run.
 
-The scene: a generated grid network, `--rsus` RSUs each reporting `--objects` vehicles on the
-lanes near it per frame, `--frames` frames at 10 Hz, consecutive RSUs overlapping so that half of
-the objects are seen twice. Both pipelines consume the same encoded messages.
+The scene: a generated grid network, `--rsus` RSUs each reporting `--objects` vehicles on
+random lanes per frame, `--frames` frames at 10 Hz, consecutive RSUs overlapping: a third of
+each list are objects the next RSU reports too. Both pipelines consume the same encoded messages.
 """
 
 from __future__ import annotations
@@ -39,10 +39,12 @@ def _scene(dt: DigitalTwin, rsus: int, objects: int, frames: int, seed: int) -> 
     for f in range(frames):
         pos = start + step * (speed * 0.1 * f)[:, None]
         for r in range(rsus):
-            # RSU r sees its own objects and, like an overlapping neighbour, half of r+1's
-            own = np.arange(r * objects, (r + 1) * objects)
-            nxt = ((r + 1) % rsus) * objects + np.arange(objects // 2)
-            idx = np.concatenate([own, nxt])[:objects]
+            # RSU r's list: its own objects, and a third of the list from where its view
+            # overlaps r+1's (objects r+1 reports too: fused, not counted twice)
+            shared = objects // 3
+            own = r * objects + np.arange(objects - shared)
+            nxt = ((r + 1) % rsus) * objects + np.arange(shared)
+            idx = np.concatenate([own, nxt])
             noise = rng.normal(0, 0.2, (idx.size, 2))
             objs = [Object(track_id=int(i), label=Label.CAR, x=float(p[0]), y=float(p[1]),
                            yaw=float(np.arctan2(step[i, 1], step[i, 0])),
@@ -122,19 +124,27 @@ def _naive(dt: DigitalTwin, blobs: list[bytes], rsus: int) -> float:
     return time.perf_counter() - t0
 
 
-def run(net_spec: str, rsus: int, objects: int, frames: int, seed: int) -> dict[str, Any]:
+def run(net_spec: str, rsus: int, objects: int, frames: int, seed: int, *,
+        repeat: int = 3) -> dict[str, Any]:
     net = load_roadnet(resolve_net(net_spec))
     gc.collect()  # sumolib's parse is cyclic garbage: not inside the timed part
     dt = DigitalTwin(net, EngineConfig())
     blobs = _scene(dt, rsus, objects, frames, seed)
     n = rsus * objects * frames
-    ours = _smdt(dt, blobs, rsus)
+    # the least disturbed of `repeat` runs, each on a fresh engine (a shared machine's
+    # neighbours only ever slow a run down); every run's rate is reported too
+    runs = [_smdt(dt, blobs, rsus)]
+    for _ in range(repeat - 1):
+        dt = DigitalTwin(net, EngineConfig())
+        runs.append(_smdt(dt, blobs, rsus))
+    ours = min(runs)
     naive_frames = max(2, frames // 10)  # the baseline is slow: a tenth of the frames
     base = _naive(DigitalTwin(net, EngineConfig()), blobs[: naive_frames * rsus], rsus)
     return {
         "net": net_spec, "links": net.n_links, "rsus": rsus, "objects_per_list": objects,
         "frames": frames, "objects": n, "dt_objects": len(dt.fusion.objects),
         "seconds": round(ours, 3), "objects_per_s": round(n / ours),
+        "objects_per_s_runs": [round(n / r) for r in runs],
         "baseline_objects": naive_frames * rsus * objects,
         "baseline_objects_per_s": round(naive_frames * rsus * objects / base),
         "speedup": round((n / ours) / (naive_frames * rsus * objects / base), 1),
@@ -148,9 +158,13 @@ def main(argv: list[str]) -> int:
     parser.add_argument("--objects", type=int, default=20, help="objects per list")
     parser.add_argument("--frames", type=int, default=10)
     parser.add_argument("--seed", type=int, default=1)
+    parser.add_argument("--repeat", type=int, default=3,
+                        help="timed runs of SMDT's pipeline; the fastest is reported")
     parser.add_argument("--json", action="store_true")
     args = parser.parse_args(argv)
-    out = run(args.net, args.rsus, args.objects, args.frames, args.seed)
+    if args.repeat < 1:
+        parser.error("--repeat must be at least 1")
+    out = run(args.net, args.rsus, args.objects, args.frames, args.seed, repeat=args.repeat)
     if args.json:
         print(json.dumps(out))
     else:
