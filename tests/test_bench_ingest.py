@@ -26,7 +26,7 @@ def test_bench_ingest_json() -> None:
 def test_bench_ingest_refuses_zero_repeats() -> None:
     done = subprocess.run(
         [sys.executable, "-m", "smdt.cli", "bench", "ingest", "--repeat", "0"],
-        capture_output=True, text=True, timeout=60,
+        check=False, capture_output=True, text=True, timeout=60,
     )
     assert done.returncode == 2
     assert "--repeat must be at least 1" in done.stderr
