@@ -1,18 +1,15 @@
 """Benchmark of the RSU's built-in detector: time per frame (detection + tracking) on a busy
 intersection and accuracy by range band, beside the Euclidean-cluster baseline of one run.
 
-Run: `python -m smdt.bench.detect [--frames N] [--seed S] [--json]`. For other benchmarks:
-`run()` and `format_report()`, and `bench_detector()`, the lidar benchmark's detect hook.
+Run: `smdt bench detect --point-cloud [--frames N] [--seed S] [--json]` (bench/detect_chain.py).
+For other benchmarks: `run()` and `format_report()`, and `bench_detector()`, the lidar
+benchmark's detect hook.
 """
 
 from __future__ import annotations
 
-import argparse
-import json
-import os
-import sys
 import time
-from collections.abc import Callable, Iterable, Iterator, Sequence
+from collections.abc import Callable, Iterable, Iterator
 from dataclasses import dataclass
 from typing import Any
 
@@ -199,25 +196,3 @@ def format_report(result: dict[str, Any]) -> str:
                 f"{_fmt(s['speed_err_p95_mps'], '.2f'):>7}"
             )
     return "\n".join(lines)
-
-
-def main(argv: Sequence[str]) -> int:
-    parser = argparse.ArgumentParser(prog="smdt bench detect", description=__doc__)
-    parser.add_argument("--frames", type=int, default=20, help="frames to cast (10 Hz)")
-    parser.add_argument("--seed", type=int, default=0, help="scene and noise seed")
-    parser.add_argument("--warmup", type=int, default=5, help="frames before tracks are scored")
-    parser.add_argument("--no-baseline", action="store_true", help="skip the baseline")
-    parser.add_argument("--cpu", type=int, help="pin this process to one CPU core")
-    parser.add_argument("--json", action="store_true", help="print the result as JSON")
-    args = parser.parse_args(list(argv))
-    if args.frames <= args.warmup:
-        parser.error("--frames must exceed --warmup")
-    if args.cpu is not None:
-        os.sched_setaffinity(0, {args.cpu})
-    result = run(args.frames, args.seed, args.warmup, baseline=not args.no_baseline)
-    sys.stdout.write((json.dumps(result, indent=2) if args.json else format_report(result)) + "\n")
-    return 0
-
-
-if __name__ == "__main__":
-    sys.exit(main(sys.argv[1:]))

@@ -1,4 +1,5 @@
-"""The detection benchmark runs and reports (its figures are not checked here)."""
+"""The point-cloud detection benchmark (`smdt bench detect --point-cloud`) runs and reports (its
+figures are not checked here)."""
 
 from __future__ import annotations
 
@@ -6,11 +7,11 @@ import json
 
 import pytest
 
-from smdt.bench import detect
+from smdt.bench import detect, detect_chain
 
 
 def test_run_scores_both_detectors(capsys: pytest.CaptureFixture[str]) -> None:
-    assert detect.main(["--frames", "3", "--warmup", "1", "--json"]) == 0
+    assert detect_chain.main(["--point-cloud", "--frames", "3", "--warmup", "1", "--json"]) == 0
     result = json.loads(capsys.readouterr().out)
     assert result["frames"] == 3
     assert set(result["time"]) == {"detector", "baseline"}
@@ -22,7 +23,7 @@ def test_run_scores_both_detectors(capsys: pytest.CaptureFixture[str]) -> None:
 
 
 def test_the_table_names_the_baseline(capsys: pytest.CaptureFixture[str]) -> None:
-    assert detect.main(["--frames", "2", "--warmup", "1"]) == 0
+    assert detect_chain.main(["--point-cloud", "--frames", "2", "--warmup", "1"]) == 0
     out = capsys.readouterr().out
     assert "baseline: voxel+Euclid+AABB" in out
     assert "pedestrian 25-50" in out
@@ -30,7 +31,7 @@ def test_the_table_names_the_baseline(capsys: pytest.CaptureFixture[str]) -> Non
 
 def test_bad_arguments_are_refused() -> None:
     with pytest.raises(SystemExit):
-        detect.main(["--frames", "2", "--warmup", "5"])
+        detect_chain.main(["--point-cloud", "--frames", "2", "--warmup", "5"])
 
 
 def test_the_lidar_benchmark_hook_detects_frames() -> None:
