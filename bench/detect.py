@@ -15,14 +15,14 @@ from typing import Any
 
 import numpy as np
 
-from smdt.agents.rsu.frame import PointFrameLike, validate_frame
-from smdt.agents.rsu.pipeline import Detector, FrameResult
-from smdt.agents.rsu.pose import SensorPose
-from smdt.agents.rsu.records import Detections, Label, TrackedObject
+from smdt.agents.rsu.detector.detections import Detections, Label, TrackedObject
+from smdt.agents.rsu.detector.detector import Detector, FrameResult
+from smdt.agents.rsu.detector.frame import PointFrameLike, validate_frame
+from smdt.agents.rsu.detector.pose import SensorPose
 from smdt.bench.detect_baseline import detect_baseline
 from smdt.bench.detect_metrics import CLASSES, Boxes, Scorer
-from smdt.fakes.point_cloud import SceneObject, scan
-from smdt.fakes.traffic_scene import intersection
+from smdt.fakes.lidar.point_cloud import SceneObject, scan
+from smdt.fakes.lidar.traffic_scene import intersection
 
 PERIOD = 0.1  # s, an RS80 at 10 Hz
 DROPOUT = 0.03  # share of returns lost

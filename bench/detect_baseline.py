@@ -12,10 +12,10 @@ from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import connected_components
 from scipy.spatial import cKDTree
 
-from smdt.agents.rsu.classify import classify
-from smdt.agents.rsu.frame import PointFrame
-from smdt.agents.rsu.pose import SensorPose
-from smdt.agents.rsu.records import Detections
+from smdt.agents.rsu.detector.classify import classify
+from smdt.agents.rsu.detector.detections import Detections
+from smdt.agents.rsu.detector.frame import PointFrame
+from smdt.agents.rsu.detector.pose import SensorPose
 
 VOXEL = 0.2  # m, the voxel-grid filter's leaf
 TOLERANCE = 0.7  # m, the Euclidean cluster tolerance

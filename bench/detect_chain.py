@@ -21,16 +21,16 @@ from typing import Any
 import numpy as np
 from scipy.spatial import cKDTree
 
-from smdt.agents.rsu.pose import SensorPose
-from smdt.agents.rsu.records import Label
+from smdt.agents.rsu.detector.detections import Label
+from smdt.agents.rsu.detector.pose import SensorPose
 from smdt.bench.detect import PERIOD, ScoredFrame, evaluate, format_report
 from smdt.bench.detect import run as run_point_cloud
 from smdt.bench.detect_metrics import MATCH_RADIUS
 from smdt.drivers.robosense import LidarFrame, LidarStream
-from smdt.fakes.lidar_packets import FakeLidar
-from smdt.fakes.lidar_scene import SCENE_EPOCH
-from smdt.fakes.point_cloud import SceneObject, lidar_scene
-from smdt.fakes.traffic_scene import intersection
+from smdt.fakes.lidar.point_cloud import SceneObject, lidar_scene
+from smdt.fakes.lidar.scene import SCENE_EPOCH
+from smdt.fakes.lidar.traffic_scene import intersection
+from smdt.fakes.lidar.unit import FakeLidar
 
 T0 = SCENE_EPOCH  # the fake unit's clock at scene time 0
 BATCH_PACKETS = 128  # as the UDP receiver decodes them

@@ -10,8 +10,8 @@ import numpy as np
 from numpy.typing import NDArray
 from scipy.optimize import linear_sum_assignment
 
-from smdt.agents.rsu.records import Label
-from smdt.fakes.point_cloud import SceneObject
+from smdt.agents.rsu.detector.detections import Label
+from smdt.fakes.lidar.point_cloud import SceneObject
 
 CLASSES: dict[str, Label] = {
     "car": Label.CAR,

@@ -19,11 +19,11 @@ import numpy as np
 from scipy.spatial import cKDTree
 
 from smdt.bench.nets import resolve_net
-from smdt.cloud.engine import DigitalTwin
-from smdt.cloud.settings import EngineConfig
+from smdt.cloud.twin import DigitalTwin
+from smdt.cloud.twin_config import EngineConfig
 from smdt.config import Thresholds
 from smdt.messages import Label, Object, ObjectList, decode, encode
-from smdt.sumonet import load_roadnet
+from smdt.roadnet.sumo import load_roadnet
 
 
 def _scene(dt: DigitalTwin, rsus: int, objects: int, frames: int, seed: int) -> list[bytes]:

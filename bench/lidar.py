@@ -22,18 +22,18 @@ from typing import Any
 
 import numpy as np
 
-from smdt.agents.rsu.frame import validate_frame
-from smdt.agents.rsu.pose import SensorPose
+from smdt.agents.rsu.detector.frame import validate_frame
+from smdt.agents.rsu.detector.pose import SensorPose
 from smdt.bench.detect_baseline import detect_baseline
 from smdt.bench.lidar_naive import decode_naive
-from smdt.drivers.robosense_frames import LidarFrame
-from smdt.drivers.robosense_models import MODELS, LidarModel
-from smdt.drivers.robosense_msop import MsopDecoder
-from smdt.drivers.robosense_stream import LidarStream
-from smdt.fakes.lidar_packets import FakeLidar
-from smdt.fakes.lidar_scene import Box, Scene
-from smdt.fakes.point_cloud import lidar_scene
-from smdt.fakes.traffic_scene import intersection
+from smdt.drivers.robosense.frames import LidarFrame
+from smdt.drivers.robosense.models import MODELS, LidarModel
+from smdt.drivers.robosense.msop import MsopDecoder
+from smdt.drivers.robosense.stream import LidarStream
+from smdt.fakes.lidar.point_cloud import lidar_scene
+from smdt.fakes.lidar.scene import Box, Scene
+from smdt.fakes.lidar.traffic_scene import intersection
+from smdt.fakes.lidar.unit import FakeLidar
 
 # Hook for the detector part: `bench_detector(model_name, pose) -> Callable[[LidarFrame], Any]`.
 # When that module imports, detect_ms_per_frame is measured on the decoded frames; until then

@@ -10,8 +10,8 @@ import math
 import struct
 from datetime import UTC, datetime
 
-from smdt.drivers.robosense_calibration import Calibration
-from smdt.drivers.robosense_models import DISTANCE_UNIT_M, ONE_TURN, LidarModel, TimestampKind
+from smdt.drivers.robosense.calibration import Calibration
+from smdt.drivers.robosense.models import DISTANCE_UNIT_M, ONE_TURN, LidarModel, TimestampKind
 
 Point = tuple[float, float, float, int, int, float]
 

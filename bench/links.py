@@ -28,8 +28,8 @@ from pathlib import Path
 from typing import Any
 
 from smdt.config import s_thre, service_budget_s
-from smdt.fakes.cav_rig import CavRig
-from smdt.fakes.rig_parts import RigOptions
+from smdt.fakes.rigs.cav import CavRig
+from smdt.fakes.rigs.cav_field import RigOptions
 
 V_FREE = 20 / 3.6
 WIMAX_DELAY_MS = (20.0, 42.0)

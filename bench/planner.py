@@ -21,13 +21,13 @@ from typing import Any
 import numpy as np
 
 from smdt.bench.nets import resolve_net
-from smdt.cloud import planner as pl
-from smdt.cloud.events import EventBook
-from smdt.cloud.linkgraph import LinkGraph
-from smdt.cloud.navigation import Navigator, Trip
+from smdt.cloud.events.book import EventBook
+from smdt.cloud.navigation.navigator import Navigator, Trip
+from smdt.cloud.routing import trees as pl
+from smdt.cloud.routing.graph import LinkGraph
 from smdt.config import Thresholds
-from smdt.roadnet import RoadNet
-from smdt.sumonet import load_roadnet
+from smdt.roadnet.net import RoadNet
+from smdt.roadnet.sumo import load_roadnet
 
 
 def _setup(net: RoadNet, users: int, events: int, seed: int

@@ -20,11 +20,11 @@ import sumolib
 from scipy.spatial import cKDTree
 from sumolib import geomhelper
 
-from smdt.lanepieces import lane_pieces, seg_dist
-from smdt.mapmatch import MapMatcher
-from smdt.roadnet import RoadNet
+from smdt.roadnet.lanepieces import lane_pieces, seg_dist
+from smdt.roadnet.mapmatch import MapMatcher
+from smdt.roadnet.net import RoadNet
+from smdt.roadnet.sumo import load_roadnet
 from smdt.sumo_home import sumo_tools_dir
-from smdt.sumonet import load_roadnet
 
 
 def _best(fn: Callable[[], Any], repeat: int) -> float:

@@ -14,8 +14,8 @@ import tempfile
 from pathlib import Path
 from typing import Any
 
-from smdt.fakes.sim_config import load_sim_config
-from smdt.fakes.sim_run import RunSpec, run_isolated
+from smdt.sim.config import load_sim_config
+from smdt.sim.run import RunSpec, run_isolated
 
 PAPER = Path(__file__).resolve().parents[1] / "deploy" / "sim" / "paper.yaml"
 TARGET = 50.0

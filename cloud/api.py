@@ -19,8 +19,8 @@ from fastapi.openapi.utils import get_openapi
 from fastapi.responses import JSONResponse, Response
 from prometheus_client import CONTENT_TYPE_LATEST, generate_latest
 
-from smdt.cloud.engine import PlaceError
 from smdt.cloud.service import CloudService
+from smdt.cloud.twin import PlaceError
 from smdt.errors import MessageError
 from smdt.messages import Event, RouteReply, RouteRequest, Snapshot, decode_json
 

@@ -23,8 +23,8 @@ from smdt import keys
 from smdt.cloud.api import create_app
 from smdt.cloud.service import CloudService
 from smdt.config import load_deployment
-from smdt.daemon import Lifecycle, start_metrics
 from smdt.errors import MessageError, TransportError
+from smdt.lifecycle import Lifecycle, start_metrics
 from smdt.logs import EveryMinute, setup_logging
 from smdt.messages import CavState, Health, ObjectList, encode
 from smdt.transport import Publisher, open_session, subscribe

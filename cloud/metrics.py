@@ -18,7 +18,7 @@ from prometheus_client import CollectorRegistry, Counter, Gauge, Histogram
 from prometheus_client.core import CounterMetricFamily, GaugeMetricFamily, Metric
 from prometheus_client.registry import Collector
 
-from smdt.cloud.ingest import IngestStats
+from smdt.cloud.monitoring.seq_stats import IngestStats
 
 TERMS = ("i2c", "rsu_compute", "v2c", "cloud_monitoring", "cloud_planning", "localization")
 RECENT_SAMPLES = 100_000  # per term: minutes of samples at the field's rates

@@ -12,10 +12,10 @@ import threading
 import time
 from collections.abc import Callable
 
-from smdt.cloud.engine import DigitalTwin
 from smdt.cloud.metrics import CloudMetrics
-from smdt.cloud.routes import RouteVersion
+from smdt.cloud.navigation.route_store import RouteVersion
 from smdt.cloud.snapshot import build_snapshot
+from smdt.cloud.twin import DigitalTwin
 from smdt.config import Deployment
 from smdt.messages import Event, RouteReply, RouteRequest, Snapshot
 

@@ -13,7 +13,7 @@ import numpy as np
 from smdt.messages import DtObject, Label, LinkState, Snapshot
 
 if TYPE_CHECKING:
-    from smdt.cloud.engine import DigitalTwin
+    from smdt.cloud.twin import DigitalTwin
 
 ALL_LINKS = 2000
 BLOCKED_T = 1e9  # t_jry of a blocked link in the snapshot (the wire type has no infinity)

@@ -15,14 +15,15 @@ from smdt.errors import SmdtError
 
 # name -> (module, one-line help). A module's `main(argv)` gets the arguments after the name.
 COMMANDS: dict[str, tuple[str, str]] = {
-    "validate": ("smdt.config_cli", "check a deployment YAML and print every error with its path"),
+    "validate": ("smdt.validate", "check a deployment YAML and print every error with its path"),
     "cloud": ("smdt.cloud.daemon", "run the cloud DT engine and navigation service"),
     "rsu": ("smdt.agents.rsu.daemon", "run an RSU edge daemon (or `rsu replay BAG`)"),
     "cav": ("smdt.agents.cav.daemon", "run a CAV edge daemon"),
-    "route": ("smdt.cloud.route_cli", "print the fastest route between two edges of a network"),
-    "lidar": ("smdt.drivers.lidar_cli", "decode RoboSense captures (`lidar decode`, `lidar info`)"),
-    "sim": ("smdt.fakes.sim_cli", "large-scale SUMO evaluation (`sim run`, `sim sweep`)"),
-    "demo": ("smdt.fakes.demo", "run the field proof-of-concept demo on this machine"),
+    "route": ("smdt.cloud.routing.cli", "print the fastest route between two edges of a network"),
+    "lidar": ("smdt.drivers.robosense.cli",
+              "decode RoboSense captures (`lidar decode`, `lidar info`)"),
+    "sim": ("smdt.sim.cli", "large-scale SUMO evaluation (`sim run`, `sim sweep`)"),
+    "demo": ("smdt.demo.cli", "run the field proof-of-concept demo on this machine"),
     "bench": ("smdt.bench.cli", "benchmarks that print a figure beside its baseline"),
 }
 

@@ -11,11 +11,11 @@ import argparse
 import logging
 import time
 
-from smdt.agents.cav.agent import STATE_RATE_HZ, CavAgent
+from smdt.agents.cav.node import STATE_RATE_HZ, CavAgent
 from smdt.agents.cav.parts import open_parts
 from smdt.config import load_deployment
-from smdt.daemon import Lifecycle, start_metrics
 from smdt.errors import ConfigError
+from smdt.lifecycle import Lifecycle, start_metrics
 from smdt.logs import setup_logging
 from smdt.messages import Place
 

@@ -4,8 +4,8 @@ from __future__ import annotations
 
 from prometheus_client import CollectorRegistry, Counter, Gauge, Histogram
 
-from smdt.agents.cav.links import LinkStatus
-from smdt.agents.cav.timing import ServiceTiming
+from smdt.agents.cav.links.quality import LinkStatus
+from smdt.agents.cav.routing.timing import ServiceTiming
 
 MS_BUCKETS = (5, 10, 20, 50, 100, 200, 300, 500, 700, 911, 1200, 2000, 5000)
 MODES = ("autonomous", "standalone", "manual")

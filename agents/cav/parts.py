@@ -16,28 +16,28 @@ from pathlib import Path
 import zenoh
 
 from smdt import keys
-from smdt.agents.cav.autoware_ai import AiWaypointSink, ZenohLoaderTrigger
-from smdt.agents.cav.autoware_universe import UniverseRouteSink
-from smdt.agents.cav.cloud_client import CloudClient
-from smdt.agents.cav.delivery import RouteSink
-from smdt.agents.cav.driven import DrivenRoute, RouteMemory, default_route
-from smdt.agents.cav.inputs import AutowareInputs
-from smdt.agents.cav.local_command import subscribe_destination
+from smdt.agents.cav.autoware.ai import AiWaypointSink, ZenohLoaderTrigger
+from smdt.agents.cav.autoware.listen import AutowareInputs
+from smdt.agents.cav.autoware.local_commands import subscribe_destination
+from smdt.agents.cav.autoware.sink import RouteSink
+from smdt.agents.cav.autoware.universe import UniverseRouteSink
+from smdt.agents.cav.links.cloud_client import CloudClient
+from smdt.agents.cav.links.probe import Prober, ProbeResult
+from smdt.agents.cav.links.zenoh_sessions import ZenohLink
 from smdt.agents.cav.metrics import CavMetrics
-from smdt.agents.cav.outbox import DiskQueue
-from smdt.agents.cav.probe import Prober, ProbeResult
-from smdt.agents.cav.route_service import RouteService
-from smdt.agents.cav.zenoh_links import ZenohLink
+from smdt.agents.cav.routing.confirmed import DrivenRoute, RouteMemory, default_route
+from smdt.agents.cav.routing.service import RouteService
+from smdt.agents.cav.uplink.outbox import DiskQueue
 from smdt.config import CavConfig, Deployment, ZenohConfig, s_thre, service_budget_s
-from smdt.drivers.autoware_bridge import AutowareBridge, open_bridge, resolve_mapping
-from smdt.drivers.autoware_routing import RoutingClient
-from smdt.drivers.autoware_zenoh import DEFAULT_ROUTER
-from smdt.drivers.can_vehicle import CanVehicle
+from smdt.drivers.autoware.backends.zenoh_common import DEFAULT_ROUTER
+from smdt.drivers.autoware.bridge import AutowareBridge, open_bridge, resolve_mapping
+from smdt.drivers.autoware.routing import RoutingClient
+from smdt.drivers.can.vehicle import CanVehicle
 from smdt.errors import MessageError
 from smdt.logs import EveryMinute
 from smdt.messages import Object, Place
-from smdt.roadnet import RoadNet
-from smdt.sumonet import load_roadnet
+from smdt.roadnet.net import RoadNet
+from smdt.roadnet.sumo import load_roadnet
 from smdt.transport import open_session
 
 log = logging.getLogger("smdt.cav")

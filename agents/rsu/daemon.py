@@ -19,12 +19,12 @@ for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS", "BLIS
              "VECLIB_MAXIMUM_THREADS", "NUMEXPR_NUM_THREADS"):
     os.environ.setdefault(_var, "1")
 
-from smdt.agents.rsu.replay import BagReplay, bag_info, play  # noqa: E402
-from smdt.agents.rsu.service import POLL_S, RsuService  # noqa: E402
+from smdt.agents.rsu.bag.replay import BagReplay, bag_info, play  # noqa: E402
+from smdt.agents.rsu.node import POLL_S, RsuService  # noqa: E402
 from smdt.agents.rsu.uplink import Uplink  # noqa: E402
 from smdt.config import ZenohConfig, load_deployment  # noqa: E402
-from smdt.daemon import Lifecycle  # noqa: E402
 from smdt.errors import ConfigError  # noqa: E402
+from smdt.lifecycle import Lifecycle  # noqa: E402
 from smdt.logs import setup_logging  # noqa: E402
 from smdt.transport import open_session  # noqa: E402
 

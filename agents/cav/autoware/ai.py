@@ -1,0 +1,114 @@
+"""Route delivery to Autoware.AI: install the waypoint file where waypoint_loader reads it, reload.
+
+Files: `<waypoint_dir>/<route_id>_v<version>.csv` (kept, the newest few) and `smdt_route.csv`,
+the path the loader's `multi_lane_csv` names; both are replaced atomically. The reload is a
+zenoh query on `<ns>/autoware_ai/waypoint_loader/load` (payload: the file path) that the
+loader side answers once the lane is published, with JSON {"path", "format", "points"}; its
+round trip is T_exe's loading part. The mode (autonomous/standalone) is put on
+`<ns>/autoware_ai/smdt/mode` as JSON for the operator's view on the vehicle.
+"""
+
+from __future__ import annotations
+
+import json
+import time
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Protocol
+
+import zenoh
+
+from smdt.agents.cav.autoware.atomic_file import install_atomically, prune
+from smdt.agents.cav.autoware.sink import Delivery, DeliveryError
+from smdt.agents.cav.autoware.waypoint_check import Waypoints
+
+CURRENT = "smdt_route.csv"
+LOAD_KEY = "autoware_ai/waypoint_loader/load"
+MODE_KEY = "autoware_ai/smdt/mode"
+
+
+@dataclass(frozen=True)
+class LoadReport:
+    path: str
+    points: int
+    format: str
+
+
+class LoaderTrigger(Protocol):
+    def load(self, path: Path, timeout_s: float) -> LoadReport: ...
+
+    def mode(self, mode: str, reason: str) -> None: ...
+
+
+def prefixed(namespace: str, key: str) -> str:
+    return f"{namespace.strip('/')}/{key}" if namespace.strip("/") else key
+
+
+class ZenohLoaderTrigger:
+    """Asks the loader over zenoh to (re)load a file and waits for its answer."""
+
+    def __init__(self, session: zenoh.Session, namespace: str = "") -> None:
+        self.session = session
+        self.load_key = prefixed(namespace, LOAD_KEY)
+        self.mode_key = prefixed(namespace, MODE_KEY)
+
+    def load(self, path: Path, timeout_s: float) -> LoadReport:
+        errors = []
+        for reply in self.session.get(self.load_key, payload=str(path).encode(),
+                                      timeout=timeout_s):
+            if reply.ok is None:
+                errors.append(reply.err.payload.to_bytes().decode(errors="replace"))
+                continue
+            try:
+                body = json.loads(reply.ok.payload.to_bytes())
+                return LoadReport(path=str(body["path"]), points=int(body["points"]),
+                                  format=str(body["format"]))
+            except (ValueError, KeyError, TypeError) as err:
+                errors.append(f"unreadable loader reply: {err}")
+        why = "; ".join(errors) or f"no loader answered on {self.load_key} within {timeout_s} s"
+        raise DeliveryError(why, "loader")
+
+    def mode(self, mode: str, reason: str) -> None:
+        self.session.put(self.mode_key, json.dumps({"mode": mode, "reason": reason}).encode())
+
+
+class AiWaypointSink:
+    """Installs validated waypoint bytes and has waypoint_loader load them."""
+
+    flavour = "ai"
+
+    def __init__(self, directory: Path, trigger: LoaderTrigger, *, keep: int = 5,
+                 load_timeout_s: float = 2.0) -> None:
+        self.directory = directory
+        self.trigger = trigger
+        self.keep = keep
+        self.load_timeout_s = load_timeout_s
+
+    @property
+    def current(self) -> Path:
+        return self.directory / CURRENT
+
+    def deliver(self, route_id: str, version: int, data: bytes,
+                wp: Waypoints | None = None) -> Delivery:
+        """Install and load; on a loader failure the previous file is put back, then it raises."""
+        t0 = time.perf_counter()
+        previous = self.current.read_bytes() if self.current.is_file() else None
+        versioned = install_atomically(data, self.directory / f"{route_id}_v{version}.csv")
+        install_atomically(data, self.current)
+        prune(self.directory, "*_v*.csv", self.keep, {versioned})
+        t1 = time.perf_counter()
+        try:
+            report = self.trigger.load(self.current, self.load_timeout_s)
+        except DeliveryError:
+            if previous is not None:
+                install_atomically(previous, self.current)
+            versioned.unlink(missing_ok=True)
+            raise
+        t2 = time.perf_counter()
+        if wp is not None and report.points != len(wp):
+            raise DeliveryError(f"the loader read {report.points} points of {len(wp)}", "loader")
+        return Delivery(install_ms=(t1 - t0) * 1e3, load_ms=(t2 - t1) * 1e3,
+                        detail=f"{versioned.name}: {report.points} points ({report.format})")
+
+    def tell_mode(self, mode: str, reason: str) -> None:
+        self.trigger.mode(mode, reason)

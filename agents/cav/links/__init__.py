@@ -1,0 +1,1 @@
+"""The CAV's radio links: probes, quality, the policy that picks one, standalone mode, sessions."""

@@ -1,0 +1,1 @@
+"""RSU recordings: ROS 2 bags (MCAP) with PointCloud2 and object lists, and their replay."""

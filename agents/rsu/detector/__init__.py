@@ -1,0 +1,1 @@
+"""The RSU's built-in detector: frame check, pose, ground, clusters, boxes, classes."""

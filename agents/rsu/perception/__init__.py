@@ -1,0 +1,1 @@
+"""What the RSU perceives: one protocol, from its LiDAR (built-in detector) or from Autoware."""

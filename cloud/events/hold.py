@@ -1,0 +1,74 @@
+"""Events stay open while nobody can see their place: absence of evidence is not evidence of
+absence.
+
+An event clears once its condition has been absent for event_clear_s. On a link or junction
+that no RSU and no reporting CAV observes, nothing is seen at all, so the condition reads as
+absent and an accident a passing CAV reported would clear as soon as that CAV drove on. With
+`hold_s` > 0, an active event's condition is held true while its place is unobserved, for at
+most `hold_s` since the place was last observed; observed places clear as before. hold_s = 0
+keeps the plain hysteresis.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+from scipy.spatial import cKDTree
+
+from smdt.cloud.events.book import Conditions, EventBook
+from smdt.cloud.twin_config import EngineConfig
+from smdt.roadnet.net import RoadNet
+
+
+class EventHold:
+    """Remembers when each link and junction was last observed; holds unobserved events."""
+
+    def __init__(self, net: RoadNet, config: EngineConfig) -> None:
+        self.net, self.config, self.hold_s = net, config, config.event_hold_s
+        self.node_tree = cKDTree(net.node_xy)
+        self.link_seen = np.full(net.n_links, -np.inf)
+        self.node_seen = np.full(net.n_nodes, -np.inf)
+
+    def observed_nodes(self, now: float, rsu_seen: dict[str, float],
+                       cav_seen: dict[str, tuple[float, float, float]]) -> np.ndarray:
+        """(n_nodes,) bool: junction centres inside the range of an RSU or a CAV that
+        reported within observed_ttl_s."""
+        th = self.config.thresholds
+        circles = [(r.x, r.y, r.range_m) for r in self.config.rsus
+                   if now - rsu_seen.get(r.id, -np.inf) <= th.observed_ttl_s]
+        circles += [(x, y, self.config.cav_sensing.get(c, th.cav_sensing_range_m))
+                    for c, (x, y, t) in cav_seen.items() if now - t <= th.observed_ttl_s]
+        seen = np.zeros(self.net.n_nodes, dtype=bool)
+        if circles:
+            arr = np.array(circles, dtype=np.float64)
+            hits = self.node_tree.query_ball_point(arr[:, :2], r=arr[:, 2])
+            seen[np.concatenate([np.asarray(h, dtype=np.int64) for h in hits])] = True
+        return seen
+
+    def apply(self, cond: Conditions, book: EventBook, now: float, *,
+              link_observed: np.ndarray, rsu_seen: dict[str, float],
+              cav_seen: dict[str, tuple[float, float, float]]) -> Conditions:
+        """`cond` with the condition of every held event set (a no-op for hold_s = 0)."""
+        node_observed = self.observed_nodes(now, rsu_seen, cav_seen)
+        self.link_seen[link_observed] = now
+        self.node_seen[node_observed] = now
+        if self.hold_s <= 0 or not book.active():
+            return cond
+        gathering, slow_link, slow_node = (cond.gathering.copy(), cond.slow_link.copy(),
+                                           cond.slow_node.copy())
+        for ev in book.active():
+            node = ev.where == "node"
+            i = self.net.node(ev.element) if node else self.net.link(ev.element)
+            seen, last = ((node_observed[i], self.node_seen[i]) if node
+                          else (link_observed[i], self.link_seen[i]))
+            if seen or now - last > self.hold_s:
+                continue
+            if ev.kind == "pedestrian_gathering":
+                gathering[i] = True
+            elif node:
+                slow_node[i] = True
+            else:
+                slow_link[i] = True
+        return dataclasses.replace(cond, gathering=gathering, slow_link=slow_link,
+                                   slow_node=slow_node)

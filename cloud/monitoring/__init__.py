@@ -1,0 +1,1 @@
+"""Traffic monitoring: per-source sequence stats, fusion, what sensors observe, traffic state."""

@@ -1,0 +1,1 @@
+"""The navigation service: users, their routes and versions, event-triggered re-plans."""

@@ -1,0 +1,1 @@
+"""The field proof-of-concept demo (paper Section IV) on real daemons over loopback."""

@@ -1,0 +1,193 @@
+"""One demo case on fresh processes: the cloud, the radios, the SUMO world, three RSUs and two
+CAVs start in dependency order (each waited on by its READY), the world is told to begin, and
+when the ego vehicle has arrived everything the report needs is collected before the stop."""
+
+from __future__ import annotations
+
+import json
+import tempfile
+import threading
+import time
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import requests
+import zenoh
+
+from smdt import keys
+from smdt.config import ZenohConfig, load_deployment
+from smdt.demo.cases import CaseSpec
+from smdt.demo.collect import collect
+from smdt.demo.processes import DemoError, Supervisor
+from smdt.demo.setup import Ports, write_run
+from smdt.messages import Event, Health
+from smdt.transport import open_session, subscribe
+
+Progress = Callable[[str], None]
+READY_S = 120.0
+
+
+@dataclass(frozen=True)
+class RunOptions:
+    lidar_rpm: int = 600
+    rsu_rate_hz: float = 5.0
+    v2c_delay_ms: tuple[float, float] | None = None
+
+
+class CaseRun:
+    def __init__(self, spec: CaseSpec, run: Path, options: RunOptions, progress: Progress) -> None:
+        self.spec, self.run, self.o, self.say = spec, run, options, progress
+        self.ports = Ports()
+        self.config = write_run(run, self.ports, rsu_rate_hz=options.rsu_rate_hz)
+        self.dep = load_deployment(self.config)
+        self._sockets = tempfile.TemporaryDirectory(prefix="smdt-demo-")  # short unix paths
+        self.sup = Supervisor(run / "logs", Path(self._sockets.name))
+        self.done = threading.Event()
+        self.stages: list[dict[str, Any]] = []
+        self.events: list[Event] = []
+        self.health: list[Health] = []
+        self._t0 = time.monotonic()
+        self.begun_at = time.time()  # set again when the case begins
+
+    def _stamp(self) -> str:
+        return f"[case {self.spec.number} {time.monotonic() - self._t0:5.1f} s]"
+
+    def _on_world(self, line: str) -> None:
+        try:
+            stage = json.loads(line)
+        except ValueError:
+            return
+        if not isinstance(stage, dict) or "stage" not in stage:
+            return
+        self.stages.append(stage)
+        kind = stage["stage"]
+        what = {"depart": lambda s: f"{s['cav']} departs",
+                "stop": lambda s: f"{s['cav']} stops {s['gap_m']:.1f} m before an obstacle",
+                "loaded": lambda s: f"{s['cav']} Autoware loaded {' '.join(s['edges'])}",
+                "arrive": lambda s: f"{s['cav']} arrives at the destination",
+                "timeout": lambda _s: "the case timed out"}.get(kind)
+        if what is not None and (kind != "loaded" or stage.get("t") is not None):
+            t = stage.get("t")
+            self.say(f"{self._stamp()} world t={t:.1f} s: {what(stage)}" if t is not None
+                     else f"{self._stamp()} {what(stage)}")
+        if kind == "done":
+            self.done.set()
+
+    def _on_event(self, _key: str, event: Event) -> None:
+        self.events.append(event)
+        self.say(f"{self._stamp()} cloud: event {event.event_id} {event.state} "
+                 f"(evidence {', '.join(event.evidence) or 'none'})")
+
+    def _radios(self) -> None:
+        deadline = time.monotonic() + READY_S
+        for cav in self.dep.cavs:
+            url = f"http://127.0.0.1:{self.ports.radio_control[cav.id]}/radios"
+            while True:
+                child = self.sup.children[f"radios-{cav.id}"]
+                try:
+                    if requests.get(url, timeout=1).ok:
+                        break
+                except requests.RequestException:
+                    pass
+                if child.proc.poll() is not None or time.monotonic() > deadline:
+                    raise DemoError(f"the radios of {cav.id} did not come up:\n{child.tail()}")
+                time.sleep(0.1)
+            if self.o.v2c_delay_ms is not None:
+                for link in cav.links:
+                    requests.post(f"{url}/{link.name}", timeout=2,
+                                  json={"delay_ms": list(self.o.v2c_delay_ms)}).raise_for_status()
+
+    def start(self) -> None:
+        cfg, n = str(self.config), str(self.spec.number)
+        self.sup.spawn("cloud", ["smdt.cli", "cloud", "--config", cfg])
+        self.sup.wait_ready(["cloud"], READY_S)
+        self.say(f"{self._stamp()} cloud ready")
+        self._observe()
+        for cav in self.dep.cavs:
+            self.sup.spawn(f"radios-{cav.id}", [
+                "smdt.fakes.radio.cav_radios", "--config", cfg, "--id", cav.id,
+                "--control", f"127.0.0.1:{self.ports.radio_control[cav.id]}"], notify=False)
+        world = f"tcp/127.0.0.1:{self.ports.world}"
+        self.sup.spawn("world", ["smdt.demo.world", "--config", cfg, "--case", n,
+                                 "--out", str(self.run / "world.json"), "--listen", world],
+                       on_line=self._on_world)
+        self._radios()
+        self.sup.wait_ready(["world"], READY_S)
+        self.say(f"{self._stamp()} radios and SUMO world ready")
+        lidars = [f"lidar-{r.id}" for r in self.dep.rsus]
+        edges = [r.id for r in self.dep.rsus] + [c.id for c in self.dep.cavs]
+        for rsu in self.dep.rsus:  # an RSU is READY once its LiDAR's packets come in
+            self.sup.spawn(f"lidar-{rsu.id}", [
+                "smdt.demo.lidars", "--config", cfg, "--id", rsu.id, "--world", world,
+                "--rpm", str(self.o.lidar_rpm)])
+            self.sup.spawn(rsu.id, ["smdt.cli", "rsu", "--config", cfg, "--id", rsu.id])
+        for cav in self.dep.cavs:
+            self.sup.spawn(cav.id, ["smdt.cli", "cav", "--config", cfg, "--id", cav.id])
+        self.sup.wait_ready(lidars + edges, READY_S)
+        self.say(f"{self._stamp()} {len(lidars)} LiDARs, {', '.join(edges)} ready")
+
+    def _observe(self) -> None:
+        self.session = open_session(ZenohConfig(mode="client", connect=[
+            f"tcp/127.0.0.1:{self.ports.zenoh}"]))
+        site = self.dep.site
+        self._subs: list[zenoh.Subscriber] = [
+            subscribe(self.session, keys.dt_events(site), Event, self._on_event),
+            subscribe(self.session, keys.all_of(site, "rsu", "health"), Health,
+                      lambda _k, h: self.health.append(h)),
+        ]
+
+    def play(self) -> dict[str, Any]:
+        """Begin the case, wait for its end, collect; the processes still run."""
+        self.begun_at = time.time()
+        self.sup.send("world", "begin")
+        self.say(f"{self._stamp()} case {self.spec.number} begins: {self.spec.title}")
+        if not self.done.wait(self.spec.timeout_s + 30.0):
+            raise DemoError(f"case {self.spec.number}: the world never finished:\n"
+                            f"{self.sup.children['world'].tail()}")
+        return collect(self)
+
+    def stop(self) -> dict[str, int | None]:
+        names = list(self.sup.children)
+        self.cpu = {n: c.cpu_s() for n, c in self.sup.children.items()}
+        order = ([c.id for c in self.dep.cavs] + [r.id for r in self.dep.rsus],
+                 ["world"] + [n for n in names if n.startswith(("radios-", "lidar-"))],
+                 ["cloud"])
+        codes: dict[str, int | None] = {}
+        for group in order:
+            codes.update(self.sup.stop([n for n in group if n in self.sup.children]))
+        return codes
+
+    def close(self) -> None:
+        for sub in getattr(self, "_subs", []):
+            sub.undeclare()
+        if hasattr(self, "session"):
+            self.session.close()
+        self.sup.close()
+        self._sockets.cleanup()
+
+
+def run_case(spec: CaseSpec, run: Path, options: RunOptions, progress: Progress
+             ) -> dict[str, Any]:
+    """Run one case on its own processes; the collected result with exit codes and timing."""
+    case = CaseRun(spec, run, options, progress)
+    daemons = [r.id for r in case.dep.rsus] + [c.id for c in case.dep.cavs]
+    t0 = time.monotonic()
+    try:
+        case.start()
+        started = time.monotonic() - t0
+        result = case.play()
+        result["exit_codes"] = case.stop()
+        result["checks"]["every process exited 0 on SIGTERM"] = all(
+            code == 0 for code in result["exit_codes"].values())
+        result["pass"] = all(result["checks"].values())
+        result["startup_s"] = round(started, 2)
+        result["cpu_s"] = case.cpu
+        result["wall_s"] = round(time.monotonic() - t0, 2)
+        result["ready_after_s"] = {n: c.ready_after_s for n, c in case.sup.children.items()}
+        result["watchdog_pings"] = {n: c.count("WATCHDOG") for n, c in case.sup.children.items()
+                                    if n in ("cloud", *daemons)}
+        return result
+    finally:
+        case.close()

@@ -1,0 +1,86 @@
+"""The demo's copy of the field deployment: deploy/field.yaml with free loopback ports and
+every file inside the run directory, so a demo runs beside anything else on the machine.
+
+Each CAV gets its own radios (a proxy port per link), its own Autoware zenoh endpoint and
+namespace (the two vehicles' Autoware topics never meet), its own CAN multicast group and
+metrics port; each RSU its own LiDAR ports and the demo's detection rate.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from smdt.fakes.rigs.cav_field import free_port
+
+ROOT = Path(__file__).resolve().parents[1]
+FIELD = ROOT / "deploy" / "field.yaml"
+
+
+@dataclass
+class Ports:
+    """Every loopback port of one run."""
+
+    zenoh: int = field(default_factory=free_port)
+    http: int = field(default_factory=free_port)
+    world: int = field(default_factory=free_port)  # the SUMO world's zenoh (boxes to LiDARs)
+    lidar: dict[str, tuple[int, int]] = field(default_factory=dict)  # rsu -> (msop, difop)
+    links: dict[str, dict[str, tuple[int, int]]] = field(default_factory=dict)  # http, zenoh
+    autoware: dict[str, int] = field(default_factory=dict)
+    metrics: dict[str, int] = field(default_factory=dict)
+    radio_control: dict[str, int] = field(default_factory=dict)
+
+
+def can_group(port: int) -> str:
+    """An IPv4 multicast group unique to this run (from a port only it holds)."""
+    return f"239.74.{port >> 8 & 0xFF}.{port & 0xFF}"
+
+
+def demo_deployment(field_yaml: Path, run: Path, ports: Ports, *,
+                    rsu_rate_hz: float) -> dict[str, Any]:
+    """The field deployment (as a dict) moved onto `ports` and into `run`."""
+    src = field_yaml.parent
+    dep = yaml.safe_load(field_yaml.read_text(encoding="utf-8"))
+    dep["network"]["net"] = str((src / dep["network"]["net"]).resolve())
+    dep["transport"] = {"cloud": {"mode": "router", "listen": [f"tcp/127.0.0.1:{ports.zenoh}"]},
+                        "edge": {"mode": "client", "connect": [f"tcp/127.0.0.1:{ports.zenoh}"]}}
+    dep["cloud"]["http"] = {"host": "127.0.0.1", "port": ports.http}
+    for rsu in dep["rsus"]:
+        msop, difop = ports.lidar.setdefault(rsu["id"], (free_port(), free_port()))
+        rsu["lidar"].update(host="127.0.0.1", msop_port=msop, difop_port=difop)
+        rsu["rate_hz"] = rsu_rate_hz
+    for cav in dep["cavs"]:
+        cid = cav["id"]
+        state = run / cid
+        ns = cid.replace("-", "")
+        aw = ports.autoware.setdefault(cid, free_port())
+        cav["autoware"]["zenoh"] = {"mapping": "ros2dds", "connect": [f"tcp/127.0.0.1:{aw}"],
+                                    "namespace": ns}
+        if cav["autoware"]["flavour"] == "ai":
+            cav["autoware"]["waypoint_dir"] = str(state / "waypoints")
+        metrics = ports.metrics.setdefault(cid, free_port())
+        cav["metrics_port"] = metrics
+        cav["can"] = {"interface": "udp_multicast", "channel": can_group(metrics),
+                      "dbc": str((src / cav["can"]["dbc"]).resolve())}
+        cav["standalone"]["queue_dir"] = str(state / "queue")
+        links = ports.links.setdefault(cid, {})
+        for link in cav["links"]:
+            http, zen = links.setdefault(link["name"], (free_port(), free_port()))
+            link["http"], link["zenoh"] = f"http://127.0.0.1:{http}", f"tcp/127.0.0.1:{zen}"
+        ports.radio_control.setdefault(cid, free_port())
+    return dep
+
+
+def write_run(run: Path, ports: Ports, *, rsu_rate_hz: float,
+              field_yaml: Path = FIELD) -> Path:
+    """Write the run's deployment (run/field.yaml) and make its folders; returns the path."""
+    run.mkdir(parents=True, exist_ok=True)
+    dep = demo_deployment(field_yaml, run, ports, rsu_rate_hz=rsu_rate_hz)
+    for cav in dep["cavs"]:
+        (run / cav["id"]).mkdir(exist_ok=True)
+    path = run / "field.yaml"
+    path.write_text(yaml.safe_dump(dep, sort_keys=False), encoding="utf-8")
+    return path

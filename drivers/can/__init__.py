@@ -1,0 +1,1 @@
+"""CAN vehicle interface: python-can bus with a cantools DBC."""

@@ -1,0 +1,1 @@
+"""Where RoboSense packets come from: UDP sockets, pcap replay, capture files."""

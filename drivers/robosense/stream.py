@@ -1,0 +1,205 @@
+"""The receive pipeline of one unit, without I/O: validate, count, order, decode, assemble frames.
+
+Every LiDAR source (UDP, pcap replay, fakes) hands payloads to a LidarStream; it never raises
+on bad input, it counts it.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import asdict, dataclass
+
+import numpy as np
+
+from smdt.drivers.robosense.calibration import Calibration
+from smdt.drivers.robosense.difop import DifopInfo, decode_difop
+from smdt.drivers.robosense.errors import PacketError
+from smdt.drivers.robosense.frames import FrameAssembler, LidarFrame
+from smdt.drivers.robosense.layout import PacketView
+from smdt.drivers.robosense.models import PACKET_LEN, LidarModel, ReturnMode, model_by_name
+from smdt.drivers.robosense.msop import (
+    BAD_AZIMUTH,
+    BAD_BLOCK_FLAG,
+    BAD_MAGIC,
+    BAD_TIMESTAMP,
+    MsopDecoder,
+    check_range,
+    classify,
+)
+from smdt.drivers.robosense.timestamps import packet_times
+
+# How far back a packet may be and still count as reordered (dropped) rather than as the unit
+# having restarted its counter or clock (accepted, and the new value becomes the reference).
+REORDER_WINDOW_PACKETS = 3000
+REORDER_WINDOW_S = 2.0
+
+
+@dataclass
+class LidarCounters:
+    """What a stream has seen; `packets` counts every payload, good or bad, on either port."""
+
+    packets: int = 0
+    msop: int = 0
+    difop: int = 0
+    wrong_length: int = 0
+    bad_magic: int = 0
+    bad_block_flag: int = 0
+    bad_field: int = 0
+    out_of_order: int = 0
+    uncalibrated: int = 0
+    difop_invalid_angles: int = 0
+    frames: int = 0
+    points: int = 0
+
+    def as_dict(self) -> dict[str, int]:
+        return asdict(self)
+
+
+class LidarStream:
+    """Feed DIFOP and MSOP payloads in arrival order; get finished frames back.
+
+    An angle CSV given as `calibration` wins over the DIFOP's tables (as in the vendor driver);
+    without one, MSOP is dropped (and counted as `uncalibrated`) until a DIFOP with valid
+    tables arrives. rpm and return mode always follow the latest DIFOP.
+    """
+
+    def __init__(
+        self,
+        model: LidarModel | str,
+        *,
+        calibration: Calibration | None = None,
+        return_mode: ReturnMode = ReturnMode.STRONGEST,
+        rpm: int = 600,
+        min_range: float | None = None,
+        max_range: float | None = None,
+        split_deg: float = 0.0,
+    ) -> None:
+        self.model = model_by_name(model)
+        self._fixed_calibration = calibration.check_model(self.model) if calibration else None
+        self.calibration = self._fixed_calibration
+        self.return_mode = return_mode
+        self.rpm = rpm
+        self.min_range, self.max_range = min_range, max_range
+        check_range(self.model, min_range, max_range)  # fail now, not on the first packet
+        self.counters = LidarCounters()
+        self.difop: DifopInfo | None = None
+        self._assembler = FrameAssembler(split_deg=split_deg, model=self.model.name)
+        self._decoder: MsopDecoder | None = None
+        self._last_key: float | None = None
+
+    @property
+    def calibrated(self) -> bool:
+        return self.calibration is not None
+
+    def feed_difop(self, payload: bytes) -> DifopInfo | None:
+        """Take one DIFOP payload; returns what it says, or None when it is not a DIFOP."""
+        self.counters.packets += 1
+        self.counters.difop += 1
+        try:
+            info = decode_difop(payload, self.model)
+        except PacketError as err:
+            self._count(err.reason)
+            return None
+        self.difop = info
+        calib = info.calibration
+        if calib is None:
+            self.counters.difop_invalid_angles += 1
+        new_calib = self._fixed_calibration or calib or self.calibration
+        if (
+            info.rpm != self.rpm
+            or info.return_mode is not self.return_mode
+            or (new_calib is not None and not new_calib.same_angles(self.calibration))
+        ):
+            self._decoder = None
+        self.rpm, self.return_mode, self.calibration = info.rpm, info.return_mode, new_calib
+        return info
+
+    def feed_msop(self, payloads: Sequence[bytes] | np.ndarray) -> list[LidarFrame]:
+        """Take MSOP payloads (a list of bytes or a (P, 1248) array); returns finished frames."""
+        if isinstance(payloads, np.ndarray):
+            rows = np.ascontiguousarray(payloads, dtype=np.uint8)
+            if rows.ndim == 1:
+                rows = rows.reshape(1, -1)
+            total = rows.shape[0] if rows.ndim == 2 else 1
+            if rows.ndim != 2 or rows.shape[1] != PACKET_LEN:
+                self.counters.wrong_length += total
+                rows = np.zeros((0, PACKET_LEN), dtype=np.uint8)
+        else:
+            total = len(payloads)
+            good = [p for p in payloads if len(p) == PACKET_LEN]
+            self.counters.wrong_length += total - len(good)
+            rows = np.frombuffer(b"".join(good), dtype=np.uint8).reshape(-1, PACKET_LEN)
+        self.counters.packets += total
+        self.counters.msop += total
+        if rows.shape[0] == 0:
+            return []
+        if self.calibration is None:
+            self.counters.uncalibrated += rows.shape[0]
+            return []
+        codes = classify(rows, self.model)
+        self.counters.bad_magic += int(np.count_nonzero(codes == BAD_MAGIC))
+        self.counters.bad_block_flag += int(np.count_nonzero(codes == BAD_BLOCK_FLAG))
+        self.counters.bad_field += int(np.count_nonzero((codes == BAD_AZIMUTH)
+                                                        | (codes == BAD_TIMESTAMP)))  # fmt: skip
+        if codes.any():
+            rows = rows[codes == 0]
+        keep = self._in_order(rows)
+        if keep is not None:
+            rows = rows[keep]
+        if rows.shape[0] == 0:
+            return []
+        batch = self._get_decoder().decode(rows, check=False)
+        frames = self._assembler.push(batch)
+        self.counters.points += len(batch)
+        self.counters.frames += len(frames)
+        return frames
+
+    def flush(self) -> list[LidarFrame]:
+        """The frame in progress, if any (end of a capture)."""
+        frame = self._assembler.flush()
+        if frame is None:
+            return []
+        self.counters.frames += 1
+        return [frame]
+
+    def _count(self, reason: str) -> None:
+        setattr(self.counters, reason, getattr(self.counters, reason) + 1)
+
+    def _get_decoder(self) -> MsopDecoder:
+        if self._decoder is None:
+            assert self.calibration is not None
+            self._decoder = MsopDecoder(
+                self.model,
+                self.calibration,
+                return_mode=self.return_mode,
+                rpm=self.rpm,
+                min_range=self.min_range,
+                max_range=self.max_range,
+            )
+        return self._decoder
+
+    def _in_order(self, rows: np.ndarray) -> np.ndarray | None:
+        """Mask of packets to keep (RS32 by packet index, RS80 by timestamp); None = all."""
+        view = PacketView(rows, self.model)
+        if self.model.packet_index_offset is not None:
+            keys, window = view.header("index").astype(np.float64), float(REORDER_WINDOW_PACKETS)
+        else:
+            keys, window = packet_times(view, self.model), REORDER_WINDOW_S
+        if keys.size == 0:
+            return None
+        ahead = self._last_key is None or keys[0] > self._last_key
+        if ahead and bool(np.all(keys[1:] > keys[:-1])):  # the usual case, without a loop
+            self._last_key = float(keys[-1])
+            return None
+        keep = np.ones(keys.size, dtype=bool)
+        last = self._last_key
+        for i, key in enumerate(keys.tolist()):
+            if last is not None and key <= last:
+                self.counters.out_of_order += 1
+                if last - key <= window:
+                    keep[i] = False
+                    continue
+            last = key
+        self._last_key = last
+        return keep
+

@@ -1,0 +1,1 @@
+"""Fake Autoware: Autoware.AI's waypoint_loader and Universe's AD API routing."""

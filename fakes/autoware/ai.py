@@ -1,0 +1,145 @@
+"""Fake Autoware.AI waypoint_loader: loads waypoint files when asked over zenoh, reports the lane.
+
+Parses the three formats waypoint_loader reads: ver3 (a header of column names, by name),
+ver1 `x,y,z,velocity` and ver2 `x,y,z,yaw,velocity` (each with a first line that is skipped).
+It answers `<ns>/autoware_ai/waypoint_loader/load` (payload: file path) with JSON
+{"path", "format", "points"} once loaded, or an error reply naming what was wrong; modes put
+on `<ns>/autoware_ai/smdt/mode` are recorded.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+import threading
+import time
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import zenoh
+
+from smdt.agents.cav.autoware.ai import LOAD_KEY, MODE_KEY, prefixed
+from smdt.drivers.autoware import messages as msgs
+from smdt.drivers.autoware.bridge import SENSOR_QOS, AutowareBridge
+from smdt.messages import Object
+
+VER1 = ("x", "y", "z", "velocity")
+VER2 = ("x", "y", "z", "yaw", "velocity")
+
+
+@dataclass(frozen=True)
+class Lane:
+    """What the loader published: the file, its format and the points (as dicts)."""
+
+    path: str
+    format: str
+    points: list[dict[str, float]]
+    loaded_at: float
+
+
+def parse_waypoint_file(text: str) -> tuple[str, list[dict[str, float]]]:
+    """(format, points) the way waypoint_loader reads them; ValueError when unreadable."""
+    rows = [r for r in csv.reader(io.StringIO(text)) if r]
+    if len(rows) < 2:
+        raise ValueError("fewer than two lines")
+    first = rows[0][0].strip()
+    if not any(ch.isdigit() for ch in first):
+        names = [h.strip() for h in rows[0]]
+        for col in ("x", "y", "z", "yaw", "velocity", "change_flag"):
+            if col not in names:
+                raise ValueError(f"ver3 header without {col}")
+        fmt, body = "ver3", rows[1:]
+    else:
+        width = len(rows[1])
+        if width not in (len(VER1), len(VER2)):
+            raise ValueError(f"{width} columns: neither ver1 (4) nor ver2 (5)")
+        names = list(VER1 if width == len(VER1) else VER2)
+        fmt, body = ("ver1" if width == len(VER1) else "ver2"), rows[1:]
+    points = []
+    for i, row in enumerate(body, start=2):
+        if len(row) != len(names):
+            raise ValueError(f"line {i}: {len(row)} fields, expected {len(names)}")
+        points.append({n: float(v) for n, v in zip(names, row, strict=True)})
+    return fmt, points
+
+
+class FakeWaypointLoader:
+    """Serves the load query on a zenoh session; `lanes` and `modes` record what happened."""
+
+    def __init__(self, session: zenoh.Session, namespace: str = "", *,
+                 load_delay_s: float = 0.0) -> None:
+        self.session = session
+        self.load_delay_s = load_delay_s
+        self.lanes: list[Lane] = []
+        self.modes: list[dict[str, str]] = []
+        self.changed = threading.Condition()
+        self._queryable = session.declare_queryable(prefixed(namespace, LOAD_KEY), self._on_load)
+        self._sub = session.declare_subscriber(prefixed(namespace, MODE_KEY), self._on_mode)
+
+    def _on_load(self, query: zenoh.Query) -> None:
+        path = query.payload.to_bytes().decode() if query.payload else ""
+        try:
+            fmt, points = parse_waypoint_file(Path(path).read_text(encoding="utf-8"))
+        except (OSError, ValueError, UnicodeDecodeError) as err:
+            query.reply_err(f"cannot load {path!r}: {err}".encode())
+            return
+        if self.load_delay_s:
+            time.sleep(self.load_delay_s)
+        lane = Lane(path=path, format=fmt, points=points, loaded_at=time.time())
+        with self.changed:
+            self.lanes.append(lane)
+            self.changed.notify_all()
+        query.reply(query.key_expr, json.dumps(
+            {"path": path, "format": fmt, "points": len(points)}).encode())
+
+    def _on_mode(self, sample: zenoh.Sample) -> None:
+        with self.changed:
+            self.modes.append(json.loads(sample.payload.to_bytes()))
+            self.changed.notify_all()
+
+    def wait(self, pred: Callable[[FakeWaypointLoader], bool], timeout: float) -> bool:
+        """Block until `pred(self)` holds."""
+        with self.changed:
+            return self.changed.wait_for(lambda: pred(self), timeout)
+
+    def close(self) -> None:
+        self._queryable.undeclare()
+        self._sub.undeclare()
+
+
+class FakeAutowareAi:
+    """A fake Autoware.AI vehicle stack: the waypoint loader plus the pose and velocity it
+    publishes (on the ROS names the CAV daemon reads through its bridge)."""
+
+    def __init__(self, bridge: AutowareBridge, session: zenoh.Session, namespace: str = "", *,
+                 load_delay_s: float = 0.0) -> None:
+        self.bridge = bridge
+        self.loader = FakeWaypointLoader(session, namespace, load_delay_s=load_delay_s)
+
+    def lane_xy(self) -> np.ndarray | None:
+        """The path waypoint_loader published last, (N, 2)."""
+        lanes = self.loader.lanes
+        if not lanes:
+            return None
+        return np.array([(p["x"], p["y"]) for p in lanes[-1].points])
+
+    def publish_vehicle(self, pose: msgs.MapPose, speed: float, stamp: float | None = None) -> None:
+        now = time.time() if stamp is None else stamp
+        self.bridge.publish(msgs.NDT_POSE_TOPIC, msgs.POSE_WITH_COVARIANCE_STAMPED,
+                            msgs.pose_with_covariance_stamped(pose, now), qos=SENSOR_QOS)
+        self.bridge.publish(msgs.KINEMATIC_STATE_TOPIC, msgs.ODOMETRY,
+                            msgs.odometry(pose, speed, now), qos=SENSOR_QOS)
+        self.bridge.publish(msgs.VELOCITY_TOPIC, msgs.VELOCITY_REPORT,
+                            msgs.velocity_report(speed, now), qos=SENSOR_QOS)
+
+    def publish_objects(self, objects: list[Object], stamp: float | None = None) -> None:
+        """Onboard perception output (TrackedObjects in the map frame)."""
+        now = time.time() if stamp is None else stamp
+        self.bridge.publish(msgs.TRACKED_OBJECTS_TOPIC, msgs.TRACKED_OBJECTS,
+                            msgs.tracked_objects(objects, now), qos=SENSOR_QOS)
+
+    def close(self) -> None:
+        self.loader.close()

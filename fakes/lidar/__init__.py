@@ -1,0 +1,1 @@
+"""A fake RoboSense unit: scenes, ray casting, real MSOP/DIFOP packets out."""

@@ -1,0 +1,1 @@
+"""Fake radios: fault-injecting proxies per link, and a man in the middle for the cloud API."""

@@ -1,0 +1,1 @@
+"""The one libsumo world the fakes drive: vehicles on routes, events as plain data."""

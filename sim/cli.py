@@ -1,0 +1,112 @@
+"""`smdt sim run` (one SUMO evaluation run) and `smdt sim sweep` (the paper's Fig. 10)."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+from typing import Any
+
+from smdt.sim.config import load_sim_config, users_for_share
+
+BASELINE_KEYS = ("groups", "sim_s", "wall_s", "teleports", "unfinished", "navigation")
+
+
+def _parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog="smdt sim", description=__doc__)
+    sub = parser.add_subparsers(dest="command", required=True)
+    run = sub.add_parser("run", help="one run: DT navigation (or a baseline) in SUMO")
+    run.add_argument("--config", required=True, type=Path, help="simulation YAML")
+    run.add_argument("--net", type=Path, help="another .net.xml instead of the config's")
+    share = run.add_mutually_exclusive_group()
+    share.add_argument("--cav-share", type=float, help="share of vehicles that are CAV users")
+    share.add_argument("--cav-users", type=int, help="number of CAV users")
+    run.add_argument("--events", type=int, help="number of random events")
+    run.add_argument("--seed", type=int)
+    run.add_argument("--sensing", choices=("rsu+cav", "full"))
+    run.add_argument("--baseline", choices=("rerouting", "static"),
+                     help="run this baseline instead of the DT navigation")
+    run.add_argument("--with-baselines", action="store_true",
+                     help="also run both baselines in the same setup (own processes)")
+    run.add_argument("--out", required=True, type=Path)
+    sw = sub.add_parser("sweep", help="Fig. 10's two sweeps over seeds, in parallel processes")
+    sw.add_argument("--config", required=True, type=Path)
+    sw.add_argument("--out", required=True, type=Path)
+    sw.add_argument("--seeds", type=int, help="seeds per point (default: the config's)")
+    sw.add_argument("--jobs", type=int, default=1, help="worker processes")
+    sw.add_argument("--report-only", action="store_true",
+                    help="only rebuild the CSV, markdown and plots from finished runs")
+    return parser
+
+
+def _print_groups(title: str, body: dict[str, Any]) -> None:
+    print(title)
+    for name, g in body["groups"].items():
+        print(f"  {name:<12} {g['vehicles']:4d} vehicles  travel time "
+              f"{g['mean_travel_time_s']:7.1f} ± {g['travel_time_ci95_s']:5.1f} s  "
+              f"encounters/vehicle {g['encounters_per_vehicle']:.3f}")
+
+
+def _run(args: argparse.Namespace) -> int:
+    base = load_sim_config(args.config)
+    from smdt.sim.run import RunSpec, run_isolated, run_to  # noqa: PLC0415  (after the
+    # config is known good: a bad one fails fast, before SUMO and the engine load)
+
+    users = args.cav_users
+    if args.cav_share is not None:
+        users = users_for_share(args.cav_share, base.demand.vehicles)
+    cfg = base.with_run(net=args.net, cav_users=users, events=args.events, seed=args.seed,
+                        sensing=args.sensing)
+    mode = args.baseline or "dt"
+    baselines: dict[str, Any] = {}
+    if args.with_baselines:
+        for other in ("static", "rerouting"):
+            if other != mode:
+                body = run_isolated(RunSpec(cfg, mode=other), args.out / "baselines" / other)
+                baselines[other] = {k: body[k] for k in BASELINE_KEYS}
+    body = run_to(RunSpec(cfg, mode=mode), args.out, extra={"baselines": baselines})
+    _print_groups(f"{mode} ({body['sensing']}), seed {cfg.seed}, {cfg.cav_users} CAV users, "
+                  f"{body['events']} events", body)
+    for name, b in baselines.items():
+        _print_groups(f"baseline {name}", b)
+    if mode == "dt":
+        c = body["compute"]
+        print(f"cloud per step: monitoring {c['monitoring_ms']['mean']:.2f} ms "
+              f"(max {c['monitoring_ms']['max']:.1f}), planning {c['planning_ms']['mean']:.3f} "
+              f"ms (max {c['planning_ms']['max']:.1f}); events detected "
+              f"{body['detection']['detected']}/{body['detection']['world_events']}")
+    print(f"sim_s/wall_s: {body['sim_s']:.0f} s / {body['wall_s']:.2f} s = "
+          f"{body['speedup']:.0f}x real time")
+    print(f"wrote {args.out / 'results.json'} and {args.out / 'vehicles.csv'}")
+    return 0
+
+
+def _sweep(args: argparse.Namespace) -> int:
+    from smdt.sim.report import write_report  # noqa: PLC0415  (matplotlib on demand)
+    from smdt.sim.sweep import sweep  # noqa: PLC0415
+
+    cfg = load_sim_config(args.config)
+    failures: list[str] = []
+    if not args.report_only:
+        ran, failures = sweep(cfg, args.out, seeds=args.seeds, jobs=args.jobs)
+        if not ran and _report_is_current(args.out):
+            print(f"{args.out / 'summary.md'} is up to date")
+            return 1 if failures else 0
+    for path in write_report(cfg, args.out):
+        print(f"wrote {path}")
+    return 1 if failures else 0
+
+
+def _report_is_current(out: Path) -> bool:
+    summary = out / "summary.md"
+    results = [p.stat().st_mtime for p in (out / "runs").glob("*/results.json")]
+    return summary.is_file() and summary.stat().st_mtime >= max(results, default=0.0)
+
+
+def main(argv: list[str]) -> int:
+    args = _parser().parse_args(argv)
+    return _run(args) if args.command == "run" else _sweep(args)
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))

@@ -1,0 +1,165 @@
+"""Route delivery to Autoware Universe (fake AD API over zenoh, real cloud): set_route_points in
+UNSET, change_route_points in SET, and a refused reroute keeps the old route and is reported."""
+
+from __future__ import annotations
+
+import itertools
+import math
+import queue
+import socket
+
+import pytest
+
+from smdt.agents.cav.autoware.universe import (
+    DIAGNOSTIC_ARRAY,
+    DIAGNOSTICS_TOPIC,
+    UniverseRouteSink,
+    route_points,
+)
+from smdt.agents.cav.autoware.waypoint_check import parse_ver3
+from smdt.agents.cav.links.cloud_client import CloudClient
+from smdt.agents.cav.metrics import CavMetrics
+from smdt.agents.cav.routing.confirmed import RouteMemory
+from smdt.agents.cav.routing.service import Pose, RouteService
+from smdt.config import AutowareZenoh, LinkConfig, ZenohConfig, s_thre, service_budget_s
+from smdt.drivers.autoware import messages as msgs
+from smdt.drivers.autoware.bridge import open_bridge
+from smdt.drivers.autoware.routing import RouteCode, RouteState, RoutingClient
+from smdt.fakes.autoware.universe import FakeAutowareUniverse
+from smdt.fakes.rigs.cav import CavRig
+from smdt.fakes.rigs.cav_field import CAV, NET, TOKEN, RigOptions
+from smdt.messages import Place
+from smdt.roadnet.sumo import load_roadnet
+from smdt.transport import open_session
+
+pytestmark = pytest.mark.timeout(90)
+A_ENTRY_Y = -7.37
+V = 20 / 3.6
+
+
+def free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return int(s.getsockname()[1])
+
+
+@pytest.fixture(scope="module")
+def world(tmp_path_factory):
+    tmp = tmp_path_factory.mktemp("universe")
+    rig = CavRig(tmp, RigOptions(flavour="universe", can=False)).start_cloud()
+    port = free_port()
+    session = open_session(ZenohConfig(mode="peer", listen=[f"tcp/127.0.0.1:{port}"]))
+    cfg = AutowareZenoh(mapping="ros2dds", connect=[f"tcp/127.0.0.1:{port}"])
+    fake_bridge = open_bridge(cfg, session=session, node_name="mission_planner")
+    fake = FakeAutowareUniverse(fake_bridge)
+    bridge = open_bridge(cfg, node_name="smdt_cav")
+    routing = RoutingClient(bridge)
+    sink = UniverseRouteSink(bridge, routing, CAV)
+    link = LinkConfig(name="wimax", kind="wimax", priority=1, http=rig.cloud_url)
+    seq = itertools.count()
+    dest = {"place": Place(edge="C2E", pos=30)}
+    service = RouteService(
+        cav_id=CAV, sink=sink, clients={"wimax": CloudClient(link, CAV, TOKEN)},
+        active_link=lambda: "wimax", destination=lambda: dest["place"],
+        next_seq=lambda _s: next(seq), net=load_roadnet(NET), s_thre_m=s_thre(V),
+        budget_ms=service_budget_s(V) * 1e3, max_gap_m=3.0, memory=RouteMemory(None),
+        metrics=CavMetrics(CAV))
+    service.start(None)
+    yield {"fake": fake, "fake_bridge": fake_bridge, "sink": sink, "service": service,
+           "dest": dest, "routing": routing}
+    service.stop()
+    routing.close()
+    bridge.close()
+    fake.close()
+    fake_bridge.close()
+    session.close()
+    rig.stop()
+
+
+def at(world, y: float) -> None:
+    pose = msgs.MapPose(-1.6, y, 0.0, math.pi / 2)
+    world["fake"].publish_vehicle(pose, V)
+    world["service"].track(Pose(pose.x, pose.y, pose.yaw, V))
+
+
+def rounds(service: RouteService, n: int, reason: str = "manual"):
+    start = service.rounds
+    service.request(reason)
+    assert service.wait_rounds(start + n, 10)
+    return list(service.timings)[-n:]
+
+
+def test_route_points_follow_the_waypoint_path():
+    data = ("x,y,z,yaw,velocity,change_flag\n" + "\n".join(
+        f"0,{i},0,1.5708,20,0" for i in range(101))).encode()
+    goal, via = route_points(parse_ver3(data, "r"))
+    assert (goal.x, goal.y) == (0.0, 100.0)
+    assert [round(p.y) for p in via] == list(range(10, 90, 10))
+
+
+def test_set_then_refused_reroute_keeps_the_old_route_and_tells_the_cloud(world):
+    service, fake, routing = world["service"], world["fake"], world["routing"]
+    service.online = False
+    at(world, -36.0)
+    assert routing.wait_for(lambda s: s is RouteState.UNSET, 5) is RouteState.UNSET
+    (first,) = rounds(service, 1)
+    assert first.outcome == "applied", first.detail
+    assert "set_route_points from UNSET" in first.detail
+    assert routing.wait_for(lambda s: s is RouteState.SET, 5) is RouteState.SET
+    driven = service.current
+    assert driven.links[:2] == ("O2A", "A2B")
+    # the user changes the destination 20 m before A: the new route turns left at A, which the
+    # mission planner refuses this close (it wants max(30 m, 10 s x speed) of shared route)
+    world["dest"]["place"] = Place(edge="D2C", pos=30)
+    at(world, A_ENTRY_Y - 20.0)
+    refused, reported = rounds(service, 2)
+    assert refused.outcome == "refused"
+    assert "change in SET, code 4" in refused.detail
+    assert fake.requests[-1][1].code == RouteCode.ERROR_REROUTE_FAILED
+    assert reported.reason == "reroute_failed"  # the cloud was told, with a route request
+    assert reported.outcome == "rejected"
+    assert "only the current path" in reported.detail
+    assert service.current is driven
+    assert routing.state is RouteState.SET
+    world["dest"]["place"] = Place(edge="C2E", pos=30)
+
+
+def test_mode_goes_to_autoware_diagnostics(world):
+    got: queue.Queue = queue.Queue()
+    handle = world["fake_bridge"].subscribe(DIAGNOSTICS_TOPIC, DIAGNOSTIC_ARRAY,
+                                            lambda msg, _t: got.put(msg))
+    try:
+        for _ in range(50):  # until the new subscription is known on the publishing side
+            world["sink"].tell_mode("standalone", "no radio link; keeping cav-1-1")
+            try:
+                msg = got.get(timeout=0.1)
+                break
+            except queue.Empty:
+                continue
+        else:
+            raise AssertionError("no DiagnosticArray reached Autoware")
+    finally:
+        handle.close()
+    status = msg.status[0]
+    assert status.level == 1  # WARN
+    assert status.name == "smdt: cloud navigation"
+    assert status.message.startswith("standalone: no radio link")
+    assert status.hardware_id == CAV
+
+
+def test_the_daemon_drives_autoware_universe(tmp_path):
+    rig = CavRig(tmp_path, RigOptions(flavour="universe", can=False, start_s=0.0, speed_mps=1.0))
+    try:
+        rig.start()
+        fake = rig.universe
+        assert rig.observer.wait(lambda o: len(o.states) >= 5, 10)
+        assert rig.wait_log("cav", "set_route_points from UNSET", 10)
+        assert fake.state is RouteState.SET
+        assert any(svc == msgs.SET_ROUTE_POINTS and d.success for svc, d in fake.requests)
+        for radio in rig.radios.values():
+            radio.cut("refuse")
+        assert rig.wait_log("cav", "standalone: no link up", 10)
+        assert fake.state is RouteState.SET  # the route Autoware drives is left alone
+    finally:
+        codes = rig.stop()
+    assert codes == {"cav": 0, "cloud": 0}

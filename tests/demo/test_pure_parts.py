@@ -1,0 +1,88 @@
+"""The demo's pure parts: its copy of the field deployment, path -> edges, the cloud's
+Prometheus text -> Table VII terms, route names, and the report's arithmetic."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from smdt.agents.cav.routing.confirmed import default_route
+from smdt.config import load_deployment
+from smdt.demo.collect import latency_terms, route_name
+from smdt.demo.report import summary, text_tables
+from smdt.demo.run import RunOptions
+from smdt.demo.setup import Ports, write_run
+from smdt.demo.vehicles import path_edges, vehicle_pose
+from smdt.roadnet.mapmatch import MapMatcher
+from smdt.roadnet.sumo import load_roadnet
+
+
+def test_the_run_copy_of_the_field_is_valid_and_uses_its_own_ports(tmp_path: Path) -> None:
+    ports = Ports()
+    dep = load_deployment(write_run(tmp_path, ports, rsu_rate_hz=5.0))
+    assert [r.rate_hz for r in dep.rsus] == [5.0, 5.0, 5.0]
+    used = [ports.zenoh, ports.http, ports.world, *ports.autoware.values(),
+            *ports.metrics.values(), *ports.radio_control.values()]
+    used += [p for pair in ports.lidar.values() for p in pair]
+    used += [p for links in ports.links.values() for pair in links.values() for p in pair]
+    assert len(used) == len(set(used))
+    cav1, cav2 = dep.cav("cav-1"), dep.cav("cav-2")
+    assert cav1.autoware.zenoh.namespace != cav2.autoware.zenoh.namespace
+    assert cav1.can is not None
+    assert cav2.can is not None
+    assert cav1.can.interface == "udp_multicast"
+    assert cav1.can.channel != cav2.can.channel
+    assert cav1.autoware.waypoint_dir is not None
+    assert cav1.autoware.waypoint_dir.is_relative_to(tmp_path)
+
+
+def test_a_waypoint_path_becomes_the_route_it_follows() -> None:
+    dep = load_deployment(Path(__file__).resolve().parents[2] / "deploy" / "field.yaml")
+    net = load_roadnet(dep.network.net)
+    matcher = MapMatcher(net)
+    for route in dep.routes:  # the waypoint file a CAV would load for each route
+        cav = dep.cav("cav-1").model_copy(update={"default_route": route.id})
+        driven = default_route(dep, cav, net, 3.0)
+        assert driven is not None
+        c = driven.waypoints.columns
+        edges = path_edges(net, matcher, np.column_stack([c["x"], c["y"], c["yaw"]]))
+        assert edges == route.edges
+        assert route_name(dep.routes, edges[1:]) == route.id  # a route given mid-way
+    pose = vehicle_pose((-1.6, 10.0), 0.0, 4.5)  # SUMO: heading north, front bumper given
+    assert (pose.x, pose.y, pose.yaw) == pytest.approx((-1.6, 7.75, np.pi / 2))
+
+
+PROM = """# TYPE smdt_latency_seconds histogram
+smdt_latency_seconds_bucket{term="i2c",le="+Inf"} 4.0
+smdt_latency_seconds_count{term="i2c"} 4.0
+smdt_latency_seconds_sum{term="i2c"} 0.006
+# TYPE smdt_latency_max_seconds gauge
+smdt_latency_max_seconds{term="i2c"} 0.003
+# TYPE smdt_latency_min_seconds gauge
+smdt_latency_min_seconds{term="i2c"} 0.001
+"""
+
+
+def test_table_vii_from_the_clouds_metrics_and_the_cavs_rounds() -> None:
+    terms = latency_terms(PROM)
+    assert terms["i2c"] == pytest.approx({"count": 4, "sum": 6.0, "max": 3.0, "min": 1.0})
+    round_ = {"reason": "initial", "outcome": "applied", "route_id": "r1", "load_ms": 12.0,
+              "t_svc_ms": 300.0, "local_ms": 5.0, "exe_ms": 20.0, "cloud_ms": 10.0,
+              "v2c_ms": 40.0}
+    case = {"case": 1, "title": "t", "event": {"kind": "accident", "element": "A2D"},
+            "detected_by": ["rsu-3"], "route_given": "route-1", "driven_route": "route-1",
+            "expected": {"route": "route-1", "source": "rsu-3"}, "pass": True, "checks": {},
+            "wall_s": 1.0, "startup_s": 1.0, "request": round_, "cpu_s": {"cloud": 1.0},
+            "latency": {"i2c": terms["i2c"],
+                        "rsu_compute": {"count": 1, "sum": 120.0, "max": 120.0, "min": 120.0}},
+            "timings": {"cav-1": [round_]}, "t_rsu_max_ms": [30.0]}
+    report = summary([case, {**case, "case": 2}], wall_s=10.0, options=RunOptions())
+    rows = {r["stage"]: r for r in report["latency"]}
+    assert rows["I2C comm."]["mean_ms"] == pytest.approx(1.5)
+    assert rows["Route loading"]["max_ms"] == 12.0
+    assert report["t_dt_max_ms"] == pytest.approx(123.0)
+    assert report["t_svc_eq8_ms"] == pytest.approx(5 + 20 + 10 + 80)
+    assert report["pass"]
+    assert "route-1" in text_tables(report)

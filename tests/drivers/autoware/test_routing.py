@@ -1,0 +1,233 @@
+"""AD API routing: the client against the fake Autoware Universe over loopback zenoh, both mappings.
+
+Road: a straight street along x from (0, 0) to (200, 0), and a right-of-way turn at x = 100 up
+to (100, 200). The fake's reroute check wants 50 m of shared route at 5 m/s (10 s, >= 30 m).
+"""
+
+from __future__ import annotations
+
+import math
+import socket
+import threading
+import time
+from collections.abc import Iterator
+from typing import Any
+
+import pytest
+import zenoh
+
+from smdt.config import AutowareZenoh, ZenohConfig
+from smdt.drivers.autoware import messages as msgs
+from smdt.drivers.autoware.bridge import AutowareBridge, open_bridge
+from smdt.drivers.autoware.messages import MapPose
+from smdt.drivers.autoware.routing import RouteCode, RouteState, RoutingClient
+from smdt.fakes.autoware.mission import (
+    DivergenceCheck,
+    MissionPlanner,
+    PlannedRoute,
+    VehicleState,
+)
+from smdt.fakes.autoware.universe import FakeAutowareUniverse
+from smdt.transport import open_session
+
+MAPPINGS = ["ros2dds", "rmw_zenoh"]
+STRAIGHT = (MapPose(200.0, 0.0), (MapPose(100.0, 0.0),))
+TURN = (MapPose(100.0, 200.0, 0.0, math.pi / 2), (MapPose(100.0, 0.0), MapPose(100.0, 100.0)))
+
+
+def free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def wait_until(pred: Any, timeout: float = 5.0) -> bool:
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        if pred():
+            return True
+        time.sleep(0.005)
+    return bool(pred())
+
+
+class Stack:
+    """A fake Autoware on its own listening session, and a routing client that dials it."""
+
+    def __init__(self, mapping: str, change_delay_s: float = 0.0, **client: Any) -> None:
+        port = free_port()
+        self.session: zenoh.Session = open_session(
+            ZenohConfig(mode="peer", listen=[f"tcp/127.0.0.1:{port}"]))
+        cfg = AutowareZenoh(mapping=mapping, connect=[f"tcp/127.0.0.1:{port}"])
+        self.fake_bridge = open_bridge(cfg, session=self.session, node_name="mission_planner")
+        self.fake = FakeAutowareUniverse(self.fake_bridge, change_delay_s=change_delay_s)
+        self.bridge: AutowareBridge = open_bridge(cfg, node_name="smdt_cav")
+        self.client = RoutingClient(self.bridge, **client)
+
+    def close(self) -> None:
+        self.client.close()
+        self.bridge.close()
+        self.fake.close()
+        self.fake_bridge.close()
+        self.session.close()
+
+
+@pytest.fixture(params=MAPPINGS)
+def stack(request: pytest.FixtureRequest) -> Iterator[Stack]:
+    s = Stack(request.param)
+    yield s
+    s.close()
+
+
+def test_set_change_and_refused_reroute(stack: Stack) -> None:
+    client, fake = stack.client, stack.fake
+    # the fake published UNSET before the client existed: transient local brings it
+    assert client.wait_for(lambda s: s is RouteState.UNSET, 5) is RouteState.UNSET
+    fake.publish_vehicle(MapPose(0.0, 0.0), 5.0)
+
+    first = client.apply_route(*STRAIGHT)
+    assert (first.success, first.operation, first.state_before) == (True, "set", RouteState.UNSET)
+    assert fake.state is RouteState.SET
+    assert client.wait_for(lambda s: s is RouteState.SET, 5) is RouteState.SET
+
+    fake.publish_vehicle(MapPose(10.0, 0.0), 5.0)  # 90 m before the turn: time to reroute
+    second = client.apply_route(*TURN)
+    assert (second.success, second.operation, second.code) == (True, "change", RouteCode.SUCCESS)
+    assert fake.states[-2:] == [RouteState.CHANGING, RouteState.SET]
+    assert fake.planner.route is not None
+    assert fake.planner.route.goal == pytest.approx(TURN[0])
+
+    fake.publish_vehicle(MapPose(90.0, 0.0), 5.0)  # 10 m before the turn: too late
+    third = client.apply_route(*STRAIGHT)
+    assert third.reroute_failed
+    assert (third.success, third.operation, third.code) == (
+        False, "change", RouteCode.ERROR_REROUTE_FAILED)
+    assert third.message.startswith("New route is not safe. Reroute failed.")
+    assert fake.planner.route.goal == pytest.approx(TURN[0])  # the old route is kept
+    assert fake.state is RouteState.SET
+    assert [service for service, _ in fake.requests] == [
+        msgs.SET_ROUTE_POINTS, msgs.CHANGE_ROUTE_POINTS, msgs.CHANGE_ROUTE_POINTS]
+
+
+def raw_call(bridge: AutowareBridge, service: str, route: tuple[MapPose, tuple[MapPose, ...]]
+             ) -> Any:
+    request = msgs.route_points_request(route[0], route[1], time.time())
+    return bridge.call(service, msgs.SET_ROUTE_POINTS_SRV, request).status
+
+
+@pytest.mark.parametrize("mapping", MAPPINGS)
+def test_wrong_state_is_refused(mapping: str) -> None:
+    stack = Stack(mapping, change_delay_s=0.4)
+    try:
+        fake, bridge = stack.fake, stack.bridge
+        fake.publish_vehicle(MapPose(0.0, 0.0), 5.0)
+        status = raw_call(bridge, msgs.CHANGE_ROUTE_POINTS, STRAIGHT)
+        assert (status.success, status.code) == (False, RouteCode.ERROR_INVALID_STATE)
+        assert "hasn't set yet" in status.message
+        assert raw_call(bridge, msgs.SET_ROUTE_POINTS, STRAIGHT).success
+        status = raw_call(bridge, msgs.SET_ROUTE_POINTS, STRAIGHT)
+        assert (status.success, status.code) == (False, RouteCode.ERROR_INVALID_STATE)
+        assert status.message == "The route is already set."
+
+        # while a change is being planned the state is CHANGING: both services refuse
+        changing = threading.Thread(target=raw_call,
+                                    args=(bridge, msgs.CHANGE_ROUTE_POINTS, TURN))
+        changing.start()
+        assert wait_until(lambda: fake.state is RouteState.CHANGING)
+        for service in (msgs.SET_ROUTE_POINTS, msgs.CHANGE_ROUTE_POINTS):
+            assert raw_call(bridge, service, STRAIGHT).code == RouteCode.ERROR_INVALID_STATE
+        # the client waits for CHANGING to end and then changes the route
+        assert stack.client.wait_for(lambda s: s is RouteState.CHANGING, 2) is RouteState.CHANGING
+        result = stack.client.apply_route(*STRAIGHT)
+        changing.join()
+        assert (result.success, result.operation) == (True, "change")
+        assert fake.planner.route is not None
+        assert fake.planner.route.goal == pytest.approx(STRAIGHT[0])
+    finally:
+        stack.close()
+
+
+def test_arrival_then_a_new_route_clears_first(stack: Stack) -> None:
+    client, fake = stack.client, stack.fake
+    fake.publish_vehicle(MapPose(0.0, 0.0), 5.0)
+    assert client.apply_route(*STRAIGHT).success
+    fake.publish_vehicle(MapPose(199.6, 0.2), 0.0, stamp=1000.0)
+    assert fake.state is RouteState.SET  # standing at the goal, but not yet for 1 s
+    fake.publish_vehicle(MapPose(199.6, 0.2), 0.0, stamp=1001.0)
+    assert fake.state is RouteState.ARRIVED
+    assert client.wait_for(lambda s: s is RouteState.ARRIVED, 5) is RouteState.ARRIVED
+    result = client.apply_route(*TURN)
+    assert (result.success, result.operation, result.state_before) == (
+        True, "set", RouteState.ARRIVED)
+    assert [service for service, _ in fake.requests] == [
+        msgs.SET_ROUTE_POINTS, msgs.CLEAR_ROUTE, msgs.SET_ROUTE_POINTS]
+
+
+def test_stale_state_view_retries_once(stack: Stack) -> None:
+    client, fake = stack.client, stack.fake
+    fake.publish_vehicle(MapPose(0.0, 0.0), 5.0)
+    assert client.wait_for(lambda s: s is RouteState.UNSET, 5) is RouteState.UNSET
+    # Autoware becomes SET but the update is late: the client's set is refused, then the
+    # state arrives and the client changes the route instead.
+    fake.planner.on_state = None
+    assert fake.planner.set_route(*STRAIGHT, now=3.0).success
+    fake.planner.on_state = fake.publish_state
+    done: list[Any] = []
+    worker = threading.Thread(target=lambda: done.append(client.apply_route(*TURN)))
+    worker.start()
+    assert wait_until(lambda: len(fake.requests) == 1)
+    assert fake.requests[0][1].code == RouteCode.ERROR_INVALID_STATE
+    fake.publish_state(RouteState.SET, 4.0)
+    worker.join(5)
+    assert (done[0].success, done[0].operation) == (True, "change")
+
+
+@pytest.mark.parametrize("mapping", MAPPINGS)
+def test_no_autoware_or_a_slow_one(mapping: str) -> None:
+    port = free_port()
+    cfg = AutowareZenoh(mapping=mapping, connect=[f"tcp/127.0.0.1:{port}"])
+    with open_bridge(cfg) as lonely:
+        client = RoutingClient(lonely, state_timeout_s=0.2)
+        result = client.apply_route(*STRAIGHT)
+        assert (result.success, result.code, result.operation) == (
+            False, RouteCode.SERVICE_UNREADY, "none")
+        cleared = client.clear_route()
+        assert (cleared.success, cleared.code) == (False, RouteCode.SERVICE_UNREADY)
+        client.close()
+    stack = Stack(mapping, change_delay_s=0.6, call_timeout_s=0.2)
+    try:
+        stack.fake.publish_vehicle(MapPose(0.0, 0.0), 5.0)
+        assert stack.client.apply_route(*STRAIGHT).success
+        result = stack.client.apply_route(*TURN)
+        assert (result.success, result.code, result.operation) == (
+            False, RouteCode.SERVICE_TIMEOUT, "change")
+        assert result.elapsed_s < 0.6
+    finally:
+        stack.close()
+
+
+def test_planner_needs_the_vehicle_pose() -> None:
+    planner = MissionPlanner()
+    refused = planner.set_route(*STRAIGHT, now=0.0)
+    assert (refused.success, refused.code) == (False, RouteCode.ERROR_PLANNER_UNREADY)
+    assert refused.message == "The vehicle pose is not received."
+    planner.update_vehicle(VehicleState(MapPose(0.0, 0.0), 0.0, 0.0))
+    planner.planner_ready = False
+    assert planner.set_route(*STRAIGHT, now=0.0).message == "The planner is not ready."
+    planner.planner_ready = True
+    assert planner.set_route(*STRAIGHT, now=0.0).success
+    assert planner.state is RouteState.SET
+
+
+def test_divergence_check() -> None:
+    check = DivergenceCheck()
+    current = PlannedRoute(MapPose(0.0, 0.0), *STRAIGHT)
+    same = PlannedRoute(MapPose(30.0, 0.5), *STRAIGHT)
+    assert check.shared_length(current, same) == math.inf
+    turn = PlannedRoute(MapPose(40.0, 0.0), *TURN)
+    assert check.shared_length(current, turn) == pytest.approx(62.0, abs=0.6)
+    slow = VehicleState(MapPose(40.0, 0.0), 2.0, 0.0)  # needs the 30 m minimum
+    fast = VehicleState(MapPose(40.0, 0.0), 8.0, 0.0)  # needs 80 m
+    assert check(current, turn, slow) is None
+    reason = check(current, turn, fast)
+    assert reason is not None
+    assert "80.0 m needed" in reason

@@ -1,0 +1,156 @@
+"""Deployment YAML: the field file loads; every bad input names its path; the CLI exits 1."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+import yaml
+
+from smdt.config import load_deployment, parse_deployment, s_thre, service_budget_s
+from smdt.errors import ConfigError
+
+FIELD = Path(__file__).resolve().parents[2] / "deploy" / "field.yaml"
+
+
+def field_data() -> dict:
+    return yaml.safe_load(FIELD.read_text())
+
+
+def test_field_deployment_loads() -> None:
+    dep = load_deployment(FIELD)
+    assert dep.site == "tokyotech"
+    assert [r.id for r in dep.rsus] == ["rsu-1", "rsu-2", "rsu-3"]
+    assert {r.lidar.model for r in dep.rsus} == {"RS80"}
+    robocar, minivan = dep.cavs
+    assert (robocar.name, robocar.autoware.flavour) == ("RoboCar", "ai")
+    assert (minivan.name, minivan.autoware.flavour) == ("MiniVan", "universe")
+    assert dep.default_route().name == "Route #1"
+    assert dep.network.net.is_absolute()
+    assert dep.network.net.parent == FIELD.parent
+    assert robocar.v_max_kmh == 20
+
+
+def test_s_thre_and_budget_match_the_paper() -> None:
+    v = 20 / 3.6
+    assert s_thre(v) == pytest.approx(5.062, abs=2e-3)
+    assert service_budget_s(v) * 1000 == pytest.approx(911.1, abs=0.5)  # paper rounds to 0.164
+
+
+def _problems(mutate) -> list[tuple[str, str]]:
+    data = field_data()
+    mutate(data)
+    with pytest.raises(ConfigError) as info:
+        parse_deployment(data, "field.yaml", FIELD.parent)
+    return info.value.problems
+
+
+@pytest.mark.parametrize(
+    ("mutate", "path"),
+    [
+        (lambda d: d["cavs"][1]["links"][0].update(priority=0), "cavs[1].links[0].priority"),
+        (lambda d: d["cavs"][0].update(colour="red"), "cavs[0].colour"),
+        (lambda d: d.update(extra_top=1), "extra_top"),
+        (lambda d: d["rsus"][2]["lidar"].update(model="RS16"), "rsus[2].lidar.model"),
+        (lambda d: d["rsus"][0]["pose"].update(x=float("nan")), "rsus[0].pose.x"),
+        (lambda d: d["cavs"][0].update(token="short"), "cavs[0].token"),
+        (lambda d: d["cavs"][0]["links"][1].update(http="ftp://x"), "cavs[0].links[1].http"),
+        (lambda d: d["cavs"][0]["links"][1].update(name="wimax"), "cavs[0]"),
+        (lambda d: d["cavs"][0].update(links=[]), "cavs[0].links"),
+        (lambda d: d["cavs"][0]["autoware"].pop("waypoint_dir"), "cavs[0].autoware"),
+        (lambda d: d["cavs"][1].update(default_route="route-9"), "cavs[1].default_route"),
+        (lambda d: d["rsus"][1].update(id="rsu-1"), "rsus"),
+        (lambda d: d["routes"][1].update(default=True), "routes"),
+        (lambda d: d["transport"]["edge"].update(connect=[]), "transport.edge"),
+        (lambda d: d["transport"]["edge"].update(connect=["7447"]), "transport.edge.connect[0]"),
+        (lambda d: d["cloud"]["http"].update(port=70000), "cloud.http.port"),
+        (lambda d: d.pop("site"), "site"),
+    ],
+)
+def test_bad_value_is_reported_with_its_path(mutate, path: str) -> None:
+    paths = [p for p, _ in _problems(mutate)]
+    assert path in paths
+
+
+def test_every_error_is_reported_at_once() -> None:
+    def several(d: dict) -> None:
+        d["cavs"][0]["links"][0]["priority"] = 0
+        d["rsus"][1]["range_m"] = -3
+        d["cloud"]["thresholds"]["v_thre_mps"] = "fast"
+
+    paths = {p for p, _ in _problems(several)}
+    assert {"cavs[0].links[0].priority", "rsus[1].range_m", "cloud.thresholds.v_thre_mps"} <= paths
+
+
+def test_bad_yaml_syntax_names_line(tmp_path: Path) -> None:
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("site: x\nnetwork: [1,\n")
+    with pytest.raises(ConfigError, match=r"bad.yaml.*line \d+"):
+        load_deployment(bad)
+
+
+def test_document_must_be_a_mapping(tmp_path: Path) -> None:
+    bad = tmp_path / "list.yaml"
+    bad.write_text("- 1\n- 2\n")
+    with pytest.raises(ConfigError, match="mapping"):
+        load_deployment(bad)
+
+
+def test_missing_file(tmp_path: Path) -> None:
+    with pytest.raises(ConfigError, match="cannot read"):
+        load_deployment(tmp_path / "nope.yaml")
+
+
+def _validate(path: Path) -> subprocess.CompletedProcess[str]:
+    return subprocess.run(
+        [sys.executable, "-m", "smdt.cli", "validate", str(path)],
+        capture_output=True, text=True, check=False,
+    )
+
+
+def test_validate_cli_ok_and_errors(tmp_path: Path) -> None:
+    data = field_data()
+    data["cavs"][1]["links"][0]["priority"] = 0
+    data["rsus"][0]["lidar"]["model"] = "HDL64"
+    bad = tmp_path / "bad.yaml"
+    bad.write_text(yaml.safe_dump(data))
+    done = _validate(bad)
+    assert done.returncode == 1
+    assert "cavs[1].links[0].priority:" in done.stdout
+    assert "rsus[0].lidar.model:" in done.stdout
+    assert "Traceback" not in done.stdout + done.stderr
+
+
+def test_validate_cli_reports_missing_files(tmp_path: Path) -> None:
+    data = field_data()
+    data["network"]["net"] = "nowhere.net.xml"
+    bad = tmp_path / "f.yaml"
+    bad.write_text(yaml.safe_dump(data))
+    done = _validate(bad)
+    assert done.returncode == 1
+    assert "network.net: no such file" in done.stdout
+
+
+def test_validate_cli_accepts_the_field() -> None:
+    done = _validate(FIELD)
+    assert done.returncode == 0, done.stdout
+    assert done.stdout.strip() == "ok"
+
+
+def test_validate_cli_checks_routes_against_the_network(tmp_path: Path) -> None:
+    data = field_data()
+    data["network"]["net"] = str(FIELD.parent / "field.net.xml")
+    data["cavs"][0]["can"]["dbc"] = str(FIELD.parent / "field_vehicle.dbc")
+    data["cavs"][1]["can"]["dbc"] = str(FIELD.parent / "field_vehicle.dbc")
+    data["routes"][0]["edges"] = ["O2A", "A2B", "C2E"]  # B2C missing: not connected
+    data["routes"][1]["edges"] = ["O2A", "NOPE"]
+    data["poc"]["destination"] = {"edge": "C2E", "pos": 500}
+    bad = tmp_path / "f.yaml"
+    bad.write_text(yaml.safe_dump(data))
+    done = _validate(bad)
+    assert done.returncode == 1
+    assert "routes[0].edges: no connection from 'A2B' to 'C2E'" in done.stdout
+    assert "routes[1].edges: no edge(s) NOPE" in done.stdout
+    assert "poc.destination.pos:" in done.stdout

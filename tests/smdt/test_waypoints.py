@@ -1,0 +1,153 @@
+"""Waypoint files: ver3 validation, sha256, atomic install, loading by the fake waypoint_loader."""
+
+from __future__ import annotations
+
+import math
+import socket
+
+import pytest
+
+from smdt.agents.cav.autoware.ai import AiWaypointSink, ZenohLoaderTrigger
+from smdt.agents.cav.autoware.atomic_file import install_atomically
+from smdt.agents.cav.autoware.sink import DeliveryError
+from smdt.agents.cav.autoware.waypoint_check import WaypointError, parse_ver3, sha256_hex
+from smdt.config import ZenohConfig
+from smdt.fakes.autoware.ai import FakeWaypointLoader, parse_waypoint_file
+from smdt.transport import open_session
+
+HEADER = "x,y,z,yaw,velocity,change_flag,steering_flag,accel_flag,stop_flag,event_flag"
+
+
+def ver3(n: int = 20, step: float = 1.0, x0: float = 0.0) -> bytes:
+    rows = [HEADER] + [f"{x0 + i * step:.3f},5.000,0.000,0.0000,20.00,0,0,0,0,0"
+                       for i in range(n)]
+    return ("\n".join(rows) + "\n").encode()
+
+
+def test_a_good_file_is_parsed_by_name():
+    data = ver3()
+    wp = parse_ver3(data, "r1.csv", expected_sha256=sha256_hex(data))
+    assert len(wp) == 20
+    assert wp.xy.shape == (20, 2)
+    assert wp.length_m == pytest.approx(19.0)
+    assert wp.columns["velocity"][0] == 20.0
+
+
+def test_columns_are_found_by_name_in_any_order_and_optional_ones_default_to_zero():
+    text = "velocity,change_flag,yaw,z,y,x\n" + "\n".join(
+        f"10,0,0.1,0,{i * 0.5},1" for i in range(5))
+    wp = parse_ver3(text.encode(), "r.csv")
+    assert list(wp.columns["y"]) == [0.0, 0.5, 1.0, 1.5, 2.0]
+    assert not wp.columns["stop_flag"].any()
+
+
+@pytest.mark.parametrize(("data", "match"), [
+    (ver3(), "sha256 mismatch"),
+])
+def test_wrong_sha256_is_refused(data, match):
+    with pytest.raises(WaypointError, match=match):
+        parse_ver3(data, "r1.csv", expected_sha256="0" * 64)
+
+
+@pytest.mark.parametrize(("mutate", "match"), [
+    (lambda t: t.replace(HEADER, "1.0,2.0,3.0,4.0"), "no ver3 header"),
+    (lambda t: t.replace("change_flag,", ""), "change_flag"),
+    (lambda t: t.replace("x,y,z", "x,y,x"), r"required column\(s\) z"),
+    (lambda t: t.replace("3.000,5.000", "3.000,nan", 1), "row 5 column 'y': not finite"),
+    (lambda t: t.replace("3.000,5.000", "3.000,inf", 1), "not finite"),
+    (lambda t: t.replace("3.000,5.000", "3.000,five", 1), "row 5 column 'y': not a number"),
+    (lambda t: t.replace("3.000,5.000,0.000,0.0000,20.00,0,0,0,0,0",
+                         "3.000,5.000,0.000,0.0000,20.00,0", 1), "row 5: 6 fields"),
+    (lambda t: t.replace("20.00,0,0", "20.00,3,0", 1), "change_flag must be"),
+    (lambda t: t.replace("20.00", "-1.00", 1), "velocity outside"),
+    (lambda t: t.replace("10.000,5.000", "30.000,5.000"), "path not connected: 21.00 m"),
+    (lambda t: t.split("\n")[0] + "\n", "at least 2 points"),
+    (lambda _t: "", "empty file"),
+])
+def test_corrupted_files_are_refused_with_the_place(mutate, match):
+    text = mutate(ver3().decode())
+    with pytest.raises(WaypointError, match=match):
+        parse_ver3(text.encode(), "route.csv")
+
+
+def test_binary_garbage_is_refused():
+    with pytest.raises(WaypointError, match="not UTF-8"):
+        parse_ver3(b"\xff\xfe\x00garbage", "route.csv")
+
+
+def test_install_is_atomic_and_leaves_no_temp_files(tmp_path):
+    target = tmp_path / "wp" / "smdt_route.csv"
+    install_atomically(b"old", target)
+    install_atomically(b"new", target)
+    assert target.read_bytes() == b"new"
+    assert [p.name for p in target.parent.iterdir()] == ["smdt_route.csv"]
+
+
+def test_a_failed_install_keeps_the_old_file(tmp_path, monkeypatch):
+    target = tmp_path / "smdt_route.csv"
+    install_atomically(b"old", target)
+
+    def boom(_src, _dst):
+        raise OSError(28, "No space left on device")
+
+    monkeypatch.setattr("smdt.agents.cav.autoware.atomic_file.os.replace", boom)
+    with pytest.raises(OSError, match="No space"):
+        install_atomically(b"new", target)
+    assert target.read_bytes() == b"old"
+    assert [p.name for p in tmp_path.iterdir()] == ["smdt_route.csv"]
+
+
+@pytest.mark.parametrize(("text", "fmt", "first"), [
+    ("0,0,0\n1.0,2.0,0.0,10\n2.0,2.0,0.0,10\n", "ver1", {"x": 1.0, "velocity": 10.0}),
+    ("0,0,0,0\n1.0,2.0,0.0,0.5,10\n2.0,2.0,0.0,0.5,10\n", "ver2", {"yaw": 0.5}),
+    (ver3(3).decode(), "ver3", {"x": 0.0, "change_flag": 0.0}),
+])
+def test_fake_loader_reads_the_three_formats(text, fmt, first):
+    got_fmt, points = parse_waypoint_file(text)
+    assert got_fmt == fmt
+    assert first.items() <= points[0].items()
+
+
+def _free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return int(s.getsockname()[1])
+
+
+@pytest.fixture
+def sessions():
+    port = _free_port()
+    autoware = open_session(ZenohConfig(mode="peer", listen=[f"tcp/127.0.0.1:{port}"]))
+    agent = open_session(ZenohConfig(mode="peer", connect=[f"tcp/127.0.0.1:{port}"]))
+    yield autoware, agent
+    agent.close()
+    autoware.close()
+
+
+def test_ai_sink_installs_and_the_loader_loads_it(sessions, tmp_path):
+    autoware, agent = sessions
+    loader = FakeWaypointLoader(autoware, "vehicle")
+    sink = AiWaypointSink(tmp_path, ZenohLoaderTrigger(agent, "vehicle"))
+    data = ver3(30)
+    out = sink.deliver("route-2", 3, data, parse_ver3(data, "route-2"))
+    assert out.detail == "route-2_v3.csv: 30 points (ver3)"
+    assert (tmp_path / "route-2_v3.csv").read_bytes() == data
+    assert loader.lanes[-1].format == "ver3"
+    assert loader.lanes[-1].path == str(tmp_path / "smdt_route.csv")
+    assert math.isfinite(out.load_ms)
+    sink.tell_mode("standalone", "no radio link")
+    assert loader.wait(lambda fake: bool(fake.modes), 2.0)
+    assert loader.modes[-1] == {"mode": "standalone", "reason": "no radio link"}
+    loader.close()
+
+
+def test_loader_refusal_keeps_the_previous_route(sessions, tmp_path):
+    autoware, agent = sessions
+    loader = FakeWaypointLoader(autoware)
+    sink = AiWaypointSink(tmp_path, ZenohLoaderTrigger(agent), load_timeout_s=1.0)
+    sink.deliver("route-1", 1, ver3(10))
+    loader.close()  # nobody answers any more
+    with pytest.raises(DeliveryError, match="no loader answered"):
+        sink.deliver("route-2", 1, ver3(10, x0=100.0))
+    assert sink.current.read_bytes() == ver3(10)
+    assert not (tmp_path / "route-2_v1.csv").exists()
