@@ -1,1 +1,1 @@
-"""Cloud DT engine: ingest, fusion, traffic state, events, planner (Algorithm 1) and HTTP API."""
+"""Cloud DT engine: `monitoring/` -> `events/` -> `navigation/` -> `routing/`, served by `api`."""

@@ -1,1 +1,1 @@
-"""Hardware-facing code: RoboSense LiDAR, CAN vehicle interface, Autoware bridge."""
+"""Hardware-facing code: `robosense/` (LiDAR), `autoware/` (ROS 2 graph), `can/` (vehicle)."""
