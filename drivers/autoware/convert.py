@@ -138,19 +138,12 @@ def convert_objects(msg: Any, *, sensor_pose: Pose | None = None, map_frame: str
     if not items:
         return out
     tracked = hasattr(items[0], "object_id")
-    n = len(items)
-    pos, quat, lin = np.empty((n, 3)), np.empty((n, 4)), np.empty((n, 3))
-    for i, item in enumerate(items):
-        kin = item.kinematics
-        p = kin.pose_with_covariance.pose
-        pos[i] = (p.position.x, p.position.y, p.position.z)
-        quat[i] = (p.orientation.x, p.orientation.y, p.orientation.z, p.orientation.w)
-        v = kin.twist_with_covariance.twist.linear
-        lin[i] = (v.x, v.y, v.z) if tracked or kin.has_twist else (0.0, 0.0, 0.0)
+    pos, quat, lin = _kinematics(items, tracked)
     orientation, bad_orientation = _rotations(quat)
     if transform is not None:
         pos = transform.rotation.apply(pos) + transform.translation
         orientation = transform.rotation * orientation
+    n = len(items)
     matrices = orientation.as_matrix().reshape(n, 3, 3)
     yaws = np.arctan2(matrices[:, 1, 0], matrices[:, 0, 0])
     if twist_frame == "object":
@@ -161,27 +154,49 @@ def convert_objects(msg: Any, *, sensor_pose: Pose | None = None, map_frame: str
         if bad_orientation[i]:
             out.dropped["yaw"] += 1
             continue
-        length, width, height = _extent(item.shape)
-        fields = {
-            "track_id": track_id_of(item.object_id.uuid) if tracked else i,
-            "label": _label(item.classification),
-            "x": pos[i, 0], "y": pos[i, 1], "z": pos[i, 2], "yaw": yaws[i],
-            "vx": vel[i, 0], "vy": vel[i, 1],
-            "length": length, "width": width, "height": height,
-            "existence": item.existence_probability,
-        }
-        try:
-            obj = msgspec.convert({k: float(v) if isinstance(v, np.floating) else v
-                                   for k, v in fields.items()}, Object)
-        except msgspec.ValidationError as err:
-            where = _AT_FIELD.search(str(err))
-            out.dropped[where.group(1) if where else "object"] += 1
-            continue
-        if len(out.objects) == MAX_OBJECTS:
-            out.dropped["max_objects"] += 1
-            continue
-        out.objects.append(obj)
+        _append_object(out, item, track_id_of(item.object_id.uuid) if tracked else i,
+                       pos[i], yaw=yaws[i], vel=vel[i])
     return out
+
+
+def _kinematics(items: Any, tracked: bool) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Positions (n, 3), orientation quaternions (n, 4) and linear twists (n, 3) of the
+    objects; a detected object without a twist moves at zero."""
+    n = len(items)
+    pos, quat, lin = np.empty((n, 3)), np.empty((n, 4)), np.empty((n, 3))
+    for i, item in enumerate(items):
+        kin = item.kinematics
+        p = kin.pose_with_covariance.pose
+        pos[i] = (p.position.x, p.position.y, p.position.z)
+        quat[i] = (p.orientation.x, p.orientation.y, p.orientation.z, p.orientation.w)
+        v = kin.twist_with_covariance.twist.linear
+        lin[i] = (v.x, v.y, v.z) if tracked or kin.has_twist else (0.0, 0.0, 0.0)
+    return pos, quat, lin
+
+
+def _append_object(out: Converted, item: Any, track_id: int, pos: np.ndarray, *, yaw: float,
+                   vel: np.ndarray) -> None:
+    """One object onto `out` as a wire Object, or counted under the field the schema refuses."""
+    length, width, height = _extent(item.shape)
+    fields = {
+        "track_id": track_id,
+        "label": _label(item.classification),
+        "x": pos[0], "y": pos[1], "z": pos[2], "yaw": yaw,
+        "vx": vel[0], "vy": vel[1],
+        "length": length, "width": width, "height": height,
+        "existence": item.existence_probability,
+    }
+    try:
+        obj = msgspec.convert({k: float(v) if isinstance(v, np.floating) else v
+                               for k, v in fields.items()}, Object)
+    except msgspec.ValidationError as err:
+        where = _AT_FIELD.search(str(err))
+        out.dropped[where.group(1) if where else "object"] += 1
+        return
+    if len(out.objects) == MAX_OBJECTS:
+        out.dropped["max_objects"] += 1
+        return
+    out.objects.append(obj)
 
 
 def _check_map(frame_id: str, map_frame: str) -> None:

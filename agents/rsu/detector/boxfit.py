@@ -55,34 +55,11 @@ def _closeness(px: Array, py: Array, counts: NDArray[np.int64], cos: Array, sin:
     return np.add.reduceat(np.float32(1.0) / d, starts, axis=1)
 
 
-def fit_footprints(
-    x: Array,
-    y: Array,
-    clusters: Clusters,
-    *,
-    prefer: NDArray[np.bool_] | None = None,
-    coarse_step_deg: float = 3.0,
-    fine_step_deg: float = 0.5,
-    search_points: int = 64,
-) -> Footprints:
-    """Fit one oriented rectangle to each cluster's points (ground positions x, y).
-
-    The angle search uses at most `search_points` evenly strided points per cluster, taken
-    among the `prefer`red points (per input point) of clusters with at least
-    MIN_PREFERRED of them; the final extents use every point.
-    """
-    n = len(clusters)
-    if n == 0:
-        e = np.empty(0)
-        return Footprints(e, e, e, e, e)
+def _search_points(px: Array, py: Array, clusters: Clusters, prefer: NDArray[np.bool_] | None,
+                   search_points: int) -> tuple[NDArray[np.float32], NDArray[np.float32],
+                                                NDArray[np.int64]]:
+    """The points the angle search scores, in float32, and how many each cluster keeps."""
     counts, starts = clusters.counts, clusters.starts
-    px, py = x[clusters.order], y[clusters.order]
-    # Centre each cluster so projections stay small numbers.
-    mx = np.add.reduceat(px, starts) / counts
-    my = np.add.reduceat(py, starts) / counts
-    px = px - np.repeat(mx, counts)
-    py = py - np.repeat(my, counts)
-
     usable = np.ones(px.shape[0], bool)
     if prefer is not None:
         liked = prefer[clusters.order]
@@ -95,19 +72,29 @@ def fit_footprints(
     pick = usable & (rank % np.repeat(stride, counts) == 0)
     # The search runs in float32: centred coordinates need no more, and the (angles x
     # points) arrays then stay in cache.
-    sx, sy = px[pick].astype(np.float32), py[pick].astype(np.float32)
-    sub_counts = -(-used // stride)
+    return px[pick].astype(np.float32), py[pick].astype(np.float32), -(-used // stride)
 
+
+def _best_angles(sx: NDArray[np.float32], sy: NDArray[np.float32], counts: NDArray[np.int64],
+                 coarse_step_deg: float, fine_step_deg: float) -> Array:
+    """Per cluster, the angle in [0, 90) degrees that scores best: a coarse grid, then a fine
+    grid around each cluster's coarse winner."""
     coarse = np.radians(np.arange(0.0, 90.0, coarse_step_deg))[:, None]
     c32, s32 = np.cos(coarse).astype(np.float32), np.sin(coarse).astype(np.float32)
-    best = coarse[np.argmax(_closeness(sx, sy, sub_counts, c32, s32), axis=0), 0]
+    best = coarse[np.argmax(_closeness(sx, sy, counts, c32, s32), axis=0), 0]
     half = coarse_step_deg / 2
     offsets = np.radians(np.arange(-half, half + 1e-9, fine_step_deg))
     fine = offsets[:, None] + best[None, :]  # (k, clusters)
-    per_point = np.repeat(fine.astype(np.float32), sub_counts, axis=1)
-    score = _closeness(sx, sy, sub_counts, np.cos(per_point), np.sin(per_point))
-    theta = fine[np.argmax(score, axis=0), np.arange(n)]
+    per_point = np.repeat(fine.astype(np.float32), counts, axis=1)
+    score = _closeness(sx, sy, counts, np.cos(per_point), np.sin(per_point))
+    return fine[np.argmax(score, axis=0), np.arange(len(counts))]
 
+
+def _rectangles(px: Array, py: Array, centres: tuple[Array, Array], theta: Array,
+                clusters: Clusters) -> Footprints:
+    """The rectangle of each cluster's (centred) points along its angle `theta`."""
+    counts, starts = clusters.counts, clusters.starts
+    mx, my = centres
     cos, sin = np.cos(theta), np.sin(theta)
     pc, ps = np.repeat(cos, counts), np.repeat(sin, counts)
     c1 = px * pc + py * ps
@@ -124,3 +111,34 @@ def fit_footprints(
     return Footprints(
         cx, cy, np.where(long_first, ext1, ext2), np.where(long_first, ext2, ext1), yaw
     )
+
+
+def fit_footprints(
+    x: Array,
+    y: Array,
+    clusters: Clusters,
+    *,
+    prefer: NDArray[np.bool_] | None = None,
+    coarse_step_deg: float = 3.0,
+    fine_step_deg: float = 0.5,
+    search_points: int = 64,
+) -> Footprints:
+    """Fit one oriented rectangle to each cluster's points (ground positions x, y).
+
+    The angle search uses at most `search_points` evenly strided points per cluster, taken
+    among the `prefer`red points (per input point) of clusters with at least
+    MIN_PREFERRED of them; the final extents use every point.
+    """
+    if len(clusters) == 0:
+        e = np.empty(0)
+        return Footprints(e, e, e, e, e)
+    counts, starts = clusters.counts, clusters.starts
+    px, py = x[clusters.order], y[clusters.order]
+    # Centre each cluster so projections stay small numbers.
+    mx = np.add.reduceat(px, starts) / counts
+    my = np.add.reduceat(py, starts) / counts
+    px = px - np.repeat(mx, counts)
+    py = py - np.repeat(my, counts)
+    sx, sy, sub_counts = _search_points(px, py, clusters, prefer, search_points)
+    theta = _best_angles(sx, sy, sub_counts, coarse_step_deg, fine_step_deg)
+    return _rectangles(px, py, (mx, my), theta, clusters)
