@@ -281,8 +281,7 @@ class DigitalTwin:
         self._pending = []
         observed = self.monitor.observed(now, self._rsu_seen, self._cav_seen)
         cond = self.monitor.update(now, self.fusion.objects, observed)
-        cond = self.hold.apply(cond, self.events, now, link_observed=observed,
-                               rsu_seen=self._rsu_seen, cav_seen=self._cav_seen)
+        cond = self.hold.apply(cond, self.events, now, observed)
         opened, cleared = self.events.update(cond, now, self._evidence)
         self._move_users()
         t1 = time.perf_counter()

@@ -68,8 +68,9 @@ class Pose(Model):
     roll_deg: Annotated[float, Field(ge=-90, le=90)] = 0.0
 
 
-class Place(Model):
-    """A point on the network: an edge and an offset along it (m)."""
+class PlaceConfig(Model):
+    """A configured point on the network: an edge and an offset along it (m); on the wire a
+    destination is a smdt.messages.Place."""
 
     edge: NetId
     pos: NonNeg = 0.0
@@ -249,7 +250,7 @@ class CavConfig(Model):
     can: CanConfig | None = None
     links: Annotated[list[LinkConfig], Field(min_length=1)]
     standalone: StandaloneConfig = StandaloneConfig()
-    destination: Place | None = None
+    destination: PlaceConfig | None = None
     default_route: DeviceId | None = None
     sensing_range_m: Positive = 50.0
     metrics_port: Port | None = None
@@ -276,8 +277,8 @@ class RouteConfig(Model):
 class PocConfig(Model):
     """Origin and destination of the proof-of-concept runs."""
 
-    origin: Place
-    destination: Place
+    origin: PlaceConfig
+    destination: PlaceConfig
 
 
 class Deployment(Model):

@@ -288,8 +288,3 @@ def decode_json(data: bytes | str, msg_type: type[M]) -> M:
         return decoder.decode(data)
     except msgspec.MsgspecError as err:
         raise _raise(msg_type, err) from err
-
-
-def json_schema(msg_type: type[Struct]) -> dict[str, Any]:
-    """The JSON schema of a message type (for the OpenAPI document of the cloud)."""
-    return msgspec.json.schema(msg_type)

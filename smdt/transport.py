@@ -11,7 +11,7 @@ import zenoh
 
 from smdt.config import ZenohConfig
 from smdt.errors import MessageError, TransportError
-from smdt.messages import M, Struct, decode, encode
+from smdt.messages import M, decode, encode
 
 log = logging.getLogger(__name__)
 
@@ -89,8 +89,3 @@ def subscribe(
             log.exception("handler for %s failed", key)
 
     return session.declare_subscriber(key_expr, handler)
-
-
-def publish_once(session: zenoh.Session, key: str, msg: Struct) -> None:
-    """Put one message without declaring a publisher (for rare messages)."""
-    session.put(key, encode(msg))

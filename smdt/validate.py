@@ -10,7 +10,7 @@ import argparse
 import sys
 from collections.abc import Sequence
 
-from smdt.config import Deployment, Place, load_deployment, missing_files
+from smdt.config import Deployment, PlaceConfig, load_deployment, missing_files
 from smdt.errors import ConfigError, RoadNetError
 from smdt.roadnet.sumo import load_roadnet
 
@@ -24,7 +24,7 @@ def network_problems(dep: Deployment) -> list[tuple[str, str]]:
     ids = {str(e): i for i, e in enumerate(net.link_ids)}
     found: list[tuple[str, str]] = []
 
-    def place(where: str, p: Place | None) -> None:
+    def place(where: str, p: PlaceConfig | None) -> None:
         if p is None:
             return
         if p.edge not in ids:

@@ -23,7 +23,7 @@ from smdt.agents.cav.links.probe import ProbeResult
 from smdt.agents.cav.links.quality import LinkStatus, LinkThresholds, LinkTracker
 from smdt.agents.cav.links.standalone import StandaloneTracker
 from smdt.agents.cav.parts import Parts
-from smdt.agents.cav.routing.service import Pose
+from smdt.agents.cav.routing.service import VehiclePose
 from smdt.agents.cav.uplink.uplink import Uplink
 from smdt.errors import SmdtError
 from smdt.messages import CavState, Mode, ObjectList, Place, encode
@@ -136,7 +136,7 @@ class CavAgent:
         if pose is not None:
             speed = self._speed(pose.speed, now)
             local_ms = max(0.0, (pose.received - pose.stamp) * 1e3)
-            self.p.route.track(Pose(pose.x, pose.y, pose.yaw, speed, local_ms))
+            self.p.route.track(VehiclePose(pose.x, pose.y, pose.yaw, speed, local_ms))
             cur = self.p.route.current
             self._send(self._state_key, "cav/state", lambda seq: CavState(
                 src=self.cav.id, seq=seq, stamp=self.clock(), x=pose.x, y=pose.y, z=pose.z,

@@ -14,9 +14,9 @@ from __future__ import annotations
 import dataclasses
 
 import numpy as np
-from scipy.spatial import cKDTree
 
 from smdt.cloud.events.book import Conditions, EventBook
+from smdt.cloud.monitoring.observation import Observed
 from smdt.cloud.twin_config import EngineConfig
 from smdt.roadnet.net import RoadNet
 
@@ -25,32 +25,14 @@ class EventHold:
     """Remembers when each link and junction was last observed; holds unobserved events."""
 
     def __init__(self, net: RoadNet, config: EngineConfig) -> None:
-        self.net, self.config, self.hold_s = net, config, config.event_hold_s
-        self.node_tree = cKDTree(net.node_xy)
+        self.net, self.hold_s = net, config.event_hold_s
         self.link_seen = np.full(net.n_links, -np.inf)
         self.node_seen = np.full(net.n_nodes, -np.inf)
 
-    def observed_nodes(self, now: float, rsu_seen: dict[str, float],
-                       cav_seen: dict[str, tuple[float, float, float]]) -> np.ndarray:
-        """(n_nodes,) bool: junction centres inside the range of an RSU or a CAV that
-        reported within observed_ttl_s."""
-        th = self.config.thresholds
-        circles = [(r.x, r.y, r.range_m) for r in self.config.rsus
-                   if now - rsu_seen.get(r.id, -np.inf) <= th.observed_ttl_s]
-        circles += [(x, y, self.config.cav_sensing.get(c, th.cav_sensing_range_m))
-                    for c, (x, y, t) in cav_seen.items() if now - t <= th.observed_ttl_s]
-        seen = np.zeros(self.net.n_nodes, dtype=bool)
-        if circles:
-            arr = np.array(circles, dtype=np.float64)
-            hits = self.node_tree.query_ball_point(arr[:, :2], r=arr[:, 2])
-            seen[np.concatenate([np.asarray(h, dtype=np.int64) for h in hits])] = True
-        return seen
-
-    def apply(self, cond: Conditions, book: EventBook, now: float, *,
-              link_observed: np.ndarray, rsu_seen: dict[str, float],
-              cav_seen: dict[str, tuple[float, float, float]]) -> Conditions:
+    def apply(self, cond: Conditions, book: EventBook, now: float,
+              observed: Observed) -> Conditions:
         """`cond` with the condition of every held event set (a no-op for hold_s = 0)."""
-        node_observed = self.observed_nodes(now, rsu_seen, cav_seen)
+        link_observed, node_observed = observed.links, observed.nodes
         self.link_seen[link_observed] = now
         self.node_seen[node_observed] = now
         if self.hold_s <= 0 or not book.active():

@@ -4,11 +4,10 @@ state (Greenshields) -> event conditions, plus the evidence behind an event that
 from __future__ import annotations
 
 import numpy as np
-from scipy.spatial import cKDTree
 
 from smdt.cloud.events.book import Conditions, Kind, Where, conditions
 from smdt.cloud.monitoring.fusion import Objects
-from smdt.cloud.monitoring.observation import Coverage
+from smdt.cloud.monitoring.observation import Observation, Observed
 from smdt.cloud.monitoring.traffic import TrafficState
 from smdt.cloud.routing.graph import LinkGraph
 from smdt.cloud.twin_config import EngineConfig
@@ -28,34 +27,21 @@ class Monitor:
         th = config.thresholds
         self.net, self.graph, self.config = net, graph, config
         self.matcher = MapMatcher(net, max_dist=config.match_max_dist_m)
-        self.coverage = Coverage(net)
+        self.observation = Observation(net, config)
         self.traffic = TrafficState(net.link_length, v_free, net.link_k_max,
                                     floor_speed=th.floor_speed_mps,
                                     observed_ttl_s=th.observed_ttl_s)
-        self.node_tree = cKDTree(net.node_xy)
-        self.rsu_masks = {r.id: self.coverage.observed([(r.x, r.y)], r.range_m)
-                          for r in config.rsus}
         self._veh: dict[str, np.ndarray] = {}
         self._ped_xy = np.zeros((0, 2))
         self._ped_index = np.zeros(0, np.int64)
         self._own = np.zeros(0, np.int64)
 
     def observed(self, now: float, rsu_seen: dict[str, float],
-                 cav_seen: dict[str, tuple[float, float, float]]) -> np.ndarray:
-        """Links inside the range of an RSU that reported recently, or near a reporting CAV."""
-        th = self.config.thresholds
-        observed = np.zeros(self.net.n_links, dtype=bool)
-        for rsu_id, mask in self.rsu_masks.items():
-            if now - rsu_seen.get(rsu_id, -np.inf) <= th.observed_ttl_s:
-                observed |= mask
-        cavs = [(x, y, self.config.cav_sensing.get(c, th.cav_sensing_range_m))
-                for c, (x, y, t) in cav_seen.items() if now - t <= th.observed_ttl_s]
-        if cavs:
-            arr = np.array(cavs)
-            observed |= self.coverage.observed(arr[:, :2], arr[:, 2])
-        return observed
+                 cav_seen: dict[str, tuple[float, float, float]]) -> Observed:
+        """Links and junctions some sensor that reported recently can see."""
+        return self.observation.observed(now, rsu_seen, cav_seen)
 
-    def update(self, now: float, objs: Objects, observed: np.ndarray) -> Conditions:
+    def update(self, now: float, objs: Objects, observed: Observed) -> Conditions:
         th = self.config.thresholds
         veh = _VEHICLE[objs.label] | (objs.own >= 0)
         speed = objs.speed
@@ -73,12 +59,12 @@ class Monitor:
                              -1).astype(np.int64),
             "speed": speed[veh],
         }
-        self.traffic.update(now, self._veh["link"], self._veh["speed"], observed)
+        self.traffic.update(now, self._veh["link"], self._veh["speed"], observed.links)
         ped = objs.label == Label.PEDESTRIAN
         self._ped_xy, self._ped_index, self._own = objs.xy[ped], np.flatnonzero(ped), objs.own
         # a CAV's own pose is not accident evidence: users wait at their start and at junctions
         other = objs.own[self._veh["index"]] < 0
-        return conditions(th, self.node_tree, ped_xy=self._ped_xy,
+        return conditions(th, self.observation.node_tree, ped_xy=self._ped_xy,
                           veh_link=np.where(other, self._veh["on_link"], -1),
                           veh_node=np.where(other, self._veh["node"], -1),
                           veh_speed=self._veh["speed"], n_links=self.net.n_links)

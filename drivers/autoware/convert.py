@@ -20,7 +20,7 @@ import numpy as np
 from scipy.spatial.transform import Rotation
 
 from smdt.config import Pose
-from smdt.drivers.autoware.errors import FrameError
+from smdt.drivers.autoware.errors import MapFrameError
 from smdt.messages import MAX_OBJECTS, Label, Object
 
 MAP_FRAME = "map"
@@ -131,7 +131,7 @@ def convert_objects(msg: Any, *, sensor_pose: Pose | None = None, map_frame: str
     transform = None
     if frame_id != map_frame:
         if sensor_pose is None:
-            raise FrameError(frame_id, f"not {map_frame!r} and no sensor pose to bring it there")
+            raise MapFrameError(frame_id, f"not {map_frame!r} and no sensor pose to bring it there")
         transform = Transform.of(sensor_pose)
     items = msg.objects
     out = Converted([], stamp, frame_id)
@@ -186,7 +186,7 @@ def convert_objects(msg: Any, *, sensor_pose: Pose | None = None, map_frame: str
 
 def _check_map(frame_id: str, map_frame: str) -> None:
     if frame_id not in (map_frame, ""):
-        raise FrameError(frame_id, f"localization is expected in {map_frame!r}")
+        raise MapFrameError(frame_id, f"localization is expected in {map_frame!r}")
 
 
 def pose_from_ndt(msg: Any, *, map_frame: str = MAP_FRAME) -> VehiclePose:

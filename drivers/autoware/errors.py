@@ -44,7 +44,7 @@ class AttachmentError(BridgeError, ValueError):
         super().__init__(f"{where}: rmw_zenoh attachment {reason}")
 
 
-class FrameError(BridgeError, ValueError):
+class MapFrameError(BridgeError, ValueError):
     """A message in a frame that cannot be brought into the map frame."""
 
     def __init__(self, frame_id: str, reason: str) -> None:

@@ -2,16 +2,14 @@
 
 Parses the three formats waypoint_loader reads: ver3 (a header of column names, by name),
 ver1 `x,y,z,velocity` and ver2 `x,y,z,yaw,velocity` (each with a first line that is skipped).
-It answers `<ns>/autoware_ai/waypoint_loader/load` (payload: file path) with JSON
-{"path", "format", "points"} once loaded, or an error reply naming what was wrong; modes put
-on `<ns>/autoware_ai/smdt/mode` are recorded.
+It answers the load query of drivers.autoware.waypoint_loader once loaded, or with an error
+reply naming what was wrong; modes put on that module's mode key are recorded.
 """
 
 from __future__ import annotations
 
 import csv
 import io
-import json
 import threading
 import time
 from collections.abc import Callable
@@ -21,10 +19,17 @@ from pathlib import Path
 import numpy as np
 import zenoh
 
-from smdt.agents.cav.autoware.ai import LOAD_KEY, MODE_KEY, prefixed
 from smdt.drivers.autoware import messages as msgs
 from smdt.drivers.autoware.bridge import SENSOR_QOS, AutowareBridge
+from smdt.drivers.autoware.waypoint_loader import (
+    LOAD_KEY,
+    MODE_KEY,
+    LoadReport,
+    decode_mode,
+    prefixed,
+)
 from smdt.messages import Object
+from smdt.waypoints import REQUIRED
 
 VER1 = ("x", "y", "z", "velocity")
 VER2 = ("x", "y", "z", "yaw", "velocity")
@@ -48,7 +53,7 @@ def parse_waypoint_file(text: str) -> tuple[str, list[dict[str, float]]]:
     first = rows[0][0].strip()
     if not any(ch.isdigit() for ch in first):
         names = [h.strip() for h in rows[0]]
-        for col in ("x", "y", "z", "yaw", "velocity", "change_flag"):
+        for col in REQUIRED:
             if col not in names:
                 raise ValueError(f"ver3 header without {col}")
         fmt, body = "ver3", rows[1:]
@@ -92,12 +97,11 @@ class FakeWaypointLoader:
         with self.changed:
             self.lanes.append(lane)
             self.changed.notify_all()
-        query.reply(query.key_expr, json.dumps(
-            {"path": path, "format": fmt, "points": len(points)}).encode())
+        query.reply(query.key_expr, LoadReport(path=path, points=len(points), format=fmt).encode())
 
     def _on_mode(self, sample: zenoh.Sample) -> None:
         with self.changed:
-            self.modes.append(json.loads(sample.payload.to_bytes()))
+            self.modes.append(decode_mode(sample.payload.to_bytes()))
             self.changed.notify_all()
 
     def wait(self, pred: Callable[[FakeWaypointLoader], bool], timeout: float) -> bool:

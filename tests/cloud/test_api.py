@@ -55,7 +55,7 @@ def test_route_request_and_its_waypoint_file(client: TestClient) -> None:
     assert csv.status_code == 200
     assert csv.headers["content-type"].startswith("text/csv")
     assert hashlib.sha256(csv.content).hexdigest() == reply["sha256"]
-    rows = parse_waypoints(csv.content)
+    rows = parse_waypoints(csv.content).rows
     assert rows[0, :2].tolist() == pytest.approx([-1.6, -15.0], abs=0.01)  # starts at the CAV
     # the same trip asked again: same route id, next version
     again = post(client, GOOD).json()

@@ -138,7 +138,7 @@ def test_accident_on_the_default_route_is_avoided(cloud, session) -> None:
     csv = requests.get(reply["waypoints_url"], headers=auth1, timeout=5)
     assert csv.status_code == 200
     assert hashlib.sha256(csv.content).hexdigest() == reply["sha256"]
-    rows = parse_waypoints(csv.content)
+    rows = parse_waypoints(csv.content).rows
     assert rows.shape[1] == 6
     assert rows[:, 4].max() <= 20.0 + 1e-9  # km/h, capped at the CAV's v_max
     assert {0.0, 1.0, 2.0} >= set(rows[:, 5].tolist())

@@ -98,7 +98,7 @@ def test_waypoint_file_follows_the_lanes(dt: DigitalTwin) -> None:
     csv = r.csv()
     assert csv.startswith(b"x,y,z,yaw,velocity,change_flag\n")
     assert hashlib.sha256(csv).hexdigest() == r.sha256()
-    rows = parse_waypoints(csv)
+    rows = parse_waypoints(csv).rows
     steps = np.hypot(*np.diff(rows[:, :2], axis=0).T)
     assert steps.max() <= 1.0 + 1e-3  # cloud.waypoint_spacing_m
     assert np.ptp(rows[:, :2], axis=0).min() > 50  # goes round the square's corner
@@ -113,7 +113,7 @@ def test_waypoint_file_follows_the_lanes(dt: DigitalTwin) -> None:
     assert turn_flag("T", lefthand=False) == 2
     with pytest.raises(WaypointError, match="header"):
         parse_waypoints(b"1,2,3\n")
-    with pytest.raises(WaypointError, match="line 3"):
+    with pytest.raises(WaypointError, match="row 3"):
         parse_waypoints(b"x,y,z,yaw,velocity,change_flag\n1,2,3,4,5,0\n1,2\n")
 
 

@@ -10,10 +10,10 @@ import pytest
 from smdt.agents.cav.autoware.ai import AiWaypointSink, ZenohLoaderTrigger
 from smdt.agents.cav.autoware.atomic_file import install_atomically
 from smdt.agents.cav.autoware.sink import DeliveryError
-from smdt.agents.cav.autoware.waypoint_check import WaypointError, parse_ver3, sha256_hex
 from smdt.config import ZenohConfig
 from smdt.fakes.autoware.ai import FakeWaypointLoader, parse_waypoint_file
 from smdt.transport import open_session
+from smdt.waypoints import WaypointError, parse_waypoints, sha256_hex
 
 HEADER = "x,y,z,yaw,velocity,change_flag,steering_flag,accel_flag,stop_flag,event_flag"
 
@@ -26,7 +26,7 @@ def ver3(n: int = 20, step: float = 1.0, x0: float = 0.0) -> bytes:
 
 def test_a_good_file_is_parsed_by_name():
     data = ver3()
-    wp = parse_ver3(data, "r1.csv", expected_sha256=sha256_hex(data))
+    wp = parse_waypoints(data, "r1.csv", expected_sha256=sha256_hex(data))
     assert len(wp) == 20
     assert wp.xy.shape == (20, 2)
     assert wp.length_m == pytest.approx(19.0)
@@ -36,7 +36,7 @@ def test_a_good_file_is_parsed_by_name():
 def test_columns_are_found_by_name_in_any_order_and_optional_ones_default_to_zero():
     text = "velocity,change_flag,yaw,z,y,x\n" + "\n".join(
         f"10,0,0.1,0,{i * 0.5},1" for i in range(5))
-    wp = parse_ver3(text.encode(), "r.csv")
+    wp = parse_waypoints(text.encode(), "r.csv")
     assert list(wp.columns["y"]) == [0.0, 0.5, 1.0, 1.5, 2.0]
     assert not wp.columns["stop_flag"].any()
 
@@ -46,7 +46,7 @@ def test_columns_are_found_by_name_in_any_order_and_optional_ones_default_to_zer
 ])
 def test_wrong_sha256_is_refused(data, match):
     with pytest.raises(WaypointError, match=match):
-        parse_ver3(data, "r1.csv", expected_sha256="0" * 64)
+        parse_waypoints(data, "r1.csv", expected_sha256="0" * 64)
 
 
 @pytest.mark.parametrize(("mutate", "match"), [
@@ -67,12 +67,12 @@ def test_wrong_sha256_is_refused(data, match):
 def test_corrupted_files_are_refused_with_the_place(mutate, match):
     text = mutate(ver3().decode())
     with pytest.raises(WaypointError, match=match):
-        parse_ver3(text.encode(), "route.csv")
+        parse_waypoints(text.encode(), "route.csv")
 
 
 def test_binary_garbage_is_refused():
     with pytest.raises(WaypointError, match="not UTF-8"):
-        parse_ver3(b"\xff\xfe\x00garbage", "route.csv")
+        parse_waypoints(b"\xff\xfe\x00garbage", "route.csv")
 
 
 def test_install_is_atomic_and_leaves_no_temp_files(tmp_path):
@@ -129,7 +129,7 @@ def test_ai_sink_installs_and_the_loader_loads_it(sessions, tmp_path):
     loader = FakeWaypointLoader(autoware, "vehicle")
     sink = AiWaypointSink(tmp_path, ZenohLoaderTrigger(agent, "vehicle"))
     data = ver3(30)
-    out = sink.deliver("route-2", 3, data, parse_ver3(data, "route-2"))
+    out = sink.deliver("route-2", 3, data, parse_waypoints(data, "route-2"))
     assert out.detail == "route-2_v3.csv: 30 points (ver3)"
     assert (tmp_path / "route-2_v3.csv").read_bytes() == data
     assert loader.lanes[-1].format == "ver3"

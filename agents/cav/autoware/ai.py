@@ -1,18 +1,14 @@
 """Route delivery to Autoware.AI: install the waypoint file where waypoint_loader reads it, reload.
 
 Files: `<waypoint_dir>/<route_id>_v<version>.csv` (kept, the newest few) and `smdt_route.csv`,
-the path the loader's `multi_lane_csv` names; both are replaced atomically. The reload is a
-zenoh query on `<ns>/autoware_ai/waypoint_loader/load` (payload: the file path) that the
-loader side answers once the lane is published, with JSON {"path", "format", "points"}; its
-round trip is T_exe's loading part. The mode (autonomous/standalone) is put on
-`<ns>/autoware_ai/smdt/mode` as JSON for the operator's view on the vehicle.
+the path the loader's `multi_lane_csv` names; both are replaced atomically. The reload is the
+zenoh load query of drivers.autoware.waypoint_loader; its round trip is T_exe's loading part.
+The mode (autonomous/standalone) goes out on that module's mode key.
 """
 
 from __future__ import annotations
 
-import json
 import time
-from dataclasses import dataclass
 from pathlib import Path
 from typing import Protocol
 
@@ -20,28 +16,22 @@ import zenoh
 
 from smdt.agents.cav.autoware.atomic_file import install_atomically, prune
 from smdt.agents.cav.autoware.sink import Delivery, DeliveryError
-from smdt.agents.cav.autoware.waypoint_check import Waypoints
+from smdt.drivers.autoware.waypoint_loader import (
+    LOAD_KEY,
+    MODE_KEY,
+    LoadReport,
+    encode_mode,
+    prefixed,
+)
+from smdt.waypoints import Waypoints
 
 CURRENT = "smdt_route.csv"
-LOAD_KEY = "autoware_ai/waypoint_loader/load"
-MODE_KEY = "autoware_ai/smdt/mode"
-
-
-@dataclass(frozen=True)
-class LoadReport:
-    path: str
-    points: int
-    format: str
 
 
 class LoaderTrigger(Protocol):
     def load(self, path: Path, timeout_s: float) -> LoadReport: ...
 
     def mode(self, mode: str, reason: str) -> None: ...
-
-
-def prefixed(namespace: str, key: str) -> str:
-    return f"{namespace.strip('/')}/{key}" if namespace.strip("/") else key
 
 
 class ZenohLoaderTrigger:
@@ -60,16 +50,14 @@ class ZenohLoaderTrigger:
                 errors.append(reply.err.payload.to_bytes().decode(errors="replace"))
                 continue
             try:
-                body = json.loads(reply.ok.payload.to_bytes())
-                return LoadReport(path=str(body["path"]), points=int(body["points"]),
-                                  format=str(body["format"]))
+                return LoadReport.decode(reply.ok.payload.to_bytes())
             except (ValueError, KeyError, TypeError) as err:
                 errors.append(f"unreadable loader reply: {err}")
         why = "; ".join(errors) or f"no loader answered on {self.load_key} within {timeout_s} s"
         raise DeliveryError(why, "loader")
 
     def mode(self, mode: str, reason: str) -> None:
-        self.session.put(self.mode_key, json.dumps({"mode": mode, "reason": reason}).encode())
+        self.session.put(self.mode_key, encode_mode(mode, reason))
 
 
 class AiWaypointSink:

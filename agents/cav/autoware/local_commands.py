@@ -11,7 +11,7 @@ from collections.abc import Callable
 
 import zenoh
 
-from smdt.agents.cav.autoware.ai import prefixed
+from smdt.drivers.autoware.waypoint_loader import prefixed
 from smdt.errors import MessageError
 from smdt.messages import Place, decode_json
 

@@ -5,8 +5,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Protocol
 
-from smdt.agents.cav.autoware.waypoint_check import Waypoints
 from smdt.errors import SmdtError
+from smdt.waypoints import Waypoints
 
 
 class DeliveryError(SmdtError, RuntimeError):

@@ -16,11 +16,11 @@ import time
 import numpy as np
 
 from smdt.agents.cav.autoware.sink import Delivery, DeliveryError
-from smdt.agents.cav.autoware.waypoint_check import Waypoints
 from smdt.drivers.autoware import messages as msgs
 from smdt.drivers.autoware.bridge import AutowareBridge
 from smdt.drivers.autoware.routing import RoutingClient
 from smdt.drivers.autoware.types import new
+from smdt.waypoints import Waypoints
 
 VIA_SPACING_M = 10.0
 MAX_VIA = 100

@@ -2,7 +2,7 @@
 
 Every link has its own base URL (its path to the cloud). The waypoints URL in a RouteReply is
 the cloud's public address; only its path and query are kept, and fetched through the link the
-CAV is using. Failures become a `CloudError` whose `kind` says what went wrong (timeout,
+CAV is using. Failures become a `CloudRequestError` whose `kind` says what went wrong (timeout,
 connection, http, body), so the route service can keep the last good route and say why.
 """
 
@@ -24,7 +24,9 @@ DOWNLOAD_TIMEOUT_S = 2.0
 MAX_CSV_BYTES = 16 * 1024 * 1024
 
 
-class CloudError(SmdtError, OSError):
+class CloudRequestError(SmdtError, OSError):
+    """An HTTP request to the cloud that failed; `kind` says how, `what` which request."""
+
     def __init__(self, kind: ErrorKind, what: str, reason: str, status: int | None = None) -> None:
         self.kind, self.what, self.reason, self.status = kind, what, reason, status
         super().__init__(f"{what}: {reason}")
@@ -57,15 +59,16 @@ class CloudClient:
             resp = self._http.request(method, url, data=body, timeout=timeout, headers={
                 "Content-Type": "application/json"} if body is not None else None)
         except requests.Timeout as err:
-            raise CloudError("timeout", what, f"no answer within {timeout:g} s via "
-                             f"{self.link}") from err
+            raise CloudRequestError("timeout", what, f"no answer within {timeout:g} s via "
+                                    f"{self.link}") from err
         except requests.RequestException as err:
-            raise CloudError("connection", what, f"{type(err).__name__} via {self.link}: "
-                             f"{err}") from err
+            raise CloudRequestError("connection", what, f"{type(err).__name__} via {self.link}: "
+                                    f"{err}") from err
         if resp.status_code >= 300:
             detail = resp.text[:200].replace("\n", " ")
-            raise CloudError("http", what, f"HTTP {resp.status_code} via {self.link}: {detail}",
-                             resp.status_code)
+            raise CloudRequestError("http", what,
+                                    f"HTTP {resp.status_code} via {self.link}: {detail}",
+                                    resp.status_code)
         return resp
 
     def route(self, req: RouteRequest) -> tuple[RouteReply, float]:
@@ -78,9 +81,9 @@ class CloudClient:
         try:
             reply = decode_json(resp.content, RouteReply)
         except MessageError as err:
-            raise CloudError("body", "route reply", str(err)) from err
+            raise CloudRequestError("body", "route reply", str(err)) from err
         if reply.cav_id != self.cav_id:
-            raise CloudError("body", "route reply", f"cav_id {reply.cav_id!r} is not "
+            raise CloudRequestError("body", "route reply", f"cav_id {reply.cav_id!r} is not "
                              f"{self.cav_id!r}")
         return reply, elapsed
 
@@ -91,7 +94,7 @@ class CloudClient:
                                  self.download_timeout_s)
         data = resp.content
         if len(data) > MAX_CSV_BYTES:
-            raise CloudError("body", "waypoint download", f"{len(data)} bytes is too large")
+            raise CloudRequestError("body", "waypoint download", f"{len(data)} bytes is too large")
         return data, (time.perf_counter() - t0) * 1e3
 
     def close(self) -> None:

@@ -15,12 +15,11 @@ from pathlib import Path
 import numpy as np
 
 from smdt.agents.cav.autoware.atomic_file import install_atomically
-from smdt.agents.cav.autoware.waypoint_check import WaypointError, Waypoints, parse_ver3, sha256_hex
 from smdt.agents.cav.routing.geometry import RouteGeometry, build_geometry
 from smdt.config import CavConfig, Deployment
 from smdt.errors import SmdtError
 from smdt.roadnet.net import RoadNet
-from smdt.waypoints import build_waypoints
+from smdt.waypoints import WaypointError, Waypoints, build_waypoints, parse_waypoints, sha256_hex
 
 log = logging.getLogger(__name__)
 
@@ -37,7 +36,7 @@ class DrivenRoute:
 
     @property
     def sha256(self) -> str:
-        return self.waypoints.sha256
+        return self.waypoints.sha256()
 
 
 def make_route(net: RoadNet | None, *, route_id: str, version: int, links: tuple[str, ...],
@@ -62,10 +61,9 @@ def default_route(dep: Deployment, cav: CavConfig, net: RoadNet,
     end = float(net.link_length[idx[-1]])
     if cav.destination is not None and cav.destination.edge == cfg.edges[-1]:
         end = min(cav.destination.pos, end)
-    rows = build_waypoints(net, idx, start_offset=0.0, end_offset=end,
-                           spacing_m=dep.cloud.waypoint_spacing_m, v_max_kmh=cav.v_max_kmh)
-    data = rows.csv()
-    wp = parse_ver3(data, f"default route {cfg.id}", max_gap_m=max_gap_m)
+    data = build_waypoints(net, idx, start_offset=0.0, end_offset=end,
+                           spacing_m=dep.cloud.waypoint_spacing_m, v_max_kmh=cav.v_max_kmh).csv()
+    wp = parse_waypoints(data, f"default route {cfg.id}", max_gap_m=max_gap_m)
     return make_route(net, route_id=cfg.id, version=0, links=tuple(cfg.edges),
                       source="default", data=data, wp=wp)
 
@@ -95,7 +93,7 @@ class RouteMemory:
             data = csv_path.read_bytes()
             if sha256_hex(data) != meta["sha256"]:
                 raise WaypointError(str(csv_path), "does not match the sha256 in route.json")
-            wp = parse_ver3(data, str(csv_path), max_gap_m=max_gap_m)
+            wp = parse_waypoints(data, str(csv_path), max_gap_m=max_gap_m)
             return make_route(net, route_id=str(meta["route_id"]), version=int(meta["version"]),
                               links=tuple(str(x) for x in meta["links"]), source="restored",
                               data=data, wp=wp)

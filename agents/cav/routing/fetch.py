@@ -9,9 +9,9 @@ from __future__ import annotations
 import time
 from collections.abc import Callable
 
-from smdt.agents.cav.autoware.waypoint_check import WaypointError, Waypoints, parse_ver3
-from smdt.agents.cav.links.cloud_client import CloudClient, CloudError
+from smdt.agents.cav.links.cloud_client import CloudClient, CloudRequestError
 from smdt.messages import RouteReply, RouteRequest
+from smdt.waypoints import WaypointError, Waypoints, parse_waypoints
 
 Count = Callable[[str], None]  # bad-input kind -> count it
 
@@ -35,7 +35,7 @@ def ask(client_of: Callable[[], CloudClient | None], build: Callable[[], RouteRe
             raise RoundOver("failed", tried[client.link])
         try:
             reply, ms = client.route(build())
-        except CloudError as err:
+        except CloudRequestError as err:
             count(f"route_{err.kind}")
             if err.kind not in ("timeout", "connection"):
                 raise RoundOver("failed", str(err)) from err
@@ -51,13 +51,13 @@ def fetch(client: CloudClient | None, reply: RouteReply, max_gap_m: float,
         raise RoundOver("failed", "no link up for the download")
     try:
         data, download_ms = client.waypoints(reply.waypoints_url)
-    except CloudError as err:
+    except CloudRequestError as err:
         count(f"download_{err.kind}")
         raise RoundOver("failed", str(err)) from err
     t0 = time.perf_counter()
     try:
-        wp = parse_ver3(data, f"{reply.route_id} v{reply.version}", max_gap_m=max_gap_m,
-                        expected_sha256=reply.sha256)
+        wp = parse_waypoints(data, f"{reply.route_id} v{reply.version}", max_gap_m=max_gap_m,
+                             expected_sha256=reply.sha256)
     except WaypointError as err:
         count("sha256" if "sha256" in err.reason else "waypoints")
         raise RoundOver("failed", str(err)) from err

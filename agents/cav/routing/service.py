@@ -36,7 +36,9 @@ OFF_ROUTE_M = 10.0
 
 
 @dataclass(frozen=True)
-class Pose:
+class VehiclePose:
+    """The vehicle's latest map pose and speed from Autoware, as the route service tracks it."""
+
     x: float
     y: float
     yaw: float = 0.0
@@ -69,7 +71,7 @@ class RouteService:
         self.online = False  # the daemon clears it in standalone: no requests then
         self.current: DrivenRoute | None = None
         self.progress: Progress | None = None
-        self.pose: Pose | None = None
+        self.pose: VehiclePose | None = None
         self.last_refusal = ""
         self.timings: deque[ServiceTiming] = deque(maxlen=200)
         self.done = threading.Condition()
@@ -91,7 +93,7 @@ class RouteService:
             self._initial = initial
         self._worker.start()
 
-    def track(self, pose: Pose) -> None:
+    def track(self, pose: VehiclePose) -> None:
         """New pose: progress along the route; at S_thre of the next junction, a request."""
         self.pose = pose
         if self._initial is not None:

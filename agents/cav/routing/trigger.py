@@ -64,7 +64,7 @@ def judge(current: RouteGeometry | None, progress: Progress | None, new_links: S
             return Verdict(True, "same links as the current route")
         if len(new_rest) < len(old_rest):
             return Verdict(True, "ends on a link of the current route")
-        k = len(old_rest)  # the old route ends on its destination link: nothing to turn
+        # the old route ends on its destination link: there is no junction to turn at
         return Verdict(True, "extends the current route beyond its destination")
     junction_index = progress.link_index + k - 1
     junction = current.junctions[junction_index]

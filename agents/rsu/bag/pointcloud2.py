@@ -34,7 +34,7 @@ POINT_DTYPE = np.dtype({
 TIME_FIELDS = ("t", "timestamp", "time")
 
 
-class CloudError(SmdtError, ValueError):
+class PointCloudError(SmdtError, ValueError):
     """A PointCloud2 that cannot be read as a LiDAR frame; `field` names what is wrong."""
 
     def __init__(self, field: str, reason: str) -> None:
@@ -65,26 +65,27 @@ def cloud_msg(frame: LidarFrame, frame_id: str) -> Any:
 
 def frame_of_cloud(msg: Any) -> PointFrame:
     """A PointCloud2 as the detector's PointFrame (sensor frame; NaN points are dropped by
-    the detector's own check). Raises CloudError naming the field at fault."""
+    the detector's own check). Raises PointCloudError naming the field at fault."""
     if msg.is_bigendian:
-        raise CloudError("is_bigendian", "big-endian clouds are not supported")
+        raise PointCloudError("is_bigendian", "big-endian clouds are not supported")
     n = int(msg.width) * int(msg.height)
     step = int(msg.point_step)
     data = np.asarray(msg.data, dtype=np.uint8)
     if step <= 0 or data.size < n * step:
-        raise CloudError("data", f"{data.size} bytes for {n} points of {step} bytes")
+        raise PointCloudError("data", f"{data.size} bytes for {n} points of {step} bytes")
     names, formats, offsets = [], [], []
     for f in msg.fields:
         if f.datatype not in _DTYPES or f.count != 1:
             continue  # a field the detector does not use, e.g. a packed colour
         if f.offset + np.dtype(_DTYPES[f.datatype]).itemsize > step:
-            raise CloudError(f"fields.{f.name}", f"offset {f.offset} beyond point_step {step}")
+            raise PointCloudError(f"fields.{f.name}", f"offset {f.offset} beyond point_step {step}")
         names.append(f.name)
         formats.append(_DTYPES[f.datatype])
         offsets.append(f.offset)
     for required in ("x", "y", "z", "ring"):
         if required not in names:
-            raise CloudError("fields", f"no {required!r} field (has {', '.join(names) or 'none'})")
+            raise PointCloudError("fields",
+                                  f"no {required!r} field (has {', '.join(names) or 'none'})")
     dtype = np.dtype({"names": names, "formats": formats, "offsets": offsets, "itemsize": step})
     points = data[: n * step].view(dtype)
     stamp = msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9
@@ -94,7 +95,7 @@ def frame_of_cloud(msg: Any) -> PointFrame:
                  else np.zeros(n, np.uint8))
     ring = points["ring"]
     if ring.size and (int(ring.min()) < 0 or int(ring.max()) > 65535):
-        raise CloudError("ring", "values outside 0..65535")
+        raise PointCloudError("ring", "values outside 0..65535")
     return PointFrame(points["x"].astype(np.float64), points["y"].astype(np.float64),
                       points["z"].astype(np.float64), intensity, ring.astype(np.uint16), t, stamp)
 

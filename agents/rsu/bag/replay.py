@@ -18,7 +18,7 @@ import msgspec
 import yaml
 from rosbags.rosbag2 import Reader
 
-from smdt.agents.rsu.bag.pointcloud2 import POINT_CLOUD2, CloudError, frame_of_cloud
+from smdt.agents.rsu.bag.pointcloud2 import POINT_CLOUD2, PointCloudError, frame_of_cloud
 from smdt.agents.rsu.bag.record import META_PREFIX, OBJECTS_TOPIC, POINTS_TOPIC
 from smdt.agents.rsu.detector.detector import Detector
 from smdt.agents.rsu.detector.pose import SensorPose
@@ -141,7 +141,7 @@ class BagReplay:
                 self.counts["frames"] += 1
                 return Perceived(objects, frame.stamp, res.t_rsu)
             conv = convert_objects(msg, sensor_pose=self.rsu.pose)
-        except (BridgeError, CloudError, ValueError) as err:
+        except (BridgeError, PointCloudError, ValueError) as err:
             self.counts["bad_messages"] += 1
             log.warning("skipping a message on %s: %s", topic, err)
             return None

@@ -218,7 +218,7 @@ class Detector:
         self._ground: GroundPlane | None = None
 
     def process(self, frame: PointFrameLike) -> FrameResult:
-        """Detect and track one frame. Raises FrameError for a malformed frame."""
+        """Detect and track one frame. Raises PointFrameError for a malformed frame."""
         start = self._clock()
         clean, dropped = validate_frame(frame)
         checked = self._clock()

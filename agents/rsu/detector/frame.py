@@ -16,7 +16,7 @@ from smdt.errors import SmdtError
 MAX_POINT_TIME_SKEW = 1.0
 
 
-class FrameError(SmdtError, ValueError):
+class PointFrameError(SmdtError, ValueError):
     """A point frame that cannot be used; `field` names the array or value at fault."""
 
     def __init__(self, field: str, reason: str) -> None:
@@ -62,17 +62,17 @@ def _column(frame: PointFrameLike, name: str, dtype: type[np.generic]) -> NDArra
     try:
         raw = np.asarray(getattr(frame, name))
     except AttributeError as err:
-        raise FrameError(name, "missing") from err
+        raise PointFrameError(name, "missing") from err
     if raw.ndim != 1:
-        raise FrameError(name, f"must be a flat array, got shape {raw.shape}")
+        raise PointFrameError(name, f"must be a flat array, got shape {raw.shape}")
     if raw.dtype.kind not in "uif":
-        raise FrameError(name, f"must be numeric, got dtype {raw.dtype}")
+        raise PointFrameError(name, f"must be numeric, got dtype {raw.dtype}")
     if np.issubdtype(dtype, np.integer) and raw.dtype.kind in "ui":
         info = np.iinfo(dtype)
         if raw.size and (int(raw.min()) < info.min or int(raw.max()) > info.max):
-            raise FrameError(name, f"values outside the {np.dtype(dtype).name} range")
+            raise PointFrameError(name, f"values outside the {np.dtype(dtype).name} range")
     elif np.issubdtype(dtype, np.integer):
-        raise FrameError(name, f"must be an integer array, got dtype {raw.dtype}")
+        raise PointFrameError(name, f"must be an integer array, got dtype {raw.dtype}")
     return raw.astype(dtype, copy=False)
 
 
@@ -80,12 +80,12 @@ def validate_frame(frame: PointFrameLike) -> tuple[PointFrame, int]:
     """Check a frame's arrays and drop points with a non-finite coordinate or time.
 
     Returns the clean frame and how many points were dropped (a dense cloud marks missing
-    returns with NaN). Raises FrameError naming the field for anything else that is wrong.
+    returns with NaN). Raises PointFrameError naming the field for anything else that is wrong.
     """
     stamp = getattr(frame, "stamp", None)
     real = isinstance(stamp, numbers.Real) and not isinstance(stamp, bool)
     if not real or not math.isfinite(float(stamp)):
-        raise FrameError("stamp", f"must be a finite number of seconds, got {stamp!r}")
+        raise PointFrameError("stamp", f"must be a finite number of seconds, got {stamp!r}")
     x = _column(frame, "x", np.float64)
     cols = {
         "y": _column(frame, "y", np.float64),
@@ -96,7 +96,7 @@ def validate_frame(frame: PointFrameLike) -> tuple[PointFrame, int]:
     }
     for name, col in cols.items():
         if col.shape != x.shape:
-            raise FrameError(name, f"has {col.shape[0]} points but x has {x.shape[0]}")
+            raise PointFrameError(name, f"has {col.shape[0]} points but x has {x.shape[0]}")
     ok = np.isfinite(x) & np.isfinite(cols["y"]) & np.isfinite(cols["z"]) & np.isfinite(cols["t"])
     dropped = int(ok.size - np.count_nonzero(ok))
     if dropped:
@@ -104,6 +104,7 @@ def validate_frame(frame: PointFrameLike) -> tuple[PointFrame, int]:
         cols = {name: col[ok] for name, col in cols.items()}
     t = cols["t"]
     if t.size and float(np.max(np.abs(t - stamp))) > MAX_POINT_TIME_SKEW:
-        raise FrameError("t", f"point times are more than {MAX_POINT_TIME_SKEW} s from the stamp")
+        raise PointFrameError("t",
+                              f"point times are more than {MAX_POINT_TIME_SKEW} s from the stamp")
     clean = PointFrame(x, cols["y"], cols["z"], cols["intensity"], cols["ring"], t, float(stamp))
     return clean, dropped

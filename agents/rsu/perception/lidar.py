@@ -14,7 +14,7 @@ from collections.abc import Callable
 from typing import Any
 
 from smdt.agents.rsu.detector.detector import Detector
-from smdt.agents.rsu.detector.frame import FrameError
+from smdt.agents.rsu.detector.frame import PointFrameError
 from smdt.agents.rsu.detector.pose import SensorPose
 from smdt.agents.rsu.gating import LatestSlot, RateGate
 from smdt.agents.rsu.perception.protocol import Perceived, detector_config, in_range, wire_objects
@@ -115,7 +115,7 @@ class LidarPerception:
             if self._limiter.allow("detector"):
                 log.warning("detector failed on frame %d (%d failures so far): %s", frame.seq,
                             self.counters()["detector_errors"], err,
-                            exc_info=not isinstance(err, FrameError))
+                            exc_info=not isinstance(err, PointFrameError))
             return None
         objects, dropped = wire_objects(result.objects)
         objects, dropped["out_of_range"] = in_range(objects, self.rsu)

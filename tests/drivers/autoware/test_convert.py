@@ -21,7 +21,7 @@ from smdt.drivers.autoware.convert import (
     track_id_of,
     velocity_from_report,
 )
-from smdt.drivers.autoware.errors import FrameError
+from smdt.drivers.autoware.errors import MapFrameError
 from smdt.messages import MAX_OBJECTS, Label, Object, ObjectList, decode, encode
 
 new = types.new
@@ -119,7 +119,7 @@ def test_objects_in_a_sensor_frame_use_the_sensor_pose() -> None:
     assert (obj.x, obj.y, obj.z) == pytest.approx((100.0, 60.0, 2.5))
     assert obj.yaw == pytest.approx(math.pi / 2)
     assert (obj.vx, obj.vy) == pytest.approx((0.0, 3.0), abs=1e-9)
-    with pytest.raises(FrameError, match="base_link"):
+    with pytest.raises(MapFrameError, match="base_link"):
         convert_objects(msg)
 
 
@@ -192,7 +192,7 @@ def test_ndt_pose_and_kinematic_state() -> None:
     assert state.speed == pytest.approx(4.2)
     wrong = wire(msgs.pose_with_covariance_stamped(msgs.MapPose(0, 0), 1.0, frame_id="odom"),
                  msgs.POSE_WITH_COVARIANCE_STAMPED)
-    with pytest.raises(FrameError, match="odom"):
+    with pytest.raises(MapFrameError, match="odom"):
         pose_from_ndt(wrong)
 
 

@@ -16,11 +16,10 @@ from smdt.agents.cav.autoware.universe import (
     UniverseRouteSink,
     route_points,
 )
-from smdt.agents.cav.autoware.waypoint_check import parse_ver3
 from smdt.agents.cav.links.cloud_client import CloudClient
 from smdt.agents.cav.metrics import CavMetrics
 from smdt.agents.cav.routing.confirmed import RouteMemory
-from smdt.agents.cav.routing.service import Pose, RouteService
+from smdt.agents.cav.routing.service import RouteService, VehiclePose
 from smdt.config import AutowareZenoh, LinkConfig, ZenohConfig, s_thre, service_budget_s
 from smdt.drivers.autoware import messages as msgs
 from smdt.drivers.autoware.bridge import open_bridge
@@ -31,6 +30,7 @@ from smdt.fakes.rigs.cav_field import CAV, NET, TOKEN, RigOptions
 from smdt.messages import Place
 from smdt.roadnet.sumo import load_roadnet
 from smdt.transport import open_session
+from smdt.waypoints import parse_waypoints
 
 pytestmark = pytest.mark.timeout(90)
 A_ENTRY_Y = -7.37
@@ -79,7 +79,7 @@ def world(tmp_path_factory):
 def at(world, y: float) -> None:
     pose = msgs.MapPose(-1.6, y, 0.0, math.pi / 2)
     world["fake"].publish_vehicle(pose, V)
-    world["service"].track(Pose(pose.x, pose.y, pose.yaw, V))
+    world["service"].track(VehiclePose(pose.x, pose.y, pose.yaw, V))
 
 
 def rounds(service: RouteService, n: int, reason: str = "manual"):
@@ -92,7 +92,7 @@ def rounds(service: RouteService, n: int, reason: str = "manual"):
 def test_route_points_follow_the_waypoint_path():
     data = ("x,y,z,yaw,velocity,change_flag\n" + "\n".join(
         f"0,{i},0,1.5708,20,0" for i in range(101))).encode()
-    goal, via = route_points(parse_ver3(data, "r"))
+    goal, via = route_points(parse_waypoints(data, "r"))
     assert (goal.x, goal.y) == (0.0, 100.0)
     assert [round(p.y) for p in via] == list(range(10, 90, 10))
 

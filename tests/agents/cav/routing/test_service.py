@@ -14,7 +14,7 @@ from smdt.agents.cav.autoware.ai import AiWaypointSink, ZenohLoaderTrigger
 from smdt.agents.cav.links.cloud_client import CloudClient
 from smdt.agents.cav.metrics import CavMetrics
 from smdt.agents.cav.routing.confirmed import RouteMemory
-from smdt.agents.cav.routing.service import Pose, RouteService
+from smdt.agents.cav.routing.service import RouteService, VehiclePose
 from smdt.config import LinkConfig, ZenohConfig, s_thre, service_budget_s
 from smdt.fakes.autoware.ai import FakeWaypointLoader
 from smdt.fakes.radio.tamper import TamperServer
@@ -73,7 +73,7 @@ def one_round(service: RouteService, reason: str = "manual"):
 
 
 def drive_to(service: RouteService, y: float) -> None:
-    service.track(Pose(-1.6, y, yaw=math.pi / 2, speed=V, local_ms=3.0))
+    service.track(VehiclePose(-1.6, y, yaw=math.pi / 2, speed=V, local_ms=3.0))
 
 
 def counter(metrics: CavMetrics, kind: str) -> float:

@@ -21,7 +21,7 @@ import yaml
 from rosbags.rosbag2 import Reader
 from scipy.spatial.transform import Rotation
 
-from smdt.agents.rsu.bag.pointcloud2 import CloudError, cloud_msg, frame_of_cloud
+from smdt.agents.rsu.bag.pointcloud2 import PointCloudError, cloud_msg, frame_of_cloud
 from smdt.agents.rsu.bag.record import (
     OBJECTS_TOPIC,
     POINTS_TOPIC,
@@ -197,11 +197,11 @@ def test_bad_paths_and_clouds_are_named(tmp_path: Path, recorded: dict[str, Any]
     assert not taken.exists()
     cloud = cloud_msg(recorded["frames"][0], "lidar")
     cloud.fields = [f for f in cloud.fields if f.name != "ring"]
-    with pytest.raises(CloudError, match=r"PointCloud2\.fields: no 'ring'"):
+    with pytest.raises(PointCloudError, match=r"PointCloud2\.fields: no 'ring'"):
         frame_of_cloud(cloud)
     cloud = cloud_msg(recorded["frames"][0], "lidar")
     cloud.width += 10
-    with pytest.raises(CloudError, match=r"PointCloud2\.data"):
+    with pytest.raises(PointCloudError, match=r"PointCloud2\.data"):
         frame_of_cloud(cloud)
 
 

@@ -14,7 +14,7 @@ import pytest
 
 from smdt.agents.rsu.detector.detections import Label
 from smdt.agents.rsu.detector.detector import Detector, DetectorConfig
-from smdt.agents.rsu.detector.frame import FrameError
+from smdt.agents.rsu.detector.frame import PointFrameError
 from smdt.agents.rsu.detector.pose import SensorPose
 from smdt.agents.rsu.tracking.tracker import TrackerConfig
 from smdt.fakes.lidar.point_cloud import SceneObject, scan
@@ -100,7 +100,7 @@ def test_a_malformed_frame_raises_and_leaves_the_tracker_alone() -> None:
     f = cast.frame
     bad = SimpleNamespace(x=f.x, y=f.y[:-1], z=f.z, intensity=f.intensity, ring=f.ring, t=f.t,
                           stamp=f.stamp + 0.1)  # fmt: skip
-    with pytest.raises(FrameError, match="y"):
+    with pytest.raises(PointFrameError, match="y"):
         detector.process(bad)
     assert len(detector.tracker) > 0
     assert np.isfinite(detector.process(cast.frame).t_rsu)

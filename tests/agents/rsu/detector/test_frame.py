@@ -7,7 +7,7 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 
-from smdt.agents.rsu.detector.frame import FrameError, PointFrame, validate_frame
+from smdt.agents.rsu.detector.frame import PointFrame, PointFrameError, validate_frame
 
 
 def _frame(n: int = 5, **over: object) -> SimpleNamespace:
@@ -58,7 +58,7 @@ def test_non_finite_points_are_dropped_and_counted() -> None:
     ],
 )
 def test_a_malformed_frame_names_its_field(over: dict[str, object], field: str) -> None:
-    with pytest.raises(FrameError) as err:
+    with pytest.raises(PointFrameError) as err:
         validate_frame(_frame(**over))
     assert err.value.field == field
     assert f"PointFrame.{field}" in str(err.value)
@@ -67,5 +67,5 @@ def test_a_malformed_frame_names_its_field(over: dict[str, object], field: str) 
 def test_a_missing_array_is_reported() -> None:
     frame = _frame()
     del frame.ring
-    with pytest.raises(FrameError, match="ring: missing"):
+    with pytest.raises(PointFrameError, match="ring: missing"):
         validate_frame(frame)
