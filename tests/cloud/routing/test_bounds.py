@@ -7,8 +7,8 @@ import numpy as np
 import pytest
 from scipy.sparse.csgraph import dijkstra
 
-from smdt.cloud.routing import descent, pruned
 from smdt.cloud.routing import csr as rc
+from smdt.cloud.routing import descent, pruned
 from smdt.cloud.routing import trees as pl
 from smdt.cloud.routing.bounds import Landmarks
 from smdt.cloud.routing.graph import LinkGraph
