@@ -7,7 +7,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import socket
 import sys
 import threading
 import time
@@ -16,18 +15,13 @@ from collections.abc import Callable, Sequence
 import numpy as np
 
 from smdt.config import ZenohConfig
+from smdt.fakes.rigs.ports import free_port
 from smdt.messages import Label, Object, ObjectList, encode
 from smdt.transport import Publisher, open_session, subscribe
 
 # The paper's wired I2C link (Table VII), for context in the printout.
 PAPER_I2C_MEAN_MS = 1.37
 PAPER_I2C_MAX_MS = 1.74
-
-
-def _free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return int(s.getsockname()[1])
 
 
 def sample_list(seq: int) -> ObjectList:
@@ -61,7 +55,7 @@ class _Probe:
 
 
 def measure(n: int, block: int = 50, warmup: int = 200) -> dict[str, float]:
-    port = _free_port()
+    port = free_port()
     a = open_session(ZenohConfig(mode="peer", listen=[f"tcp/127.0.0.1:{port}"]))
     b = open_session(ZenohConfig(mode="peer", connect=[f"tcp/127.0.0.1:{port}"]))
     try:

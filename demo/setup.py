@@ -14,7 +14,7 @@ from typing import Any
 
 import yaml
 
-from smdt.fakes.rigs.cav_field import free_port
+from smdt.fakes.rigs.ports import free_port
 
 ROOT = Path(__file__).resolve().parents[1]
 FIELD = ROOT / "deploy" / "field.yaml"

@@ -43,9 +43,9 @@ from smdt.fakes.rigs.cav_field import (
     SITE,
     Observer,
     RigOptions,
-    free_port,
     rig_deployment,
 )
+from smdt.fakes.rigs.ports import free_port
 from smdt.fakes.vehicle.ecu_host import mode_key, set_key
 from smdt.fakes.vehicle.motion import VehicleFeed
 from smdt.messages import CavState, Label, Object, ObjectList

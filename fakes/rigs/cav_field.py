@@ -3,7 +3,6 @@ test subscriber on the cloud's router saw, and the deployment YAML it writes."""
 
 from __future__ import annotations
 
-import socket
 import threading
 import time
 from collections.abc import Callable
@@ -22,12 +21,6 @@ TOKEN = "rig-token-cav-1-0123456789"
 LINKS = (("wimax", "wimax"), ("wifi", "wifi"), ("mmwave", "mmwave"))
 ROUTES = [{"id": "route-1", "edges": ["O2A", "A2B", "B2C", "C2E"], "default": True},
           {"id": "route-2", "edges": ["O2A", "A2D", "D2C", "C2E"]}]
-
-
-def free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return int(s.getsockname()[1])
 
 
 @dataclass
