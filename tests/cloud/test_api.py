@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import hashlib
 import json
-from pathlib import Path
 
 import pytest
 from fastapi.testclient import TestClient
@@ -13,10 +12,9 @@ from hypothesis import strategies as st
 
 from smdt.cloud.api import create_app
 from smdt.cloud.service import CloudService
-from smdt.config import load_deployment
+from smdt.config import Deployment
 from smdt.waypoints import parse_waypoints
 
-ROOT = Path(__file__).resolve().parents[2]
 T1 = {"Authorization": "Bearer demo-token-cav-1-robocar"}
 T2 = {"Authorization": "Bearer demo-token-cav-2-minivan"}
 GOOD = {"src": "cav-1", "seq": 1, "stamp": 1.0, "x": -1.6, "y": -15.0, "yaw": 1.5708,
@@ -24,8 +22,8 @@ GOOD = {"src": "cav-1", "seq": 1, "stamp": 1.0, "x": -1.6, "y": -15.0, "yaw": 1.
 
 
 @pytest.fixture(scope="module")
-def service() -> CloudService:
-    svc = CloudService(load_deployment(ROOT / "deploy" / "field.yaml"))
+def service(field_deployment: Deployment) -> CloudService:
+    svc = CloudService(field_deployment)
     svc.ready = True
     return svc
 
@@ -176,10 +174,10 @@ def test_malformed_bodies_never_give_a_500(client: TestClient, body: str | bytes
         assert "field" in r.json()["detail"]
 
 
-def test_latency_window() -> None:
+def test_latency_window(field_deployment: Deployment) -> None:
     """Table VII terms over a recent period: only the samples since `since` count."""
     clock = [1000.0]
-    svc = CloudService(load_deployment(ROOT / "deploy" / "field.yaml"), clock=lambda: clock[0])
+    svc = CloudService(field_deployment, clock=lambda: clock[0])
     local = TestClient(create_app(svc))
     svc.metrics.observe("i2c", 0.050)  # before the drive: a start-up outlier
     clock[0] = 1010.0

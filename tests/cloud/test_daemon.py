@@ -7,7 +7,6 @@ import hashlib
 import os
 import queue
 import signal
-import socket
 import subprocess
 import sys
 import threading
@@ -20,6 +19,7 @@ import yaml
 
 from smdt import keys
 from smdt.config import ZenohConfig
+from smdt.fakes.rigs.ports import free_port
 from smdt.messages import CavState, Event, Label, Object, ObjectList, RouteReply, decode, encode
 from smdt.transport import Publisher, open_session, subscribe
 from smdt.waypoints import parse_waypoints
@@ -27,12 +27,6 @@ from smdt.waypoints import parse_waypoints
 ROOT = Path(__file__).resolve().parents[2]
 ROUTE_2 = ["O2A", "A2D", "D2C", "C2E"]
 pytestmark = pytest.mark.timeout(60)
-
-
-def free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return int(s.getsockname()[1])
 
 
 @pytest.fixture

@@ -2,23 +2,19 @@
 
 from __future__ import annotations
 
-from pathlib import Path
-
 import pytest
 
 from smdt.cloud.daemon import Arrival, CloudDaemon
 from smdt.cloud.service import CloudService
-from smdt.config import load_deployment
+from smdt.config import Deployment
 from smdt.errors import MessageError
 from smdt.lifecycle import Lifecycle
 from smdt.messages import CavState, Health, ObjectList
 
-ROOT = Path(__file__).resolve().parents[2]
-
 
 @pytest.fixture
-def daemon() -> CloudDaemon:
-    service = CloudService(load_deployment(ROOT / "deploy" / "field.yaml"), clock=lambda: 10.0)
+def daemon(field_deployment: Deployment) -> CloudDaemon:
+    service = CloudService(field_deployment, clock=lambda: 10.0)
     return CloudDaemon(service, Lifecycle("test"))
 
 

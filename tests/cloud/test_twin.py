@@ -3,26 +3,24 @@
 from __future__ import annotations
 
 import hashlib
-from pathlib import Path
 
 import numpy as np
 import pytest
 
 from smdt.cloud.service import CloudService
 from smdt.cloud.twin import DigitalTwin, PlaceError
-from smdt.config import load_deployment
+from smdt.config import Deployment
 from smdt.messages import CavState, Label, Object, ObjectList, Place, RouteRequest
 from smdt.waypoints import WaypointError, parse_waypoints, turn_flag
 
-ROOT = Path(__file__).resolve().parents[2]
 DEST = Place(edge="C2E", pos=30)
 ROUTE_1 = ["O2A", "A2B", "B2C", "C2E"]
 ROUTE_2 = ["O2A", "A2D", "D2C", "C2E"]
 
 
 @pytest.fixture
-def dt() -> DigitalTwin:
-    return DigitalTwin.from_deployment(load_deployment(ROOT / "deploy" / "field.yaml"))
+def dt(field_deployment: Deployment) -> DigitalTwin:
+    return DigitalTwin.from_deployment(field_deployment)
 
 
 def names(dt: DigitalTwin, links: np.ndarray) -> list[str]:
@@ -159,10 +157,10 @@ def test_simulation_feeding_in_batches(dt: DigitalTwin) -> None:
     assert res.monitoring_ms > 0
 
 
-def test_refused_reroute_keeps_the_driven_route(dt: DigitalTwin) -> None:
+def test_refused_reroute_keeps_the_driven_route(dt: DigitalTwin,
+                                                field_deployment: Deployment) -> None:
     """REROUTE_FAILED: the CAV tells the cloud; the cloud records the route the CAV drives."""
-    service = CloudService(load_deployment(ROOT / "deploy" / "field.yaml"), engine=dt,
-                           clock=lambda: 3.0)
+    service = CloudService(field_deployment, engine=dt, clock=lambda: 3.0)
     first = dt.request_route("cav-1", 0.0, x=-1.6, y=-15, yaw=np.pi / 2, destination=DEST)
     dt.ingest_state(CavState(src="cav-1", seq=1, stamp=0.5, x=-1.6, y=-30, yaw=np.pi / 2,
                              speed=5.0, route_id=first.route_id, route_version=first.version),

@@ -9,14 +9,14 @@ import numpy as np
 import pytest
 
 from smdt.agents.cav.routing.confirmed import default_route
-from smdt.config import load_deployment
+from smdt.config import Deployment, load_deployment
 from smdt.demo.collect import latency_terms, route_name
 from smdt.demo.report import summary, text_tables
 from smdt.demo.run import RunOptions
 from smdt.demo.setup import Ports, write_run
 from smdt.demo.vehicles import path_edges, vehicle_pose
 from smdt.roadnet.mapmatch import MapMatcher
-from smdt.roadnet.sumo import load_roadnet
+from smdt.roadnet.net import RoadNet
 
 
 def test_the_run_copy_of_the_field_is_valid_and_uses_its_own_ports(tmp_path: Path) -> None:
@@ -38,9 +38,9 @@ def test_the_run_copy_of_the_field_is_valid_and_uses_its_own_ports(tmp_path: Pat
     assert cav1.autoware.waypoint_dir.is_relative_to(tmp_path)
 
 
-def test_a_waypoint_path_becomes_the_route_it_follows() -> None:
-    dep = load_deployment(Path(__file__).resolve().parents[2] / "deploy" / "field.yaml")
-    net = load_roadnet(dep.network.net)
+def test_a_waypoint_path_becomes_the_route_it_follows(field_deployment: Deployment,
+                                                     field_net: RoadNet) -> None:
+    dep, net = field_deployment, field_net
     matcher = MapMatcher(net)
     for route in dep.routes:  # the waypoint file a CAV would load for each route
         cav = dep.cav("cav-1").model_copy(update={"default_route": route.id})

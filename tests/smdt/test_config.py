@@ -9,18 +9,18 @@ from pathlib import Path
 import pytest
 import yaml
 
-from smdt.config import load_deployment, parse_deployment, s_thre, service_budget_s
+from smdt.config import Deployment, load_deployment, parse_deployment, s_thre, service_budget_s
 from smdt.errors import ConfigError
 
-FIELD = Path(__file__).resolve().parents[2] / "deploy" / "field.yaml"
+
+@pytest.fixture
+def field_data(deploy_dir: Path) -> dict:
+    """deploy/field.yaml as plain data, a fresh copy for each test to change."""
+    return yaml.safe_load((deploy_dir / "field.yaml").read_text())
 
 
-def field_data() -> dict:
-    return yaml.safe_load(FIELD.read_text())
-
-
-def test_field_deployment_loads() -> None:
-    dep = load_deployment(FIELD)
+def test_field_deployment_loads(field_deployment: Deployment, deploy_dir: Path) -> None:
+    dep = field_deployment
     assert dep.site == "tokyotech"
     assert [r.id for r in dep.rsus] == ["rsu-1", "rsu-2", "rsu-3"]
     assert {r.lidar.model for r in dep.rsus} == {"RS80"}
@@ -29,7 +29,7 @@ def test_field_deployment_loads() -> None:
     assert (minivan.name, minivan.autoware.flavour) == ("MiniVan", "universe")
     assert dep.default_route().name == "Route #1"
     assert dep.network.net.is_absolute()
-    assert dep.network.net.parent == FIELD.parent
+    assert dep.network.net.parent == deploy_dir
     assert robocar.v_max_kmh == 20
 
 
@@ -39,11 +39,10 @@ def test_s_thre_and_budget_match_the_paper() -> None:
     assert service_budget_s(v) * 1000 == pytest.approx(911.1, abs=0.5)  # paper rounds to 0.164
 
 
-def _problems(mutate) -> list[tuple[str, str]]:
-    data = field_data()
+def _problems(data: dict, mutate, base: Path) -> list[tuple[str, str]]:
     mutate(data)
     with pytest.raises(ConfigError) as info:
-        parse_deployment(data, "field.yaml", FIELD.parent)
+        parse_deployment(data, "field.yaml", base)
     return info.value.problems
 
 
@@ -69,18 +68,19 @@ def _problems(mutate) -> list[tuple[str, str]]:
         (lambda d: d.pop("site"), "site"),
     ],
 )
-def test_bad_value_is_reported_with_its_path(mutate, path: str) -> None:
-    paths = [p for p, _ in _problems(mutate)]
+def test_bad_value_is_reported_with_its_path(field_data: dict, deploy_dir: Path, mutate,
+                                             path: str) -> None:
+    paths = [p for p, _ in _problems(field_data, mutate, deploy_dir)]
     assert path in paths
 
 
-def test_every_error_is_reported_at_once() -> None:
+def test_every_error_is_reported_at_once(field_data: dict, deploy_dir: Path) -> None:
     def several(d: dict) -> None:
         d["cavs"][0]["links"][0]["priority"] = 0
         d["rsus"][1]["range_m"] = -3
         d["cloud"]["thresholds"]["v_thre_mps"] = "fast"
 
-    paths = {p for p, _ in _problems(several)}
+    paths = {p for p, _ in _problems(field_data, several, deploy_dir)}
     assert {"cavs[0].links[0].priority", "rsus[1].range_m", "cloud.thresholds.v_thre_mps"} <= paths
 
 
@@ -110,46 +110,47 @@ def _validate(path: Path) -> subprocess.CompletedProcess[str]:
     )
 
 
-def test_validate_cli_ok_and_errors(tmp_path: Path) -> None:
-    data = field_data()
+def _validate_data(data: dict, path: Path) -> subprocess.CompletedProcess[str]:
+    """`smdt validate` on DATA written to PATH."""
+    path.write_text(yaml.safe_dump(data))
+    return _validate(path)
+
+
+def test_validate_cli_ok_and_errors(field_data: dict, tmp_path: Path) -> None:
+    data = field_data
     data["cavs"][1]["links"][0]["priority"] = 0
     data["rsus"][0]["lidar"]["model"] = "HDL64"
-    bad = tmp_path / "bad.yaml"
-    bad.write_text(yaml.safe_dump(data))
-    done = _validate(bad)
+    done = _validate_data(data, tmp_path / "bad.yaml")
     assert done.returncode == 1
     assert "cavs[1].links[0].priority:" in done.stdout
     assert "rsus[0].lidar.model:" in done.stdout
     assert "Traceback" not in done.stdout + done.stderr
 
 
-def test_validate_cli_reports_missing_files(tmp_path: Path) -> None:
-    data = field_data()
+def test_validate_cli_reports_missing_files(field_data: dict, tmp_path: Path) -> None:
+    data = field_data
     data["network"]["net"] = "nowhere.net.xml"
-    bad = tmp_path / "f.yaml"
-    bad.write_text(yaml.safe_dump(data))
-    done = _validate(bad)
+    done = _validate_data(data, tmp_path / "f.yaml")
     assert done.returncode == 1
     assert "network.net: no such file" in done.stdout
 
 
-def test_validate_cli_accepts_the_field() -> None:
-    done = _validate(FIELD)
+def test_validate_cli_accepts_the_field(deploy_dir: Path) -> None:
+    done = _validate(deploy_dir / "field.yaml")
     assert done.returncode == 0, done.stdout
     assert done.stdout.strip() == "ok"
 
 
-def test_validate_cli_checks_routes_against_the_network(tmp_path: Path) -> None:
-    data = field_data()
-    data["network"]["net"] = str(FIELD.parent / "field.net.xml")
-    data["cavs"][0]["can"]["dbc"] = str(FIELD.parent / "field_vehicle.dbc")
-    data["cavs"][1]["can"]["dbc"] = str(FIELD.parent / "field_vehicle.dbc")
+def test_validate_cli_checks_routes_against_the_network(field_data: dict, deploy_dir: Path,
+                                                        tmp_path: Path) -> None:
+    data = field_data
+    data["network"]["net"] = str(deploy_dir / "field.net.xml")
+    data["cavs"][0]["can"]["dbc"] = str(deploy_dir / "field_vehicle.dbc")
+    data["cavs"][1]["can"]["dbc"] = str(deploy_dir / "field_vehicle.dbc")
     data["routes"][0]["edges"] = ["O2A", "A2B", "C2E"]  # B2C missing: not connected
     data["routes"][1]["edges"] = ["O2A", "NOPE"]
     data["poc"]["destination"] = {"edge": "C2E", "pos": 500}
-    bad = tmp_path / "f.yaml"
-    bad.write_text(yaml.safe_dump(data))
-    done = _validate(bad)
+    done = _validate_data(data, tmp_path / "f.yaml")
     assert done.returncode == 1
     assert "routes[0].edges: no connection from 'A2B' to 'C2E'" in done.stdout
     assert "routes[1].edges: no edge(s) NOPE" in done.stdout

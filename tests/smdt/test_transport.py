@@ -11,33 +11,9 @@ import pytest
 from smdt import keys
 from smdt.config import ZenohConfig
 from smdt.errors import TransportError
+from smdt.fakes.rigs.ports import free_port
 from smdt.messages import CavState, Object, ObjectList, encode
 from smdt.transport import Publisher, open_session, subscribe
-
-
-def free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
-
-
-@pytest.fixture
-def sessions():
-    port = free_port()
-    a = open_session(ZenohConfig(mode="peer", listen=[f"tcp/127.0.0.1:{port}"]))
-    b = open_session(ZenohConfig(mode="peer", connect=[f"tcp/127.0.0.1:{port}"]))
-    yield a, b
-    b.close()
-    a.close()
-
-
-def wait_until(pred, timeout: float = 5.0) -> bool:
-    deadline = time.monotonic() + timeout
-    while time.monotonic() < deadline:
-        if pred():
-            return True
-        time.sleep(0.01)
-    return pred()
 
 
 def test_keys() -> None:
@@ -52,8 +28,8 @@ def test_keys() -> None:
         keys.rsu_objects("s", "*")
 
 
-def test_thousand_messages_in_order(sessions) -> None:
-    a, b = sessions
+def test_thousand_messages_in_order(zenoh_pair, wait_until) -> None:
+    a, b = zenoh_pair
     done = threading.Event()
     seqs: list[int] = []
 
@@ -73,8 +49,8 @@ def test_thousand_messages_in_order(sessions) -> None:
     sub.undeclare()
 
 
-def test_bad_payloads_are_reported_not_raised(sessions) -> None:
-    a, b = sessions
+def test_bad_payloads_are_reported_not_raised(zenoh_pair, wait_until) -> None:
+    a, b = zenoh_pair
     good: list[CavState] = []
     bad: list[tuple[str, str]] = []
     arrived = threading.Event()
@@ -98,8 +74,8 @@ def test_bad_payloads_are_reported_not_raised(sessions) -> None:
     sub.undeclare()
 
 
-def test_consumer_exception_does_not_stop_delivery(sessions) -> None:
-    a, b = sessions
+def test_consumer_exception_does_not_stop_delivery(zenoh_pair, wait_until) -> None:
+    a, b = zenoh_pair
     seen: list[int] = []
     second = threading.Event()
 

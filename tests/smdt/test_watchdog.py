@@ -22,9 +22,9 @@ from smdt.agents.rsu.detector.pose import SensorPose
 from smdt.fakes.lidar.output import UdpLidarSender
 from smdt.fakes.lidar.scene import Scene
 from smdt.fakes.lidar.unit import FakeLidar
-from smdt.fakes.rigs.cav_field import free_port
+from smdt.fakes.rigs.cav_field import NET
+from smdt.fakes.rigs.ports import free_port
 
-ROOT = Path(__file__).resolve().parents[2]
 WATCHDOG_USEC = 400_000  # pings every 0.2 s
 RSU_POSE = {"x": -82.0, "y": -10.0, "z": 4.5, "yaw_deg": 45.0}
 
@@ -33,7 +33,7 @@ def deployment(tmp: Path) -> tuple[Path, dict[str, int]]:
     p = {k: free_port() for k in ("zenoh", "http", "msop", "difop", "aw")}
     cloud_http = f"http://127.0.0.1:{p['http']}"
     dep = {
-        "site": "wd", "network": {"net": str(ROOT / "deploy" / "field.net.xml")},
+        "site": "wd", "network": {"net": str(NET)},
         "transport": {"cloud": {"mode": "router", "listen": [f"tcp/127.0.0.1:{p['zenoh']}"]},
                       "edge": {"mode": "client", "connect": [f"tcp/127.0.0.1:{p['zenoh']}"]}},
         "cloud": {"http": {"host": "127.0.0.1", "port": p["http"]}},

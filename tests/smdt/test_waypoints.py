@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import math
-import socket
 
 import pytest
 
@@ -11,9 +10,7 @@ from smdt.agents.cav.autoware.ai import AiWaypointSink, ZenohLoaderTrigger
 from smdt.agents.cav.autoware.atomic_file import install_atomically
 from smdt.agents.cav.autoware.sink import DeliveryError
 from smdt.agents.cav.autoware.waypoint_check import WaypointError, parse_ver3, sha256_hex
-from smdt.config import ZenohConfig
 from smdt.fakes.autoware.ai import FakeWaypointLoader, parse_waypoint_file
-from smdt.transport import open_session
 
 HEADER = "x,y,z,yaw,velocity,change_flag,steering_flag,accel_flag,stop_flag,event_flag"
 
@@ -108,24 +105,8 @@ def test_fake_loader_reads_the_three_formats(text, fmt, first):
     assert first.items() <= points[0].items()
 
 
-def _free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return int(s.getsockname()[1])
-
-
-@pytest.fixture
-def sessions():
-    port = _free_port()
-    autoware = open_session(ZenohConfig(mode="peer", listen=[f"tcp/127.0.0.1:{port}"]))
-    agent = open_session(ZenohConfig(mode="peer", connect=[f"tcp/127.0.0.1:{port}"]))
-    yield autoware, agent
-    agent.close()
-    autoware.close()
-
-
-def test_ai_sink_installs_and_the_loader_loads_it(sessions, tmp_path):
-    autoware, agent = sessions
+def test_ai_sink_installs_and_the_loader_loads_it(zenoh_pair, tmp_path):
+    autoware, agent = zenoh_pair
     loader = FakeWaypointLoader(autoware, "vehicle")
     sink = AiWaypointSink(tmp_path, ZenohLoaderTrigger(agent, "vehicle"))
     data = ver3(30)
@@ -141,8 +122,8 @@ def test_ai_sink_installs_and_the_loader_loads_it(sessions, tmp_path):
     loader.close()
 
 
-def test_loader_refusal_keeps_the_previous_route(sessions, tmp_path):
-    autoware, agent = sessions
+def test_loader_refusal_keeps_the_previous_route(zenoh_pair, tmp_path):
+    autoware, agent = zenoh_pair
     loader = FakeWaypointLoader(autoware)
     sink = AiWaypointSink(tmp_path, ZenohLoaderTrigger(agent), load_timeout_s=1.0)
     sink.deliver("route-1", 1, ver3(10))

@@ -26,26 +26,21 @@ from rosbags.rosbag2 import Reader
 
 from smdt.agents.rsu.detector.pose import SensorPose
 from smdt.agents.rsu.node import RsuService
-from smdt.config import Pose, ZenohConfig, load_deployment
+from smdt.config import Pose, load_deployment
 from smdt.drivers.autoware import messages as msgs
 from smdt.drivers.autoware import types
 from smdt.fakes.lidar.output import UdpLidarSender, write_pcap
 from smdt.fakes.lidar.scene import Box, Scene
 from smdt.fakes.lidar.unit import FakeLidar
+from smdt.fakes.rigs.ports import free_port
 from smdt.messages import Health, Label, Object, ObjectList
-from smdt.transport import open_session, subscribe
+from smdt.transport import subscribe
 
 REPO = Path(__file__).resolve().parents[3]
 FIELD = REPO / "deploy" / "field.yaml"
 RSU3 = Pose(x=-82.0, y=-10.0, z=4.5, yaw_deg=45.0)  # deploy/field.yaml, corner D
 CAR_XY, PEDESTRIAN_XY = (-72.0, -4.0), (-78.0, 2.0)  # map frame, 12 m from rsu-3
 TIMEOUT_S = 20.0
-
-
-def free_port(kind: socket.SocketKind = socket.SOCK_STREAM) -> int:
-    with socket.socket(socket.AF_INET, kind) as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
 
 
 def field_copy(tmp_path: Path, zenoh_port: int, **rsu3: Any) -> Path:
@@ -83,14 +78,6 @@ class Inbox:
             if isinstance(msg, kind) and pred(msg):
                 return msg
         raise AssertionError(f"no matching {kind.__name__} within {timeout} s")
-
-
-@pytest.fixture
-def router() -> Iterator[tuple[int, Any]]:
-    port = free_port()
-    session = open_session(ZenohConfig(mode="router", listen=[f"tcp/127.0.0.1:{port}"]))
-    yield port, session
-    session.close()
 
 
 class Daemon:
@@ -234,14 +221,9 @@ def test_lidar_packets_become_map_objects_and_health(tmp_path, router, spawn) ->
                                                                          recorded)
 
 
-def rmw_key(topic: str, typename: str) -> str:
-    """rmw_zenoh's data key as the facts spell it (domain 0)."""
-    pkg, kind, name = typename.split("/")
-    return f"0/{topic.strip('/')}/{pkg}::{kind}::dds_::{name}_/{types.type_hash(typename)}"
-
-
 @pytest.mark.parametrize("mapping", ["ros2dds", "rmw_zenoh"])
-def test_autoware_objects_through_both_mappings(tmp_path, router, spawn, mapping) -> None:
+def test_autoware_objects_through_both_mappings(tmp_path, router, spawn, mapping,
+                                                rmw_key) -> None:
     port, session = router
     config = field_copy(tmp_path, port, perception={"source": "autoware",
                                                     "autoware": {"mapping": mapping}})

@@ -9,11 +9,10 @@ from __future__ import annotations
 
 import math
 import random
-import socket
 import struct
 import threading
 import time
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from typing import Any
 
 import pytest
@@ -40,34 +39,13 @@ from smdt.drivers.autoware.errors import (
     CdrError,
     ServiceUnavailableError,
 )
+from smdt.fakes.rigs.ports import free_port
 from smdt.messages import Label, Object
 from smdt.transport import open_session
 
 MAPPINGS = ["ros2dds", "rmw_zenoh"]
 TRACKED_KEY_ROS2DDS = "perception/object_recognition/tracking/objects"
 GID = bytes(range(16))
-
-
-def free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
-
-
-def wait_until(pred: Any, timeout: float = 5.0) -> bool:
-    deadline = time.monotonic() + timeout
-    while time.monotonic() < deadline:
-        if pred():
-            return True
-        time.sleep(0.005)
-    return bool(pred())
-
-
-def rmw_key(topic: str, typename: str, hash_part: str | None = None) -> str:
-    """The facts' rmw_zenoh key format, written out here rather than taken from the bridge."""
-    pkg, kind, name = typename.split("/")
-    digest = hash_part or types.type_hash(typename)
-    return f"0/{topic.strip('/')}/{pkg}::{kind}::dds_::{name}_/{digest}"
 
 
 def attachment(seq: int) -> bytes:
@@ -110,10 +88,16 @@ def bridge_to(port: int, mapping: str, on_bad: Any = None, **cfg: Any) -> Autowa
                        node_name="smdt_test", on_bad=on_bad)
 
 
-def raw_publisher(session: zenoh.Session, key: str) -> zenoh.Publisher:
-    pub = session.declare_publisher(key)
-    assert wait_until(lambda: pub.matching_status.matching), f"nobody subscribed to {key}"
-    return pub
+@pytest.fixture
+def raw_publisher(wait_until: Any) -> Callable[[zenoh.Session, str], zenoh.Publisher]:
+    """`raw_publisher(session, key)`: a plain zenoh publisher, once the bridge subscribes."""
+
+    def declare(session: zenoh.Session, key: str) -> zenoh.Publisher:
+        pub = session.declare_publisher(key)
+        assert wait_until(lambda: pub.matching_status.matching), f"nobody subscribed to {key}"
+        return pub
+
+    return declare
 
 
 def put(pub: zenoh.Publisher, mapping: str, data: bytes, seq: int) -> None:
@@ -132,7 +116,8 @@ SCENE = [
 
 
 @pytest.mark.parametrize("mapping", MAPPINGS)
-def test_perception_cdr_into_object_lists(ros: tuple[zenoh.Session, int], mapping: str) -> None:
+def test_perception_cdr_into_object_lists(ros: tuple[zenoh.Session, int], mapping: str,
+                                          raw_publisher: Any, rmw_key: Any) -> None:
     session, port = ros
     with bridge_to(port, mapping) as bridge:
         got = {kind: Collector() for kind in (msgs.TRACKED_OBJECTS, msgs.DETECTED_OBJECTS)}
@@ -159,7 +144,8 @@ def test_perception_cdr_into_object_lists(ros: tuple[zenoh.Session, int], mappin
         assert bridge.counters()["received"] == 2
 
 
-def test_rmw_zenoh_samples_carry_the_33_byte_attachment(ros: tuple[zenoh.Session, int]) -> None:
+def test_rmw_zenoh_samples_carry_the_33_byte_attachment(ros: tuple[zenoh.Session, int],
+                                                        rmw_key: Any) -> None:
     session, port = ros
     samples: list[zenoh.Sample] = []
     arrived = threading.Condition()
@@ -211,7 +197,7 @@ def test_rmw_zenoh_samples_carry_the_33_byte_attachment(ros: tuple[zenoh.Session
 
 
 def test_rmw_zenoh_drops_samples_without_a_valid_attachment(
-        ros: tuple[zenoh.Session, int]) -> None:
+        ros: tuple[zenoh.Session, int], raw_publisher: Any, rmw_key: Any) -> None:
     session, port = ros
     got = Collector(want=4)
     with bridge_to(port, "rmw_zenoh", on_bad=got.on_bad) as bridge:
@@ -229,7 +215,8 @@ def test_rmw_zenoh_drops_samples_without_a_valid_attachment(
         assert bridge.counters()["bad_attachment"] == 3
 
 
-def test_rmw_zenoh_takes_other_type_hashes_that_decode(ros: tuple[zenoh.Session, int]) -> None:
+def test_rmw_zenoh_takes_other_type_hashes_that_decode(ros: tuple[zenoh.Session, int],
+                                                        raw_publisher: Any, rmw_key: Any) -> None:
     session, port = ros
     got = Collector()
     with bridge_to(port, "rmw_zenoh") as bridge:
@@ -260,7 +247,8 @@ def fuzz_payloads(valid: bytes, n: int, seed: int) -> list[bytes]:
 
 
 @pytest.mark.parametrize("mapping", MAPPINGS)
-def test_fuzzed_cdr_is_counted_not_raised(ros: tuple[zenoh.Session, int], mapping: str) -> None:
+def test_fuzzed_cdr_is_counted_not_raised(ros: tuple[zenoh.Session, int], mapping: str,
+                                          raw_publisher: Any, rmw_key: Any) -> None:
     session, port = ros
     valid = types.serialize(msgs.tracked_objects(SCENE, 5.0), msgs.TRACKED_OBJECTS)
     payloads = fuzz_payloads(valid, 90, seed=7)
@@ -280,7 +268,8 @@ def test_fuzzed_cdr_is_counted_not_raised(ros: tuple[zenoh.Session, int], mappin
     assert convert_objects(got.items[-1][0]).objects[0].label is Label.CAR  # still decoding
 
 
-def test_ros2dds_namespace_prefixes_keys(ros: tuple[zenoh.Session, int]) -> None:
+def test_ros2dds_namespace_prefixes_keys(ros: tuple[zenoh.Session, int],
+                                         raw_publisher: Any) -> None:
     session, port = ros
     got = Collector()
     with bridge_to(port, "ros2dds", namespace="/robot1") as bridge:
@@ -290,7 +279,7 @@ def test_ros2dds_namespace_prefixes_keys(ros: tuple[zenoh.Session, int]) -> None
         assert got.done.wait(5)
 
 
-def test_rmw_zenoh_liveliness_tokens(ros: tuple[zenoh.Session, int]) -> None:
+def test_rmw_zenoh_liveliness_tokens(ros: tuple[zenoh.Session, int], wait_until: Any) -> None:
     session, port = ros
     with bridge_to(port, "rmw_zenoh") as bridge:
         bridge.subscribe(msgs.ROUTE_STATE_TOPIC, msgs.ROUTE_STATE, Collector(), qos=LATCHED_QOS)
@@ -313,7 +302,8 @@ def test_rmw_zenoh_liveliness_tokens(ros: tuple[zenoh.Session, int]) -> None:
 
 
 @pytest.mark.parametrize("mapping", MAPPINGS)
-def test_service_call_against_a_raw_server(ros: tuple[zenoh.Session, int], mapping: str) -> None:
+def test_service_call_against_a_raw_server(ros: tuple[zenoh.Session, int], mapping: str,
+                                           rmw_key: Any) -> None:
     session, port = ros
     request_type = f"{msgs.SET_ROUTE_POINTS_SRV}_Request"
     seen: list[tuple[Any, bytes | None]] = []
@@ -355,7 +345,7 @@ def test_service_call_against_a_raw_server(ros: tuple[zenoh.Session, int], mappi
 
 @pytest.mark.parametrize("mapping", MAPPINGS)
 def test_calls_without_or_with_a_slow_server(ros: tuple[zenoh.Session, int],
-                                             mapping: str) -> None:
+                                             mapping: str, wait_until: Any) -> None:
     _, port = ros
     clear = msgs.clear_route_request()
     with bridge_to(port, mapping) as server, bridge_to(port, mapping) as client:
@@ -388,7 +378,7 @@ def test_calls_without_or_with_a_slow_server(ros: tuple[zenoh.Session, int],
 
 
 def test_rmw_zenoh_server_ignores_requests_without_attachment(
-        ros: tuple[zenoh.Session, int]) -> None:
+        ros: tuple[zenoh.Session, int], wait_until: Any, rmw_key: Any) -> None:
     session, port = ros
     got = Collector()
     with bridge_to(port, "rmw_zenoh", on_bad=got.on_bad) as bridge:

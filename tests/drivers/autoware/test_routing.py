@@ -7,7 +7,6 @@ to (100, 200). The fake's reroute check wants 50 m of shared route at 5 m/s (10 
 from __future__ import annotations
 
 import math
-import socket
 import threading
 import time
 from collections.abc import Iterator
@@ -28,26 +27,12 @@ from smdt.fakes.autoware.mission import (
     VehicleState,
 )
 from smdt.fakes.autoware.universe import FakeAutowareUniverse
+from smdt.fakes.rigs.ports import free_port
 from smdt.transport import open_session
 
 MAPPINGS = ["ros2dds", "rmw_zenoh"]
 STRAIGHT = (MapPose(200.0, 0.0), (MapPose(100.0, 0.0),))
 TURN = (MapPose(100.0, 200.0, 0.0, math.pi / 2), (MapPose(100.0, 0.0), MapPose(100.0, 100.0)))
-
-
-def free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
-
-
-def wait_until(pred: Any, timeout: float = 5.0) -> bool:
-    deadline = time.monotonic() + timeout
-    while time.monotonic() < deadline:
-        if pred():
-            return True
-        time.sleep(0.005)
-    return bool(pred())
 
 
 class Stack:
@@ -115,7 +100,7 @@ def raw_call(bridge: AutowareBridge, service: str, route: tuple[MapPose, tuple[M
 
 
 @pytest.mark.parametrize("mapping", MAPPINGS)
-def test_wrong_state_is_refused(mapping: str) -> None:
+def test_wrong_state_is_refused(mapping: str, wait_until: Any) -> None:
     stack = Stack(mapping, change_delay_s=0.4)
     try:
         fake, bridge = stack.fake, stack.bridge
@@ -162,7 +147,7 @@ def test_arrival_then_a_new_route_clears_first(stack: Stack) -> None:
         msgs.SET_ROUTE_POINTS, msgs.CLEAR_ROUTE, msgs.SET_ROUTE_POINTS]
 
 
-def test_stale_state_view_retries_once(stack: Stack) -> None:
+def test_stale_state_view_retries_once(stack: Stack, wait_until: Any) -> None:
     client, fake = stack.client, stack.fake
     fake.publish_vehicle(MapPose(0.0, 0.0), 5.0)
     assert client.wait_for(lambda s: s is RouteState.UNSET, 5) is RouteState.UNSET

@@ -3,16 +3,14 @@
 from __future__ import annotations
 
 import uuid
-from pathlib import Path
 
 import can
 import pytest
 
 from smdt.config import CanConfig
 from smdt.drivers.can.vehicle import CanError, CanVehicle, load_dbc
+from smdt.fakes.rigs.cav_field import DBC
 from smdt.fakes.vehicle.ecu import FakeEcu
-
-DBC = Path(__file__).resolve().parents[3] / "deploy" / "field_vehicle.dbc"
 
 
 @pytest.fixture

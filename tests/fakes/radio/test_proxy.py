@@ -165,14 +165,10 @@ def test_host_port_parses_locators_and_urls():
     assert host_port("tcp/[::1]:7447") == ("::1", 7447)
 
 
-def test_radios_for_a_cav_of_the_field_listen_on_its_link_ports():
-    from pathlib import Path
-
-    from smdt.config import load_deployment
+def test_radios_for_a_cav_of_the_field_listen_on_its_link_ports(field_deployment):
     from smdt.fakes.radio.cav_radios import radios_for
 
-    dep = load_deployment(Path(__file__).resolve().parents[3] / "deploy" / "field.yaml")
-    radios = radios_for(dep, "cav-1")
+    radios = radios_for(field_deployment, "cav-1")
     assert list(radios) == ["wimax", "wifi", "mmwave"]
     wimax = radios["wimax"].proxies
     assert (wimax["http"].port, wimax["zenoh"].port) == (18081, 17481)

@@ -14,17 +14,8 @@ from sumolib import geomhelper
 from smdt.errors import RoadNetError
 from smdt.roadnet.mapmatch import MapMatcher
 from smdt.roadnet.net import RoadNet
-from smdt.roadnet.sumo import load_roadnet
-from smdt.sumo_home import sumo_tools_dir
 
-FIELD = Path(__file__).resolve().parents[3] / "deploy" / "field.net.xml"
-CITY = sumo_tools_dir() / "game" / "DRT" / "osm.net.xml"
 MAX_DIST = 5.0
-
-
-@pytest.fixture(scope="module")
-def city() -> RoadNet:
-    return load_roadnet(CITY)
 
 
 @pytest.fixture(scope="module")
@@ -33,8 +24,8 @@ def city_matcher(city: RoadNet) -> MapMatcher:
 
 
 @pytest.fixture(scope="module")
-def field_matcher() -> MapMatcher:
-    return MapMatcher(load_roadnet(FIELD))
+def field_matcher(field_net: RoadNet) -> MapMatcher:
+    return MapMatcher(field_net)
 
 
 def _reference(
@@ -130,8 +121,8 @@ def test_positions_on_lanes_match_their_edge(
 
 
 @pytest.fixture(scope="module")
-def city_sumolib_lanes() -> list[sumolib.net.lane.Lane]:
-    net = sumolib.net.readNet(str(CITY))
+def city_sumolib_lanes(city_file: Path) -> list[sumolib.net.lane.Lane]:
+    net = sumolib.net.readNet(str(city_file))
     return [lane for e in net.getEdges() for lane in e.getLanes() if lane.allows("passenger")]
 
 

@@ -16,19 +16,12 @@ from smdt.roadnet.net import RoadNet
 from smdt.roadnet.sumo import load_roadnet
 from smdt.sumo_home import sumo_binary, sumo_tools_dir
 
-FIELD = Path(__file__).resolve().parents[3] / "deploy" / "field.net.xml"
-CITY = sumo_tools_dir() / "game" / "DRT" / "osm.net.xml"
 BS3D = sumo_tools_dir() / "game" / "bs3d" / "bs.net.xml"
 
 
 @pytest.fixture(scope="module")
-def city() -> RoadNet:
-    return load_roadnet(CITY)
-
-
-@pytest.fixture(scope="module")
-def city_sumolib() -> sumolib.net.Net:
-    return sumolib.net.readNet(str(CITY), withInternal=True)
+def city_sumolib(city_file: Path) -> sumolib.net.Net:
+    return sumolib.net.readNet(str(city_file), withInternal=True)
 
 
 def _car_lanes(edge: sumolib.net.edge.Edge) -> list[sumolib.net.lane.Lane]:
@@ -45,16 +38,11 @@ def _check_csr(ptr: np.ndarray, owner: np.ndarray, n: int) -> None:
 
 
 @pytest.fixture(scope="module")
-def field() -> RoadNet:
-    return load_roadnet(FIELD)
-
-
-@pytest.fixture(scope="module")
 def bs3d() -> RoadNet:
     return load_roadnet(BS3D)
 
 
-@pytest.mark.parametrize("which", ["field", "city", "bs3d"])
+@pytest.mark.parametrize("which", ["field_net", "city", "bs3d"])
 def test_arrays_are_consistent(request: pytest.FixtureRequest, which: str) -> None:
     net: RoadNet = request.getfixturevalue(which)
     n, m, c = net.n_nodes, net.n_links, net.n_conns
@@ -137,26 +125,27 @@ def test_lookups(city: RoadNet) -> None:
     assert city.connection(i, 10**6).item() == -1
 
 
-def test_options(tmp_path: Path) -> None:
-    everything = load_roadnet(CITY, vclass=None)
-    assert everything.n_links == len(sumolib.net.readNet(str(CITY)).getEdges())
-    assert load_roadnet(FIELD, jam_density=0.2).link_k_max == pytest.approx(0.2)
-    slow = load_roadnet(FIELD, v_free=3.0)
+def test_options(tmp_path: Path, deploy_dir: Path, city_file: Path) -> None:
+    field = deploy_dir / "field.net.xml"
+    everything = load_roadnet(city_file, vclass=None)
+    assert everything.n_links == len(sumolib.net.readNet(str(city_file)).getEdges())
+    assert load_roadnet(field, jam_density=0.2).link_k_max == pytest.approx(0.2)
+    slow = load_roadnet(field, v_free=3.0)
     assert (slow.link_v_free == 3.0).all()
-    one = load_roadnet(FIELD, v_free={"A2B": 2.0})
+    one = load_roadnet(field, v_free={"A2B": 2.0})
     assert one.link_v_free[one.link("A2B")] == 2.0
     assert one.link_v_free[one.link("B2A")] == pytest.approx(5.56)
     with pytest.raises(RoadNetError, match="lacks"):
-        load_roadnet(FIELD, v_free={"Z2Z": 2.0})
+        load_roadnet(field, v_free={"Z2Z": 2.0})
     with pytest.raises(RoadNetError, match="positive"):
-        load_roadnet(FIELD, v_free=0.0)
+        load_roadnet(field, v_free=0.0)
     with pytest.raises(RoadNetError, match="jam density"):
-        load_roadnet(FIELD, jam_density=0.0)
+        load_roadnet(field, jam_density=0.0)
     packed = tmp_path / "field.net.xml.gz"
-    with FIELD.open("rb") as src, gzip.open(packed, "wb") as dst:
+    with field.open("rb") as src, gzip.open(packed, "wb") as dst:
         shutil.copyfileobj(src, dst)
     again = load_roadnet(packed)
-    assert again.link_ids.tolist() == load_roadnet(FIELD).link_ids.tolist()
+    assert again.link_ids.tolist() == load_roadnet(field).link_ids.tolist()
     assert again.lefthand
 
 

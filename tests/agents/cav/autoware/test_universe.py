@@ -6,7 +6,6 @@ from __future__ import annotations
 import itertools
 import math
 import queue
-import socket
 
 import pytest
 
@@ -27,9 +26,9 @@ from smdt.drivers.autoware.bridge import open_bridge
 from smdt.drivers.autoware.routing import RouteCode, RouteState, RoutingClient
 from smdt.fakes.autoware.universe import FakeAutowareUniverse
 from smdt.fakes.rigs.cav import CavRig
-from smdt.fakes.rigs.cav_field import CAV, NET, TOKEN, RigOptions
+from smdt.fakes.rigs.cav_field import CAV, TOKEN, RigOptions
+from smdt.fakes.rigs.ports import free_port
 from smdt.messages import Place
-from smdt.roadnet.sumo import load_roadnet
 from smdt.transport import open_session
 
 pytestmark = pytest.mark.timeout(90)
@@ -37,14 +36,8 @@ A_ENTRY_Y = -7.37
 V = 20 / 3.6
 
 
-def free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return int(s.getsockname()[1])
-
-
 @pytest.fixture(scope="module")
-def world(tmp_path_factory):
+def world(tmp_path_factory, field_net):
     tmp = tmp_path_factory.mktemp("universe")
     rig = CavRig(tmp, RigOptions(flavour="universe", can=False)).start_cloud()
     port = free_port()
@@ -61,7 +54,7 @@ def world(tmp_path_factory):
     service = RouteService(
         cav_id=CAV, sink=sink, clients={"wimax": CloudClient(link, CAV, TOKEN)},
         active_link=lambda: "wimax", destination=lambda: dest["place"],
-        next_seq=lambda _s: next(seq), net=load_roadnet(NET), s_thre_m=s_thre(V),
+        next_seq=lambda _s: next(seq), net=field_net, s_thre_m=s_thre(V),
         budget_ms=service_budget_s(V) * 1e3, max_gap_m=3.0, memory=RouteMemory(None),
         metrics=CavMetrics(CAV))
     service.start(None)

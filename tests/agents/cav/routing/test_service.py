@@ -5,7 +5,6 @@ from __future__ import annotations
 
 import itertools
 import math
-import socket
 
 import pytest
 import requests
@@ -19,9 +18,9 @@ from smdt.config import LinkConfig, ZenohConfig, s_thre, service_budget_s
 from smdt.fakes.autoware.ai import FakeWaypointLoader
 from smdt.fakes.radio.tamper import TamperServer
 from smdt.fakes.rigs.cav import CavRig
-from smdt.fakes.rigs.cav_field import CAV, NET, TOKEN, RigOptions
+from smdt.fakes.rigs.cav_field import CAV, TOKEN, RigOptions
+from smdt.fakes.rigs.ports import free_port
 from smdt.messages import Place, RouteReply, decode_json
-from smdt.roadnet.sumo import load_roadnet
 from smdt.transport import open_session
 
 pytestmark = pytest.mark.timeout(90)
@@ -29,14 +28,8 @@ A_ENTRY_Y = -7.37  # O2A ends here (x = -1.6), where junction A begins
 V = 20 / 3.6
 
 
-def free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return int(s.getsockname()[1])
-
-
 @pytest.fixture(scope="module")
-def world(tmp_path_factory):
+def world(tmp_path_factory, field_net):
     tmp = tmp_path_factory.mktemp("svc")
     rig = CavRig(tmp, RigOptions(can=False)).start_cloud()
     tamper = TamperServer(rig.cloud_url, free_port()).start()
@@ -52,7 +45,7 @@ def world(tmp_path_factory):
     service = RouteService(
         cav_id=CAV, sink=sink, clients={"wimax": client}, active_link=lambda: "wimax",
         destination=lambda: Place(edge="C2E", pos=30), next_seq=lambda _s: next(seq),
-        net=load_roadnet(NET), s_thre_m=s_thre(V), budget_ms=service_budget_s(V) * 1e3,
+        net=field_net, s_thre_m=s_thre(V), budget_ms=service_budget_s(V) * 1e3,
         max_gap_m=3.0, memory=RouteMemory(tmp / "state"), metrics=metrics)
     service.start(None)
     yield {"rig": rig, "tamper": tamper, "loader": loader, "sink": sink, "service": service,

@@ -6,7 +6,6 @@ from __future__ import annotations
 
 import math
 import queue
-import socket
 import subprocess
 import sys
 import threading
@@ -34,7 +33,7 @@ from smdt.agents.rsu.detector.detections import TrackedObject
 from smdt.agents.rsu.detector.detector import Detector
 from smdt.agents.rsu.detector.pose import SensorPose
 from smdt.agents.rsu.perception.protocol import in_range, wire_objects
-from smdt.config import LidarConfig, Pose, RsuConfig, ZenohConfig
+from smdt.config import LidarConfig, Pose, RsuConfig
 from smdt.drivers.autoware import messages as msgs
 from smdt.drivers.autoware.convert import convert_objects
 from smdt.drivers.autoware.types import typestore
@@ -42,7 +41,7 @@ from smdt.drivers.robosense import LidarFrame, LidarStream
 from smdt.fakes.lidar.scene import Box, Scene
 from smdt.fakes.lidar.unit import FakeLidar
 from smdt.messages import Label, Object, ObjectList
-from smdt.transport import open_session, subscribe
+from smdt.transport import subscribe
 
 T0 = 1_790_000_000.0
 RSU = RsuConfig(id="rsu-9", pose=Pose(x=100.0, y=50.0, z=4.5, yaw_deg=-30.0), range_m=40.0,
@@ -205,15 +204,6 @@ def test_bad_paths_and_clouds_are_named(tmp_path: Path, recorded: dict[str, Any]
         frame_of_cloud(cloud)
 
 
-@pytest.fixture
-def router() -> Any:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        port = s.getsockname()[1]
-    session = open_session(ZenohConfig(mode="router", listen=[f"tcp/127.0.0.1:{port}"]))
-    yield port, session
-    session.close()
-
 
 def replay_into(router: Any, key: str, want: int, *args: str) -> list[ObjectList]:
     """Run `smdt rsu replay ARGS` against the router; the first `want` lists on `key`."""
@@ -246,14 +236,14 @@ def test_replay_command_publishes_object_lists(recorded: dict[str, Any], router:
 
 
 def test_replay_command_detects_as_a_configured_rsu(recorded: dict[str, Any], router: Any,
-                                                    tmp_path: Path) -> None:
+                                                    tmp_path: Path, deploy_dir: Path) -> None:
     """--config/--id: the deployment's site, id, pose and zenoh; the points through the
     detector."""
     port, _ = router
     config = tmp_path / "dep.yaml"
     config.write_text(yaml.safe_dump({
         "site": "othersite",
-        "network": {"net": str(Path(__file__).resolve().parents[4] / "deploy/field.net.xml")},
+        "network": {"net": str(deploy_dir / "field.net.xml")},
         "transport": {"edge": {"mode": "client", "connect": [f"tcp/127.0.0.1:{port}"]}},
         "rsus": [{"id": "rsu-9b", "pose": RSU.pose.model_dump(), "lidar": {"model": "RS80"}}],
     }))

@@ -1,0 +1,98 @@
+"""Fixtures the test folders share: the repository's deploy/ files, the field network and
+deployment loaded once per run, loopback zenoh sessions, rmw_zenoh's key format, a polling wait.
+
+Loopback ports come from smdt.fakes.rigs.ports, which the rigs, demo and benches use too.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable, Iterator
+from pathlib import Path
+
+import pytest
+import zenoh
+
+from smdt.config import Deployment, ZenohConfig, load_deployment
+from smdt.drivers.autoware import types
+from smdt.fakes.rigs.ports import free_port
+from smdt.roadnet.net import RoadNet
+from smdt.roadnet.sumo import load_roadnet
+from smdt.transport import open_session
+
+ROOT = Path(__file__).resolve().parents[1]
+DEPLOY = ROOT / "deploy"
+
+Wait = Callable[..., bool]
+
+
+@pytest.fixture(scope="session")
+def repo_root() -> Path:
+    """The checkout: systemd/, deploy/ and the source folders."""
+    return ROOT
+
+
+@pytest.fixture(scope="session")
+def deploy_dir() -> Path:
+    """deploy/: field.yaml, field.net.xml, field_vehicle.dbc, sim/, install.sh."""
+    return DEPLOY
+
+
+@pytest.fixture(scope="session")
+def field_net() -> RoadNet:
+    """deploy/field.net.xml, loaded once (RoadNet is frozen, so tests share it)."""
+    return load_roadnet(DEPLOY / "field.net.xml")
+
+
+@pytest.fixture(scope="session")
+def field_deployment() -> Deployment:
+    """deploy/field.yaml, loaded once (the model is frozen)."""
+    return load_deployment(DEPLOY / "field.yaml")
+
+
+def _wait_until(pred: Callable[[], object], timeout: float = 5.0) -> bool:
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        if pred():
+            return True
+        time.sleep(0.005)
+    return bool(pred())
+
+
+@pytest.fixture(scope="session")
+def wait_until() -> Wait:
+    """`wait_until(pred, timeout=5.0)`: polls pred until it is true; its last answer, as a bool."""
+    return _wait_until
+
+
+@pytest.fixture
+def zenoh_pair() -> Iterator[tuple[zenoh.Session, zenoh.Session]]:
+    """Two peer sessions on loopback TCP: the first listens, the second dials it."""
+    port = free_port()
+    listener = open_session(ZenohConfig(mode="peer", listen=[f"tcp/127.0.0.1:{port}"]))
+    dialer = open_session(ZenohConfig(mode="peer", connect=[f"tcp/127.0.0.1:{port}"]))
+    yield listener, dialer
+    dialer.close()
+    listener.close()
+
+
+@pytest.fixture
+def router() -> Iterator[tuple[int, zenoh.Session]]:
+    """A zenoh router listening on a loopback port: (port, session)."""
+    port = free_port()
+    session = open_session(ZenohConfig(mode="router", listen=[f"tcp/127.0.0.1:{port}"]))
+    yield port, session
+    session.close()
+
+
+def _rmw_key(topic: str, typename: str, hash_part: str | None = None) -> str:
+    pkg, kind, name = typename.split("/")
+    digest = hash_part or types.type_hash(typename)
+    return f"0/{topic.strip('/')}/{pkg}::{kind}::dds_::{name}_/{digest}"
+
+
+@pytest.fixture(scope="session")
+def rmw_key() -> Callable[..., str]:
+    """`rmw_key(topic, typename, hash_part=None)`: rmw_zenoh's data key (domain 0) as the facts
+    (facts/autoware.md) spell it, written out here rather than taken from the bridge."""
+    return _rmw_key
