@@ -3,12 +3,14 @@ walks on grids (many tied routes, no U-turns), pruned searches in both bound mod
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 import pytest
 from scipy.sparse.csgraph import dijkstra
 
-from smdt.cloud.routing import descent, pruned
 from smdt.cloud.routing import csr as rc
+from smdt.cloud.routing import descent, pruned
 from smdt.cloud.routing import trees as pl
 from smdt.cloud.routing.bounds import Landmarks
 from smdt.cloud.routing.graph import LinkGraph
@@ -25,23 +27,15 @@ def grid_graph(k: int) -> LinkGraph:
     return LinkGraph.build(frm.size, k * k, (frm, to), (a, b, np.zeros(a.size)))
 
 
-def random_graph(rng: np.random.Generator, n_nodes: int, n_links: int) -> LinkGraph:
-    link_from, link_to = rng.integers(0, n_nodes, n_links), rng.integers(0, n_nodes, n_links)
-    a, b = np.nonzero(link_to[:, None] == link_from[None, :])
-    keep = rng.random(a.size) < 0.9
-    return LinkGraph.build(n_links, n_nodes, (link_from, link_to),
-                           (a[keep], b[keep], rng.uniform(0, 3, keep.sum())))
-
-
 def fastest(graph: LinkGraph, weights: np.ndarray, origin: np.ndarray, dest: np.ndarray
             ) -> np.ndarray:
     dist = dijkstra(graph.forward(weights), indices=origin)
     return dist[np.arange(origin.size), dest]
 
 
-def test_bounds_are_lower_bounds_in_both_modes() -> None:
+def test_bounds_are_lower_bounds_in_both_modes(random_graph: Any) -> None:
     rng = np.random.default_rng(3)
-    graph = random_graph(rng, 50, 160)
+    graph = random_graph(rng, 50, 160, keep=0.9)
     t_free = rng.uniform(1, 60, graph.n_links)
     full = dijkstra(graph.forward(graph.weights(t_free)))
     a, b = rng.integers(0, graph.n_links, 400), rng.integers(0, graph.n_links, 400)
@@ -99,18 +93,15 @@ def test_tight_walks_on_a_grid_prove_fastest_routes(seed: int) -> None:
 
 
 @pytest.mark.parametrize(("seed", "exact_max"), [(s, m) for s in range(4) for m in (0, 10_000)])
-def test_pruned_search_equals_dijkstra(seed: int, exact_max: int) -> None:
+def test_pruned_search_equals_dijkstra(seed: int, exact_max: int, random_graph: Any,
+                                      plan_both: Any) -> None:
     rng = np.random.default_rng(50 + seed)
-    graph = grid_graph(10) if seed % 2 else random_graph(rng, 60, 200)
+    graph = grid_graph(10) if seed % 2 else random_graph(rng, 60, 200, keep=0.9)
     t_free = rng.uniform(5, 20, graph.n_links)
     lm = Landmarks.build(graph, t_free, k=4, exact_max_links=exact_max)
     t = t_free * rng.uniform(1.0, 2.0, graph.n_links)
-    blocked = rng.random(graph.n_links) < 0.05
-    origin, dest = rng.integers(0, graph.n_links, 80), rng.integers(0, graph.n_links, 80)
-    fast = pl.plan_routes(graph, origin, dest, t, blocked=blocked, landmarks=lm)
-    plain = pl.plan_routes(graph, origin, dest, t, blocked=blocked)
-    assert fast.status.tolist() == plain.status.tolist()
-    assert fast.cost == pytest.approx(plain.cost)
+    both = plan_both(rng, graph, t, lm)
+    origin, dest, blocked, plain = both.origin, both.dest, both.blocked, both.plain
     for hint in (plain.cost * 0.9, plain.cost * 1.5, np.full(80, np.nan)):
         again = pl.plan_routes(graph, origin, dest, t, blocked=blocked, landmarks=lm, hint=hint)
         assert again.cost == pytest.approx(plain.cost)

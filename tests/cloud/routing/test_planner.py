@@ -2,25 +2,14 @@
 
 from __future__ import annotations
 
+from typing import Any
+
 import networkx as nx
 import numpy as np
 import pytest
 
 from smdt.cloud.routing import trees as pl
 from smdt.cloud.routing.graph import LinkGraph
-
-
-def random_graph(rng: np.random.Generator, n_nodes: int, n_links: int, keep: float = 0.8
-                 ) -> tuple[LinkGraph, np.ndarray]:
-    link_from = rng.integers(0, n_nodes, n_links)
-    link_to = rng.integers(0, n_nodes, n_links)
-    # a connection wherever one link ends at the node the next starts from (some turns banned)
-    a, b = np.nonzero(link_to[:, None] == link_from[None, :])
-    ok = rng.random(a.size) < keep
-    a, b = a[ok], b[ok]
-    graph = LinkGraph.build(n_links, n_nodes, (link_from, link_to),
-                            (a, b, rng.uniform(0, 3, a.size)))
-    return graph, rng.uniform(1, 60, n_links)
 
 
 def nx_graph(graph: LinkGraph, t: np.ndarray, blocked: np.ndarray, penalty: float = np.inf
@@ -42,10 +31,11 @@ def check_route(graph: LinkGraph, route: np.ndarray, a: int, b: int) -> None:
 
 
 @pytest.mark.parametrize("seed", range(12))
-def test_routes_equal_networkx_dijkstra(seed: int) -> None:
+def test_routes_equal_networkx_dijkstra(seed: int, random_graph: Any) -> None:
     rng = np.random.default_rng(seed)
     n_nodes = int(rng.integers(5, 40))
-    graph, t = random_graph(rng, n_nodes, n_nodes * 3)
+    graph = random_graph(rng, n_nodes, n_nodes * 3)
+    t = rng.uniform(1, 60, graph.n_links)
     blocked = rng.random(graph.n_links) < 0.1
     n = 60
     origin = rng.integers(0, graph.n_links, n)
@@ -122,19 +112,16 @@ def test_node_event_blocks_every_link_into_the_node() -> None:
 
 
 @pytest.mark.parametrize("seed", range(6))
-def test_landmark_search_is_exact(seed: int) -> None:
+def test_landmark_search_is_exact(seed: int, random_graph: Any, plan_both: Any) -> None:
     from smdt.cloud.routing.bounds import Landmarks
 
     rng = np.random.default_rng(100 + seed)
-    graph, t_free = random_graph(rng, 60, 200, keep=0.9)
+    graph = random_graph(rng, 60, 200, keep=0.9)
+    t_free = rng.uniform(1, 60, graph.n_links)
     lm = Landmarks.build(graph, t_free, k=4, seed=seed)
     t = t_free * rng.uniform(1.0, 3.0, t_free.size)  # congestion only slows links down
-    blocked = rng.random(graph.n_links) < 0.05
-    origin, dest = rng.integers(0, graph.n_links, 80), rng.integers(0, graph.n_links, 80)
-    fast = pl.plan_routes(graph, origin, dest, t, blocked=blocked, landmarks=lm)
-    plain = pl.plan_routes(graph, origin, dest, t, blocked=blocked)
-    assert fast.status.tolist() == plain.status.tolist()
-    assert fast.cost == pytest.approx(plain.cost)
+    both = plan_both(rng, graph, t, lm)
+    fast, plain, origin, dest, blocked = both.fast, both.plain, both.origin, both.dest, both.blocked
     for i in np.flatnonzero(fast.status != pl.UNREACHABLE):
         check_route(graph, fast.route(i), int(origin[i]), int(dest[i]))
     # a hint only moves where the first search stops: any hint gives the same routes
