@@ -11,8 +11,10 @@ import pytest
 from smdt.cloud.routing.cli import main
 from smdt.sumo_home import sumo_binary
 
-ROOT = Path(__file__).resolve().parents[3]
-FIELD = str(ROOT / "deploy" / "field.net.xml")
+
+@pytest.fixture(scope="module")
+def field(deploy_dir: Path) -> str:
+    return str(deploy_dir / "field.net.xml")
 
 
 @pytest.fixture(scope="module")
@@ -37,16 +39,16 @@ def banned_turn_net(tmp_path_factory: pytest.TempPathFactory) -> str:
     return str(out)
 
 
-def test_field_route_json(capsys: pytest.CaptureFixture[str]) -> None:
-    assert main(["--net", FIELD, "--from", "O2A", "--to", "C2E", "--json"]) == 0
+def test_field_route_json(field: str, capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["--net", field, "--from", "O2A", "--to", "C2E", "--json"]) == 0
     out = json.loads(capsys.readouterr().out)
     assert list(out) == ["edges", "nodes", "length_m", "time_s"]
     assert out["edges"] == ["O2A", "A2B", "B2C", "C2E"]
     assert out["nodes"] == ["O", "A", "B", "C", "E"]
     assert out["time_s"] > out["length_m"] / 5.6  # 20 km/h and slower turns
-    assert main(["--net", FIELD, "--from=O2A", "--to=C2E", "--block-edge", "A2B", "--json"]) == 0
+    assert main(["--net", field, "--from=O2A", "--to=C2E", "--block-edge", "A2B", "--json"]) == 0
     assert json.loads(capsys.readouterr().out)["edges"] == ["O2A", "A2D", "D2C", "C2E"]
-    assert main(["--net", FIELD, "--from", "O2A", "--to", "C2E", "--block-node", "B"]) == 0
+    assert main(["--net", field, "--from", "O2A", "--to", "C2E", "--block-node", "B"]) == 0
     assert "A2D D2C" in capsys.readouterr().out
 
 
@@ -54,8 +56,9 @@ def test_field_route_json(capsys: pytest.CaptureFixture[str]) -> None:
     ["--from", "NOPE", "--to", "C2E"], ["--from", "O2A", "--to", "C2E", "--block-node", "B,D"],
     ["--from", "O2A", "--to", "C2E", "--block-edge", "Z9"],
 ])
-def test_field_route_errors_exit_2(argv: list[str], capsys: pytest.CaptureFixture[str]) -> None:
-    assert main(["--net", FIELD, *argv]) == 2
+def test_field_route_errors_exit_2(field: str, argv: list[str],
+                                  capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["--net", field, *argv]) == 2
     err = capsys.readouterr().err
     assert "NOPE" in err or "no route" in err or "Z9" in err
 
