@@ -1,175 +1,19 @@
 """`smdt cloud --config deploy/field.yaml`: the cloud daemon (zenoh router + HTTP + DT engine).
 
-zenoh callbacks only queue what arrives; the main loop (Lifecycle.run at cloud.dt_rate_hz)
-drains the queue into the engine, steps it, pushes changed routes on cav/<id>/route and
-publishes the DT snapshot and event changes. HTTP (uvicorn) runs in a thread. READY is sent
-once both the zenoh session and the HTTP server are up; SIGTERM drains and exits 0.
+The shell around `node.CloudNode`: options, signals, sd_notify, Prometheus metrics. The main
+loop (Lifecycle.run at cloud.dt_rate_hz) steps the node; READY is sent once both the zenoh
+session and the HTTP server are up; SIGTERM drains and exits 0.
 """
 
 from __future__ import annotations
 
 import argparse
-import logging
-import queue
-import threading
-import time
-from dataclasses import dataclass
-from typing import Any
 
-import uvicorn
-import zenoh
-
-from smdt import keys
-from smdt.cloud.api import create_app
+from smdt.cloud.node import CloudNode
 from smdt.cloud.service import CloudService
 from smdt.config import load_deployment
-from smdt.errors import MessageError, TransportError
 from smdt.lifecycle import Lifecycle, start_metrics
-from smdt.logs import EveryMinute, setup_logging
-from smdt.messages import CavState, Health, ObjectList, encode
-from smdt.transport import Publisher, open_session, subscribe
-
-log = logging.getLogger("smdt.cloud")
-STREAMS: tuple[tuple[str, str, type[Any]], ...] = (
-    ("rsu", "objects", ObjectList), ("cav", "objects", ObjectList),
-    ("cav", "state", CavState), ("rsu", "health", Health),
-)
-HTTP_START_S = 15.0
-
-
-@dataclass(frozen=True)
-class Arrival:
-    role: str
-    topic: str
-    device: str
-    received: float
-    msg: Any = None
-    error: MessageError | None = None
-
-
-class CloudDaemon:
-    def __init__(self, service: CloudService, lifecycle: Lifecycle) -> None:
-        self.service, self.lifecycle = service, lifecycle
-        self.dep = service.dep
-        self.inbox: queue.SimpleQueue[Arrival] = queue.SimpleQueue()
-        self.limiter = EveryMinute()
-        self.session: zenoh.Session | None = None
-        self._subs: list[zenoh.Subscriber] = []
-        self._pubs: dict[str, Publisher[Any]] = {}
-
-    # ---- zenoh ---------------------------------------------------------------------------
-    def _on(self, role: str, topic: str) -> tuple[Any, Any]:
-        def on_message(key: str, msg: Any) -> None:
-            parsed = keys.parse_device_key(key)
-            device = parsed.device if parsed else "?"
-            if parsed and msg.src != parsed.device:
-                err = MessageError(type(msg).__name__, "src",
-                                   f"{msg.src!r} does not match the key's device {device!r}")
-                self.inbox.put(Arrival(role, topic, device, time.time(), error=err))
-                return
-            self.inbox.put(Arrival(role, topic, device, time.time(), msg))
-
-        def on_bad(key: str, _data: bytes, err: MessageError) -> None:
-            parsed = keys.parse_device_key(key)
-            self.inbox.put(Arrival(role, topic, parsed.device if parsed else "?", time.time(),
-                                   error=err))
-
-        return on_message, on_bad
-
-    def open_zenoh(self) -> None:
-        self.session = open_session(self.dep.transport.cloud)
-        site = self.dep.site
-        for role, topic, msg_type in STREAMS:
-            on_message, on_bad = self._on(role, topic)
-            self._subs.append(subscribe(self.session, keys.all_of(site, role, topic), msg_type,
-                                        on_message, on_bad))
-        self._pubs["snapshot"] = Publisher(self.session, keys.dt_snapshot(site), express=False)
-        self._pubs["events"] = Publisher(self.session, keys.dt_events(site))
-
-    def _route_pub(self, cav_id: str) -> Publisher[Any]:
-        pub = self._pubs.get(f"route/{cav_id}")
-        if pub is None:
-            assert self.session is not None
-            pub = self._pubs[f"route/{cav_id}"] = Publisher(self.session,
-                                                             keys.cav_route(self.dep.site, cav_id))
-        return pub
-
-    # ---- the loop ------------------------------------------------------------------------
-    def _apply(self, a: Arrival) -> None:
-        engine, metrics = self.service.engine, self.service.metrics
-        stream = f"{a.role}/{a.topic}"
-        if a.error is not None:
-            engine.ingest.reject(stream, a.device)
-            if self.limiter.allow(f"{stream}/{a.device}"):
-                log.warning("bad message on %s from %s: %s", stream, a.device, a.error)
-            return
-        msg = a.msg
-        if isinstance(msg, ObjectList):
-            if not engine.ingest_objects(msg, a.received, a.role):
-                return
-            if a.role == "rsu":
-                metrics.observe("i2c", a.received - msg.stamp)
-                if msg.sensed_at > 0:
-                    metrics.observe("rsu_compute", msg.stamp - msg.sensed_at)
-            else:
-                metrics.observe("v2c", a.received - msg.stamp)
-        elif isinstance(msg, CavState):
-            if engine.ingest_state(msg, a.received):
-                metrics.observe("v2c", a.received - msg.stamp)
-                metrics.observe("localization", msg.localization_ms / 1e3)
-        elif isinstance(msg, Health) and engine.ingest.accept(stream, msg.src, msg.seq,
-                                                              msg.stamp, a.received):
-            metrics.rsu_reported.labels(msg.src).set(msg.t_rsu_ms / 1e3)
-
-    def step(self, _monotonic: float) -> None:
-        service = self.service
-        now = service.clock()
-        with service.lock:
-            while True:
-                try:
-                    self._apply(self.inbox.get_nowait())
-                except queue.Empty:
-                    break
-            result = service.engine.step(now)
-            replies = [service.reply(r, now) for r in result.replanned]
-            snapshot = encode(service.snapshot())
-        service.metrics.observe("cloud_monitoring", result.monitoring_ms / 1e3)
-        if result.replanned:
-            service.metrics.observe("cloud_planning", result.planning_ms / 1e3)
-        for reply in replies:
-            self._route_pub(reply.cav_id).put(reply)
-            service.metrics.routes.labels(reply.status, "push").inc()
-            log.info("pushed route %s v%d to %s (%s)", reply.route_id, reply.version,
-                     reply.cav_id, reply.status)
-        for event in (*result.opened, *result.cleared):
-            self._pubs["events"].put(event)
-            log.info("event %s %s on %s %s", event.event_id, event.state, event.where,
-                     event.element)
-        self._pubs["snapshot"].put_bytes(snapshot)
-
-    def close(self) -> None:
-        for sub in self._subs:
-            sub.undeclare()
-        for pub in self._pubs.values():
-            pub.close()
-        if self.session is not None:
-            self.session.close()
-
-
-def _start_http(service: CloudService, stop: threading.Event) -> tuple[uvicorn.Server,
-                                                                       threading.Thread]:
-    http = service.dep.cloud.http
-    config = uvicorn.Config(create_app(service), host=http.host, port=http.port,
-                            log_config=None, access_log=False, lifespan="off")
-    server = uvicorn.Server(config)
-    thread = threading.Thread(target=server.run, name="http", daemon=True)
-    thread.start()
-    deadline = time.monotonic() + HTTP_START_S
-    while not server.started:
-        if not thread.is_alive() or time.monotonic() > deadline:
-            raise TransportError(f"HTTP server did not start on {http.host}:{http.port}")
-        stop.wait(0.01)
-    return server, thread
+from smdt.logs import add_log_arguments, setup_logging_from
 
 
 def run(config_path: str) -> int:
@@ -177,22 +21,19 @@ def run(config_path: str) -> int:
     service = CloudService(dep)
     lifecycle = Lifecycle("cloud")
     lifecycle.install_signal_handlers()
-    daemon = CloudDaemon(service, lifecycle)
-    server = thread = None
+    node: CloudNode | None = None
     try:
-        daemon.open_zenoh()
-        server, thread = _start_http(service, lifecycle.stop)
+        node = CloudNode(service)
+        node.open()
         start_metrics(dep.cloud.metrics_port, service.metrics.registry, dep.cloud.http.host)
         service.ready = True
         lifecycle.ready(f"site {dep.site}: zenoh {dep.transport.cloud.listen}, "
                         f"http {dep.cloud.http.host}:{dep.cloud.http.port}")
-        lifecycle.run(daemon.step, 1.0 / dep.cloud.dt_rate_hz)
+        lifecycle.run(node.step, 1.0 / dep.cloud.dt_rate_hz)
     finally:
         service.ready = False
-        if server is not None and thread is not None:
-            server.should_exit = True
-            thread.join(timeout=5.0)
-        daemon.close()
+        if node is not None:
+            node.close()
         lifecycle.shutdown()
     return 0
 
@@ -200,8 +41,7 @@ def run(config_path: str) -> int:
 def main(argv: list[str]) -> int:
     parser = argparse.ArgumentParser(prog="smdt cloud", description=__doc__.splitlines()[0])
     parser.add_argument("--config", required=True, help="deployment YAML")
-    parser.add_argument("--log-level", default="info")
-    parser.add_argument("--plain-logs", action="store_true", help="text logs, not JSON lines")
+    add_log_arguments(parser)
     args = parser.parse_args(argv)
-    setup_logging(args.log_level, json_lines=not args.plain_logs)
+    setup_logging_from(args)
     return run(args.config)

@@ -1,7 +1,7 @@
 """The cloud service around one engine: a lock, the CAVs' tokens, replies and what is published.
 
-The HTTP API and the daemon's zenoh loop both go through this object, so the engine is only
-ever touched under `lock`, and replies and pushes are built the same way.
+The HTTP API and the node's zenoh loop (`node.CloudNode`) both go through this object, so the
+engine is only ever touched under `lock`, and replies and pushes are built the same way.
 """
 
 from __future__ import annotations

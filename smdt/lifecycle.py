@@ -1,4 +1,5 @@
-"""Daemon lifecycle shared by cloud, RSU and CAV: signals, sd_notify, watchdog, metrics endpoint.
+"""Daemon lifecycle shared by cloud, RSU and CAV: signals, sd_notify, watchdog, metrics endpoint,
+and `Closers`, which a node uses to close what it opened.
 
 The main loop calls `alive()` once per iteration; only then is WATCHDOG sent, so a stalled
 loop stops the pings and systemd restarts the unit. READY is sent by the daemon itself once it
@@ -77,6 +78,25 @@ class Lifecycle:
         self.notifier.stopping()
         log.info("%s: stopped", self.name)
         self.notifier.close()
+
+
+class Closers:
+    """What a node opened, closed last opened first; a close that fails is logged, the rest run."""
+
+    def __init__(self, name: str) -> None:
+        self.name = name
+        self._stack: list[tuple[str, Callable[[], object]]] = []
+
+    def push(self, what: str, close: Callable[[], object]) -> None:
+        self._stack.append((what, close))
+
+    def close(self) -> None:
+        while self._stack:
+            what, close = self._stack.pop()
+            try:
+                close()
+            except Exception:  # closing must reach every part
+                log.exception("%s: closing %s failed", self.name, what)
 
 
 def start_metrics(port: int | None, registry: CollectorRegistry, host: str = "127.0.0.1") -> None:

@@ -1,7 +1,11 @@
-"""Structured logging: one JSON object per line on stdout (journald keeps them as they are)."""
+"""Structured logging: one JSON object per line on stdout (journald keeps them as they are).
+
+`add_log_arguments` gives every daemon the same `--log-format` and `--log-level` options.
+"""
 
 from __future__ import annotations
 
+import argparse
 import json
 import logging
 import sys
@@ -39,6 +43,21 @@ def setup_logging(level: str = "info", json_lines: bool = True) -> None:
     root = logging.getLogger()
     root.handlers[:] = [handler]
     root.setLevel(level.upper())
+
+
+def add_log_arguments(parser: argparse.ArgumentParser, default_format: str = "json") -> None:
+    """`--log-format {json,text}` and `--log-level`; `--plain-logs` stays as `--log-format text`."""
+    parser.add_argument("--log-format", choices=("json", "text"), default=default_format,
+                        help=f"JSON lines or plain text (default: {default_format})")
+    parser.add_argument("--log-level", default="info",
+                        help="debug, info, warning or error (default: info)")
+    parser.add_argument("--plain-logs", dest="log_format", action="store_const", const="text",
+                        help=argparse.SUPPRESS)
+
+
+def setup_logging_from(args: argparse.Namespace) -> None:
+    """`setup_logging` as the options of `add_log_arguments` ask."""
+    setup_logging(args.log_level, json_lines=args.log_format == "json")
 
 
 class EveryMinute:

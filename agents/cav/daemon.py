@@ -1,8 +1,9 @@
 """`smdt cav --config deploy/field.yaml --id cav-1`: the CAV edge daemon on the Autoware PC.
 
-Foreground process, JSON log lines on stdout, Prometheus metrics on `metrics_port`. READY is
-sent once the daemon knows where its traffic goes (a link is up, or it went standalone);
-WATCHDOG only from the main loop; SIGTERM stops the loop, closes everything, exits 0.
+The shell around `node.CavNode`: options, signals, sd_notify, Prometheus metrics on
+`metrics_port`, JSON log lines on stdout (or text). READY once the node knows where its traffic
+goes (a link is up, or it went standalone); WATCHDOG only from the main loop; SIGTERM stops the
+loop, closes everything, exits 0.
 """
 
 from __future__ import annotations
@@ -11,12 +12,11 @@ import argparse
 import logging
 import time
 
-from smdt.agents.cav.node import STATE_RATE_HZ, CavAgent
-from smdt.agents.cav.parts import open_parts
+from smdt.agents.cav.node import STATE_RATE_HZ, CavNode
 from smdt.config import load_deployment
 from smdt.errors import ConfigError
 from smdt.lifecycle import Lifecycle, start_metrics
-from smdt.logs import setup_logging
+from smdt.logs import add_log_arguments, setup_logging_from
 from smdt.messages import Place
 
 log = logging.getLogger("smdt.cav")
@@ -43,26 +43,23 @@ def run(config: str, cav_id: str, destination: Place | None = None) -> int:
     dep = load_deployment(config)
     lifecycle = Lifecycle(f"cav {cav_id}")
     lifecycle.install_signal_handlers()
-    parts = open_parts(dep, cav_id, destination)
+    node = CavNode(dep, cav_id, destination)
     try:
-        agent = CavAgent(parts)
-        start_metrics(parts.cav.metrics_port, parts.metrics.registry)
-        parts.route.start(parts.initial)
-        assert parts.prober is not None
-        parts.prober.start()
+        start_metrics(node.cav.metrics_port, node.metrics.registry)
+        node.open()
 
         def step(now: float) -> None:
-            agent.step(now)
-            if agent.decided:
-                lifecycle.ready(f"{cav_id}: link {agent.uplink.active or 'none'}, "
-                                f"mode {agent.mode.value}")
+            node.step(now)
+            if node.decided:
+                lifecycle.ready(f"{cav_id}: link {node.uplink.active or 'none'}, "
+                                f"mode {node.mode.value}")
 
-        log.info("cav %s: %d links, Autoware %s, CAN %s", cav_id, len(parts.cav.links),
-                 parts.cav.autoware.flavour, "on" if parts.vehicle else "off")
+        log.info("cav %s: %d links, Autoware %s, CAN %s", cav_id, len(node.cav.links),
+                 node.cav.autoware.flavour, "on" if node.vehicle else "off")
         lifecycle.run(step, 1.0 / STATE_RATE_HZ)
     finally:
         t0 = time.monotonic()
-        parts.close()
+        node.close()
         log.info("closed in %.2f s", time.monotonic() - t0)
         lifecycle.shutdown()
     return 0
@@ -73,9 +70,8 @@ def main(argv: list[str]) -> int:
     parser.add_argument("--config", required=True, help="deployment YAML")
     parser.add_argument("--id", required=True, help="CAV id in the deployment")
     parser.add_argument("--destination", help="EDGE[:POS] or X,Y (default: the config's)")
-    parser.add_argument("--log-level", default="info")
-    parser.add_argument("--plain-logs", action="store_true", help="text logs, not JSON lines")
+    add_log_arguments(parser)
     args = parser.parse_args(argv)
-    setup_logging(args.log_level, json_lines=not args.plain_logs)
+    setup_logging_from(args)
     dest = parse_place(args.destination) if args.destination else None
     return run(args.config, args.id, dest)

@@ -1,10 +1,9 @@
-"""The CAV agent: wires links, uplink, route service, Autoware and CAN, and runs one loop step.
+"""`CavNode`: one CAV (links, uplink, route service, Autoware, CAN) and its 10 Hz loop step.
 
-Each `step` (10 Hz): fold probe results into the link trackers and confirm what they carried;
-let the policy pick the link; standalone in or out; read the pose and speed; publish CavState
-and the ObjectLists perception produced (seq per stream) through the uplink; flush the queue;
-write the CAN mode frame; refresh metrics. Everything slow (HTTP, Autoware services) runs on the
-route service's worker or on zenoh's threads.
+The constructor opens every part; `open()` starts the CAN reader, route worker and probers;
+`close()` closes all, last opened first. A `step` picks the link from the probes, enters or
+leaves standalone, sends CavState and ObjectLists, flushes the queue, writes the CAN mode frame;
+anything slow (HTTP, Autoware services) runs on the route worker or on zenoh's threads.
 """
 
 from __future__ import annotations
@@ -14,55 +13,198 @@ import logging
 import queue
 import time
 from collections.abc import Callable
+from pathlib import Path
 
 import zenoh
 
 from smdt import keys
+from smdt.agents.cav.autoware.ai import AiWaypointSink, ZenohLoaderTrigger
+from smdt.agents.cav.autoware.listen import AutowareInputs
+from smdt.agents.cav.autoware.local_commands import subscribe_destination
+from smdt.agents.cav.autoware.sink import RouteSink
+from smdt.agents.cav.autoware.universe import UniverseRouteSink
+from smdt.agents.cav.links.cloud_client import CloudClient
 from smdt.agents.cav.links.policy import choose
-from smdt.agents.cav.links.probe import ProbeResult
+from smdt.agents.cav.links.probe import Prober, ProbeResult
 from smdt.agents.cav.links.quality import LinkStatus, LinkThresholds, LinkTracker
 from smdt.agents.cav.links.standalone import StandaloneTracker
-from smdt.agents.cav.parts import Parts
-from smdt.agents.cav.routing.service import Pose
+from smdt.agents.cav.links.zenoh_sessions import ZenohLink
+from smdt.agents.cav.metrics import CavMetrics
+from smdt.agents.cav.routing.confirmed import RouteMemory, default_route
+from smdt.agents.cav.routing.service import Pose, RouteService
+from smdt.agents.cav.uplink.outbox import DiskQueue
 from smdt.agents.cav.uplink.uplink import Uplink
-from smdt.errors import SmdtError
-from smdt.messages import CavState, Mode, ObjectList, Place, encode
+from smdt.config import Deployment, ZenohConfig, s_thre, service_budget_s
+from smdt.drivers.autoware.backends.zenoh_common import DEFAULT_ROUTER
+from smdt.drivers.autoware.bridge import AutowareBridge, open_bridge, resolve_mapping
+from smdt.drivers.autoware.routing import RoutingClient
+from smdt.drivers.can.vehicle import CanVehicle
+from smdt.errors import MessageError, SmdtError
+from smdt.lifecycle import Closers
+from smdt.logs import EveryMinute
+from smdt.messages import CavState, Mode, Object, ObjectList, Place, encode
+from smdt.roadnet.sumo import load_roadnet
+from smdt.transport import open_session
 
 log = logging.getLogger("smdt.cav")
 STATE_RATE_HZ = 10.0
 
 
-class CavAgent:
-    def __init__(self, parts: Parts, *, clock: Callable[[], float] = time.time) -> None:
-        self.p = parts
-        self.cav, self.site = parts.cav, parts.dep.site
-        self.clock = clock
+def max_gap_m(dep: Deployment) -> float:
+    """Largest step between waypoints the CAV accepts as a connected path."""
+    return max(3.0, 3.0 * dep.cloud.waypoint_spacing_m)
+
+
+class CavNode:
+    """One CAV: built complete from the deployment, or closed again if any part fails to open."""
+
+    # opened by _open_autoware and _open_links, from the constructor
+    autoware_session: zenoh.Session | None
+    bridge: AutowareBridge
+    routing: RoutingClient | None
+    sink: RouteSink
+    inputs: AutowareInputs
+    endpoints: dict[str, ZenohLink]
+    prober: Prober
+
+    def __init__(self, dep: Deployment, cav_id: str, destination: Place | None = None, *,
+                 clock: Callable[[], float] = time.time) -> None:
+        cav = self.cav = dep.cav(cav_id)
+        self.site, self.clock = dep.site, clock
+        self.metrics = CavMetrics(cav.id)
+        self.destination: Place | None = destination or (
+            Place(edge=cav.destination.edge, pos=cav.destination.pos) if cav.destination else None)
+        self.probe_results: queue.SimpleQueue[ProbeResult] = queue.SimpleQueue()
+        self.objects: queue.SimpleQueue[tuple[list[Object], float]] = queue.SimpleQueue()
+        self.destinations: queue.SimpleQueue[Place] = queue.SimpleQueue()
+        self._push_throttle = EveryMinute()  # bad pushes, from the links' zenoh threads
+        self._closers = Closers(f"cav {cav_id}")
+        state_dir = Path(cav.standalone.queue_dir) if cav.standalone.queue_dir else None
+        if state_dir is None:
+            log.warning("no standalone.queue_dir: the offline queue and route live in memory only")
+        try:
+            # the CAN interface first: a missing one fails before any file is created
+            self.vehicle = CanVehicle.open(cav.can) if cav.can is not None else None
+            if self.vehicle is not None:
+                self._closers.push("CAN", self.vehicle.close)
+            self.queue = DiskQueue(state_dir / "outbox.sqlite" if state_dir else None,
+                                   cav.standalone.queue_max)
+            self._closers.push("disk queue", self.queue.close)
+            self.memory = RouteMemory(state_dir)
+            self.net = load_roadnet(dep.network.net)
+            gap = max_gap_m(dep)
+            self.initial = self.memory.load(self.net, gap) or default_route(dep, cav, self.net, gap)
+            token = cav.token.get_secret_value()
+            self.clients: dict[str, CloudClient] = {}
+            for link in cav.links:
+                client = self.clients[link.name] = CloudClient(link, cav.id, token)
+                self._closers.push(f"HTTP client {link.name}", client.close)
+            self._open_autoware()
+            v = cav.v_max_mps
+            self.metrics.budget.set(service_budget_s(v) * 1e3)
+            # active_link and destination are read by the route worker, which open() starts
+            self.route = RouteService(
+                cav_id=cav.id, sink=self.sink, clients=self.clients,
+                active_link=self._active_link, destination=self._destination,
+                next_seq=self.queue.next_seq, net=self.net, s_thre_m=s_thre(v),
+                budget_ms=service_budget_s(v) * 1e3, max_gap_m=gap, memory=self.memory,
+                metrics=self.metrics)
+            self._closers.push("route service", self.route.stop)
+            self._open_links()
+        except BaseException:
+            self._closers.close()
+            raise
+        self.uplink = Uplink(dict(self.endpoints), self.queue)
         self.trackers = {link.name: LinkTracker(link.name, link.priority, LinkThresholds.of(link))
-                         for link in self.cav.links}
-        self.uplink = Uplink(dict(parts.endpoints), parts.queue)
-        self._lag = {link.name: link.probe_interval_s for link in self.cav.links}
-        self.standalone = StandaloneTracker(self.cav.standalone.after_s, time.monotonic())
+                         for link in cav.links}
+        self._lag = {link.name: link.probe_interval_s for link in cav.links}
+        self.standalone = StandaloneTracker(cav.standalone.after_s, time.monotonic())
         self.mode = Mode.AUTONOMOUS
-        self.destination: Place | None = parts.destination
         self.decided = False  # a link is up, or standalone was entered: READY
         self._resync: tuple[float, int] | None = None
-        self._state_key = keys.cav_state(self.site, self.cav.id)
-        self._objects_key = keys.cav_objects(self.site, self.cav.id)
-        parts.route.active_link = lambda: self.uplink.active
-        parts.route.destination = lambda: self.destination
+        self._state_key = keys.cav_state(self.site, cav.id)
+        self._objects_key = keys.cav_objects(self.site, cav.id)
+
+    def open(self) -> None:
+        """Start the threads: CAN reader, route service (driving the initial route), probers."""
+        if self.vehicle is not None:
+            self.vehicle.start()
+        self.route.start(self.initial)
+        self.prober.start()
+
+    def close(self) -> None:
+        """Close every part, last opened first; a part that fails to close is logged."""
+        self._closers.close()
+
+    def _open_autoware(self) -> None:
+        """The bridge (with one zenoh session it shares with Autoware.AI's loader trigger), the
+        route sink of the flavour, the inputs and the vehicle's destination commands."""
+        cav = self.cav
+        aw = cav.autoware.zenoh
+        self.autoware_session = None
+        if resolve_mapping(aw.mapping) != "rclpy":
+            self.autoware_session = open_session(ZenohConfig(
+                mode="peer", connect=list(aw.connect) or [DEFAULT_ROUTER]))
+            self._closers.push("Autoware zenoh session", self.autoware_session.close)
+        self.bridge = open_bridge(aw, session=self.autoware_session,
+                                  node_name=f"smdt_{cav.id.replace('-', '_')}")
+        self._closers.push("Autoware bridge", self.bridge.close)
+        self.routing = None
+        if cav.autoware.flavour == "universe":
+            self.routing = RoutingClient(self.bridge)
+            self._closers.push("Autoware routing client", self.routing.close)
+            self.sink = UniverseRouteSink(self.bridge, self.routing, cav.id)
+        else:
+            if self.autoware_session is None:
+                raise ValueError("Autoware.AI's loader trigger needs a zenoh mapping, not rclpy")
+            assert cav.autoware.waypoint_dir is not None
+            self.sink = AiWaypointSink(Path(cav.autoware.waypoint_dir),
+                                       ZenohLoaderTrigger(self.autoware_session, aw.namespace))
+        self.inputs = AutowareInputs(self.bridge, lambda objs, t: self.objects.put((objs, t)))
+        self._closers.push("Autoware inputs", self.inputs.close)
+        if self.autoware_session is not None:
+            command_sub = subscribe_destination(self.autoware_session, aw.namespace,
+                                                self.destinations.put)
+            self._closers.push("destination commands", command_sub.undeclare)
+
+    def _open_links(self) -> None:
+        """Per radio: a zenoh session (dialling in the background) and a prober."""
+        cav = self.cav
+        self.endpoints = {}
+        for link in cav.links:
+            if link.zenoh:
+                ep = self.endpoints[link.name] = ZenohLink(
+                    link.name, link.zenoh, keys.cav_route(self.site, cav.id),
+                    on_route=self.route.on_push, on_bad=self._bad_push,
+                    uplink_keys=(keys.cav_state(self.site, cav.id),
+                                 keys.cav_objects(self.site, cav.id))).start()
+                self._closers.push(f"link {link.name}", ep.close)
+        self.prober = Prober(list(cav.links), self.probe_results)
+        self._closers.push("probers", self.prober.stop)
+
+    def _active_link(self) -> str | None:
+        return self.uplink.active
+
+    def _destination(self) -> Place | None:
+        return self.destination
+
+    def _bad_push(self, key: str, _data: bytes, err: MessageError) -> None:
+        self.metrics.bad_input.labels("push").inc()
+        if self._push_throttle.allow(key):
+            log.warning("bad route push on %s: %s", key, err)
 
     # -- links -------------------------------------------------------------------------------
     def _statuses(self) -> list[LinkStatus]:
         out = []
         for name, tracker in self.trackers.items():
-            st, ep = tracker.status, self.p.endpoints.get(name)
+            st, ep = tracker.status, self.endpoints.get(name)
             out.append(st if ep is None or ep.connected() else dataclasses.replace(st, up=False))
         return out
 
     def _links(self, now: float) -> None:
         while True:
             try:
-                r: ProbeResult = self.p.probe_results.get_nowait()
+                r: ProbeResult = self.probe_results.get_nowait()
             except queue.Empty:
                 break
             st = self.trackers[r.link].record(r.sent_at, r.rtt_ms, now)
@@ -77,67 +219,67 @@ class CavAgent:
             old = self.uplink.active
             log.info("link %s -> %s: %s", old, choice.active, choice.reason,
                      extra={"from_link": old, "to_link": choice.active})
-            self.p.metrics.switches.labels(old or "none", choice.active or "none").inc()
+            self.metrics.switches.labels(old or "none", choice.active or "none").inc()
             self.uplink.switch(choice.active, now, old_still_up=old in up)
         for st in statuses:
             if st.name not in up:
                 self.uplink.link_down(st.name, now)
-        self.p.metrics.links(statuses, self.uplink.active)
+        self.metrics.links(statuses, self.uplink.active)
 
     # -- standalone --------------------------------------------------------------------------
     def _mode(self, now: float) -> None:
         change = self.standalone.update(self.uplink.active is not None, now)
         if change == "enter":
-            self.p.route.online = False
-            self.p.metrics.standalone_entered.inc()
-            keep = self.p.route.current.route_id if self.p.route.current else "no route"
+            self.route.online = False
+            self.metrics.standalone_entered.inc()
+            keep = self.route.current.route_id if self.route.current else "no route"
             log.warning("standalone: no link up for %.1f s, keeping %s",
                         self.cav.standalone.after_s, keep)
             self._tell_autoware("standalone", f"no radio link; keeping {keep}")
         elif change == "leave":
-            self.p.route.online = True
+            self.route.online = True
             log.info("link %s back: resynchronising (%d queued)", self.uplink.active,
-                     len(self.p.queue))
-            self._resync = (now, self.p.route.rounds)
-            self.p.route.request("resync")
+                     len(self.queue))
+            self._resync = (now, self.route.rounds)
+            self.route.request("resync")
             self._tell_autoware("autonomous", f"cloud reachable via {self.uplink.active}")
         elif self.uplink.active is not None and not self.decided:
-            self.p.route.online = True
+            self.route.online = True
         self.decided = self.decided or self.uplink.active is not None or self.standalone.standalone
-        vehicle = self.p.vehicle.status() if self.p.vehicle else None
+        vehicle = self.vehicle.status() if self.vehicle else None
         manual = vehicle is not None and (vehicle.autonomy == "MANUAL" or vehicle.driver_override)
         self.mode = (Mode.MANUAL if manual else Mode.STANDALONE if self.standalone.standalone
                      else Mode.AUTONOMOUS)
-        self.p.metrics.set_mode(self.mode.value)
+        self.metrics.set_mode(self.mode.value)
 
     def _tell_autoware(self, mode: str, reason: str) -> None:
         try:
-            self.p.sink.tell_mode(mode, reason)
+            self.sink.tell_mode(mode, reason)
         except (SmdtError, OSError, zenoh.ZError) as err:
             log.warning("could not tell Autoware the mode %s: %s", mode, err)
 
     # -- uplink ------------------------------------------------------------------------------
     def _speed(self, pose_speed: float | None, now: float) -> float:
-        vehicle = self.p.vehicle
+        vehicle = self.vehicle
         if vehicle is not None:
             st = vehicle.status()
             if st.speed_fresh(now):
                 return st.speed_mps
-        speed = self.p.inputs.speed() if self.p.inputs else None
+        speed = self.inputs.speed() if self.inputs else None
         return max(0.0, speed if speed is not None else pose_speed or 0.0)
 
     def _send(self, key: str, stream: str, build: Callable[[int], CavState | ObjectList],
               now: float) -> None:
-        msg = build(self.p.queue.next_seq(stream))
+        msg = build(self.queue.next_seq(stream))
         self.uplink.send(key, msg.seq, encode(msg), now)
 
     def _uplink(self, now: float) -> None:
-        pose = self.p.inputs.pose() if self.p.inputs else None
+        pose = self.inputs.pose() if self.inputs else None
         if pose is not None:
             speed = self._speed(pose.speed, now)
             local_ms = max(0.0, (pose.received - pose.stamp) * 1e3)
-            self.p.route.track(Pose(pose.x, pose.y, pose.yaw, speed, local_ms))
-            cur = self.p.route.current
+            self.route.track(Pose(pose.x, pose.y, pose.yaw, speed, local_ms))
+            cur = self.route.current
             self._send(self._state_key, "cav/state", lambda seq: CavState(
                 src=self.cav.id, seq=seq, stamp=self.clock(), x=pose.x, y=pose.y, z=pose.z,
                 yaw=pose.yaw, speed=min(speed, 100.0), destination=self.destination,
@@ -146,47 +288,47 @@ class CavAgent:
                 localization_ms=min(local_ms, 1e7)), now)
         while True:
             try:
-                objects, sensed_at = self.p.objects.get_nowait()
+                objects, sensed_at = self.objects.get_nowait()
             except queue.Empty:
                 break
             self._send(self._objects_key, "cav/objects", lambda seq, o=objects, t=sensed_at:
                        ObjectList(src=self.cav.id, seq=seq, stamp=self.clock(),
                                   sensed_at=max(t, 0.0), objects=o), now)
         self.uplink.flush(now)
-        self.p.metrics.uplink_counters(self.uplink.counters)
-        self.p.metrics.queue_len.set(len(self.p.queue))
-        self.p.metrics.queue_dropped.set(self.p.queue.dropped)
-        if self._resync is not None and not len(self.p.queue) \
-                and self.p.route.rounds > self._resync[1]:
+        self.metrics.uplink_counters(self.uplink.counters)
+        self.metrics.queue_len.set(len(self.queue))
+        self.metrics.queue_dropped.set(self.queue.dropped)
+        if self._resync is not None and not len(self.queue) \
+                and self.route.rounds > self._resync[1]:
             took = now - self._resync[0]
-            self.p.metrics.resync_s.set(took)
+            self.metrics.resync_s.set(took)
             log.info("resynchronised in %.3f s", took, extra={"resync_s": took})
             self._resync = None
 
     # -- vehicle -----------------------------------------------------------------------------
     def _can(self) -> None:
-        vehicle = self.p.vehicle
+        vehicle = self.vehicle
         if vehicle is None:
             return
-        cur = self.p.route.current
+        cur = self.route.current
         try:
             vehicle.send_mode(self.mode.value, standalone=self.mode is Mode.STANDALONE,
                               link_up=self.uplink.active is not None,
                               route_version=cur.version if cur else 0)
         except SmdtError as err:
             log.warning("%s", err)
-        self.p.metrics.can_frames.set(vehicle.frames)
-        self.p.metrics.can_bad.set(vehicle.bad_frames)
+        self.metrics.can_frames.set(vehicle.frames)
+        self.metrics.can_bad.set(vehicle.bad_frames)
 
     def _commands(self) -> None:
         while True:
             try:
-                place = self.p.destinations.get_nowait()
+                place = self.destinations.get_nowait()
             except queue.Empty:
                 return
             log.info("new destination from the vehicle: %s", place)
             self.destination = place
-            self.p.route.request("manual")
+            self.route.request("manual")
 
     def step(self, now: float) -> None:
         self._commands()

@@ -1,8 +1,9 @@
 """`smdt rsu --config deploy/field.yaml --id rsu-3`: the RSU edge daemon; `smdt rsu replay BAG`.
 
-Foreground process, JSON log lines on stdout (or text), Prometheus metrics on `metrics_port`.
-READY once zenoh is up and the LiDAR is receiving (or the Autoware subscription is declared);
-WATCHDOG from the main loop only; SIGTERM drains and exits 0.
+The shell around `node.RsuNode`: options, signals, sd_notify, Prometheus metrics on
+`metrics_port`, JSON log lines on stdout (or text). READY once zenoh is up and the LiDAR is
+receiving (or the Autoware subscription is declared); WATCHDOG from the main loop only;
+SIGTERM drains and exits 0.
 """
 
 from __future__ import annotations
@@ -20,12 +21,12 @@ for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS", "BLIS
     os.environ.setdefault(_var, "1")
 
 from smdt.agents.rsu.bag.replay import BagReplay, bag_info, play  # noqa: E402
-from smdt.agents.rsu.node import POLL_S, RsuService  # noqa: E402
+from smdt.agents.rsu.node import POLL_S, RsuNode  # noqa: E402
 from smdt.agents.rsu.uplink import Uplink  # noqa: E402
 from smdt.config import ZenohConfig, load_deployment  # noqa: E402
 from smdt.errors import ConfigError  # noqa: E402
-from smdt.lifecycle import Lifecycle  # noqa: E402
-from smdt.logs import setup_logging  # noqa: E402
+from smdt.lifecycle import Lifecycle, start_metrics  # noqa: E402
+from smdt.logs import add_log_arguments, setup_logging_from  # noqa: E402
 from smdt.transport import open_session  # noqa: E402
 
 log = logging.getLogger("smdt.rsu")
@@ -36,16 +37,17 @@ DEFAULT_ROUTER = "tcp/127.0.0.1:7447"
 def run(config: str, rsu_id: str) -> int:
     lifecycle = Lifecycle(f"rsu {rsu_id}")
     lifecycle.install_signal_handlers()
-    service = RsuService(load_deployment(config), rsu_id)
+    node = RsuNode(load_deployment(config), rsu_id)
     try:
-        service.start()
+        start_metrics(node.rsu.metrics_port, node.metrics.registry)
+        node.open()
         while not lifecycle.stop.is_set():
-            service.step(POLL_S)
-            if service.ready():
-                lifecycle.ready(f"{rsu_id}: {service.perception.kind} perception")
+            node.step(POLL_S)
+            if node.ready():
+                lifecycle.ready(f"{rsu_id}: {node.perception.kind} perception")
             lifecycle.alive()
     finally:
-        service.close()
+        node.close()
         lifecycle.shutdown()
     return 0
 
@@ -91,8 +93,7 @@ def _parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="smdt rsu", description=__doc__.splitlines()[0])
     parser.add_argument("--config", help="deployment YAML")
     parser.add_argument("--id", help="RSU id in the deployment")
-    parser.add_argument("--log-format", choices=("json", "text"), default="json")
-    parser.add_argument("--log-level", default="info")
+    add_log_arguments(parser)
     return parser
 
 
@@ -109,20 +110,19 @@ def _replay_parser() -> argparse.ArgumentParser:
     parser.add_argument("--connect", help=f"zenoh router without --config ({DEFAULT_ROUTER})")
     parser.add_argument("--wait-subscribers", type=float, default=2.0, metavar="S",
                         help="wait up to S seconds for a subscriber before replaying")
-    parser.add_argument("--log-format", choices=("json", "text"), default="text")
-    parser.add_argument("--log-level", default="info")
+    add_log_arguments(parser, default_format="text")
     return parser
 
 
 def main(argv: list[str]) -> int:
     if argv[:1] == ["replay"]:
         args = _replay_parser().parse_args(argv[1:])
-        setup_logging(args.log_level, json_lines=args.log_format == "json")
+        setup_logging_from(args)
         return replay(args)
     args = _parser().parse_args(argv)
     if not args.config or not args.id:
         _parser().error("--config and --id are required (or: smdt rsu replay BAG)")
-    setup_logging(args.log_level, json_lines=args.log_format == "json")
+    setup_logging_from(args)
     return run(args.config, args.id)
 
 

@@ -1,8 +1,8 @@
-"""The RSU daemon's parts and main loop: perception -> uplink (+ recording), Health every second.
+"""`RsuNode`: one RSU, perception -> uplink (+ recording), Health every second.
 
-Everything runs on the main loop except the input threads (LiDAR receiver, zenoh callbacks),
-which only hand the newest input over. The loop calls back after each iteration, where the
-daemon pings the watchdog: a stalled detector stops the pings.
+The constructor opens the zenoh session, perception, uplink and recorder; `open()` starts the
+input; `step()` is one main-loop iteration; `close()` drains and closes. Only the input threads
+(LiDAR receiver, zenoh callbacks) run beside the loop, so a stalled detector stops the watchdog.
 """
 
 from __future__ import annotations
@@ -13,6 +13,7 @@ from collections.abc import Callable
 
 import zenoh
 
+from smdt import keys
 from smdt.agents.rsu.bag.record import BagRecorder
 from smdt.agents.rsu.health import HealthReport, HealthTracker
 from smdt.agents.rsu.metrics import RsuMetrics
@@ -21,7 +22,7 @@ from smdt.agents.rsu.perception.lidar import LidarPerception
 from smdt.agents.rsu.perception.protocol import Perceived, Perception
 from smdt.agents.rsu.uplink import Uplink
 from smdt.config import Deployment, RsuConfig
-from smdt.lifecycle import start_metrics
+from smdt.lifecycle import Closers
 from smdt.logs import EveryMinute
 from smdt.transport import open_session
 
@@ -38,27 +39,31 @@ def open_perception(rsu: RsuConfig, session: zenoh.Session) -> Perception:
     return LidarPerception(rsu)
 
 
-class RsuService:
-    """One RSU: opens its zenoh session, perception source, uplink, metrics and recorder."""
+class RsuNode:
+    """One RSU: its zenoh session, perception source, uplink, metrics, health and recorder."""
 
     def __init__(self, dep: Deployment, rsu_id: str,
                  perception: Callable[[RsuConfig, zenoh.Session], Perception] = open_perception,
                  ) -> None:
         self.site = dep.site
         self.rsu = dep.rsu(rsu_id)
+        self._closers = Closers(f"rsu {rsu_id}")  # perception is closed first, by close()
         self.session = open_session(self.rsu.zenoh or dep.transport.edge)
+        self._closers.push("zenoh session", self.session.close)
         self.recorder: BagRecorder | None = None
         opened: Perception | None = None
         try:
             self.uplink = Uplink(self.session, dep.site, rsu_id)
+            self._closers.push("uplink", self.uplink.close)
             self.perception = opened = perception(self.rsu, self.session)
             if self.rsu.record.bag is not None:
                 self.recorder = BagRecorder(self.rsu.record.bag, site=dep.site, rsu=self.rsu,
                                             points=self.rsu.record.points)
+                self._closers.push("recorder", self.recorder.close)
         except BaseException:
             if opened is not None:  # e.g. bound LiDAR sockets
                 opened.close()
-            self.session.close()
+            self._closers.close()
             raise
         self.metrics = RsuMetrics(rsu_id)
         self.health = HealthTracker(time.monotonic(), HEALTH_PERIOD_S)
@@ -66,17 +71,18 @@ class RsuService:
         self.last_status = ""
         self._limiter = EveryMinute()
 
-    def start(self) -> None:
-        start_metrics(self.rsu.metrics_port, self.metrics.registry)
+    def open(self) -> None:
+        """Start the input (LiDAR receiver or Autoware subscription)."""
         self.perception.start()
         log.info("rsu %s: %s perception, objects on %s", self.rsu.id, self.perception.kind,
-                 f"smdt/{self.site}/rsu/{self.rsu.id}/objects")
+                 keys.rsu_objects(self.site, self.rsu.id))
 
     def ready(self) -> bool:
         return self.perception.ready()
 
     def step(self, timeout: float = POLL_S) -> Perceived | None:
-        """One loop iteration: the next result published (if any), Health when due."""
+        """One loop iteration: waits up to `timeout` for the next result and publishes it,
+        then sends Health when due. The input paces the loop, so it takes a wait, not a time."""
         result = self.perception.next(timeout)
         if result is not None:
             self.publish(result)
@@ -124,7 +130,4 @@ class RsuService:
                 self.publish(last)
             self.send_health(time.monotonic(), failure="stopping")
         finally:
-            if self.recorder is not None:
-                self.recorder.close()
-            self.uplink.close()
-            self.session.close()
+            self._closers.close()  # recorder, uplink, session

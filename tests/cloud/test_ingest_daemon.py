@@ -1,25 +1,29 @@
-"""The cloud daemon's ingest path in-process: every message type, good, bad and mismatched."""
+"""The cloud node's ingest path in-process: every message type, good, bad and mismatched."""
 
 from __future__ import annotations
 
+from collections.abc import Iterator
 from pathlib import Path
 
 import pytest
 
-from smdt.cloud.daemon import Arrival, CloudDaemon
+from smdt.cloud.node import Arrival, CloudNode
 from smdt.cloud.service import CloudService
-from smdt.config import load_deployment
+from smdt.config import TransportConfig, ZenohConfig, load_deployment
 from smdt.errors import MessageError
-from smdt.lifecycle import Lifecycle
 from smdt.messages import CavState, Health, ObjectList
 
 ROOT = Path(__file__).resolve().parents[2]
 
 
 @pytest.fixture
-def daemon() -> CloudDaemon:
-    service = CloudService(load_deployment(ROOT / "deploy" / "field.yaml"), clock=lambda: 10.0)
-    return CloudDaemon(service, Lifecycle("test"))
+def node() -> Iterator[CloudNode]:
+    dep = load_deployment(ROOT / "deploy" / "field.yaml")
+    # a zenoh peer of its own (no endpoints, no scouting) instead of the field's router port
+    dep = dep.model_copy(update={"transport": TransportConfig(cloud=ZenohConfig(mode="peer"))})
+    node = CloudNode(CloudService(dep, clock=lambda: 10.0))
+    yield node
+    node.close()
 
 
 @pytest.mark.parametrize(("role", "topic", "msg"), [
@@ -29,20 +33,20 @@ def daemon() -> CloudDaemon:
                               localization_ms=6.0)),
     ("rsu", "health", Health(src="rsu-1", seq=0, stamp=9.9, t_rsu_ms=106.0)),
 ])
-def test_each_stream_counts_good_bad_and_duplicate(daemon: CloudDaemon, role: str, topic: str,
+def test_each_stream_counts_good_bad_and_duplicate(node: CloudNode, role: str, topic: str,
                                                    msg: object) -> None:
-    stats = daemon.service.engine.ingest
+    stats = node.service.engine.ingest
     device = msg.src  # type: ignore[attr-defined]
-    daemon._apply(Arrival(role, topic, device, 10.0, msg))
-    daemon._apply(Arrival(role, topic, device, 10.0, msg))  # resent
+    node._apply(Arrival(role, topic, device, 10.0, msg))
+    node._apply(Arrival(role, topic, device, 10.0, msg))  # resent
     err = MessageError(type(msg).__name__, "stamp", "Expected `float`")
-    daemon._apply(Arrival(role, topic, device, 10.0, error=err))
+    node._apply(Arrival(role, topic, device, 10.0, error=err))
     s = stats.stream(f"{role}/{topic}", device)
     assert (s.messages, s.duplicates, s.bad) == (1, 1, 1)
-    daemon.service.engine.step(10.0)  # the engine steps on after bad input
+    node.service.engine.step(10.0)  # the engine steps on after bad input
     from prometheus_client import generate_latest
 
-    text = generate_latest(daemon.service.metrics.registry).decode()
+    text = generate_latest(node.service.metrics.registry).decode()
     assert f'smdt_ingest_bad_messages_total{{source="{device}",topic="{role}/{topic}"}} 1.0' in text
     if role == "rsu" and topic == "objects":
         assert 'smdt_latency_seconds_count{term="i2c"} 1.0' in text
@@ -53,11 +57,11 @@ def test_each_stream_counts_good_bad_and_duplicate(daemon: CloudDaemon, role: st
         assert 'smdt_rsu_reported_compute_seconds{rsu="rsu-1"} 0.106' in text
 
 
-def test_a_message_whose_src_is_not_its_key_is_rejected(daemon: CloudDaemon) -> None:
-    on_message, _ = daemon._on("rsu", "objects")
+def test_a_message_whose_src_is_not_its_key_is_rejected(node: CloudNode) -> None:
+    on_message, _ = node._on("rsu", "objects")
     on_message("smdt/tokyotech/rsu/rsu-2/objects", ObjectList(src="rsu-1", seq=0, stamp=1.0))
-    arrival = daemon.inbox.get_nowait()
+    arrival = node.inbox.get_nowait()
     assert arrival.error is not None
     assert arrival.error.field == "src"
-    daemon._apply(arrival)
-    assert daemon.service.engine.ingest.stream("rsu/objects", "rsu-2").bad == 1
+    node._apply(arrival)
+    assert node.service.engine.ingest.stream("rsu/objects", "rsu-2").bad == 1

@@ -25,7 +25,7 @@ import yaml
 from rosbags.rosbag2 import Reader
 
 from smdt.agents.rsu.detector.pose import SensorPose
-from smdt.agents.rsu.node import RsuService
+from smdt.agents.rsu.node import RsuNode
 from smdt.config import Pose, ZenohConfig, load_deployment
 from smdt.drivers.autoware import messages as msgs
 from smdt.drivers.autoware import types
@@ -298,8 +298,8 @@ def test_autoware_objects_through_both_mappings(tmp_path, router, spawn, mapping
     assert daemon.stop() == 0
 
 
-def test_a_capture_through_the_service_in_process(tmp_path) -> None:
-    """`lidar.source: pcap` (paced like the sensor), the same service the daemon runs."""
+def test_a_capture_through_the_node_in_process(tmp_path) -> None:
+    """`lidar.source: pcap` (paced like the sensor), the same node the daemon runs."""
     capture = tmp_path / "rsu3.pcap"
     write_pcap(capture, fake_rsu3(time.time()), revolutions=6, msop_port=6703, difop_port=7792)
     port = free_port()
@@ -307,20 +307,20 @@ def test_a_capture_through_the_service_in_process(tmp_path) -> None:
     config = field_copy(tmp_path, port, lidar={"source": "pcap", "pcap": str(capture)},
                         zenoh={"mode": "peer", "listen": [f"tcp/127.0.0.1:{port}"]})
     got: queue.Queue[ObjectList | Health] = queue.Queue()
-    service = RsuService(load_deployment(config), "rsu-3")
-    subs = [subscribe(service.session, f"smdt/tokyotech/rsu/rsu-3/{topic}", kind,
+    node = RsuNode(load_deployment(config), "rsu-3")
+    subs = [subscribe(node.session, f"smdt/tokyotech/rsu/rsu-3/{topic}", kind,
                       lambda _key, msg: got.put(msg))
             for topic, kind in (("objects", ObjectList), ("health", Health))]
     try:
-        service.start()
-        while service.perception.failure() is None:  # until the capture has ended
-            service.step(0.05)
-        while service.step(0.0) is not None:
+        node.open()
+        while node.perception.failure() is None:  # until the capture has ended
+            node.step(0.05)
+        while node.step(0.0) is not None:
             pass
-        assert service.ready()
-        counts = service.counters()
+        assert node.ready()
+        counts = node.counters()
     finally:
-        service.close()
+        node.close()
         for sub in subs:
             sub.undeclare()
     assert counts["frames_partial"] == 1  # the last turn, flushed at the end
