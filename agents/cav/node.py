@@ -109,7 +109,6 @@ class CavNode:
                 next_seq=self.queue.next_seq, net=self.net, s_thre_m=s_thre(v),
                 budget_ms=service_budget_s(v) * 1e3, max_gap_m=gap, memory=self.memory,
                 metrics=self.metrics)
-            self._closers.push("route service", self.route.stop)
             self._open_links()
         except BaseException:
             self._closers.close()
@@ -130,7 +129,9 @@ class CavNode:
         if self.vehicle is not None:
             self.vehicle.start()
         self.route.start(self.initial)
+        self._closers.push("route service", self.route.stop)
         self.prober.start()
+        self._closers.push("probers", self.prober.stop)
 
     def close(self) -> None:
         """Close every part, last opened first; a part that fails to close is logged."""
@@ -168,7 +169,7 @@ class CavNode:
             self._closers.push("destination commands", command_sub.undeclare)
 
     def _open_links(self) -> None:
-        """Per radio: a zenoh session (dialling in the background) and a prober."""
+        """Per radio: a zenoh session (dialling in the background), and the probers."""
         cav = self.cav
         self.endpoints = {}
         for link in cav.links:
@@ -180,7 +181,6 @@ class CavNode:
                                  keys.cav_objects(self.site, cav.id))).start()
                 self._closers.push(f"link {link.name}", ep.close)
         self.prober = Prober(list(cav.links), self.probe_results)
-        self._closers.push("probers", self.prober.stop)
 
     def _active_link(self) -> str | None:
         return self.uplink.active

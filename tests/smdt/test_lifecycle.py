@@ -17,7 +17,7 @@ from pathlib import Path
 
 import pytest
 
-from smdt.lifecycle import Lifecycle
+from smdt.lifecycle import Closers, Lifecycle
 from smdt.logs import EveryMinute, JsonLines
 from smdt.sdnotify import Notifier
 
@@ -108,6 +108,25 @@ def test_pings_stop_when_the_loop_stalls(notify_socket) -> None:
     assert count_pings(0.5) >= 4
     life.stop.set()
     runner.join(2)
+
+
+def test_closers_close_last_opened_first_and_reach_every_part(caplog) -> None:
+    closed: list[str] = []
+    closers = Closers("node")
+    closers.push("session", lambda: closed.append("session"))
+
+    def broken() -> None:
+        closed.append("bridge")
+        raise OSError("already gone")
+
+    closers.push("bridge", broken)
+    closers.push("worker", lambda: closed.append("worker"))
+    with caplog.at_level(logging.ERROR, logger="smdt.lifecycle"):
+        closers.close()
+    assert closed == ["worker", "bridge", "session"]
+    assert "node: closing bridge failed" in caplog.text
+    closers.close()  # each part is closed once
+    assert closed == ["worker", "bridge", "session"]
 
 
 def test_sigterm_drains_and_exits_zero(tmp_path: Path) -> None:
