@@ -5,7 +5,7 @@ Packets come from the fake unit rendering a street scene; the measured path is t
 (LidarStream.feed_msop: validate, order, decode, assemble frames) in receiver-sized batches.
 The baseline is a per-point struct.unpack decoder of the same packets, in the same run.
 Detection runs on frames the driver decodes from the fake RS80 on its pole at the busy
-intersection of fakes/traffic_scene.py (20 cars, a bus, 5 cyclists, 18 pedestrians), beside
+intersection of fakes/lidar/traffic_scene.py (20 cars, a bus, 5 cyclists, 18 pedestrians), beside
 the Euclidean-cluster baseline (bench/detect_baseline.py) on the same frames.
 """
 
@@ -197,7 +197,7 @@ def bench_detect(frames: int) -> dict[str, Any] | None:
         detect_baseline(clean, pose)
         base.append(time.perf_counter() - w0)
     return {
-        "scene": "busy intersection (fakes/traffic_scene.py), RS80 packets -> driver",
+        "scene": "busy intersection (fakes/lidar/traffic_scene.py), RS80 packets -> driver",
         "frames": len(decoded),
         "points_per_frame": round(float(np.mean([len(f) for f in decoded]))),
         "target_ms": DETECT_TARGET_MS,
