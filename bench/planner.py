@@ -23,8 +23,7 @@ import numpy as np
 from smdt.bench.nets import resolve_net
 from smdt.cloud.events.book import EventBook
 from smdt.cloud.navigation.navigator import Navigator, Trip
-from smdt.cloud.routing import trees as pl
-from smdt.cloud.routing.graph import LinkGraph
+from smdt.cloud.routing import OK, LinkGraph, plan_routes
 from smdt.config import Thresholds
 from smdt.roadnet.net import RoadNet
 from smdt.roadnet.sumo import load_roadnet
@@ -128,7 +127,7 @@ def run(spec: str, *, users: int, events: int, seed: int, baseline_users: int,
     gc.collect()  # sumolib's parse is cyclic garbage: not inside the timed part
     nav, book, t, blocked = _setup(net, users, events, seed)
     saved = {u: user.current for u, user in nav.store.users.items()}
-    pl.plan_routes(nav.graph, [0], [0], t)  # warm the kernel once
+    plan_routes(nav.graph, [0], [0], t)  # warm the kernel once
     none = np.zeros(net.n_links, dtype=bool)
     best, changed = np.inf, []
     for _ in range(3):
@@ -141,9 +140,9 @@ def run(spec: str, *, users: int, events: int, seed: int, baseline_users: int,
     rng = np.random.default_rng(seed + 1)
     sample = [affected[i] for i in rng.permutation(len(affected))[:baseline_users]]
     pairs = [(int(saved[u].links[0]), int(nav.store.users[u].dest_link)) for u in sample]
-    kernel = pl.plan_routes(nav.graph, [a for a, _ in pairs], [b for _, b in pairs], t,
+    kernel = plan_routes(nav.graph, [a for a, _ in pairs], [b for _, b in pairs], t,
                             blocked=blocked)
-    ours = np.where(kernel.status == pl.OK, kernel.cost, np.inf)
+    ours = np.where(kernel.status == OK, kernel.cost, np.inf)
     # a user standing on an event link is flagged by us, routed by networkx, refused by SUMO:
     # costs are compared for the users who are not
     compare = ~blocked[np.array([a for a, _ in pairs], dtype=np.int64)]
@@ -152,7 +151,7 @@ def run(spec: str, *, users: int, events: int, seed: int, baseline_users: int,
     out: dict[str, Any] = {
         "net": spec, "nodes": net.n_nodes, "links": net.n_links, "users": users,
         "events": len(book.active()), "replanned": len(affected), "changed": len(changed),
-        "no_way_around": int((kernel.status != pl.OK).sum()),
+        "no_way_around": int((kernel.status != OK).sum()),
         "baseline_users": len(sample), "compared": int(compare.sum()), "smdt_ms": round(best, 3),
         "networkx_ms": round(nx_ms * scale, 3),
     }

@@ -12,8 +12,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from smdt.cloud.routing import trees as planner
-from smdt.cloud.routing.graph import LinkGraph
+from smdt.cloud.routing import OK, LinkGraph, plan_routes
 from smdt.errors import SmdtError
 from smdt.roadnet.net import RoadNet
 from smdt.sim.config import DemandSpec
@@ -47,8 +46,8 @@ def free_flow_times(net: RoadNet) -> np.ndarray:
 def static_routes(net: RoadNet, graph: LinkGraph, origin: Sequence[int], dest: Sequence[int]
                   ) -> list[tuple[int, ...] | None]:
     """Free-flow fastest route of each pair (None where there is none)."""
-    res = planner.plan_routes(graph, np.asarray(origin), np.asarray(dest), free_flow_times(net))
-    return [tuple(res.route(i).tolist()) if res.status[i] == planner.OK else None
+    res = plan_routes(graph, np.asarray(origin), np.asarray(dest), free_flow_times(net))
+    return [tuple(res.route(i).tolist()) if res.status[i] == OK else None
             for i in range(len(res))]
 
 

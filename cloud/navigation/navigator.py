@@ -17,10 +17,17 @@ import numpy as np
 
 from smdt.cloud.events.book import EventBook
 from smdt.cloud.navigation.route_store import Facts, RouteStore, RouteVersion, User
+from smdt.cloud.routing import (
+    DEGRADED,
+    OK,
+    STATUS,
+    UNREACHABLE,
+    Landmarks,
+    LinkGraph,
+    Tuning,
+    plan_routes,
+)
 from smdt.cloud.routing import csr as rc
-from smdt.cloud.routing import trees as pl
-from smdt.cloud.routing.bounds import Landmarks
-from smdt.cloud.routing.graph import LinkGraph
 from smdt.config import s_thre
 from smdt.messages import Event
 from smdt.roadnet.net import RoadNet
@@ -41,14 +48,14 @@ class Navigator:
     """Plans and re-plans users' routes on the current journey times and blocked links."""
 
     def __init__(self, net: RoadNet, graph: LinkGraph, v_free: np.ndarray, spacing_m: float,
-                 a_comfy: float) -> None:
+                 a_comfy: float, *, tuning: Tuning = Tuning()) -> None:
         self.net, self.graph, self.v_free = net, graph, v_free
-        self.spacing_m, self.a_comfy = spacing_m, a_comfy
-        self.store = RouteStore()
+        self.spacing_m, self.a_comfy, self.tuning = spacing_m, a_comfy, tuning
+        self.store = RouteStore(tuning.keep_versions)
         self.t_free = np.divide(net.link_length, v_free)
         # bounds for the goal-directed planner, from the network's own speed limits: they stay
         # lower bounds under any cap of v_free
-        self.landmarks = Landmarks.build(graph, net.link_length / net.link_v_free)
+        self.landmarks = Landmarks.build(graph, net.link_length / net.link_v_free, tuning=tuning)
 
     # ---- helpers -------------------------------------------------------------------------
     def eta(self, links: np.ndarray, start: float, end: float, t: np.ndarray) -> float:
@@ -99,12 +106,12 @@ class Navigator:
 
     def _facts(self, route: RouteVersion, trip: Trip, *, t: np.ndarray, blocked: np.ndarray,
                index: Callable[[], dict[int, list[str]]], before: np.ndarray | None) -> Facts:
-        links, status = route.links, pl.STATUS.index(route.status)
-        if status == pl.UNREACHABLE or not links.size:
+        links, status = route.links, STATUS.index(route.status)
+        if status == UNREACHABLE or not links.size:
             a, b = self.net.link_ids[trip.link], self.net.link_ids[trip.dest_link]
             return Facts(f"no route from {a} to {b} on this network", [], 0.0, 0.0)
         reason = ""
-        if status == pl.DEGRADED:
+        if status == DEGRADED:
             where = [w for w, hit in (("the current link", blocked[links[0]]),
                                       ("the destination", blocked[links[-1]])) if hit]
             place = f" at {' and '.join(where)}" if where else " with no way around"
@@ -125,7 +132,7 @@ class Navigator:
         start = trip.offset
         return RouteVersion(
             route_id=route_id, version=version, user_id=user.user_id, links=links,
-            start_offset=start, end_offset=user.dest_offset, status=pl.STATUS[status],
+            start_offset=start, end_offset=user.dest_offset, status=STATUS[status],
             planner_ms=planner_ms, created_at=now,
             explain=lambda r: self._facts(r, trip, t=t, blocked=blocked, index=index,
                                           before=before),
@@ -138,14 +145,14 @@ class Navigator:
         """Plan from the user's position (a new user, or a CAV asking at S_thre)."""
         t0 = time.perf_counter()
         loop = trip.link == trip.dest_link and trip.dest_offset < trip.offset
-        res = pl.plan_routes(self.graph, [trip.link], [trip.dest_link], t, blocked=blocked,
-                             loop=[loop], landmarks=self.landmarks)
+        res = plan_routes(self.graph, [trip.link], [trip.dest_link], t, blocked=blocked,
+                          loop=[loop], landmarks=self.landmarks, tuning=self.tuning)
         links, status = res.route(0), int(res.status[0])
         free = None
-        if blocked.any() and status != pl.UNREACHABLE:
+        if blocked.any() and status != UNREACHABLE:
             # what the user would drive knowing nothing: the free-flow route (for "avoided")
-            free = pl.plan_routes(self.graph, [trip.link], [trip.dest_link], self.t_free,
-                                  loop=[loop]).route(0)
+            free = plan_routes(self.graph, [trip.link], [trip.dest_link], self.t_free,
+                               loop=[loop], tuning=self.tuning).route(0)
         planner_ms = (time.perf_counter() - t0) * 1e3
         old = self.store.users.get(user_id)
         same_trip = (old is not None and old.current is not None
@@ -157,7 +164,7 @@ class Navigator:
         route = self._version(user, trip, route_id=route_id, version=version, links=links,
                               status=status, planner_ms=planner_ms, now=now, t=t,
                               blocked=blocked, index=self.event_index(events), before=free)
-        if status != pl.UNREACHABLE:
+        if status != UNREACHABLE:
             self.store.put(user, route)
         return route
 
@@ -173,7 +180,7 @@ class Navigator:
         if not here.size:
             return None
         links = driven.links[int(here[0]):].copy()
-        status = pl.DEGRADED if blocked[links].any() else pl.OK
+        status = DEGRADED if blocked[links].any() else OK
         trip = Trip(user.link, user.offset, user.dest_link, user.dest_offset)
         route = self._version(user, trip, route_id=user.current.route_id,
                               version=user.current.version + 1, links=links, status=status,
@@ -204,8 +211,8 @@ class Navigator:
         origin = np.array([tr.link for tr in trips], dtype=np.int64)
         dest = np.array([tr.dest_link for tr in trips], dtype=np.int64)
         loop = np.array([tr.link == tr.dest_link and tr.dest_offset < tr.offset for tr in trips])
-        res = pl.plan_routes(self.graph, origin, dest, t, blocked=blocked, loop=loop,
-                             landmarks=self.landmarks)
+        res = plan_routes(self.graph, origin, dest, t, blocked=blocked, loop=loop,
+                          landmarks=self.landmarks, tuning=self.tuning)
         planner_ms = (time.perf_counter() - t0) * 1e3
         index = self.event_index(events)
         out = []
@@ -217,7 +224,7 @@ class Navigator:
                                   version=1, links=links, status=status,
                                   planner_ms=planner_ms, now=now, t=t, blocked=blocked,
                                   index=index, before=None)
-            if status != pl.UNREACHABLE:
+            if status != UNREACHABLE:
                 self.store.put(user, route)
             out.append(route)
         return out
@@ -229,60 +236,98 @@ class Navigator:
         users = [self.store.users[u] for u in user_ids if self.store.users[u].current]
         if not users:
             return []
-        routes = [u.current.links for u in users]  # type: ignore[union-attr]
-        at = np.array([u.index for u in users], dtype=np.int64)
-        link = np.array([u.link for u in users], dtype=np.int64)
-        offset = np.array([u.offset for u in users])
-        off_route = np.array([u.off_route for u in users])
-        v_max = np.array([u.v_max for u in users])
-        dest = np.array([u.dest_link for u in users], dtype=np.int64)
-        dest_offset = np.array([u.dest_offset for u in users])
-        r_ptr = np.concatenate(([0], np.cumsum([r.size for r in routes])))
-        r_links = np.concatenate(routes)
-        here = np.where(link >= 0, link, r_links[r_ptr[:-1] + at])
-        # the remaining route: from the user's link on (just that link when off its route)
-        rest_ptr = np.where(off_route, 0, r_ptr[:-1] + at)
-        rest_len = np.where(off_route, 1, r_ptr[1:] - r_ptr[:-1] - at)
-        rest = np.where(np.repeat(off_route, rest_len), np.repeat(here, rest_len),
-                        r_links[rc.ranges(rest_ptr, rest_len)])
-        rest_ptr = np.concatenate(([0], np.cumsum(rest_len)))
-        # closer than S_thre to the end of its link, a user keeps its next link
-        lock = s_thre(np.minimum(self.v_free[here], v_max), self.a_comfy)
-        second = rest[np.minimum(rest_ptr[:-1] + 1, rest.size - 1)]
-        keep = ((self.net.link_length[here] - offset < lock) & (rest_len > 1)
-                & (rest[rest_ptr[:-1]] == here))
-        origin = np.where(keep, second, here)
-        loop = (origin == dest) & ~keep & (dest_offset < offset)
-        # the old route's time from the new origin on: where the new one should be
-        hint_ptr = rest_ptr[:-1] + keep
-        hint = rc.route_weights(self.graph, self.graph.weights(t), np.concatenate(
-            ([0], np.cumsum(rest_len - keep))), rest[rc.ranges(hint_ptr, rest_len - keep)])
-        res = pl.plan_routes(self.graph, origin, dest, t, blocked=blocked, loop=loop,
-                             landmarks=self.landmarks, hint=hint)
+        batch = _Batch.of(users)
+        keep, origin, loop = self._origins(batch)
+        res = plan_routes(self.graph, origin, batch.dest, t, blocked=blocked, loop=loop,
+                          landmarks=self.landmarks, hint=self._hint(batch, keep, t),
+                          tuning=self.tuning)
         planner_ms = (time.perf_counter() - t0) * 1e3
         # the new routes with the kept link in front, against the remaining old ones
         new_ptr, new_links = rc.concat([
-            (np.concatenate(([0], np.cumsum(keep))), here[keep]), (res.ptr, res.links)])
-        same = _same_routes(new_ptr, new_links, rest_ptr, rest)
+            (np.concatenate(([0], np.cumsum(keep))), batch.here[keep]), (res.ptr, res.links)])
+        same = _same_routes(new_ptr, new_links, batch.rest_ptr, batch.rest)
         flagged = np.bincount(np.repeat(np.arange(len(users)), np.diff(new_ptr)),
                               weights=blocked[new_links], minlength=len(users)) > 0
-        status = np.where((res.status == pl.OK) & flagged, pl.DEGRADED, res.status)
+        status = np.where((res.status == OK) & flagged, DEGRADED, res.status)
         index = self.event_index(events)
         changed = []
-        for i in np.flatnonzero(~same & (res.status != pl.UNREACHABLE)).tolist():
-            u = users[i]
-            old = u.current
-            assert old is not None
+        for i in np.flatnonzero(~same & (res.status != UNREACHABLE)).tolist():
             links = new_links[new_ptr[i] : new_ptr[i + 1]]
-            trip = Trip(int(links[0]), float(offset[i]), u.dest_link, u.dest_offset)
-            route = self._version(u, trip, route_id=old.route_id, version=old.version + 1,
-                                  links=links, status=int(status[i]), planner_ms=planner_ms,
-                                  now=now, t=t, blocked=blocked, index=index,
-                                  before=rest[rest_ptr[i] : rest_ptr[i + 1]])
-            self.store.put(u, route)
-            u.link = int(links[0])
-            changed.append(route)
+            changed.append(self._install(batch, i, links, int(status[i]), planner_ms=planner_ms,
+                                         now=now, t=t, blocked=blocked, index=index))
         return changed
+
+    def _origins(self, batch: _Batch) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Where each re-plan starts: (keep, origin, loop). Closer than S_thre to the end of
+        its link, a user keeps its next link (`keep`) and is planned from there; `loop`: the
+        destination lies behind the user on its own link."""
+        here, rest, rest_ptr = batch.here, batch.rest, batch.rest_ptr
+        rest_len = np.diff(rest_ptr)
+        lock = s_thre(np.minimum(self.v_free[here], batch.v_max), self.a_comfy)
+        second = rest[np.minimum(rest_ptr[:-1] + 1, rest.size - 1)]
+        keep = ((self.net.link_length[here] - batch.offset < lock) & (rest_len > 1)
+                & (rest[rest_ptr[:-1]] == here))
+        origin = np.where(keep, second, here)
+        loop = (origin == batch.dest) & ~keep & (batch.dest_offset < batch.offset)
+        return keep, origin, loop
+
+    def _hint(self, batch: _Batch, keep: np.ndarray, t: np.ndarray) -> np.ndarray:
+        """The old route's time from the new origin on: where the new one should be."""
+        rest_len = np.diff(batch.rest_ptr) - keep
+        start = batch.rest_ptr[:-1] + keep
+        return rc.route_weights(self.graph, self.graph.weights(t),
+                                np.concatenate(([0], np.cumsum(rest_len))),
+                                batch.rest[rc.ranges(start, rest_len)])
+
+    def _install(self, batch: _Batch, i: int, links: np.ndarray, status: int, *,
+                 planner_ms: float, now: float, t: np.ndarray, blocked: np.ndarray,
+                 index: Callable[[], dict[int, list[str]]]) -> RouteVersion:
+        """User i's new route as the next version of its route; the user is on its first link."""
+        u = batch.users[i]
+        old = u.current
+        assert old is not None
+        trip = Trip(int(links[0]), float(batch.offset[i]), u.dest_link, u.dest_offset)
+        route = self._version(u, trip, route_id=old.route_id, version=old.version + 1,
+                              links=links, status=status, planner_ms=planner_ms, now=now, t=t,
+                              blocked=blocked, index=index,
+                              before=batch.rest[batch.rest_ptr[i] : batch.rest_ptr[i + 1]])
+        self.store.put(u, route)
+        u.link = int(links[0])
+        return route
+
+
+@dataclass(frozen=True)
+class _Batch:
+    """The users of one re-plan as arrays: where each is, where it goes, and the rest of its
+    current route (from its link on; just that link when it is off its route) as CSR."""
+
+    users: list[User]
+    here: np.ndarray  # the user's link (its route's link where it is not known)
+    offset: np.ndarray
+    v_max: np.ndarray
+    dest: np.ndarray
+    dest_offset: np.ndarray
+    rest_ptr: np.ndarray
+    rest: np.ndarray
+
+    @staticmethod
+    def of(users: list[User]) -> _Batch:
+        routes = [u.current.links for u in users]  # type: ignore[union-attr]
+        at = np.array([u.index for u in users], dtype=np.int64)
+        link = np.array([u.link for u in users], dtype=np.int64)
+        off_route = np.array([u.off_route for u in users])
+        r_ptr = np.concatenate(([0], np.cumsum([r.size for r in routes])))
+        r_links = np.concatenate(routes)
+        here = np.where(link >= 0, link, r_links[r_ptr[:-1] + at])
+        rest_start = np.where(off_route, 0, r_ptr[:-1] + at)
+        rest_len = np.where(off_route, 1, r_ptr[1:] - r_ptr[:-1] - at)
+        rest = np.where(np.repeat(off_route, rest_len), np.repeat(here, rest_len),
+                        r_links[rc.ranges(rest_start, rest_len)])
+        return _Batch(users, here, np.array([u.offset for u in users]),
+                      np.array([u.v_max for u in users]),
+                      np.array([u.dest_link for u in users], dtype=np.int64),
+                      np.array([u.dest_offset for u in users]),
+                      np.concatenate(([0], np.cumsum(rest_len))), rest)
 
 
 def _same_routes(a_ptr: np.ndarray, a: np.ndarray, b_ptr: np.ndarray, b: np.ndarray

@@ -16,8 +16,6 @@ import numpy as np
 
 from smdt.waypoints import Waypoints
 
-KEEP_VERSIONS = 4
-
 
 @dataclass(frozen=True)
 class Facts:
@@ -100,9 +98,10 @@ class User:
 
 
 class RouteStore:
-    """Users by id, routes by id (last KEEP_VERSIONS versions each)."""
+    """Users by id, routes by id (the last `keep_versions` versions each)."""
 
-    def __init__(self) -> None:
+    def __init__(self, keep_versions: int) -> None:
+        self.keep_versions = keep_versions
         self.users: dict[str, User] = {}
         self._routes: dict[str, OrderedDict[int, RouteVersion]] = {}
         self._trip = itertools.count(1)
@@ -115,7 +114,7 @@ class RouteStore:
         """Install a route version as the user's current route."""
         versions = self._routes.setdefault(route.route_id, OrderedDict())
         versions[route.version] = route
-        while len(versions) > KEEP_VERSIONS:
+        while len(versions) > self.keep_versions:
             versions.popitem(last=False)
         user.current = route
         user.index, user.off_route = 0, False

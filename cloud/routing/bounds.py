@@ -3,12 +3,13 @@
 
 A landmark L bounds the free-flow time between links: d(x, y) >= d(x, L) - d(y, L) and
 d(x, y) >= d(L, y) - d(L, x). Journey times never beat free flow (Greenshields) and blocked links
-only cost more, so a free-flow bound holds on the current weights too. Up to EXACT_MAX_LINKS
-links the whole free-flow distance table is kept instead (float32, rounded down), which bounds
-best. Links are grouped in cells (graph Voronoi regions around random centres; one link per
-cell with the exact table) with the range of each landmark row over the cell, so the links a
-user's search may need are found per cell. Bounds are built inside the largest strongly
-connected component, where every distance is finite; pairs outside it go to plain trees.
+only cost more, so a free-flow bound holds on the current weights too. Up to
+`Tuning.exact_max_links` links the whole free-flow distance table is kept instead (uint16,
+rounded down), which bounds best. Links are grouped in cells (graph Voronoi regions around
+random centres; one link per cell with the exact table) with the range of each landmark row
+over the cell, so the links a user's search may need are found per cell. Bounds are built
+inside the largest strongly connected component, where every distance is finite; pairs outside
+it go to plain trees.
 """
 
 from __future__ import annotations
@@ -20,9 +21,8 @@ from scipy.sparse import csr_matrix
 from scipy.sparse.csgraph import connected_components, dijkstra
 
 from smdt.cloud.routing.graph import LinkGraph
+from smdt.cloud.routing.tuning import Tuning
 
-N_LANDMARKS = 8
-EXACT_MAX_LINKS = 4096  # two uint16 tables of at most 32 MB each
 NO_ROUTE = np.iinfo(np.uint16).max
 
 
@@ -100,12 +100,12 @@ class Landmarks:
     # above: a backward walk's links are shifted by n_links)
 
     @staticmethod
-    def build(graph: LinkGraph, t_free: np.ndarray, k: int = N_LANDMARKS,
-              seed: int = 0, exact_max_links: int = EXACT_MAX_LINKS) -> Landmarks:
+    def build(graph: LinkGraph, t_free: np.ndarray, *, tuning: Tuning = Tuning(),
+              seed: int = 0) -> Landmarks:
         w = graph.weights(t_free)
         fwd, rev = graph.forward(w), graph.reverse(w)
         rng = np.random.default_rng(seed)
-        if graph.n_links <= exact_max_links:  # the whole table; every link its own cell
+        if graph.n_links <= tuning.exact_max_links:  # the whole table; every link its own cell
             exact = Exact.build(dijkstra(fwd))
             everywhere = np.ones(graph.n_links, dtype=bool)
             return Landmarks._with_cells(np.zeros((0, graph.n_links)), everywhere, t_free,
@@ -119,7 +119,7 @@ class Landmarks:
         to_l, from_l = [], []
         nearest = np.full(graph.n_links, np.inf)
         cand = np.where(in_scc, far, -np.inf)
-        for _ in range(min(k, members.size)):
+        for _ in range(min(tuning.n_landmarks, members.size)):
             lm = int(np.argmax(cand))
             d_to, d_from = dijkstra(rev, indices=lm), dijkstra(fwd, indices=lm)
             to_l.append(d_to)
@@ -128,7 +128,7 @@ class Landmarks:
             cand = np.where(in_scc, nearest, -np.inf)
         phi = np.vstack([*to_l, *(-d for d in from_l)])
         phi[:, ~in_scc] = 0.0
-        size = max(2, round(np.sqrt(members.size) / 8))
+        size = max(2, round(np.sqrt(members.size) / tuning.cell_divisor))
         lm = Landmarks._with_cells(phi, in_scc, t_free, None, _cells(fwd, in_scc, size, rng))
         width = max(int(np.diff(graph.fwd_ptr).max(initial=1)),
                     int(np.diff(graph.rev_ptr).max(initial=1)))
@@ -162,8 +162,9 @@ class Landmarks:
     def n_cells(self) -> int:
         return self.cell_ptr.size - 1
 
-    def usable(self, t_link: np.ndarray) -> bool:
-        return bool(np.all(t_link >= self.t_free * (1 - 1e-12)))
+    def usable(self, t_link: np.ndarray, tuning: Tuning) -> bool:
+        """Whether the bounds hold on these journey times (none below free flow)."""
+        return bool(np.all(t_link >= self.t_free * (1 - tuning.free_flow_tol)))
 
     def at(self, links: np.ndarray) -> np.ndarray:
         """(R, *links.shape): the landmark potentials of links (a C-ordered gather, so that

@@ -11,8 +11,7 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from smdt.cloud.routing import trees as pl
-from smdt.cloud.routing.graph import LinkGraph
+from smdt.cloud.routing import OK, LinkGraph, plan_routes
 from smdt.errors import SmdtError
 from smdt.roadnet.sumo import load_roadnet
 
@@ -60,8 +59,8 @@ def main(argv: list[str]) -> int:
     graph = LinkGraph.from_roadnet(net)
     t_free = net.link_length / net.link_v_free
     blocked = graph.blocked_links(nodes, edges)
-    res = pl.plan_routes(graph, [a], [b], t_free, blocked=blocked)
-    if res.status[0] != pl.OK:
+    res = plan_routes(graph, [a], [b], t_free, blocked=blocked)
+    if res.status[0] != OK:
         why = "avoiding the blocked edges and nodes" if blocked.any() else "on this network"
         sys.stderr.write(f"smdt route: no route from {args.origin} to {args.dest} {why}\n")
         return 2

@@ -6,9 +6,7 @@ from __future__ import annotations
 import numpy as np
 
 from smdt.cloud.routing.graph import LinkGraph
-
-PY_WALK_USERS = 64  # below this many paths, walking in Python beats numpy's call costs
-PY_WALK_LINKS = 50_000  # and a list of the predecessors beats indexing the array
+from smdt.cloud.routing.tuning import Tuning
 
 
 def ranges(start: np.ndarray, count: np.ndarray) -> np.ndarray:
@@ -61,14 +59,17 @@ def reverse(ptr: np.ndarray, links: np.ndarray) -> np.ndarray:
     return links[ptr[seg + 1] - 1 - (np.arange(links.size) - ptr[seg])]
 
 
-def walk(pred: np.ndarray, start: np.ndarray, stop: np.ndarray
-         ) -> tuple[np.ndarray, np.ndarray]:
-    """Paths start -> stop following `pred` (pred[stop] == stop), as CSR in that order."""
-    if start.size <= PY_WALK_USERS:
+def walk(pred: np.ndarray, start: np.ndarray, stop: np.ndarray, row: np.ndarray | None = None,
+         *, tuning: Tuning = Tuning()) -> tuple[np.ndarray, np.ndarray]:
+    """Paths start -> stop following predecessors, as CSR in that order. `pred` is one array
+    (pred[stop] == stop) or, with `row`, one row per tree (path i follows pred[row[i]], and
+    pred[row[i], stop[i]] == stop[i])."""
+    if start.size <= tuning.py_walk_users:
         out: list[int] = []
         ptr = [0]
-        step = pred.tolist() if pred.size <= PY_WALK_LINKS else pred
-        for a, b in zip(start.tolist(), stop.tolist(), strict=True):
+        table = pred.tolist() if pred.size <= tuning.py_walk_links else pred
+        rows = [table] * start.size if row is None else [table[r] for r in row.tolist()]
+        for step, a, b in zip(rows, start.tolist(), stop.tolist(), strict=True):
             cur = a
             out.append(cur)
             while cur != b:
@@ -79,7 +80,7 @@ def walk(pred: np.ndarray, start: np.ndarray, stop: np.ndarray
     steps = [start]
     cur = start
     while not np.array_equal(cur, stop):
-        cur = pred[cur]
+        cur = pred[cur] if row is None else pred[row, cur]
         steps.append(cur)
     table = np.column_stack(steps)
     # each row ends with its stop repeated: keep up to the first of those

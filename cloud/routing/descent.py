@@ -1,6 +1,6 @@
 """Fastest routes proven by a lower bound: walks along tight links, for many users at once.
 
-With a lower bound lb of the time between links (cloud.landmarks), a link y after x is tight
+With a lower bound lb of the time between links (routing.bounds), a link y after x is tight
 when w(x, y) = lb(x, t) - lb(y, t) for the walk's target t; a path of tight links costs exactly
 lb(start, t), which bounds every route, so it is a fastest one. On grids, where bounds are often
 exact and ties everywhere, such a walk finds a route at the cost of its length, where Dijkstra
@@ -20,13 +20,7 @@ from scipy.sparse.csgraph import dijkstra
 from smdt.cloud.routing import csr as rc
 from smdt.cloud.routing.bounds import Landmarks
 from smdt.cloud.routing.graph import LinkGraph
-
-BALL_S = 20.0  # radius (s) of the exact balls around both ends of a trip
-MAX_BACKTRACKS = 32  # per user and walk; then the pruned search takes over
-TIGHT_S = 1e-7  # slack of a tight link (float noise of the potentials)
-PROOF = (1e-12, 1e-9)  # a route within this of the lower bound counts as fastest
-WALK_USERS = 2048
-PAIR_CELLS = 2_000_000  # users x exits x entries per bound evaluation (memory)
+from smdt.cloud.routing.tuning import Tuning
 
 
 def _apart(pending: np.ndarray, clash: dict[int, set[int]]) -> np.ndarray:
@@ -41,19 +35,19 @@ def _apart(pending: np.ndarray, clash: dict[int, set[int]]) -> np.ndarray:
 
 
 class Balls:
-    """Exact times from (or to) each of some links up to BALL_S, on one direction's graph:
-    one multi-source Dijkstra, with sources whose balls touch done again on their own."""
+    """Exact times from (or to) each of some links up to `tuning.ball_s`, on one direction's
+    graph: one multi-source Dijkstra, with sources whose balls touch done again on their own."""
 
     def __init__(self, matrix: csr_matrix, ptr: np.ndarray, nbr: np.ndarray, w: np.ndarray,
-                 sources: np.ndarray) -> None:
-        self.n_links = ptr.size - 1
+                 sources: np.ndarray, *, tuning: Tuning = Tuning()) -> None:
+        self.n_links, self.tuning = ptr.size - 1, tuning
         self.sources, self.of = np.unique(sources, return_inverse=True)
         parts = []
         pending = np.arange(self.sources.size)
         batch = pending
         clash: dict[int, set[int]] = {}
         while pending.size:
-            dist, pred, src = dijkstra(matrix, indices=self.sources[batch], limit=BALL_S,
+            dist, pred, src = dijkstra(matrix, indices=self.sources[batch], limit=tuning.ball_s,
                                        min_only=True, return_predecessors=True)
             link = np.flatnonzero(np.isfinite(dist))
             owner = np.searchsorted(self.sources, src[link])
@@ -106,31 +100,35 @@ class Balls:
 
     def path(self, ball: np.ndarray, link: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Paths from each link (a member of its ball) to the ball's source, as CSR."""
-        ptr, at = rc.walk(self.pred, self.find(ball, link), self.find(ball, self.sources[ball]))
+        ptr, at = rc.walk(self.pred, self.find(ball, link), self.find(ball, self.sources[ball]),
+                          tuning=self.tuning)
         return ptr, self.link[at]
 
 
 def prove(lm: Landmarks, graph: LinkGraph, weights: np.ndarray, origin: np.ndarray,
-          dest: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+          dest: np.ndarray, *, tuning: Tuning = Tuning()
+          ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Routes proven fastest by the sharpened bound: (ok, ptr, links) for pairs in the SCC,
-    in batches of WALK_USERS (the walks' stacks grow with users x route length)."""
+    in batches of `tuning.walk_users` (the walks' stacks grow with users x route length)."""
     n = origin.size
     ok = np.zeros(n, dtype=bool)
     parts = []
-    for lo in range(0, n, WALK_USERS):
-        users = np.arange(lo, min(n, lo + WALK_USERS))
-        good, ptr, links = _prove(lm, graph, weights, origin[users], dest[users])
+    for lo in range(0, n, tuning.walk_users):
+        users = np.arange(lo, min(n, lo + tuning.walk_users))
+        good, ptr, links = _prove(lm, graph, weights, origin[users], dest[users],
+                                  tuning=tuning)
         ok[users] = good
         parts.append((users[good], *rc.select(ptr, links, good)))
     return ok, *rc.merge(n, parts)
 
 
 def _prove(lm: Landmarks, graph: LinkGraph, weights: np.ndarray, origin: np.ndarray,
-           dest: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+           dest: np.ndarray, *, tuning: Tuning) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     n = origin.size
-    out = Balls(graph.forward(weights), graph.fwd_ptr, graph.conn_to, weights, origin)
+    out = Balls(graph.forward(weights), graph.fwd_ptr, graph.conn_to, weights, origin,
+                tuning=tuning)
     into = Balls(graph.reverse(weights), graph.rev_ptr, graph.conn_from[graph.rev_order],
-                 weights[graph.rev_order], dest)
+                 weights[graph.rev_order], dest, tuning=tuning)
     fo, bd = out.of, into.of
     ok = np.zeros(n, dtype=bool)
     parts = []
@@ -145,7 +143,8 @@ def _prove(lm: Landmarks, graph: LinkGraph, weights: np.ndarray, origin: np.ndar
         users = np.flatnonzero(o_in)
         parts.append((users, *into.path(bd[users], origin[users])))
     ok[d_in | o_in] = True
-    bound, exits, entries, direct = _best_pairs(lm, out, into, fo, bd)
+    bound, exits, entries, direct = _best_pairs(lm, out, into, fo, bd,
+                                                  pair_cells=tuning.pair_cells)
     todo = np.flatnonzero(~ok & np.isfinite(bound))
     if not todo.size:
         return ok, *rc.merge(n, parts)
@@ -157,25 +156,27 @@ def _prove(lm: Landmarks, graph: LinkGraph, weights: np.ndarray, origin: np.ndar
     head = (head[0], rc.reverse(*head))
     # from the exit: inside the destination's ball already, or a tight walk to an entry
     goal = np.where(direct, start, n_out[np.maximum(entries, 0)])
-    walked, middle = _walk_between(lm, graph, weights, start, goal)
+    walked, middle = _walk_between(lm, graph, weights, start, goal, tuning=tuning)
     tail = into.path(bd[todo], np.where(direct, start, n_in[np.maximum(entries, 0)]))
     middle = rc.select(*middle, ~direct)  # a direct tail starts on the exit link itself
     middle = rc.merge(todo.size, [(np.flatnonzero(~direct), *middle)])
     ptr, links = rc.concat([head, middle, tail])
     cost = rc.route_weights(graph, weights, ptr, links)
-    good = (walked | direct) & (cost <= bound[todo] * (1 + PROOF[0]) + PROOF[1])
+    a, b = tuning.proof
+    good = (walked | direct) & (cost <= bound[todo] * (1 + a) + b)
     parts.append((todo[good], *rc.select(ptr, links, good)))
     ok[todo[good]] = True
     return ok, *rc.merge(n, parts)
 
 
 def _walk_between(lm: Landmarks, graph: LinkGraph, weights: np.ndarray, start: np.ndarray,
-                  goal: np.ndarray) -> tuple[np.ndarray, tuple[np.ndarray, np.ndarray]]:
+                  goal: np.ndarray, *, tuning: Tuning
+                  ) -> tuple[np.ndarray, tuple[np.ndarray, np.ndarray]]:
     """Tight walks start -> goal, forward and backward side by side (the bound that misleads
     one is often exact for the other): (ok, routes); a failed walk's route is empty."""
     n, n_links = start.size, graph.n_links
     ends = np.concatenate([start, goal + n_links]), np.concatenate([goal, start + n_links])
-    ok, p, links = _descend(lm, weights, *ends, graph)
+    ok, p, links = _descend(lm, weights, *ends, graph, tuning=tuning)
     fwd, bwd = ok[:n], ok[n:] & ~ok[:n]
     parts = [(np.flatnonzero(fwd), *rc.select(p[: n + 1], links[: p[n]], fwd))]
     p2, l2 = rc.select(p[n:] - p[n], links[p[n]:] - n_links, bwd)
@@ -183,8 +184,8 @@ def _walk_between(lm: Landmarks, graph: LinkGraph, weights: np.ndarray, start: n
     return fwd | bwd, rc.merge(n, parts)
 
 
-def _best_pairs(lm: Landmarks, out: Balls, into: Balls, fo: np.ndarray, bd: np.ndarray
-                ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+def _best_pairs(lm: Landmarks, out: Balls, into: Balls, fo: np.ndarray, bd: np.ndarray,
+                *, pair_cells: int) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """Per user the bound min over exits e and entries f of time(o -> e) + lb(e, f) +
     time(f -> d), or through an exit inside the destination's ball: (bound, exit index,
     entry index, whether the exit is inside the destination's ball)."""
@@ -213,7 +214,7 @@ def _best_pairs(lm: Landmarks, out: Balls, into: Balls, fo: np.ndarray, bd: np.n
     best = direct[rows, k]
     exit_at = np.where(ex[rows, k] >= 0, ex[rows, k], 0)
     into_at = np.where(np.isfinite(best), inside[rows, k], -1)
-    step = max(1, PAIR_CELLS // (ex_w * en_w))
+    step = max(1, pair_cells // (ex_w * en_w))
     for lo in range(0, n, step):
         at = slice(lo, lo + step)
         bound = np.zeros((ex_link[at].shape[0], ex_w, en_w))
@@ -236,16 +237,16 @@ def _best_pairs(lm: Landmarks, out: Balls, into: Balls, fo: np.ndarray, bd: np.n
 class _Walks:
     """The state of many depth-first walks: a stack of links (and potentials) per walk."""
 
-    def __init__(self, start: np.ndarray, h: np.ndarray, goal: np.ndarray, n_links: int
-                 ) -> None:
-        n = start.size
-        self.stack, self.hstack = np.zeros((n, 64), dtype=np.int64), np.zeros((n, 64))
+    def __init__(self, start: np.ndarray, h: np.ndarray, goal: np.ndarray, n_links: int,
+                 tuning: Tuning) -> None:
+        n, depth = start.size, tuning.walk_stack
+        self.stack, self.hstack = np.zeros((n, depth), dtype=np.int64), np.zeros((n, depth))
         self.stack[:, 0], self.hstack[:, 0] = start, h
         self.cur, self.h, self.goal = start.copy(), h.copy(), goal
         self.depth, self.backs = np.zeros(n, dtype=np.int64), np.zeros(n, dtype=np.int64)
         self.active = start != goal
         self.dead = np.zeros(0, dtype=np.int64)  # sorted walk * n_links + link
-        self.n_links = n_links
+        self.n_links, self.max_backtracks = n_links, tuning.max_backtracks
         self.partner = (np.arange(n) + n // 2) % n  # the walk the other way for the same trip
 
     def alive(self, walk: np.ndarray, link: np.ndarray) -> np.ndarray:
@@ -274,7 +275,7 @@ class _Walks:
         self.backs[walk] += 1
         self.depth[walk] = np.maximum(self.depth[walk] - 1, 0)
         self.active[walk] = ((self.stack[walk, 0] != self.cur[walk])
-                             & (self.backs[walk] <= MAX_BACKTRACKS))
+                             & (self.backs[walk] <= self.max_backtracks))
         self.cur[walk] = self.stack[walk, self.depth[walk]]
         self.h[walk] = self.hstack[walk, self.depth[walk]]
 
@@ -288,17 +289,18 @@ class _Walks:
 
 
 def _descend(lm: Landmarks, weights: np.ndarray, start: np.ndarray, goal: np.ndarray,
-             graph: LinkGraph) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+             graph: LinkGraph, *, tuning: Tuning
+             ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Depth-first walks over exactly tight edges from start to goal, all at once. A walk is
     on the forward graph (links below n_links, potential lb(y, goal)) or on the backward one
     (links shifted by n_links, potential lb(goal, y)). A link from which no tight path reaches
     the goal is dead for that walk (tightness does not depend on the way there): the walk
     steps back from it and never enters it again. Returns (reached, ptr, links)."""
-    nbr, conn, n_links = lm.walk_next, lm.walk_conn, graph.n_links
+    nbr, conn, n_links, tight_s = lm.walk_next, lm.walk_conn, graph.n_links, tuning.tight_s
     if nbr is None or conn is None:
         raise ValueError("walks need landmarks built with walk tables")
     weight = np.where(conn >= 0, weights[conn], np.inf)
-    weight[weight <= 2 * TIGHT_S] = np.inf  # a walk must lose height at every step
+    weight[weight <= 2 * tight_s] = np.inf  # a walk must lose height at every step
     sign = np.where(start < n_links, 1.0, -1.0)
     top = lm.at(goal % n_links) * sign  # (R, walks)
 
@@ -307,14 +309,14 @@ def _descend(lm: Landmarks, weights: np.ndarray, start: np.ndarray, goal: np.nda
         return np.maximum(gap.max(axis=0), 0.0)
 
     walks = _Walks(start, potential(start[:, None], np.arange(start.size))[:, 0], goal,
-                   2 * n_links)
-    for step in range(2 * n_links + 2 * MAX_BACKTRACKS):
+                   2 * n_links, tuning)
+    for step in range(2 * n_links + 2 * tuning.max_backtracks):
         idx = np.flatnonzero(walks.active)
         if not idx.size:
             break
         y, w = nbr[walks.cur[idx]], weight[walks.cur[idx]]
         hy = potential(y, idx)
-        tight = (np.abs(walks.h[idx, None] - w - hy) <= TIGHT_S) & walks.alive(idx, y)
+        tight = (np.abs(walks.h[idx, None] - w - hy) <= tight_s) & walks.alive(idx, y)
         moves = tight.any(axis=1)
         # alternate the first and the last choice: a staircase through a grid's rectangle of
         # tied routes stays off its edges, where one blocked link ends every tight path

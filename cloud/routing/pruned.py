@@ -1,5 +1,5 @@
 """Exact fastest routes for a batch of pairs inside the strongly connected core, with lower
-bounds (cloud.landmarks): a descent along tight links first, then Dijkstra on pruned subgraphs.
+bounds (routing.bounds): a descent along tight links first, then Dijkstra on pruned subgraphs.
 
 Descent: a link y after x is tight when w(x, y) + lb(y, d) = lb(x, d); a path of tight links
 costs exactly lb(o, d), which bounds every route, so it is a fastest one. On grids, where bounds
@@ -25,15 +25,7 @@ from smdt.cloud.routing import csr as rc
 from smdt.cloud.routing import descent
 from smdt.cloud.routing.bounds import Landmarks
 from smdt.cloud.routing.graph import LinkGraph
-
-SLACK = (0.05, 10.0)  # first upper bound: lb x (1 + a) + b seconds (landmark bounds)
-SLACK_EXACT = (0.0, 20.0)  # (exact bounds)
-GROW = 4.0  # when no route fits under U, its slack above the lower bound grows this much
-TREE_LINKS = 20_000  # roots x links below which plain trees are cheaper (search(), planner)
-ROUNDS = 3  # users still open after this many rounds are left to the caller (plain trees)
-BLOCK_CELLS = 1_500_000  # links in the blocks of one dijkstra call (memory bound)
-TABLE_CELLS = 4_000_000  # users x cells in one call's lookup table
-TOL = 1e-9
+from smdt.cloud.routing.tuning import Tuning
 
 
 @dataclass(frozen=True)
@@ -44,6 +36,7 @@ class Network:
     graph: LinkGraph
     weights: np.ndarray  # (n_conns,) penalised
     blocked: np.ndarray  # (n_links,) bool
+    tuning: Tuning
 
 
 @dataclass(frozen=True)
@@ -67,7 +60,8 @@ Lookup = Callable[[np.ndarray, np.ndarray], np.ndarray]
 
 def search(lm: Landmarks, graph: LinkGraph, weights: np.ndarray, origin: np.ndarray,
            dest: np.ndarray, *, blocked: np.ndarray, floor: np.ndarray,
-           hint: np.ndarray | None) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+           hint: np.ndarray | None, tuning: Tuning = Tuning()
+           ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """Fastest routes for pairs inside the SCC: (cost, ptr, links, done); users not done are
     left to a search of the whole network. The pruned searches leave out blocked links (but a
     user's own ends): a route around them is fastest whenever there is one, and users without
@@ -75,20 +69,21 @@ def search(lm: Landmarks, graph: LinkGraph, weights: np.ndarray, origin: np.ndar
     (a blocked destination's penalty). `hint`: an expected cost (the old route's); it only
     sets the first upper bound."""
     n = origin.size
-    net = Network(lm, graph, weights, blocked)
+    net = Network(lm, graph, weights, blocked, tuning)
     lb = lm.lower_bound(origin, dest) + floor
     cost = np.full(n, np.inf)
     parts = []
     todo = np.flatnonzero(np.isfinite(lb))  # no free-flow route: none at all (unreachable)
     if lm.exact is None:  # landmark bounds: routes proven by tight walks first
-        ok, ptr, links = descent.prove(lm, graph, weights, origin[todo], dest[todo])
+        ok, ptr, links = descent.prove(lm, graph, weights, origin[todo], dest[todo],
+                                         tuning=tuning)
         ptr, links = rc.select(ptr, links, ok)
         cost[todo[ok]] = rc.route_weights(graph, weights, ptr, links)
         parts.append((todo[ok], ptr, links))
         todo = todo[~ok]
-    upper = _first_bound(lm, lb, floor, hint)
+    upper = _first_bound(lm, lb, floor, hint, tuning)
     left = [np.zeros(0, dtype=np.int64)]
-    for _ in range(ROUNDS):
+    for _ in range(tuning.rounds):
         if not todo.size:
             break
         c, ptr, links = _pruned(net, Trips(origin[todo], dest[todo],
@@ -103,54 +98,54 @@ def search(lm: Landmarks, graph: LinkGraph, weights: np.ndarray, origin: np.ndar
         if lm.exact is not None:
             left.append(todo[~ok & ~found])
             todo, c = todo[~ok & found], c[~ok & found]
-            if todo.size * graph.n_links <= TREE_LINKS:
+            if todo.size * graph.n_links <= tuning.tree_links:
                 left.append(todo)
                 todo, c = todo[:0], c[:0]
         else:
             todo, c = todo[~ok], c[~ok]
-        grown = lb[todo] + np.maximum((upper[todo] - lb[todo]) * GROW,
-                                      lb[todo] * SLACK[0] + SLACK[1])
-        upper[todo] = np.where(np.isfinite(c), c * (1 + TOL) + TOL, grown)
+        grown = lb[todo] + np.maximum((upper[todo] - lb[todo]) * tuning.grow,
+                                      lb[todo] * tuning.slack[0] + tuning.slack[1])
+        upper[todo] = np.where(np.isfinite(c), c * (1 + tuning.tol) + tuning.tol, grown)
     done = np.ones(n, dtype=bool)
     done[np.concatenate([todo, *left])] = False
     return cost, *rc.merge(n, parts), done
 
 
-def _first_bound(lm: Landmarks, lb: np.ndarray, floor: np.ndarray, hint: np.ndarray | None
-                 ) -> np.ndarray:
+def _first_bound(lm: Landmarks, lb: np.ndarray, floor: np.ndarray, hint: np.ndarray | None,
+                 tuning: Tuning) -> np.ndarray:
     """The first upper bound. With the exact table pruned subgraphs are small and some slack
     saves rounds; with landmarks every second of slack widens them, so a hint (the old route,
     often as fast as the new one on a grid's many tied routes) is taken as it is."""
-    a, b = SLACK_EXACT if lm.exact is not None else SLACK
+    a, b = tuning.slack_exact if lm.exact is not None else tuning.slack
     guess = lb * (1 + a) + b
     if hint is not None:
         hint = np.where(np.isfinite(hint), np.asarray(hint, np.float64) + floor, -np.inf)
         with_hint = hint * (1 + a) + b if lm.exact is not None else hint
         guess = np.where(hint >= lb, with_hint, guess)
-    return np.maximum(guess, lb) * (1 + TOL) + TOL
+    return np.maximum(guess, lb) * (1 + tuning.tol) + tuning.tol
 
 
 def _pruned(net: Network, trips: Trips) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Shortest paths inside each user's pruned subgraph, in calls of bounded size."""
-    lm, n = net.lm, trips.size
+    lm, n, tuning = net.lm, trips.size, net.tuning
     cost = np.full(n, np.inf)
     parts = []
     if lm.exact is not None:  # dense masks over users x links
-        per_call = max(1, TABLE_CELLS // max(net.graph.n_links, 1))
+        per_call = max(1, tuning.table_cells // max(net.graph.n_links, 1))
         for lo in range(0, n, per_call):
             part = trips[lo : lo + per_call]
             c, ptr, links = _search_blocks(net, part, _dense(net, part))
             cost[lo : lo + part.size] = c
             parts.append((np.arange(lo, lo + part.size), ptr, links))
         return cost, *rc.merge(n, parts)
-    per_call = max(1, TABLE_CELLS // ((lm.n_cells + 1) * lm.phi.shape[0]))
+    per_call = max(1, tuning.table_cells // ((lm.n_cells + 1) * lm.phi.shape[0]))
     lo = 0
     while lo < n:
         hi = min(n, lo + per_call)
-        user, cell, rows = _cells_under(lm, trips[lo:hi])
+        user, cell, rows = _cells_under(lm, trips[lo:hi], tuning.tol)
         total = np.cumsum(np.diff(lm.cell_ptr)[cell])
-        if hi - lo > 1 and total.size and total[-1] > BLOCK_CELLS:  # too big: fewer users
-            last = int(user[np.searchsorted(total, BLOCK_CELLS)])
+        if hi - lo > 1 and total.size and total[-1] > tuning.block_cells:  # too big: fewer users
+            last = int(user[np.searchsorted(total, tuning.block_cells)])
             hi = lo + max(1, last)
             keep = user < hi - lo
             user, cell, rows = user[keep], cell[keep], rows[:, keep]
@@ -168,7 +163,8 @@ def _dense(net: Network, trips: Trips) -> tuple[np.ndarray, np.ndarray, Lookup]:
     assert net.lm.exact is not None
     n, n_links = trips.size, net.graph.n_links
     at = np.arange(n)
-    keep = net.lm.exact.via(trips.origin, trips.dest, trips.budget * (1 + TOL) + TOL)
+    tol = net.tuning.tol
+    keep = net.lm.exact.via(trips.origin, trips.dest, trips.budget * (1 + tol) + tol)
     keep[:, net.blocked] = False  # around the events; a user's own ends stay
     keep[at, trips.origin] = keep[at, trips.dest] = True
     kept = np.flatnonzero(keep.ravel())
@@ -202,16 +198,17 @@ def _search_blocks(net: Network, trips: Trips, kept: tuple[np.ndarray, np.ndarra
     cost[has] = dist[b[has]]
     found = np.flatnonzero(np.isfinite(cost))
     pred[a[has]] = a[has]  # sources point at themselves: walks stop there
-    ptr, local_links = rc.walk(pred, b[found], a[found])
+    ptr, local_links = rc.walk(pred, b[found], a[found], tuning=net.tuning)
     lengths = np.zeros(n, dtype=np.int64)
     lengths[found] = np.diff(ptr)
     return cost, np.concatenate(([0], np.cumsum(lengths))), link[rc.reverse(ptr, local_links)]
 
 
-def _cells_under(lm: Landmarks, trips: Trips) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def _cells_under(lm: Landmarks, trips: Trips, tol: float
+                 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Cells that may hold a link of a route within budget: (user, cell, row pair) by user,
     where the row pair (2, pairs) names the landmark rows that bound that cell best."""
-    limit = trips.budget[:, None] * (1 + TOL) + TOL
+    limit = trips.budget[:, None] * (1 + tol) + tol
     g = lm.at(trips.origin)[:, :, None] - lm.cell_hi[:, None, :]  # (R, n, C)
     h = lm.cell_lo[:, None, :] - lm.at(trips.dest)[:, :, None]
     best_g, best_h = g.argmax(axis=0), h.argmax(axis=0)
@@ -238,7 +235,8 @@ def _kept(net: Network, trips: Trips, cells: tuple[np.ndarray, np.ndarray, np.nd
     phi = lm.phi.ravel()
     rg, rh = np.repeat(rows[0], size) * n_links, np.repeat(rows[1], size) * n_links
     g, h = phi[rg + o] - phi[rg + link], phi[rh + link] - phi[rh + d]
-    alive &= np.maximum(g, 0.0) + np.maximum(h, 0.0) <= trips.budget[owner] * (1 + TOL) + TOL
+    tol = net.tuning.tol
+    alive &= np.maximum(g, 0.0) + np.maximum(h, 0.0) <= trips.budget[owner] * (1 + tol) + tol
     index = np.cumsum(alive) - 1
     index[~alive] = -1
     flat_table = table.ravel()

@@ -7,11 +7,13 @@ import numpy as np
 import pytest
 from scipy.sparse.csgraph import dijkstra
 
-from smdt.cloud.routing import descent, pruned
+from smdt.cloud.routing import Tuning, descent, pruned
 from smdt.cloud.routing import csr as rc
-from smdt.cloud.routing import trees as pl
+from smdt.cloud.routing import planner as pl
 from smdt.cloud.routing.bounds import Landmarks
 from smdt.cloud.routing.graph import LinkGraph
+
+PENALTY = Tuning().block_penalty_s  # per blocked link in the fallback
 
 
 def grid_graph(k: int) -> LinkGraph:
@@ -46,7 +48,8 @@ def test_bounds_are_lower_bounds_in_both_modes() -> None:
     full = dijkstra(graph.forward(graph.weights(t_free)))
     a, b = rng.integers(0, graph.n_links, 400), rng.integers(0, graph.n_links, 400)
     for exact_max in (0, 10_000):
-        lm = Landmarks.build(graph, t_free, k=4, exact_max_links=exact_max)
+        lm = Landmarks.build(graph, t_free,
+                             tuning=Tuning(n_landmarks=4, exact_max_links=exact_max))
         inside = lm.in_scc[a] & lm.in_scc[b]
         bound = lm.lower_bound(a[inside], b[inside])
         truth = full[a[inside], b[inside]]
@@ -63,7 +66,7 @@ def test_balls_are_exact_even_where_they_touch() -> None:
     w = graph.weights(np.full(graph.n_links, 7.0))
     sources = np.array([0, 1, 2, 40, 41, 100])  # neighbours: their balls overlap
     balls = descent.Balls(graph.forward(w), graph.fwd_ptr, graph.conn_to, w, sources)
-    dist = dijkstra(graph.forward(w), indices=sources, limit=descent.BALL_S)
+    dist = dijkstra(graph.forward(w), indices=sources, limit=Tuning().ball_s)
     for i, s in enumerate(sources.tolist()):
         b = int(np.searchsorted(balls.sources, s))
         members = balls.link[balls.ptr[b] : balls.ptr[b + 1]]
@@ -83,9 +86,9 @@ def test_tight_walks_on_a_grid_prove_fastest_routes(seed: int) -> None:
     rng = np.random.default_rng(seed)
     graph = grid_graph(14)
     t = np.full(graph.n_links, 7.2)  # all tied: the case the walks are for
-    lm = Landmarks.build(graph, t, exact_max_links=0)
+    lm = Landmarks.build(graph, t, tuning=Tuning(exact_max_links=0))
     blocked = rng.random(graph.n_links) < 0.01
-    w = graph.weights(np.where(blocked, t + pl.BLOCK_PENALTY_S, t))
+    w = graph.weights(np.where(blocked, t + PENALTY, t))
     origin, dest = rng.integers(0, graph.n_links, 60), rng.integers(0, graph.n_links, 60)
     ok, ptr, links = descent.prove(lm, graph, w, origin, dest)
     assert ok.mean() > 0.7  # most walks get through
@@ -103,7 +106,8 @@ def test_pruned_search_equals_dijkstra(seed: int, exact_max: int) -> None:
     rng = np.random.default_rng(50 + seed)
     graph = grid_graph(10) if seed % 2 else random_graph(rng, 60, 200)
     t_free = rng.uniform(5, 20, graph.n_links)
-    lm = Landmarks.build(graph, t_free, k=4, exact_max_links=exact_max)
+    lm = Landmarks.build(graph, t_free,
+                             tuning=Tuning(n_landmarks=4, exact_max_links=exact_max))
     t = t_free * rng.uniform(1.0, 2.0, graph.n_links)
     blocked = rng.random(graph.n_links) < 0.05
     origin, dest = rng.integers(0, graph.n_links, 80), rng.integers(0, graph.n_links, 80)
@@ -115,10 +119,10 @@ def test_pruned_search_equals_dijkstra(seed: int, exact_max: int) -> None:
         again = pl.plan_routes(graph, origin, dest, t, blocked=blocked, landmarks=lm, hint=hint)
         assert again.cost == pytest.approx(plain.cost)
     # a tiny first bound forces the later rounds (grown bound, found route as bound, trees)
-    w = graph.weights(np.where(blocked, t + pl.BLOCK_PENALTY_S, t))
+    w = graph.weights(np.where(blocked, t + PENALTY, t))
     inside = np.flatnonzero(lm.in_scc[origin] & lm.in_scc[dest])
     floor = np.where(blocked[dest[inside]] & (origin[inside] != dest[inside]),
-                     pl.BLOCK_PENALTY_S, 0.0)
+                     PENALTY, 0.0)
     c, _, _, done = pruned.search(lm, graph, w, origin[inside], dest[inside],
                                   blocked=blocked, floor=floor, hint=np.zeros(inside.size))
     penalised = fastest(graph, w, origin[inside], dest[inside])

@@ -6,8 +6,11 @@ import networkx as nx
 import numpy as np
 import pytest
 
-from smdt.cloud.routing import trees as pl
+from smdt.cloud.routing import Tuning
+from smdt.cloud.routing import planner as pl
 from smdt.cloud.routing.graph import LinkGraph
+
+PENALTY = Tuning().block_penalty_s  # per blocked link in the fallback
 
 
 def random_graph(rng: np.random.Generator, n_nodes: int, n_links: int, keep: float = 0.8
@@ -54,7 +57,7 @@ def test_routes_equal_networkx_dijkstra(seed: int) -> None:
     dest = pool[rng.integers(0, pool.size, n)]
     res = pl.plan_routes(graph, origin, dest, t, blocked=blocked)
     strict = nx_graph(graph, t, blocked)
-    soft = nx_graph(graph, t, blocked, pl.BLOCK_PENALTY_S)
+    soft = nx_graph(graph, t, blocked, PENALTY)
     for i in range(n):
         a, b = int(origin[i]), int(dest[i])
         route = res.route(i)
@@ -77,7 +80,7 @@ def test_routes_equal_networkx_dijkstra(seed: int) -> None:
             # the fallback crosses as few blocked links as there must be, then is fastest
             best_soft = nx.dijkstra_path_length(soft, a, b)
             n_blocked = int(blocked[route[1:]].sum())
-            assert graph.path_cost(route, t) + n_blocked * pl.BLOCK_PENALTY_S == pytest.approx(
+            assert graph.path_cost(route, t) + n_blocked * PENALTY == pytest.approx(
                 best_soft)
 
 
@@ -127,7 +130,7 @@ def test_landmark_search_is_exact(seed: int) -> None:
 
     rng = np.random.default_rng(100 + seed)
     graph, t_free = random_graph(rng, 60, 200, keep=0.9)
-    lm = Landmarks.build(graph, t_free, k=4, seed=seed)
+    lm = Landmarks.build(graph, t_free, tuning=Tuning(n_landmarks=4), seed=seed)
     t = t_free * rng.uniform(1.0, 3.0, t_free.size)  # congestion only slows links down
     blocked = rng.random(graph.n_links) < 0.05
     origin, dest = rng.integers(0, graph.n_links, 80), rng.integers(0, graph.n_links, 80)
