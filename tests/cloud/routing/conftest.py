@@ -9,7 +9,7 @@ from dataclasses import dataclass
 import numpy as np
 import pytest
 
-from smdt.cloud.routing import trees as pl
+from smdt.cloud.routing import planner as pl
 from smdt.cloud.routing.bounds import Landmarks
 from smdt.cloud.routing.graph import LinkGraph
 

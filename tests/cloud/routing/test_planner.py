@@ -8,8 +8,11 @@ import networkx as nx
 import numpy as np
 import pytest
 
-from smdt.cloud.routing import trees as pl
+from smdt.cloud.routing import Tuning
+from smdt.cloud.routing import planner as pl
 from smdt.cloud.routing.graph import LinkGraph
+
+PENALTY = Tuning().block_penalty_s  # per blocked link in the fallback
 
 
 def nx_graph(graph: LinkGraph, t: np.ndarray, blocked: np.ndarray, penalty: float = np.inf
@@ -44,7 +47,7 @@ def test_routes_equal_networkx_dijkstra(seed: int, random_graph: Any) -> None:
     dest = pool[rng.integers(0, pool.size, n)]
     res = pl.plan_routes(graph, origin, dest, t, blocked=blocked)
     strict = nx_graph(graph, t, blocked)
-    soft = nx_graph(graph, t, blocked, pl.BLOCK_PENALTY_S)
+    soft = nx_graph(graph, t, blocked, PENALTY)
     for i in range(n):
         a, b = int(origin[i]), int(dest[i])
         route = res.route(i)
@@ -67,7 +70,7 @@ def test_routes_equal_networkx_dijkstra(seed: int, random_graph: Any) -> None:
             # the fallback crosses as few blocked links as there must be, then is fastest
             best_soft = nx.dijkstra_path_length(soft, a, b)
             n_blocked = int(blocked[route[1:]].sum())
-            assert graph.path_cost(route, t) + n_blocked * pl.BLOCK_PENALTY_S == pytest.approx(
+            assert graph.path_cost(route, t) + n_blocked * PENALTY == pytest.approx(
                 best_soft)
 
 
@@ -118,7 +121,7 @@ def test_landmark_search_is_exact(seed: int, random_graph: Any, plan_both: Any) 
     rng = np.random.default_rng(100 + seed)
     graph = random_graph(rng, 60, 200, keep=0.9)
     t_free = rng.uniform(1, 60, graph.n_links)
-    lm = Landmarks.build(graph, t_free, k=4, seed=seed)
+    lm = Landmarks.build(graph, t_free, tuning=Tuning(n_landmarks=4), seed=seed)
     t = t_free * rng.uniform(1.0, 3.0, t_free.size)  # congestion only slows links down
     both = plan_both(rng, graph, t, lm)
     fast, plain, origin, dest, blocked = both.fast, both.plain, both.origin, both.dest, both.blocked
