@@ -102,15 +102,34 @@ def _speeds(
     return speeds
 
 
-def _arrays(
-    file: str,
-    net: Any,
-    lefthand: bool,
-    *,
-    vclass: str | None,
-    jam_density: float,
-    v_free: float | Mapping[str, float] | None,
-) -> RoadNet:
+class _LaneTable:
+    """Rows of the lane table as they are added: an edge's lanes (link set, conn -1) and the
+    internal paths of connections (conn set, link -1)."""
+
+    def __init__(self) -> None:
+        self.ids: list[str] = []
+        self.link: list[int] = []
+        self.conn: list[int] = []
+        self.length: list[float] = []
+        self.shapes: list[list[tuple[float, float]]] = []
+
+    def add(self, lane_id: str, link: int, conn: int, length: float, shape: list[Any]) -> int:
+        self.ids.append(lane_id)
+        self.link.append(link)
+        self.conn.append(conn)
+        self.length.append(length)
+        self.shapes.append([(p[0], p[1]) for p in shape])
+        return len(self.ids) - 1
+
+    def columns(self) -> dict[str, Any]:
+        """The table as `build_roadnet` takes it: shapes flattened, with row pointers."""
+        ptr = np.concatenate(([0], np.cumsum([len(s) for s in self.shapes]))).astype(np.int64)
+        flat = np.array([p for s in self.shapes for p in s], dtype=np.float64).reshape(-1, 2)
+        return {"ids": self.ids, "link": self.link, "conn": self.conn, "length": self.length,
+                "ptr": ptr, "xy": flat}
+
+
+def _drivable_edges(file: str, net: Any, vclass: str | None) -> list[Any]:
     edges = [
         e
         for e in net.getEdges(withInternal=False)
@@ -119,35 +138,35 @@ def _arrays(
     if not edges:
         who = f"{vclass} vehicles" if vclass else "any vehicle"
         raise RoadNetError(file, f"the network has no edge that {who} may drive")
-    touched = {n.getID() for e in edges for n in (e.getFromNode(), e.getToNode())}
-    nodes = [n for n in net.getNodes() if n.getID() in touched]
-    node_index = {n.getID(): i for i, n in enumerate(nodes)}
-    link_index = {e.getID(): i for i, e in enumerate(edges)}
+    return edges
 
-    lane_ids: list[str] = []
-    lane_link: list[int] = []
-    lane_conn: list[int] = []
-    lane_len: list[float] = []
-    shapes: list[list[tuple[float, float]]] = []
 
-    def add_lane(lane_id: str, link: int, conn: int, length: float, shape: list[Any]) -> int:
-        lane_ids.append(lane_id)
-        lane_link.append(link)
-        lane_conn.append(conn)
-        lane_len.append(length)
-        shapes.append([(p[0], p[1]) for p in shape])
-        return len(lane_ids) - 1
-
+def _edge_lanes(
+    edges: list[Any], vclass: str | None, table: _LaneTable
+) -> tuple[list[int], list[float], list[int]]:
+    """Every edge's lanes of the class into the table; per edge the row of its first lane,
+    its fastest lane's speed and its lane count."""
     drive_lane: list[int] = []
     native_speed: list[float] = []
     lane_count: list[int] = []
     for i, edge in enumerate(edges):
         lanes = _allowed(edge.getLanes(), vclass)
-        rows = [add_lane(ln.getID(), i, -1, ln.getLength(), ln.getShape()) for ln in lanes]
+        rows = [table.add(ln.getID(), i, -1, ln.getLength(), ln.getShape()) for ln in lanes]
         drive_lane.append(rows[0])
         native_speed.append(max(ln.getSpeed() for ln in lanes))
         lane_count.append(len(lanes))
+    return drive_lane, native_speed, lane_count
 
+
+def _connections(
+    net: Any,
+    edges: list[Any],
+    link_index: dict[str, int],
+    vclass: str | None,
+    table: _LaneTable,
+) -> dict[tuple[int, int], dict[str, Any]]:
+    """Lane connections merged per (from link, to link): its index and the best (direction,
+    length, time, lane row) of the shortest internal path; every path goes into the table."""
     pairs: dict[tuple[int, int], dict[str, Any]] = {}
     for i, edge in enumerate(edges):
         for lane in _allowed(edge.getLanes(), vclass):
@@ -161,12 +180,30 @@ def _arrays(
                     continue
                 ids, length, time, shape = _via_chain(net, c.getViaLaneID())
                 pair = pairs.setdefault((i, j), {"index": len(pairs), "best": None})
-                row = add_lane(ids[0], -1, pair["index"], length, shape) if ids else -1
+                row = table.add(ids[0], -1, pair["index"], length, shape) if ids else -1
                 if pair["best"] is None or length < pair["best"][1]:
                     pair["best"] = (c.getDirection(), length, time, row)
+    return pairs
+
+
+def _arrays(
+    file: str,
+    net: Any,
+    lefthand: bool,
+    *,
+    vclass: str | None,
+    jam_density: float,
+    v_free: float | Mapping[str, float] | None,
+) -> RoadNet:
+    edges = _drivable_edges(file, net, vclass)
+    touched = {n.getID() for e in edges for n in (e.getFromNode(), e.getToNode())}
+    nodes = [n for n in net.getNodes() if n.getID() in touched]
+    node_index = {n.getID(): i for i, n in enumerate(nodes)}
+    link_index = {e.getID(): i for i, e in enumerate(edges)}
+    table = _LaneTable()
+    drive_lane, native_speed, lane_count = _edge_lanes(edges, vclass, table)
+    pairs = _connections(net, edges, link_index, vclass, table)
     best = [p["best"] for p in pairs.values()]
-    ptr = np.concatenate(([0], np.cumsum([len(s) for s in shapes]))).astype(np.int64)
-    flat = np.array([p for s in shapes for p in s], dtype=np.float64).reshape(-1, 2)
     return build_roadnet(
         file,
         lefthand=lefthand,
@@ -189,13 +226,6 @@ def _arrays(
             "via_time": [b[2] for b in best],
             "lane": [b[3] for b in best],
         },
-        lanes={
-            "ids": lane_ids,
-            "link": lane_link,
-            "conn": lane_conn,
-            "length": lane_len,
-            "ptr": ptr,
-            "xy": flat,
-        },
+        lanes=table.columns(),
         jam_density=jam_density,
     )

@@ -116,57 +116,106 @@ def scan_links(
     horizontal surface at that height (capped at `max_gap`): two stripes of one roof, or a
     beam that grazed past one object and hit another behind it.
     """
-    # Ground positions relative to the sensor, small enough for float32 in any map frame.
-    x = (points.x - sensor[0]).astype(np.float32)
-    y = (points.y - sensor[1]).astype(np.float32)
-    height = points.height.astype(np.float32)
-    flat_owner, pixel, width = _owner_image(points, ring_elev.shape[0])
-    mine = flat_owner[pixel]
+    img = _image(points, sensor, ring_elev.shape[0])
+    mine = img.owner[img.pixel]
     is_owner = mine == np.arange(mine.shape[0], dtype=np.int32)
     near2 = np.float32(near * near)
 
     shared = np.flatnonzero(~is_owner)
     o = mine[shared]
-    close = (x[shared] - x[o]) ** 2 + (y[shared] - y[o]) ** 2 <= near2
-    near_a, near_b = [shared[close]], [o[close]]
-    flat_a: list[NDArray[np.integer]] = []
-    flat_b: list[NDArray[np.integer]] = []
-
+    close = (img.x[shared] - img.x[o]) ** 2 + (img.y[shared] - img.y[o]) ** 2 <= near2
+    flat = _FlatTest(sensor[2], np.diff(ring_elev, append=ring_elev[-1]).astype(np.float32),
+                     flat_dz, max_gap)
     src = np.flatnonzero(is_owner).astype(np.int32)
-    pix_s = pixel[src]
-    xs, ys, hs = x[src], y[src], height[src]
-    rise = np.diff(ring_elev, append=ring_elev[-1]).astype(np.float32)
-    ring_s = points.ring[src]
+    near_a, near_b, flat_a, flat_b = _neighbour_links(img, src, points.ring[src], near2, flat)
+
+    def cat(parts: list[NDArray[np.integer]]) -> IntArray:
+        return np.concatenate(parts).astype(np.int64)
+
+    return Links(cat([shared[close], *near_a]), cat([o[close], *near_b]), cat(flat_a),
+                 cat(flat_b))
+
+
+@dataclass(frozen=True, slots=True)
+class _Image:
+    """Ground positions relative to the sensor and heights (float32: small in any map frame),
+    and the range image of point indices (see `_owner_image`)."""
+
+    x: NDArray[np.float32]
+    y: NDArray[np.float32]
+    height: NDArray[np.float32]
+    owner: NDArray[np.int32]
+    pixel: IntArray
+    width: int
+
+
+def _image(points: ScanPoints, sensor: tuple[float, float, float], n_rings: int) -> _Image:
+    owner, pixel, width = _owner_image(points, n_rings)
+    return _Image((points.x - sensor[0]).astype(np.float32),
+                  (points.y - sensor[1]).astype(np.float32),
+                  points.height.astype(np.float32), owner, pixel, width)
+
+
+@dataclass(frozen=True, slots=True)
+class _FlatTest:
+    """When an upper-ring neighbour that is not near is a flat one (see `scan_links`)."""
+
+    sensor_h: float
+    rise: NDArray[np.float32]  # elevation step from each ring to the next one up (rad)
+    dz: float
+    max_gap: float
+
+    def matches(self, img: _Image, src: NDArray[np.int32], ring_s: NDArray[np.integer], *,
+                rows: IntArray, o: NDArray[np.int32], d2: NDArray[np.float32],
+                join: NDArray[np.bool_]) -> IntArray:
+        """Which of the compared pairs (src[rows], o), not joined yet, are flat neighbours."""
+        hs = img.height[src[rows]]
+        maybe = np.flatnonzero(~join & (np.abs(hs - img.height[o]) <= self.dz))
+        r = src[rows[maybe]]
+        xs, ys = img.x[r], img.y[r]
+        gap = _flat_gap(self.sensor_h - hs[maybe], np.sqrt(xs**2 + ys**2),
+                        self.rise[ring_s[rows[maybe]]])
+        ok = d2[maybe] <= np.minimum(FLAT_SLACK * gap, self.max_gap) ** 2
+        return maybe[ok]
+
+
+LinkParts = list[NDArray[np.integer]]
+
+
+def _neighbour_links(img: _Image, src: NDArray[np.int32], ring_s: NDArray[np.integer],
+                     near2: np.float32, flat: _FlatTest
+                     ) -> tuple[LinkParts, LinkParts, LinkParts, LinkParts]:
+    """(near_a, near_b, flat_a, flat_b) parts between each pixel owner `src` and the owners
+    of the pixels at the OFFSETS steps from it."""
+    pix_s = img.pixel[src]
+    xs, ys = img.x[src], img.y[src]
+    near_a: LinkParts = []
+    near_b: LinkParts = []
+    flat_a: LinkParts = []
+    flat_b: LinkParts = []
     # The next pixel right and up are compared for every point; the pixel beyond, and the
     # diagonals, only where the next one did not join (a lost return, an object's edge).
     linked = {}
     for (dr, dc), after in OFFSETS:
         if after is None:
-            other = flat_owner[pix_s + (dr * width + dc)]
+            other = img.owner[pix_s + (dr * img.width + dc)]
             rows = np.flatnonzero(other >= 0)
             o = other[rows]
         else:
             rows = np.flatnonzero(~linked[after])
-            other = flat_owner[pix_s[rows] + (dr * width + dc)]
+            other = img.owner[pix_s[rows] + (dr * img.width + dc)]
             hit = other >= 0
             rows, o = rows[hit], other[hit]
-        d2 = (xs[rows] - x[o]) ** 2 + (ys[rows] - y[o]) ** 2
+        d2 = (xs[rows] - img.x[o]) ** 2 + (ys[rows] - img.y[o]) ** 2
         join = d2 <= near2
         near_a.append(src[rows[join]])
         near_b.append(o[join])
         if dr == 1:
-            maybe = np.flatnonzero(~join & (np.abs(hs[rows] - height[o]) <= flat_dz))
-            r = rows[maybe]
-            gap = _flat_gap(sensor[2] - hs[r], np.sqrt(xs[r] ** 2 + ys[r] ** 2), rise[ring_s[r]])
-            ok = d2[maybe] <= np.minimum(FLAT_SLACK * gap, max_gap) ** 2
-            flat_a.append(src[r[ok]])
-            flat_b.append(o[maybe[ok]])
-            join[maybe[ok]] = True
+            m = flat.matches(img, src, ring_s, rows=rows, o=o, d2=d2, join=join)
+            flat_a.append(src[rows[m]])
+            flat_b.append(o[m])
+            join[m] = True
         if after is None:
             linked[dr, dc] = np.zeros(src.shape[0], bool)
             linked[dr, dc][rows[join]] = True
-
-    def cat(parts: list[NDArray[np.integer]]) -> IntArray:
-        return np.concatenate(parts).astype(np.int64)
-
-    return Links(cat(near_a), cat(near_b), cat(flat_a), cat(flat_b))
+    return near_a, near_b, flat_a, flat_b
