@@ -95,9 +95,8 @@ def path_edges(net: RoadNet, matcher: MapMatcher, path: np.ndarray) -> list[str]
     return edges
 
 
-def vehicle_pose(front_xy: tuple[float, float], angle_deg: float, length: float) -> MapPose:
-    """Centre pose of a SUMO vehicle (SUMO gives the front bumper and a compass angle)."""
-    yaw = math.radians(90.0 - angle_deg)
+def centre_pose(front_xy: tuple[float, float], yaw: float, length: float) -> MapPose:
+    """Centre pose of a vehicle from its front bumper (what SUMO gives) and heading (rad, ENU)."""
     return MapPose(front_xy[0] - 0.5 * length * math.cos(yaw),
                    front_xy[1] - 0.5 * length * math.sin(yaw), 0.0,
                    math.atan2(math.sin(yaw), math.cos(yaw)))

@@ -1,14 +1,15 @@
 """The demo's SUMO world (libsumo, its own process): `python -m smdt.demo.world --config
 RUN/field.yaml --case 1 --out RUN/world.json --listen tcp/127.0.0.1:PORT`.
 
-At 10 Hz it steps SUMO; publishes the vehicles, pedestrians and parked car as boxes (on its own
-zenoh endpoint) for the RSUs' fake LiDARs (`demo_lidars`, one process each); feeds every CAV's
-fake Autoware (pose, speed, what its sensors see within sensing_range_m) and fake ECU; moves
-each CAV's SUMO vehicle along the path its Autoware last loaded; and stops a vehicle before what
-stands on its lane (the fake planner). READY goes to $NOTIFY_SOCKET once SUMO runs and both
-Autoware endpoints listen; the case starts when a line `begin` arrives on stdin. Progress goes
-out as JSON lines on stdout; the record (tracks, loads, stops, arrival) is written to --out
-when the case ends, then the world idles until SIGTERM.
+At 10 Hz it steps SUMO (smdt.fakes.sumo); publishes the vehicles, pedestrians and parked car
+as boxes (on its own zenoh endpoint) for the RSUs' fake LiDARs (`smdt.demo.lidars`, one process
+each); feeds every CAV's fake Autoware (pose, speed, what its sensors see within
+sensing_range_m) and fake ECU; moves each CAV's SUMO vehicle along the path its Autoware last
+loaded; and stops a vehicle before what stands on its lane (the fake planner,
+smdt.demo.traffic). READY goes to $NOTIFY_SOCKET once SUMO runs and both Autoware endpoints
+listen; the case starts when a line `begin` arrives on stdin. Progress goes out as JSON lines
+on stdout; the record (tracks, loads, stops, arrival) is written to --out when the case ends,
+then the world idles until SIGTERM.
 """
 
 from __future__ import annotations
@@ -29,9 +30,9 @@ from smdt.config import Deployment, ZenohConfig, load_deployment
 from smdt.demo.cases import CAR_SIZE, CASES, PEDESTRIAN_SIZE, CaseSpec
 from smdt.demo.lidars import boxes_key, encode_boxes
 from smdt.demo.record import WorldRecord
+from smdt.demo.traffic import Traffic
 from smdt.demo.vehicles import CavStack, path_edges
 from smdt.fakes.lidar.scene import Box
-from smdt.fakes.sumo.traffic import Traffic
 from smdt.messages import Label, Object
 from smdt.roadnet.mapmatch import MapMatcher
 from smdt.roadnet.sumo import load_roadnet
@@ -51,7 +52,7 @@ class World:
         self.dep, self.case = dep, case
         self.net = load_roadnet(dep.network.net)
         self.matcher = MapMatcher(self.net)
-        self.traffic = Traffic(str(dep.network.net), dep, case, TICK_S)
+        self.traffic = Traffic(self.net, dep, case, TICK_S)
         self.record = WorldRecord(case.number)
         self.pedestrians = [Box(x, y, PEDESTRIAN_SIZE[2] / 2, *PEDESTRIAN_SIZE,
                                 label="pedestrian") for x, y in case.pedestrians]

@@ -3,7 +3,8 @@ on links (paper Section V-A), with the gathering's pedestrians as positions over
 
 Event k of a seed depends only on (seed, k) and the places of events 0..k-1, so the first E
 events are the same whatever the event count of the run: sweeps over E compare nested sets.
-What an event does to traffic (a stopped vehicle, a slowed junction) is the SUMO world's job.
+What an event does to traffic (a stopped vehicle, a slowed junction) goes to the SUMO world
+as plain `Incident`s.
 """
 
 from __future__ import annotations
@@ -13,11 +14,13 @@ from typing import Literal
 
 import numpy as np
 
+from smdt.fakes.sumo.world import Incident
 from smdt.roadnet.net import RoadNet
 from smdt.sim.config import EventSpec, GatheringSpec
 from smdt.sim.demand import Flow
 
 EVENT_STREAM = 3
+ACCIDENT_PREFIX = "accident-"
 Kind = Literal["pedestrian_gathering", "accident"]
 
 
@@ -114,3 +117,17 @@ def gathering(eid: str, node: int, start: float, end: float, *, spec: GatheringS
     base = np.column_stack([r * np.cos(a), r * np.sin(a)])
     return WorldEvent(eid, "pedestrian_gathering", node, start, end, ped_base=base,
                       ped_phase=rng.uniform(0, 2 * np.pi, n))
+
+
+def incidents(events: list[WorldEvent], walking_pace_mps: float) -> list[Incident]:
+    """What the events do to SUMO's traffic: an accident's car standing on its lane (vehicle
+    id "accident-" + eid), a gathering's junction limited to walking pace."""
+    out = []
+    for ev in events:
+        if ev.kind == "accident":
+            out.append(Incident(ACCIDENT_PREFIX + ev.eid, "stopped_car", ev.index, ev.start,
+                                ev.end, lane=ev.lane, pos=ev.pos))
+        else:
+            out.append(Incident(ev.eid, "slow_junction", ev.index, ev.start, ev.end,
+                                speed=walking_pace_mps))
+    return out

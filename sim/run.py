@@ -27,7 +27,7 @@ from smdt.roadnet.net import RoadNet
 from smdt.roadnet.sumo import load_roadnet
 from smdt.sim.config import Mode, SimConfig
 from smdt.sim.demand import Trip, make_demand, route_flow
-from smdt.sim.events import WorldEvent, make_events
+from smdt.sim.events import WorldEvent, incidents, make_events
 from smdt.sim.loop import DtLoop, engine_config, rsu_nodes
 from smdt.sim.metrics import Encounters, VehicleRecord, groups, timing
 
@@ -56,26 +56,20 @@ def rerouting_args(config: SimConfig, trips: list[Trip]) -> list[str]:
             "--device.rerouting.pre-period", str(r.pre_period_s)]
 
 
-def _apply_events(world: SumoWorld, events: list[WorldEvent], t: float, *, started: set[str],
-                  ended: set[str], walking_pace: float) -> None:
-    for ev in events:
-        if ev.eid not in started and ev.start <= t:
-            started.add(ev.eid)
-            if ev.kind == "accident":
-                world.start_accident(ev)
-            else:
-                world.slow_junction(ev.index, walking_pace)
-        if ev.eid in started and ev.eid not in ended and ev.end <= t:
-            ended.add(ev.eid)
-            if ev.kind == "accident":
-                world.end_accident(ev)
-            else:
-                world.restore_junction(ev.index)
+@dataclass(frozen=True)
+class Scene:
+    """What one run drives: the network, the trips, the world events, the RSU nodes and (mode
+    "dt") the engine."""
+
+    net: RoadNet
+    trips: list[Trip]
+    events: list[WorldEvent]
+    nodes: np.ndarray
+    dt: DigitalTwin | None
 
 
-def simulate(spec: RunSpec, work: Path) -> dict[str, Any]:
-    """Run one simulation in this process; returns results (see `write_results`)."""
-    wall0 = time.perf_counter()
+def make_scene(spec: RunSpec) -> Scene:
+    """The network, demand, events, RSU nodes and engine of a run, as the spec and seed say."""
     cfg = spec.config
     net = load_roadnet(cfg.network.net, jam_density=cfg.network.jam_density_per_lane)
     graph = LinkGraph.from_roadnet(net)
@@ -84,51 +78,78 @@ def simulate(spec: RunSpec, work: Path) -> dict[str, Any]:
     flow = route_flow(net, graph)
     events = list(spec.events) if spec.events is not None else make_events(
         net, cfg.events, cfg.seed, flow)
-    extra = rerouting_args(cfg, trips) if spec.mode == "rerouting" else []
-    tripinfo = work / "tripinfo.xml"
-    loop: DtLoop | None = None
     nodes = rsu_nodes(net, flow, cfg.sensing)
-    if spec.mode == "dt":
-        dt = DigitalTwin(net, engine_config(net, cfg, nodes))
+    dt = DigitalTwin(net, engine_config(net, cfg, nodes)) if spec.mode == "dt" else None
+    return Scene(net, trips, events, nodes, dt)
+
+
+def simulate(spec: RunSpec, work: Path) -> dict[str, Any]:
+    """Run one simulation in this process; returns results (see `write_results`)."""
+    wall0 = time.perf_counter()
+    cfg = spec.config
+    scene = make_scene(spec)
+    extra = rerouting_args(cfg, scene.trips) if spec.mode == "rerouting" else []
+    tripinfo = work / "tripinfo.xml"
     setup_s = time.perf_counter() - wall0
+    encounters = Encounters(scene.net, scene.events)
+    with SumoWorld(scene.net, step_s=cfg.sumo.step_s, seed=cfg.seed,
+                   time_to_teleport_s=cfg.sumo.time_to_teleport_s, tripinfo=tripinfo,
+                   extra_args=extra) as world:
+        world.schedule(incidents(scene.events, cfg.events.gathering.walking_pace_mps))
+        loop = None if scene.dt is None else DtLoop(scene.dt, world, cfg, scene.events,
+                                                    scene.nodes)
+        sim_s = drive(world, scene.trips, cfg, loop, encounters)
+    wall_s = time.perf_counter() - wall0
+    records = vehicle_records(scene.trips, read_tripinfo(tripinfo), encounters.per_vehicle(),
+                              sim_s)
+    return {
+        **run_summary(spec, scene, loop, records=records, teleports=world.teleports,
+                      sim_s=sim_s),
+        "sim_s": sim_s,
+        "wall_s": wall_s,
+        "setup_s": setup_s,
+        "speedup": sim_s / wall_s if wall_s > 0 else float("inf"),
+        "config": cfg.model_dump(mode="json"),
+        "_records": records,
+    }
+
+
+def drive(world: SumoWorld, trips: list[Trip], cfg: SimConfig, loop: DtLoop | None,
+          encounters: Encounters) -> float:
+    """Step the world, entering each trip on time (a CAV user on the route the engine gives,
+    in mode "dt"), until every trip arrived or the demand's end; returns the simulated time."""
     step, end_s = cfg.sumo.step_s, cfg.demand.end_s
     pending = deque(sorted(trips, key=lambda tr: tr.depart))
     vids = {tr.vid for tr in trips}
     done = 0
-    started: set[str] = set()
-    ended: set[str] = set()
-    encounters = Encounters(net, events)
-    with SumoWorld(net, step_s=step, seed=cfg.seed, time_to_teleport_s=cfg.sumo.time_to_teleport_s,
-                   tripinfo=tripinfo, extra_args=extra) as world:
-        if spec.mode == "dt":
-            loop = DtLoop(dt, world, cfg, events, nodes)
-        t = world.time
-        while True:
-            while pending and pending[0].depart < t + step:
-                trip = pending.popleft()
-                cav_route = loop is not None and trip.cav
-                links = loop.fleet.enter(trip, t) if cav_route else list(trip.route)
-                world.add(trip.vid, links, trip.depart)
-            _apply_events(world, events, t, started=started, ended=ended,
-                          walking_pace=cfg.events.gathering.walking_pace_mps)
-            t = world.step()
-            veh = world.vehicles()
-            encounters.update(t, veh)
-            done += sum(v in vids for v in world.arrived)
-            if loop is not None:
-                loop.step(t, veh)
-            if (done >= len(trips) and not pending) or t >= end_s:
-                break
-        sim_s = t
-    wall_s = time.perf_counter() - wall0
-    records = vehicle_records(trips, read_tripinfo(tripinfo), encounters.per_vehicle(), sim_s)
+    t = world.time
+    while True:
+        while pending and pending[0].depart < t + step:
+            trip = pending.popleft()
+            cav_route = loop is not None and trip.cav
+            links = loop.fleet.enter(trip, t) if cav_route else list(trip.route)
+            world.add(trip.vid, links, trip.depart)
+        t = world.step()
+        veh = world.vehicles()
+        encounters.update(t, veh)
+        done += sum(v in vids for v in world.arrived)
+        if loop is not None:
+            loop.step(t, veh)
+        if (done >= len(trips) and not pending) or t >= end_s:
+            return t
+
+
+def run_summary(spec: RunSpec, scene: Scene, loop: DtLoop | None, *,
+                records: list[VehicleRecord], teleports: int, sim_s: float) -> dict[str, Any]:
+    """The results of a run but its timings and config, in results.json's order."""
+    cfg, net = spec.config, scene.net
     return {
         "mode": spec.mode,
         "sensing": cfg.sensing.mode if spec.mode == "dt" else "none",
         "seed": cfg.seed,
-        "vehicles": len(trips),
-        "cav_users": sum(tr.cav for tr in trips),
-        "events": len(events),
+        "vehicles": len(scene.trips),
+        "cav_users": sum(tr.cav for tr in scene.trips),
+        "events": len(scene.events),
         "groups": groups(records),
         "baselines": {},
         "navigation": dict(loop.fleet.counts) if loop else {},
@@ -136,16 +157,10 @@ def simulate(spec: RunSpec, work: Path) -> dict[str, Any]:
                     "planning_ms": timing(loop.planning_ms if loop else []),
                     "steps": len(loop.monitoring_ms) if loop else 0},
         "detection": loop.detection(sim_s) if loop else {},
-        "world_events": [event_row(net, ev) for ev in events],
-        "rsu_nodes": [str(net.node_ids[n]) for n in nodes],
-        "teleports": world.teleports,
+        "world_events": [event_row(net, ev) for ev in scene.events],
+        "rsu_nodes": [str(net.node_ids[n]) for n in scene.nodes],
+        "teleports": teleports,
         "unfinished": sum(not r.finished for r in records),
-        "sim_s": sim_s,
-        "wall_s": wall_s,
-        "setup_s": setup_s,
-        "speedup": sim_s / wall_s if wall_s > 0 else float("inf"),
-        "config": cfg.model_dump(mode="json"),
-        "_records": records,
     }
 
 

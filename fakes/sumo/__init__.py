@@ -1,1 +1,1 @@
-"""The one libsumo world the fakes drive: vehicles on routes, events as plain data."""
+"""The one libsumo world (one simulation per process) that the evaluation and the demo drive."""

@@ -14,7 +14,7 @@ from smdt.demo.collect import latency_terms, route_name
 from smdt.demo.report import summary, text_tables
 from smdt.demo.run import RunOptions
 from smdt.demo.setup import Ports, write_run
-from smdt.demo.vehicles import path_edges, vehicle_pose
+from smdt.demo.vehicles import centre_pose, path_edges
 from smdt.roadnet.mapmatch import MapMatcher
 from smdt.roadnet.sumo import load_roadnet
 
@@ -50,7 +50,7 @@ def test_a_waypoint_path_becomes_the_route_it_follows() -> None:
         edges = path_edges(net, matcher, np.column_stack([c["x"], c["y"], c["yaw"]]))
         assert edges == route.edges
         assert route_name(dep.routes, edges[1:]) == route.id  # a route given mid-way
-    pose = vehicle_pose((-1.6, 10.0), 0.0, 4.5)  # SUMO: heading north, front bumper given
+    pose = centre_pose((-1.6, 10.0), np.pi / 2, 4.5)  # heading north, front bumper given
     assert (pose.x, pose.y, pose.yaw) == pytest.approx((-1.6, 7.75, np.pi / 2))
 
 

@@ -1,19 +1,18 @@
-"""The demo's traffic in SUMO (libsumo: one simulation per process): the CAVs held at their
-starts until released, parked cars, routes replaced as Autoware loads them, and the fake
-planner's brake for what stands on a vehicle's lane."""
+"""The demo's vehicles in the SUMO world (smdt.fakes.sumo): the CAVs held at their starts until
+released, the parked cars, the routes Autoware loads, and the fake planner's brake for what
+stands on a vehicle's lane."""
 
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass
 
-import libsumo
-
 from smdt.config import Deployment
 from smdt.demo.cases import CAR_SIZE, CaseSpec
-from smdt.demo.vehicles import vehicle_pose
+from smdt.demo.vehicles import centre_pose
 from smdt.drivers.autoware.messages import MapPose
-from smdt.sumo_home import sumo_binary, sumo_home
+from smdt.fakes.sumo.world import SumoWorld
+from smdt.roadnet.net import RoadNet
 
 VTYPE = "smdt-car"
 DECEL = 2.5  # m/s², the fake planner's braking (below a_comfy = 3.048)
@@ -31,8 +30,12 @@ class Car:
 
 
 class Traffic:
-    def __init__(self, net_file: str, dep: Deployment, case: CaseSpec, tick_s: float) -> None:
-        self.net_file, self.dep, self.case, self.tick_s = net_file, dep, case, tick_s
+    """The case's vehicles on a SUMO world of `net` stepped every `tick_s`."""
+
+    def __init__(self, net: RoadNet, dep: Deployment, case: CaseSpec, tick_s: float) -> None:
+        self.dep, self.case = dep, case
+        self.world = SumoWorld(net, step_s=tick_s, seed=None, time_to_teleport_s=-1,
+                               extra_args=("--collision.action", "none"))
         self.released: set[str] = set()
         self.arrived: set[str] = set()
         self.last: dict[str, Car] = {}
@@ -40,44 +43,27 @@ class Traffic:
         self._braking: set[str] = set()
 
     def start(self) -> None:
-        sumo_home()
-        libsumo.start([sumo_binary("sumo"), "-n", self.net_file, "--step-length",
-                       str(self.tick_s), "--no-step-log", "true", "--no-warnings", "true",
-                       "--collision.action", "none", "--time-to-teleport", "-1",
-                       "--duration-log.disable", "true"])
-        libsumo.vehicletype.copy("DEFAULT_VEHTYPE", VTYPE)
-        length, width, height = CAR_SIZE
-        for name, value in (("Length", length), ("Width", width), ("Height", height),
-                            ("MinGap", 1.5), ("SpeedFactor", 1.0), ("SpeedDeviation", 0.0),
-                            ("Decel", DECEL), ("Accel", 2.0)):
-            getattr(libsumo.vehicletype, f"set{name}")(VTYPE, value)
+        world = self.world.open()
+        world.add_type(VTYPE, CAR_SIZE, min_gap=1.5, decel=DECEL, accel=2.0)
         dest = self.dep.poc.destination if self.dep.poc else None
         for cav in self.dep.cavs:
             start = self.case.starts[cav.id]
             route = next(r for r in self.dep.routes if r.id == (cav.default_route or ""))
-            libsumo.route.add(f"start-{cav.id}", route.edges)
-            libsumo.vehicle.add(cav.id, f"start-{cav.id}", typeID=VTYPE, depart="now",
-                                departPos=f"{start.pos:.2f}", departSpeed="0",
-                                arrivalPos=f"{dest.pos:.2f}" if dest else "max")
-            libsumo.vehicle.setSpeed(cav.id, 0.0)
+            world.add_held(cav.id, route.edges, start.pos, vtype=VTYPE,
+                           arrival_pos=dest.pos if dest else None)
         for i, parked in enumerate(self.case.parked):
-            vid = f"parked-{i + 1}"
-            libsumo.route.add(f"start-{vid}", [parked.edge])
-            libsumo.vehicle.add(vid, f"start-{vid}", typeID=VTYPE, depart="now",
-                                departPos=f"{parked.pos:.2f}", departSpeed="0")
-            libsumo.vehicle.setSpeed(vid, 0.0)
-            libsumo.vehicle.setLaneChangeMode(vid, 0)
+            world.add_standing(f"parked-{i + 1}", parked.edge, parked.pos, vtype=VTYPE)
 
     def step(self) -> dict[str, Car]:
-        libsumo.simulation.step()
-        now = float(libsumo.simulation.getTime())
-        self.arrived.update(libsumo.simulation.getArrivedIDList())
+        now = self.world.step()
+        self.arrived.update(self.world.arrived)
+        veh = self.world.vehicles()
         cars = {}
-        for vid in libsumo.vehicle.getIDList():
-            front = libsumo.vehicle.getPosition(vid)
-            speed = float(libsumo.vehicle.getSpeed(vid))
-            car = Car(vehicle_pose(front, libsumo.vehicle.getAngle(vid), CAR_SIZE[0]), speed,
-                      libsumo.vehicle.getRoadID(vid), (float(front[0]), float(front[1])))
+        for i, vid in enumerate(veh.ids):
+            front = (float(veh.xy[i, 0]), float(veh.xy[i, 1]))
+            speed = float(veh.speed[i])
+            car = Car(centre_pose(front, float(veh.yaw[i]), CAR_SIZE[0]), speed, veh.road[i],
+                      front)
             cars[vid] = self.last[vid] = car
             if speed > STILL_MPS:
                 self._still_since.pop(vid, None)
@@ -88,40 +74,26 @@ class Traffic:
     def stood_for(self, vid: str) -> float:
         """Seconds the vehicle has been standing (0 while it moves)."""
         since = self._still_since.get(vid)
-        return 0.0 if since is None else float(libsumo.simulation.getTime()) - since
+        return 0.0 if since is None else self.world.time - since
 
     def release(self, vid: str) -> None:
         self.released.add(vid)
-        libsumo.vehicle.setSpeed(vid, -1.0)
+        self.world.release(vid)
 
     def connected(self, edges: list[str]) -> list[str]:
         """`edges` with any gap between two of them filled by SUMO's fastest path."""
-        known = set(libsumo.edge.getIDList())
-        out: list[str] = []
-        for edge in edges:
-            if edge not in known:
-                continue
-            if out:
-                gap = list(libsumo.simulation.findRoute(out[-1], edge).edges)
-                out.extend(gap[1:] if gap and gap[0] == out[-1] else [edge])
-            else:
-                out.append(edge)
-        return out
+        return self.world.connected(edges)
 
     def set_route(self, vid: str, edges: list[str]) -> bool:
         """Drive the rest of `edges` from where the vehicle is; False while that cannot be done
         yet (inside a junction, not inserted), True once done or impossible (left behind)."""
         if vid not in self.last or vid in self.arrived:
             return vid in self.arrived
-        road = libsumo.vehicle.getRoadID(vid)
+        road = self.last[vid].road  # this tick's: nothing moved since the step
         if road.startswith(":") or not road:
             return False
-        if road not in edges:
-            return True
-        try:
-            libsumo.vehicle.setRoute(vid, edges[edges.index(road):])
-        except libsumo.TraCIException:
-            return True
+        if road in edges:
+            self.world.set_edges(vid, edges[edges.index(road):])
         return True
 
     def brake_for(self, vid: str, obstacles: list[tuple[float, float, float]]) -> float | None:
@@ -141,12 +113,12 @@ class Traffic:
         need = car.speed**2 / (2 * DECEL) + STOP_MARGIN_M
         if gap <= need and vid not in self._braking:
             self._braking.add(vid)
-            libsumo.vehicle.setSpeed(vid, 0.0)
+            self.world.hold(vid)
             return gap
         if gap > need + 2.0 and vid in self._braking:
             self._braking.discard(vid)
-            libsumo.vehicle.setSpeed(vid, -1.0)
+            self.world.release(vid)
         return None
 
     def close(self) -> None:
-        libsumo.close()
+        self.world.close()
