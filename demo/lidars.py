@@ -22,6 +22,7 @@ from dataclasses import dataclass
 
 import zenoh
 
+from smdt import keys
 from smdt.agents.rsu.detector.pose import SensorPose
 from smdt.config import RsuConfig, ZenohConfig, load_deployment
 from smdt.fakes.lidar.output import UdpLidarSender
@@ -108,7 +109,7 @@ class LidarStream:
 
 
 def boxes_key(site: str) -> str:
-    return f"fake/{site}/world/boxes"
+    return keys.rig(site, "world", "boxes")
 
 
 def encode_boxes(boxes: Sequence[Box], stamp: float) -> bytes:

@@ -7,6 +7,7 @@ from typing import Final, NamedTuple
 
 _ID = re.compile(r"^[A-Za-z0-9_.\-]{1,64}$")
 ROOT: Final = "smdt"
+RIG_ROOT: Final = "fake"
 
 
 def _check(kind: str, value: str) -> str:
@@ -45,6 +46,12 @@ def dt_events(site: str) -> str:
 
 def dt_snapshot(site: str) -> str:
     return _key(site, "dt", "snapshot")
+
+
+def rig(site: str, *parts: str) -> str:
+    """A key of a test rig's or the demo's control plane (fake ECU, the demo world's boxes):
+    `fake/<site>/...`, never under `smdt/`, so no access rule of the field covers it."""
+    return "/".join((RIG_ROOT, _check("site", site), *(_check("key part", p) for p in parts)))
 
 
 def all_objects(site: str) -> str:

@@ -18,6 +18,7 @@ from collections.abc import Sequence
 import can
 import zenoh
 
+from smdt import keys
 from smdt.agents.cav import daemon
 from smdt.config import ZenohConfig, load_deployment
 from smdt.drivers.can.vehicle import load_dbc
@@ -26,11 +27,11 @@ from smdt.transport import open_session
 
 
 def mode_key(site: str, cav_id: str) -> str:
-    return f"fake/{site}/cav/{cav_id}/ecu/mode"
+    return keys.rig(site, "cav", cav_id, "ecu", "mode")
 
 
 def set_key(site: str, cav_id: str) -> str:
-    return f"fake/{site}/cav/{cav_id}/ecu/set"
+    return keys.rig(site, "cav", cav_id, "ecu", "set")
 
 
 def main(argv: Sequence[str]) -> int:

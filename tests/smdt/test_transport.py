@@ -28,6 +28,12 @@ def test_keys() -> None:
         keys.rsu_objects("s", "*")
 
 
+def test_rig_keys_stay_out_of_the_field_namespace() -> None:
+    assert keys.rig("s", "cav", "cav-1", "ecu", "mode") == "fake/s/cav/cav-1/ecu/mode"
+    with pytest.raises(ValueError, match="key part"):
+        keys.rig("s", "world/**")
+
+
 def test_thousand_messages_in_order(zenoh_pair, wait_until) -> None:
     a, b = zenoh_pair
     done = threading.Event()

@@ -24,6 +24,7 @@ import requests
 import yaml
 from rosbags.rosbag2 import Reader
 
+from smdt import keys
 from smdt.agents.rsu.detector.pose import SensorPose
 from smdt.agents.rsu.node import RsuNode
 from smdt.config import Pose, load_deployment
@@ -62,9 +63,9 @@ class Inbox:
     def __init__(self, session: Any) -> None:
         self.items: queue.Queue[ObjectList | Health] = queue.Queue()
         self._subs = [
-            subscribe(session, f"smdt/tokyotech/rsu/rsu-3/{topic}", kind,
+            subscribe(session, key("tokyotech", "rsu-3"), kind,
                       lambda _key, msg: self.items.put(msg))
-            for topic, kind in (("objects", ObjectList), ("health", Health))
+            for key, kind in ((keys.rsu_objects, ObjectList), (keys.rsu_health, Health))
         ]
 
     def wait_for(self, kind: type, pred: Callable[[Any], bool] = lambda _m: True,
@@ -290,9 +291,9 @@ def test_a_capture_through_the_node_in_process(tmp_path) -> None:
                         zenoh={"mode": "peer", "listen": [f"tcp/127.0.0.1:{port}"]})
     got: queue.Queue[ObjectList | Health] = queue.Queue()
     node = RsuNode(load_deployment(config), "rsu-3")
-    subs = [subscribe(node.session, f"smdt/tokyotech/rsu/rsu-3/{topic}", kind,
+    subs = [subscribe(node.session, key("tokyotech", "rsu-3"), kind,
                       lambda _key, msg: got.put(msg))
-            for topic, kind in (("objects", ObjectList), ("health", Health))]
+            for key, kind in ((keys.rsu_objects, ObjectList), (keys.rsu_health, Health))]
     try:
         node.open()
         while node.perception.failure() is None:  # until the capture has ended
