@@ -11,7 +11,6 @@ from __future__ import annotations
 
 import argparse
 import gc
-import json
 import time
 from typing import Any
 
@@ -19,6 +18,7 @@ import numpy as np
 from scipy.spatial import cKDTree
 
 from smdt.bench.nets import resolve_net
+from smdt.bench.output import print_fields
 from smdt.cloud.twin import DigitalTwin
 from smdt.cloud.twin_config import EngineConfig
 from smdt.config import Thresholds
@@ -165,9 +165,5 @@ def main(argv: list[str]) -> int:
     if args.repeat < 1:
         parser.error("--repeat must be at least 1")
     out = run(args.net, args.rsus, args.objects, args.frames, args.seed, repeat=args.repeat)
-    if args.json:
-        print(json.dumps(out))
-    else:
-        for key, value in out.items():
-            print(f"{key:>24}: {value}")
+    print_fields(out, as_json=args.json, width=24)
     return 0

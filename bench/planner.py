@@ -14,13 +14,13 @@ from __future__ import annotations
 
 import argparse
 import gc
-import json
 import time
 from typing import Any
 
 import numpy as np
 
 from smdt.bench.nets import resolve_net
+from smdt.bench.output import print_fields
 from smdt.cloud.events.book import EventBook
 from smdt.cloud.navigation.navigator import Navigator, Trip
 from smdt.cloud.routing import OK, LinkGraph, plan_routes
@@ -193,9 +193,5 @@ def main(argv: list[str]) -> int:
     args = parser.parse_args(argv)
     out = run(args.net, users=args.users, events=args.events, seed=args.seed,
               baseline_users=args.baseline_users, sumo=not args.no_sumo)
-    if args.json:
-        print(json.dumps(out))
-    else:
-        for key, value in out.items():
-            print(f"{key:>20}: {value}")
+    print_fields(out, as_json=args.json, width=20)
     return 0

@@ -7,11 +7,11 @@ The field is in Tokyo: left-hand traffic; SUMO coordinates equal the source coor
 from __future__ import annotations
 
 import os
-import subprocess
 import sys
 from pathlib import Path
 
-from smdt.sumo_home import sumo_binary
+from smdt.errors import SmdtError
+from smdt.sumo_home import run_sumo_program
 
 HERE = Path(__file__).resolve().parent
 SOURCES = ("--node-files", "field.nod.xml", "--edge-files", "field.edg.xml")
@@ -30,19 +30,13 @@ def build(output: Path) -> Path:
     """Run netconvert on the sources beside this script; return the written network."""
     output = output.resolve()
     # run inside deploy/ so the file names recorded in the net's header stay relative
-    target = os.path.relpath(output, HERE)
-    done = subprocess.run(
-        [sumo_binary("netconvert"), *SOURCES, *OPTIONS, "--output-file", target],
-        cwd=HERE,
-        capture_output=True,
-        text=True,
-        check=False,
-    )
-    if done.returncode != 0:
-        raise SystemExit(f"netconvert failed ({done.returncode}):\n{done.stderr}")
+    run_sumo_program("netconvert", [*SOURCES, *OPTIONS, "--output-file",
+                                    os.path.relpath(output, HERE)], HERE)
     return output
 
 
 if __name__ == "__main__":
-    out = build(Path(sys.argv[1]) if len(sys.argv) > 1 else HERE / "field.net.xml")
-    print(out)
+    try:
+        print(build(Path(sys.argv[1]) if len(sys.argv) > 1 else HERE / "field.net.xml"))
+    except SmdtError as err:
+        raise SystemExit(str(err)) from None

@@ -7,6 +7,7 @@ Never a machine path: the package's own `sumo.SUMO_HOME` is the only source, and
 from __future__ import annotations
 
 import os
+import subprocess
 import sys
 from pathlib import Path
 
@@ -37,6 +38,19 @@ def sumo_binary(name: str) -> str:
     if not path.is_file():
         raise SumoNotFoundError(f"eclipse-sumo has no program {name!r} (looked for {path})")
     return str(path)
+
+
+class SumoToolError(SmdtError, RuntimeError):
+    """A SUMO program exited non-zero; the message carries its stderr."""
+
+
+def run_sumo_program(name: str, args: list[str], cwd: Path) -> None:
+    """Run a SUMO program (e.g. ``netconvert``) inside `cwd`, so that the file names it records
+    stay relative; raise SumoToolError with its stderr when it fails."""
+    done = subprocess.run([sumo_binary(name), *args], cwd=cwd, capture_output=True, text=True,
+                          check=False)
+    if done.returncode != 0:
+        raise SumoToolError(f"{name} failed ({done.returncode}):\n{done.stderr}")
 
 
 def sumo_tools_dir() -> Path:

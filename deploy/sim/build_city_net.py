@@ -9,11 +9,11 @@ local streets); left-hand traffic as in Tokyo, where the paper's simulation is s
 from __future__ import annotations
 
 import os
-import subprocess
 import sys
 from pathlib import Path
 
-from smdt.sumo_home import sumo_binary
+from smdt.errors import SmdtError
+from smdt.sumo_home import run_sumo_program
 
 HERE = Path(__file__).resolve().parent
 SEED = 3
@@ -27,20 +27,20 @@ OPTIONS = (
 )
 
 
-def command(output: Path) -> list[str]:
-    """The netgenerate command line (run inside deploy/sim/) that writes `output`."""
-    return [sumo_binary("netgenerate"), *OPTIONS, "--output-file", os.path.relpath(output, HERE)]
+def arguments(output: Path) -> list[str]:
+    """netgenerate's arguments (run inside deploy/sim/) that write `output`."""
+    return [*OPTIONS, "--output-file", os.path.relpath(output, HERE)]
 
 
 def build(output: Path) -> Path:
     """Run netgenerate; return the written network."""
     output = output.resolve()
-    done = subprocess.run(command(output), cwd=HERE, capture_output=True, text=True, check=False)
-    if done.returncode != 0:
-        raise SystemExit(f"netgenerate failed ({done.returncode}):\n{done.stderr}")
+    run_sumo_program("netgenerate", arguments(output), HERE)
     return output
 
 
 if __name__ == "__main__":
-    out = build(Path(sys.argv[1]) if len(sys.argv) > 1 else HERE / "city.net.xml")
-    print(out)
+    try:
+        print(build(Path(sys.argv[1]) if len(sys.argv) > 1 else HERE / "city.net.xml"))
+    except SmdtError as err:
+        raise SystemExit(str(err)) from None

@@ -43,6 +43,20 @@ def first_arrivals(seqs: list[int]) -> list[int]:
     return out
 
 
+def reconnect(rig: CavRig, start: int, timeout: float) -> tuple[float, list[int]]:
+    """Restore every radio and wait for live autonomous states; (restore time, the seqs from
+    `start`), checked to be whole and delivered in order."""
+    for radio in rig.radios.values():
+        radio.restore()
+    restored = time.time()
+    assert rig.observer.wait(lambda o: o.states[-1].stamp > restored
+                             and o.states[-1].mode == "autonomous", timeout)
+    seqs = [a.seq for a in rig.observer.states if a.seq >= start]
+    assert sorted(set(seqs)) == list(range(start, max(seqs) + 1)), "a state was lost"
+    assert first_arrivals(seqs) == sorted(set(seqs)), "states out of order"
+    return restored, seqs
+
+
 def cloud_ingest(rig: CavRig, name: str) -> float:
     text = requests.get(f"http://127.0.0.1:{rig.ports['http']}/metrics", timeout=2).text
     for fam in text_string_to_metric_families(text):
@@ -92,14 +106,7 @@ def test_all_links_cut_goes_standalone_then_resyncs_without_loss(rig):
     assert rig.wait_ecu(lambda modes: len(modes) >= n + 10, 5)  # a second more (10 Hz frames)
     assert len(rig.ai.loader.lanes) == lanes_before
     assert rig.metrics()["smdt_cav_queue_length"] >= 5
-    for radio in rig.radios.values():
-        radio.restore()
-    restored = time.time()
-    assert rig.observer.wait(lambda o: o.states[-1].stamp > restored
-                             and o.states[-1].mode == "autonomous", 10)
-    seqs = [a.seq for a in rig.observer.states if a.seq >= start]
-    assert sorted(set(seqs)) == list(range(start, max(seqs) + 1)), "a state was lost"
-    assert first_arrivals(seqs) == sorted(set(seqs)), "states out of order"
+    restored, _ = reconnect(rig, start, 10)
     offline = [a for a in rig.observer.states if cut + 2.0 < a.stamp < restored]
     assert offline, "the states queued while standalone were not delivered"
     assert {a.mode for a in offline} == {"standalone"}  # they say what the CAV was doing
@@ -130,14 +137,7 @@ def test_the_disk_queue_survives_a_restart_while_standalone(rig):
     stopped = time.time()
     rig.start_cav()  # ready again once it knows it is standalone
     assert rig.metrics()["smdt_cav_queue_length"] >= 5
-    for radio in rig.radios.values():
-        radio.restore()
-    restored = time.time()
-    assert rig.observer.wait(lambda o: o.states[-1].stamp > restored
-                             and o.states[-1].mode == "autonomous", 15)
-    seqs = [a.seq for a in rig.observer.states if a.seq >= start]
-    assert sorted(set(seqs)) == list(range(start, max(seqs) + 1)), "lost across the restart"
-    assert first_arrivals(seqs) == sorted(set(seqs))
+    restored, _ = reconnect(rig, start, 15)  # nothing lost across the restart
     assert any(cut < a.stamp < stopped for a in rig.observer.states)  # the first run's
     assert any(stopped < a.stamp < restored for a in rig.observer.states)  # the second run's
 
