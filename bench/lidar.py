@@ -26,10 +26,7 @@ from smdt.agents.rsu.detector.frame import validate_frame
 from smdt.agents.rsu.detector.pose import SensorPose
 from smdt.bench.detect_baseline import detect_baseline
 from smdt.bench.lidar_naive import decode_naive
-from smdt.drivers.robosense.frames import LidarFrame
-from smdt.drivers.robosense.models import MODELS, LidarModel
-from smdt.drivers.robosense.msop import MsopDecoder
-from smdt.drivers.robosense.stream import LidarStream
+from smdt.drivers.robosense import MODELS, LidarFrame, LidarModel, LidarStream, MsopDecoder
 from smdt.fakes.lidar.point_cloud import lidar_scene
 from smdt.fakes.lidar.scene import Box, Scene
 from smdt.fakes.lidar.traffic_scene import intersection

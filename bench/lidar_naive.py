@@ -10,7 +10,7 @@ import math
 import struct
 from datetime import UTC, datetime
 
-from smdt.drivers.robosense.calibration import Calibration
+from smdt.drivers.robosense import Calibration
 from smdt.drivers.robosense.models import DISTANCE_UNIT_M, ONE_TURN, LidarModel, TimestampKind
 
 Point = tuple[float, float, float, int, int, float]

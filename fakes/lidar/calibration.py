@@ -10,8 +10,8 @@ from importlib import resources
 
 import numpy as np
 
+from smdt.drivers.robosense import LidarModel
 from smdt.drivers.robosense.calibration import Calibration, parse_angle_csv
-from smdt.drivers.robosense.models import LidarModel
 
 _RS32_SORTED = np.concatenate(
     [

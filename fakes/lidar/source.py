@@ -11,8 +11,7 @@ import time
 from dataclasses import replace
 from typing import Any
 
-from smdt.drivers.robosense.models import LidarModel
-from smdt.drivers.robosense.sources.base import LidarSource
+from smdt.drivers.robosense import LidarModel, LidarSource
 from smdt.fakes.lidar.output import DIFOP_INTERVAL_S
 from smdt.fakes.lidar.scene import Box, Scene
 from smdt.fakes.lidar.unit import FakeLidar

@@ -13,7 +13,7 @@ from typing import Any
 import numpy as np
 
 from smdt.agents.rsu.detector.pose import SensorPose
-from smdt.drivers.robosense.calibration import Calibration
+from smdt.drivers.robosense import Calibration
 from smdt.drivers.robosense.difop import RETURN_MODE_OFFSET, RPM_OFFSET, SERIAL_OFFSET
 from smdt.drivers.robosense.layout import block_flag_value, magic_value, msop_dtype
 from smdt.drivers.robosense.models import (

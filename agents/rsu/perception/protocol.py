@@ -20,7 +20,7 @@ from smdt.config import RsuConfig
 from smdt.messages import MAX_OBJECTS, Object
 
 if TYPE_CHECKING:
-    from smdt.drivers.robosense.frames import LidarFrame
+    from smdt.drivers.robosense import LidarFrame
 
 # Points this far beyond range_m still feed the detector, so that an object whose centre is
 # just inside the reported range keeps its whole cluster (a 12 m bus reaches 6 m past it).

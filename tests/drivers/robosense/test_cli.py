@@ -10,9 +10,7 @@ import numpy as np
 import pytest
 
 from smdt import cli
-from smdt.drivers.robosense.calibration import write_angle_csv
-from smdt.drivers.robosense.models import ReturnMode
-from smdt.drivers.robosense.sources.capture import read_capture
+from smdt.drivers.robosense import ReturnMode, read_capture, write_angle_csv
 from smdt.fakes.lidar.output import TimedPayload, timeline, write_pcap
 from smdt.fakes.lidar.scene import Box, Scene
 from smdt.fakes.lidar.unit import FakeLidar

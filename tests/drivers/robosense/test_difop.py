@@ -5,14 +5,13 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from smdt.drivers.robosense import BadMagicError, CalibrationError, WrongLengthError, decode_difop
 from smdt.drivers.robosense.calibration import (
     format_angle_csv,
     load_angle_csv,
     parse_angle_csv,
     write_angle_csv,
 )
-from smdt.drivers.robosense.difop import decode_difop
-from smdt.drivers.robosense.errors import BadMagicError, CalibrationError, WrongLengthError
 from smdt.drivers.robosense.models import RS32, RS80, LidarModel, ReturnMode
 from smdt.fakes.lidar.calibration import default_angle_csv, default_calibration
 from smdt.fakes.lidar.scene import Scene

@@ -9,8 +9,7 @@ import numpy as np
 from smdt.agents.rsu.detector.detections import Label
 from smdt.agents.rsu.detector.detector import Detector
 from smdt.agents.rsu.detector.pose import SensorPose
-from smdt.drivers.robosense.models import MODELS
-from smdt.drivers.robosense.stream import LidarStream
+from smdt.drivers.robosense import MODELS, LidarStream
 from smdt.fakes.lidar.scene import SCENE_EPOCH, Box, Scene
 from smdt.fakes.lidar.unit import FakeLidar
 

@@ -6,12 +6,8 @@ import numpy as np
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from smdt.drivers.robosense.calibration import Calibration
-from smdt.drivers.robosense.difop import decode_difop
-from smdt.drivers.robosense.errors import PacketError
+from smdt.drivers.robosense import Calibration, LidarStream, MsopDecoder, PacketError, decode_difop
 from smdt.drivers.robosense.models import RS32, RS80, ReturnMode
-from smdt.drivers.robosense.msop import MsopDecoder
-from smdt.drivers.robosense.stream import LidarStream
 
 MODELS = st.sampled_from([RS32, RS80])
 FUZZ = settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.too_slow])

@@ -8,7 +8,7 @@ import math
 import numpy as np
 import pytest
 
-from smdt.drivers.robosense.calibration import Calibration
+from smdt.drivers.robosense import Calibration, MsopDecoder
 from smdt.drivers.robosense.errors import (
     BadBlockFlagError,
     BadFieldError,
@@ -17,7 +17,6 @@ from smdt.drivers.robosense.errors import (
     WrongLengthError,
 )
 from smdt.drivers.robosense.models import RS32, RS80, ReturnMode
-from smdt.drivers.robosense.msop import MsopDecoder
 
 RX32 = 0.03997
 RX80 = 0.03615

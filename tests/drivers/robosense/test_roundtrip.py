@@ -7,10 +7,8 @@ import math
 import numpy as np
 import pytest
 
-from smdt.drivers.robosense.difop import decode_difop
-from smdt.drivers.robosense.frames import LidarFrame
+from smdt.drivers.robosense import LidarFrame, LidarStream, decode_difop
 from smdt.drivers.robosense.models import RS32, RS80, LidarModel, ReturnMode
-from smdt.drivers.robosense.stream import LidarStream
 from smdt.fakes.lidar.scene import Box, Scene
 from smdt.fakes.lidar.unit import FakeLidar, ground_truth, render_revolution
 

@@ -5,9 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from smdt.drivers.robosense.errors import LidarSourceError
-from smdt.drivers.robosense.models import ReturnMode
-from smdt.drivers.robosense.sources.base import open_source
+from smdt.drivers.robosense import LidarSourceError, ReturnMode, open_source
 from smdt.fakes.lidar.scene import Box, Scene
 from smdt.fakes.lidar.source import FakeLidarSource
 

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from smdt.agents.rsu.detector.pose import SensorPose
-from smdt.drivers.robosense.models import model_by_name
+from smdt.drivers.robosense import model_by_name
 from smdt.fakes.lidar.calibration import default_calibration
 from smdt.fakes.lidar.scene import Box, Scene, cast_rays
 from smdt.fakes.lidar.spin import Head, cast_spinning

@@ -7,11 +7,14 @@ import threading
 import numpy as np
 import pytest
 
-from smdt.drivers.robosense.errors import LidarSourceError
-from smdt.drivers.robosense.frames import LidarFrame
+from smdt.drivers.robosense import (
+    LidarFrame,
+    LidarSource,
+    LidarSourceError,
+    UdpLidarSource,
+    open_source,
+)
 from smdt.drivers.robosense.models import RS32, RS80, LidarModel, ReturnMode
-from smdt.drivers.robosense.sources.base import LidarSource, open_source
-from smdt.drivers.robosense.sources.udp import UdpLidarSource
 from smdt.fakes.lidar.output import UdpLidarSender
 from smdt.fakes.lidar.scene import Box, Scene
 from smdt.fakes.lidar.unit import FakeLidar
