@@ -291,8 +291,14 @@ def test_a_capture_through_the_node_in_process(tmp_path) -> None:
                         zenoh={"mode": "peer", "listen": [f"tcp/127.0.0.1:{port}"]})
     got: queue.Queue[ObjectList | Health] = queue.Queue()
     node = RsuNode(load_deployment(config), "rsu-3")
-    subs = [subscribe(node.session, key("tokyotech", "rsu-3"), kind,
-                      lambda _key, msg: got.put(msg))
+    healths: list[Health] = []
+
+    def on_message(_key: str, msg: ObjectList | Health) -> None:
+        got.put(msg)
+        if isinstance(msg, Health):
+            healths.append(msg)
+
+    subs = [subscribe(node.session, key("tokyotech", "rsu-3"), kind, on_message)
             for key, kind in ((keys.rsu_objects, ObjectList), (keys.rsu_health, Health))]
     try:
         node.open()
@@ -302,6 +308,12 @@ def test_a_capture_through_the_node_in_process(tmp_path) -> None:
             pass
         assert node.ready()
         counts = node.counters()
+        # a Health that reports the end: close() sends one more, but it races the session's close
+        deadline = time.monotonic() + 10.0
+        while time.monotonic() < deadline and not any(
+                h.status == "down" and h.counters["published"] == counts["published"]
+                for h in list(healths)):
+            node.step(0.05)
     finally:
         node.close()
         for sub in subs:
