@@ -63,9 +63,9 @@ class Supervisor:
         self._socks: list[socket.socket] = []
 
     def spawn(self, name: str, argv: list[str], *, on_line: Callable[[str], None] | None = None,
-              notify: bool = True) -> Child:
+              notify: bool = True, nice: int = 0) -> Child:
         """Start `python -m argv...`; with `on_line`, stdout also goes line by line to it (and
-        stdin is a pipe the caller may write to)."""
+        stdin is a pipe the caller may write to); `nice` lowers its scheduling priority."""
         env = {**os.environ, "PYTHONUNBUFFERED": "1", "OPENBLAS_NUM_THREADS": "1",
                "OMP_NUM_THREADS": "1"}
         env.pop("NOTIFY_SOCKET", None)
@@ -84,6 +84,10 @@ class Supervisor:
                                 stdout=subprocess.PIPE if piped else out,
                                 stderr=subprocess.STDOUT, stdin=subprocess.PIPE if piped else
                                 subprocess.DEVNULL)
+        if nice:
+            # relative to ours, as nice(1) does; 19 is the lowest priority there is
+            os.setpriority(os.PRIO_PROCESS, proc.pid,
+                           min(os.getpriority(os.PRIO_PROCESS, 0) + nice, 19))
         child = self.children[name] = Child(name, proc, log)
         if sock is not None:
             threading.Thread(target=self._notices, args=(child, sock), daemon=True,

@@ -119,9 +119,12 @@ class CaseRun:
         lidars = [f"lidar-{r.id}" for r in self.dep.rsus]
         edges = [r.id for r in self.dep.rsus] + [c.id for c in self.dep.cavs]
         for rsu in self.dep.rsus:  # an RSU is READY once its LiDAR's packets come in
+            # a fake LiDAR stands in for a sensor with its own processor: on this host it yields
+            # the cores to the daemons under test (it drops revolutions when it lags, never sends
+            # stale ones)
             self.sup.spawn(f"lidar-{rsu.id}", [
                 "smdt.demo.lidars", "--config", cfg, "--id", rsu.id, "--world", world,
-                "--rpm", str(self.o.lidar_rpm)])
+                "--rpm", str(self.o.lidar_rpm)], nice=10)
             self.sup.spawn(rsu.id, ["smdt.cli", "rsu", "--config", cfg, "--id", rsu.id])
         for cav in self.dep.cavs:
             self.sup.spawn(cav.id, ["smdt.cli", "cav", "--config", cfg, "--id", cav.id])
