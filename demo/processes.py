@@ -4,6 +4,7 @@ systemd would see; logs go to one file per process; stop is SIGTERM, then a kill
 
 from __future__ import annotations
 
+import contextlib
 import os
 import signal
 import socket
@@ -86,8 +87,9 @@ class Supervisor:
                                 subprocess.DEVNULL)
         if nice:
             # relative to ours, as nice(1) does; 19 is the lowest priority there is
-            os.setpriority(os.PRIO_PROCESS, proc.pid,
-                           min(os.getpriority(os.PRIO_PROCESS, 0) + nice, 19))
+            with contextlib.suppress(ProcessLookupError):  # it may have exited already
+                os.setpriority(os.PRIO_PROCESS, proc.pid,
+                               min(os.getpriority(os.PRIO_PROCESS, 0) + nice, 19))
         child = self.children[name] = Child(name, proc, log)
         if sock is not None:
             threading.Thread(target=self._notices, args=(child, sock), daemon=True,
