@@ -4,6 +4,12 @@
 answers once the lane is published, with JSON {"path", "format", "points"}, or an error reply
 naming what was wrong. `<ns>/autoware_ai/smdt/mode` carries JSON {"mode", "reason"}
 (autonomous/standalone) for the operator's view on the vehicle.
+
+The load query is SMDT's own trigger, not the real node's interface: Autoware.AI's loader
+(autowarefoundation/autoware_ai_planning, `waypoint_maker/nodes/waypoint_loader/
+waypoint_loader_core.cpp`) reads the files of its `~multi_lane_csv` parameter once at start and
+publishes a latched `autoware_msgs/LaneArray` on `/based/lane_waypoints_raw`; nothing asks it
+to reload (see ../shared/facts/autoware.md; the field-conformance issue replaces this trigger).
 """
 
 from __future__ import annotations
