@@ -60,8 +60,11 @@ class Vehicle:
 
 @pytest.fixture
 def vehicle():
+    # CI installs iproute2 and runs as root on a machine where namespaces work: there a missing
+    # tool or a refused namespace is a failure, never a silent skip of the multi-radio test
+    give_up = pytest.fail if os.environ.get("CI") else pytest.skip
     if shutil.which("ip") is None:
-        pytest.skip("no `ip` command (iproute2) on this machine")
+        give_up("no `ip` command (iproute2) on this machine")
     v = Vehicle()
     try:
         v.make(len(LINKS) + 1)
@@ -69,7 +72,7 @@ def vehicle():
         v.remove()
         reason = f"cannot make network namespaces here: {err.stderr.strip() or err}"
         print(reason)
-        pytest.skip(reason)
+        give_up(reason)
     yield v
     v.remove()
     assert ip("netns", "list").stdout.find(v.ns) < 0
