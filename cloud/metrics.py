@@ -84,6 +84,10 @@ class CloudMetrics:
                               registry=self.registry)
         self.http_errors = Counter("smdt_http_client_errors", "4xx answers", ["endpoint", "code"],
                                    registry=self.registry)
+        self.auth_failures = Counter("smdt_http_auth_failures", "failed authentications",
+                                     ["reason"], registry=self.registry)
+        for reason in ("missing", "unknown", "forbidden"):
+            self.auth_failures.labels(reason)
         self.rsu_reported = Gauge("smdt_rsu_reported_compute_seconds",
                                   "T_RSU an RSU reports in its health", ["rsu"],
                                   registry=self.registry)

@@ -77,7 +77,8 @@ class CloudNode:
         """Start the HTTP API; returns once it listens (TransportError if it does not)."""
         http = self.dep.cloud.http
         config = uvicorn.Config(create_app(self.service), host=http.host, port=http.port,
-                                log_config=None, access_log=False, lifespan="off")
+                                log_config=None, access_log=False, lifespan="off",
+                                limit_concurrency=http.max_concurrency)
         server = uvicorn.Server(config)
         thread = threading.Thread(target=server.run, name="http", daemon=True)
 

@@ -6,12 +6,14 @@ engine is only ever touched under `lock`, and replies and pushes are built the s
 
 from __future__ import annotations
 
+import hashlib
 import hmac
 import itertools
 import threading
 import time
 from collections.abc import Callable
 
+from smdt.cloud.http_guard import AuthFailures
 from smdt.cloud.metrics import CloudMetrics
 from smdt.cloud.navigation.route_store import RouteVersion
 from smdt.cloud.snapshot import build_snapshot
@@ -28,7 +30,10 @@ class CloudService:
         self.clock = clock
         self.lock = threading.RLock()
         self.metrics = CloudMetrics(self.engine.ingest, clock)
-        self._tokens = [(c.token.get_secret_value().encode(), c.id) for c in dep.cavs]
+        self.auth_failures = AuthFailures()
+        # only digests are kept: a memory dump or a log of this object holds no usable token
+        self._cavs = [(bytes.fromhex(c.token_digest()), c.id) for c in dep.cavs]
+        self._readers = [bytes.fromhex(r.token_digest()) for r in dep.cloud.http.readers]
         http = dep.cloud.http
         self.base_url = (http.public_url or f"http://{http.host}:{http.port}").rstrip("/")
         self._seq = itertools.count(1)
@@ -36,13 +41,19 @@ class CloudService:
         self.src = self.engine.config.src
 
     def cav_for_token(self, token: str) -> str | None:
-        """The CAV a bearer token belongs to (constant-time compare against every token)."""
-        given = token.encode()
+        """The CAV a bearer token belongs to: its sha256 against every CAV's, each compare of
+        two 32-byte digests in constant time, and every one made whatever matches."""
+        given = hashlib.sha256(token.encode()).digest()
         found = None
-        for secret, cav_id in self._tokens:
-            if hmac.compare_digest(secret, given):
+        for digest, cav_id in self._cavs:
+            if hmac.compare_digest(digest, given):
                 found = cav_id
         return found
+
+    def is_reader(self, token: str) -> bool:
+        """Whether a bearer token is one of the operators' read tokens (cloud.http.readers)."""
+        given = hashlib.sha256(token.encode()).digest()
+        return sum(hmac.compare_digest(d, given) for d in self._readers) > 0
 
     def reply(self, route: RouteVersion, now: float, cav_id: str | None = None) -> RouteReply:
         ok = route.status != "unreachable"

@@ -14,6 +14,9 @@ import msgspec
 import requests
 from prometheus_client.parser import text_string_to_metric_families
 
+from smdt.config import Deployment
+from smdt.errors import ConfigError
+
 if TYPE_CHECKING:
     from smdt.demo.run import CaseRun
 
@@ -89,12 +92,20 @@ def loaded_after(loads: list[dict[str, Any]], asked: dict[str, Any] | None) -> l
     return list(held[-1]["edges"]) if held else []
 
 
+def reader_token(dep: Deployment) -> str:
+    """The demo's operator read token (inline in deploy/field.yaml: a lab's deployment)."""
+    token = next((r.token for r in dep.cloud.http.readers if r.token is not None), None)
+    if token is None:
+        raise ConfigError("deployment", [("cloud.http.readers", "the demo needs an inline "
+                                          "reader token to read the cloud's metrics")])
+    return token.get_secret_value()
+
+
 def collect(run: CaseRun) -> dict[str, Any]:
     spec, dep = run.spec, run.dep
     base = f"http://127.0.0.1:{run.ports.http}"
-    ego = dep.cav(spec.ego)
-    auth = {"Authorization": f"Bearer {ego.token.get_secret_value()}"}
-    metrics = requests.get(f"{base}/metrics", timeout=HTTP_S).text
+    auth = {"Authorization": f"Bearer {reader_token(dep)}"}
+    metrics = requests.get(f"{base}/metrics", headers=auth, timeout=HTTP_S).text
     events = requests.get(f"{base}/v1/events", headers=auth, timeout=HTTP_S).json()
     # Table VII over the drive itself (from "begin"), not over the processes' start-up
     window = requests.get(f"{base}/v1/latency", params={"since": run.begun_at}, headers=auth,

@@ -47,7 +47,8 @@ def demo_deployment(field_yaml: Path, run: Path, ports: Ports, *,
     dep["network"]["net"] = str((src / dep["network"]["net"]).resolve())
     dep["transport"] = {"cloud": {"mode": "router", "listen": [f"tcp/127.0.0.1:{ports.zenoh}"]},
                         "edge": {"mode": "client", "connect": [f"tcp/127.0.0.1:{ports.zenoh}"]}}
-    dep["cloud"]["http"] = {"host": "127.0.0.1", "port": ports.http}
+    dep["cloud"]["http"] = {**dep["cloud"].get("http", {}), "host": "127.0.0.1",
+                            "port": ports.http}
     for rsu in dep["rsus"]:
         msop, difop = ports.lidar.setdefault(rsu["id"], (free_port(), free_port()))
         rsu["lidar"].update(host="127.0.0.1", msop_port=msop, difop_port=difop)

@@ -3,8 +3,9 @@
 # junctions; see field.nod.xml),
 # RSUs with 80-beam LiDARs at three corners (A, C, D; none at B), two CAVs, and the cloud.
 # Route #1 (default, 206.3 m) runs A-B-C, Route #2 (210.1 m) A-D-C.
-# Map frame = the SUMO network's coordinates (metres). Tokens here are demo values: replace
-# them on a real deployment (they are the CAVs' bearer tokens for the cloud's HTTP API).
+# Map frame = the SUMO network's coordinates (metres). Tokens here are demo values for a lab:
+# on a real deployment give each CAV (and each reader) only `token_sha256` here and install its
+# token on the CAV alone (deploy/install.sh --token FILE; `smdt token` makes one).
 site: tokyotech
 
 network:
@@ -17,7 +18,10 @@ transport:
   edge: {mode: client, connect: ["tcp/127.0.0.1:7447"]}
 
 cloud:
-  http: {host: 127.0.0.1, port: 8080}
+  http:
+    host: 127.0.0.1
+    port: 8080
+    readers: [{name: operator, token: demo-read-token-operator}]  # /metrics and the DT views
   dt_rate_hz: 10
   waypoint_spacing_m: 1.0
   thresholds:

@@ -6,6 +6,7 @@ problem is reported with its path (``cavs[1].links[0].priority: ...``) by `load_
 
 from __future__ import annotations
 
+import hashlib
 import math
 import re
 from pathlib import Path
@@ -41,12 +42,18 @@ def _long_enough(value: SecretStr) -> SecretStr:
     return value
 
 
+def _sha256(secret: SecretStr | None) -> str:
+    return hashlib.sha256((secret.get_secret_value() if secret else "").encode()).hexdigest()
+
+
 RelPath = Annotated[Path, AfterValidator(_resolve)]
 DeviceId = Annotated[str, Field(min_length=1, max_length=64, pattern=r"^[A-Za-z0-9_.\-]+$")]
 NetId = Annotated[str, Field(min_length=1, max_length=128, pattern=r"^[^\s/]+$")]
 # zenoh locators, e.g. tcp/127.0.0.1:7447, udp/[::1]:7447, unixsock-stream//tmp/z.sock
 Locator = Annotated[str, Field(pattern=r"^[a-z][a-z0-9\-]*/.+$")]
 Url = Annotated[str, Field(pattern=r"^https?://[^\s/]+(/\S*)?$")]
+Sha256Hex = Annotated[str, Field(pattern=r"^[0-9a-f]{64}$")]
+Token = Annotated[SecretStr, AfterValidator(_long_enough)]
 Port = Annotated[int, Field(ge=1, le=65535)]
 Positive = Annotated[float, Field(gt=0, allow_inf_nan=False)]
 NonNeg = Annotated[float, Field(ge=0, allow_inf_nan=False)]
@@ -106,10 +113,33 @@ class NetworkConfig(Model):
     speed_limit_kmh: Positive | None = None  # caps every link's v_free when set
 
 
+class ReaderConfig(Model):
+    """An operator (dashboard, Prometheus) that may read /metrics and the DT views: the cloud
+    keeps only the sha256 of its bearer token (`token` inline is for a lab)."""
+
+    name: DeviceId
+    token: Token | None = None
+    token_sha256: Sha256Hex | None = None
+
+    @model_validator(mode="after")
+    def _one_token(self) -> Self:
+        if (self.token is None) == (self.token_sha256 is None):
+            raise ValueError("give exactly one of token_sha256 (deployments) or token (a lab)")
+        return self
+
+    def token_digest(self) -> str:
+        return self.token_sha256 or _sha256(self.token)
+
+
 class HttpConfig(Model):
     host: str = "127.0.0.1"
     port: Port = 8080
     public_url: Url | None = None  # base of waypoints_url; defaults to http://host:port
+    max_body_bytes: Annotated[int, Field(ge=1024, le=16 * 1024 * 1024)] = 64 * 1024
+    max_concurrency: Annotated[int, Field(ge=1, le=100_000)] = 100  # connections + tasks
+    rate_per_client_hz: Annotated[float, Field(gt=0, le=100_000)] = 20.0  # requests/s per address
+    rate_burst: Annotated[int, Field(ge=1, le=100_000)] = 40
+    readers: list[ReaderConfig] = []  # operator read tokens for /metrics and the DT views
 
 
 class Thresholds(Model):
@@ -243,7 +273,12 @@ class StandaloneConfig(Model):
 class CavConfig(Model):
     id: DeviceId
     name: str = ""
-    token: Annotated[SecretStr, AfterValidator(_long_enough)]
+    # The CAV's bearer token. On the cloud only token_sha256 is needed; the CAV itself reads its
+    # token from systemd's credential, $SMDT_TOKEN (the unit's environment file) or token_file
+    # (mode 0600), see smdt.credentials. `token` inline is for a lab or a test.
+    token: Token | None = None
+    token_sha256: Sha256Hex | None = None
+    token_file: RelPath | None = None
     v_max_kmh: Annotated[float, Field(gt=0, le=200)] = 20.0
     lidar_model: Literal["RS32", "RS80"] | None = None
     autoware: AutowareConfig
@@ -260,7 +295,15 @@ class CavConfig(Model):
         names = [link.name for link in self.links]
         if len(set(names)) != len(names):
             raise ValueError(f"link names must be unique, got {names}")
+        if self.token is not None and self.token_sha256 is not None:
+            raise ValueError("give token_sha256 or token, not both")
+        if self.token is None and self.token_sha256 is None:
+            raise ValueError("give token_sha256 (the sha256 of the CAV's token) or token")
         return self
+
+    def token_digest(self) -> str:
+        """The sha256 (hex) of this CAV's token: what the cloud compares against."""
+        return self.token_sha256 or _sha256(self.token)
 
     @property
     def v_max_mps(self) -> float:
@@ -298,6 +341,10 @@ class Deployment(Model):
             dupes = sorted({i for i in ids if ids.count(i) > 1})
             if dupes:
                 raise ValueError(f"{kind}: duplicate id(s) {', '.join(dupes)}")
+        digests = [c.token_digest() for c in self.cavs]
+        digests += [r.token_digest() for r in self.cloud.http.readers]
+        if len(set(digests)) != len(digests):
+            raise ValueError("cavs: two CAVs or readers share a token; each needs its own")
         defaults = [r.id for r in self.routes if r.default]
         if len(defaults) > 1:
             raise ValueError(f"routes: only one route may be the default, got {defaults}")

@@ -35,6 +35,7 @@ from smdt.agents.cav.routing.service import RouteService, VehiclePose
 from smdt.agents.cav.uplink.outbox import DiskQueue
 from smdt.agents.cav.uplink.uplink import Uplink
 from smdt.config import Deployment, ZenohConfig, s_thre, service_budget_s
+from smdt.credentials import cav_token
 from smdt.drivers.autoware.backends.zenoh_common import DEFAULT_ROUTER
 from smdt.drivers.autoware.bridge import AutowareBridge, open_bridge, resolve_mapping
 from smdt.drivers.autoware.routing import RoutingClient
@@ -94,7 +95,7 @@ class CavNode:
             self.net = load_roadnet(dep.network.net)
             gap = max_gap_m(dep)
             self.initial = self.memory.load(self.net, gap) or default_route(dep, cav, self.net, gap)
-            token = cav.token.get_secret_value()
+            token = cav_token(cav)  # its own only: credential, $SMDT_TOKEN or a 0600 file
             self.clients: dict[str, CloudClient] = {}
             for link in cav.links:
                 client = self.clients[link.name] = CloudClient(link, cav.id, token)

@@ -17,13 +17,21 @@ from smdt.waypoints import parse_waypoints
 
 T1 = {"Authorization": "Bearer demo-token-cav-1-robocar"}
 T2 = {"Authorization": "Bearer demo-token-cav-2-minivan"}
+R = {"Authorization": "Bearer demo-read-token-operator"}
 GOOD = {"src": "cav-1", "seq": 1, "stamp": 1.0, "x": -1.6, "y": -15.0, "yaw": 1.5708,
         "speed": 5.0, "destination": {"edge": "C2E", "pos": 30}}
 
 
+def with_http(dep: Deployment, **changes: object) -> Deployment:
+    """`dep` with cloud.http changed (the models are frozen)."""
+    http = dep.cloud.http.model_copy(update=changes)
+    return dep.model_copy(update={"cloud": dep.cloud.model_copy(update={"http": http})})
+
+
 @pytest.fixture(scope="module")
 def service(field_deployment: Deployment) -> CloudService:
-    svc = CloudService(field_deployment)
+    # the fuzz tests below send hundreds of requests from one address: no rate limit here
+    svc = CloudService(with_http(field_deployment, rate_per_client_hz=1e5, rate_burst=100_000))
     svc.ready = True
     return svc
 
@@ -70,6 +78,50 @@ def test_route_request_auth(client: TestClient, headers: dict[str, str], code: i
     r = post(client, GOOD, headers)
     assert r.status_code == code
     assert r.json()["detail"]["field"] in {"authorization", "cav_id"}
+    assert "cav-2" not in r.text  # a 403 does not name the token's owner
+    if code == 401:
+        assert r.headers["WWW-Authenticate"] == "Bearer"
+
+
+def test_reader_token_and_failed_authentications(client: TestClient, service: CloudService,
+                                                 caplog: pytest.LogCaptureFixture) -> None:
+    def failures(reason: str) -> float:
+        value = service.metrics.registry.get_sample_value(
+            "smdt_http_auth_failures_total", {"reason": reason})
+        return value or 0.0
+
+    before = {r: failures(r) for r in ("missing", "unknown", "forbidden")}
+    for path in ("/metrics", "/v1/dt", "/v1/events", "/v1/latency"):
+        assert client.get(path).status_code == 401
+        assert client.get(path, headers=T1).status_code == 403  # a CAV reads no DT views
+        assert client.get(path, headers={"Authorization": "Bearer x" * 3}).status_code == 401
+        assert client.get(path, headers=R).status_code == 200
+    assert post(client, GOOD, R).status_code == 401  # a read token asks for no route
+    with caplog.at_level("WARNING", logger="smdt.cloud.http"):
+        for _ in range(3):
+            post(client, GOOD, {"Authorization": "Bearer wrong-token-0123456789"})
+    assert failures("missing") == before["missing"] + 4
+    assert failures("unknown") == before["unknown"] + 4 + 1 + 3
+    assert failures("forbidden") == before["forbidden"] + 4
+    lines = [r.getMessage() for r in caplog.records if r.name == "smdt.cloud.http"]
+    # throttled: the unknown-token line of this period was already written above
+    assert len(lines) <= 1
+    assert not any("wrong-token" in line for line in lines)
+    assert "smdt_http_auth_failures_total" in client.get("/metrics", headers=R).text
+
+
+def test_failed_authentication_log_is_throttled_and_holds_no_token(
+        caplog: pytest.LogCaptureFixture) -> None:
+    from smdt.cloud.http_guard import AuthFailures
+    record = AuthFailures(period_s=60.0)
+    with caplog.at_level("WARNING", logger="smdt.cloud.http"):
+        for i in range(5):
+            record.record("unknown", "192.0.2.7", "/v1/dt", now=100.0 + i)
+        record.record("unknown", "192.0.2.7", "/v1/dt", now=161.0)
+    lines = [r.getMessage() for r in caplog.records if r.name == "smdt.cloud.http"]
+    assert len(lines) == 2
+    assert "192.0.2.7" in lines[0]
+    assert "5 such" in lines[1]  # the four held back and this one
 
 
 @pytest.mark.parametrize(("body", "field"), [
@@ -97,7 +149,11 @@ def test_waypoints_endpoint_errors(client: TestClient) -> None:
     reply = post(client, GOOD).json()
     base = f"/v1/routes/{reply['route_id']}/waypoints.csv"
     assert client.get(base).status_code == 401
-    assert client.get(base, headers=T2).status_code == 403
+    # another CAV's route and a route that does not exist answer alike: no ids leak
+    theirs = client.get(base, headers=T2)
+    nothing = client.get("/v1/routes/cav-1-999/waypoints.csv", headers=T2)
+    assert theirs.status_code == nothing.status_code == 404
+    assert theirs.json() == nothing.json()
     assert client.get("/v1/routes/nope/waypoints.csv", headers=T1).status_code == 404
     assert client.get(f"{base}?version=999", headers=T1).status_code == 404
     bad = client.get(f"{base}?version=abc", headers=T1)
@@ -109,9 +165,9 @@ def test_waypoints_endpoint_errors(client: TestClient) -> None:
 def test_dt_events_health_metrics_openapi(client: TestClient, service: CloudService) -> None:
     assert client.get("/v1/dt").status_code == 401
     assert client.get("/v1/events").status_code == 401
-    snap = client.get("/v1/dt", headers=T2).json()
+    snap = client.get("/v1/dt", headers=R).json()
     assert {ln["link"] for ln in snap["links"]} >= {"O2A", "A2B", "C2E"}
-    ev = client.get("/v1/events", headers=T2).json()
+    ev = client.get("/v1/events", headers=R).json()
     assert ev == {"active": [], "cleared": []}
     health = client.get("/healthz")
     assert health.status_code == 200
@@ -119,7 +175,7 @@ def test_dt_events_health_metrics_openapi(client: TestClient, service: CloudServ
     service.ready = False
     assert client.get("/healthz").status_code == 503
     service.ready = True
-    metrics = client.get("/metrics").text
+    metrics = client.get("/metrics", headers=R).text
     assert "smdt_dt_objects" in metrics
     assert "smdt_http_client_errors_total" in metrics
     spec = client.get("/openapi.json").json()
@@ -143,7 +199,7 @@ def test_events_on_the_route_are_flagged(client: TestClient, service: CloudServi
         assert "destination" in reply["reason"]
         assert ev.event_id in reply["reason"]
         assert reply["links"][-1] == "C2E"  # the best route that still exists
-        events = client.get("/v1/events", headers=T1).json()
+        events = client.get("/v1/events", headers=R).json()
         assert [e["event_id"] for e in events["active"]] == [ev.event_id]
     finally:
         with service.lock:
@@ -185,10 +241,10 @@ def test_latency_window(field_deployment: Deployment) -> None:
         svc.metrics.observe("i2c", seconds)
     svc.metrics.observe("v2c", 0.030)
     assert local.get("/v1/latency").status_code == 401
-    got = local.get("/v1/latency", params={"since": 1005}, headers=T1).json()
+    got = local.get("/v1/latency", params={"since": 1005}, headers=R).json()
     assert got["i2c"] == {"max_ms": pytest.approx(3.0), "min_ms": pytest.approx(1.0),
                           "mean_ms": pytest.approx(2.0), "count": 3}
     assert got["v2c"]["count"] == 1
-    assert local.get("/v1/latency", params={"since": 0}, headers=T1).json()["i2c"]["count"] == 4
-    assert local.get("/v1/latency", params={"since": "soon"}, headers=T1).status_code == 422
-    assert local.get("/v1/latency", params={"since": "nan"}, headers=T1).status_code == 422
+    assert local.get("/v1/latency", params={"since": 0}, headers=R).json()["i2c"]["count"] == 4
+    assert local.get("/v1/latency", params={"since": "soon"}, headers=R).status_code == 422
+    assert local.get("/v1/latency", params={"since": "nan"}, headers=R).status_code == 422

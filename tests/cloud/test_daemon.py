@@ -4,63 +4,21 @@ default route; a route request over HTTP avoids it; a CAV already on that route 
 from __future__ import annotations
 
 import hashlib
-import os
 import queue
 import signal
-import subprocess
-import sys
-import threading
 import time
-from pathlib import Path
 
 import pytest
 import requests
-import yaml
 
 from smdt import keys
 from smdt.config import ZenohConfig
-from smdt.fakes.rigs.ports import free_port
 from smdt.messages import CavState, Event, Label, Object, ObjectList, RouteReply, decode, encode
 from smdt.transport import Publisher, open_session, subscribe
 from smdt.waypoints import parse_waypoints
 
-ROOT = Path(__file__).resolve().parents[2]
 ROUTE_2 = ["O2A", "A2D", "D2C", "C2E"]
 pytestmark = pytest.mark.timeout(60)
-
-
-@pytest.fixture
-def cloud(tmp_path: Path):
-    data = yaml.safe_load((ROOT / "deploy" / "field.yaml").read_text())
-    zport, hport = free_port(), free_port()
-    data["network"]["net"] = str(ROOT / "deploy" / "field.net.xml")
-    data["transport"]["cloud"]["listen"] = [f"tcp/127.0.0.1:{zport}"]
-    data["cloud"]["http"]["port"] = hport
-    data["cloud"]["thresholds"].update(accident_persist_s=1.0, event_open_s=0.5)
-    for cav in data["cavs"]:
-        cav["can"]["dbc"] = str(ROOT / "deploy" / "field_vehicle.dbc")
-    path = tmp_path / "field.yaml"
-    path.write_text(yaml.safe_dump(data))
-    env = {**os.environ, "PYTHONUNBUFFERED": "1"}
-    proc = subprocess.Popen([sys.executable, "-m", "smdt.cli", "cloud", "--config", str(path)],
-                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=env)
-    ready = threading.Event()
-    lines: list[str] = []
-
-    def read() -> None:
-        assert proc.stdout is not None
-        for line in proc.stdout:
-            lines.append(line)
-            if "ready" in line and "cloud" in line:
-                ready.set()
-
-    threading.Thread(target=read, daemon=True).start()
-    assert ready.wait(30), "".join(lines)
-    yield {"zenoh": f"tcp/127.0.0.1:{zport}", "http": f"http://127.0.0.1:{hport}", "proc": proc,
-           "lines": lines}
-    if proc.poll() is None:
-        proc.kill()
-        proc.wait()
 
 
 @pytest.fixture
@@ -136,16 +94,18 @@ def test_accident_on_the_default_route_is_avoided(cloud, session) -> None:
     assert rows.shape[1] == 6
     assert rows[:, 4].max() <= 20.0 + 1e-9  # km/h, capped at the CAV's v_max
     assert {0.0, 1.0, 2.0} >= set(rows[:, 5].tolist())
-    assert requests.get(reply["waypoints_url"], headers=auth2, timeout=5).status_code == 403
+    # another CAV's route is as unknown as one that does not exist
+    assert requests.get(reply["waypoints_url"], headers=auth2, timeout=5).status_code == 404
 
-    metrics = requests.get(f"{http}/metrics", timeout=5).text
+    reader = {"Authorization": "Bearer demo-read-token-operator"}
+    metrics = requests.get(f"{http}/metrics", headers=reader, timeout=5).text
     assert 'smdt_ingest_messages_total{source="rsu-1",topic="rsu/objects"}' in metrics
     assert 'smdt_ingest_duplicates_total{source="rsu-1",topic="rsu/objects"} 1.0' in metrics
     assert 'smdt_ingest_bad_messages_total{source="rsu-1",topic="rsu/objects"} 1.0' in metrics
     assert 'smdt_ingest_pdr{source="rsu-1",topic="rsu/objects"} 1.0' in metrics
     for term in ("i2c", "rsu_compute", "cloud_monitoring", "cloud_planning"):
         assert f'smdt_latency_seconds_count{{term="{term}"}}' in metrics
-    snapshot = requests.get(f"{http}/v1/dt", headers=auth1, timeout=5).json()
+    snapshot = requests.get(f"{http}/v1/dt", headers=reader, timeout=5).json()
     assert {e["event_id"] for e in snapshot["events"]} == {accident.event_id}
 
     # a CAV state reaches the DT as that CAV's own vehicle
