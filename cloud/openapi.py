@@ -37,16 +37,22 @@ SECURITY_SCHEMES = {
     READER: {"type": "http", "scheme": "bearer",
              "description": "an operator's read token (cloud.http.readers)"},
 }
-# path, method -> (who may call it, the error statuses it answers)
-OPERATIONS: dict[tuple[str, str], tuple[str | None, tuple[int, ...]]] = {
-    ("/healthz", "get"): (None, (429,)),
-    ("/metrics", "get"): (READER, (401, 403, 429)),
-    ("/v1/latency", "get"): (READER, (401, 403, 422, 429)),
-    ("/v1/dt", "get"): (READER, (401, 403, 429)),
-    ("/v1/events", "get"): (READER, (401, 403, 429)),
-    ("/v1/cavs/{cav_id}/route", "post"): (CAV, (401, 403, 413, 422, 429)),
-    ("/v1/routes/{route_id}/waypoints.csv", "get"): (CAV, (401, 404, 422, 429)),
+# path, method -> (operationId, who may call it, the error statuses it answers)
+OPERATIONS: dict[tuple[str, str], tuple[str, str | None, tuple[int, ...]]] = {
+    ("/healthz", "get"): ("healthz", None, (429,)),
+    ("/metrics", "get"): ("metrics", READER, (401, 403, 429)),
+    ("/v1/latency", "get"): ("latency", READER, (401, 403, 422, 429)),
+    ("/v1/dt", "get"): ("dt", READER, (401, 403, 429)),
+    ("/v1/events", "get"): ("events", READER, (401, 403, 429)),
+    ("/v1/cavs/{cav_id}/route", "post"): ("route", CAV, (401, 403, 413, 422, 429)),
+    ("/v1/routes/{route_id}/waypoints.csv", "get"): ("waypoints", CAV, (401, 404, 422, 429)),
 }
+# a reply's route id and version are how its waypoint file is fetched (an OpenAPI link)
+ROUTE_LINKS = {"waypoints": {"operationId": "waypoints", "parameters": {
+    "route_id": "$response.body#/route_id", "version": "$response.body#/version"}}}
+PLACE_NEEDS = [{"required": ["edge"], "properties": {"edge": {"type": "string"}}},
+               {"required": ["x", "y"], "properties": {"x": {"type": "number"},
+                                                       "y": {"type": "number"}}}]
 OVERLOADED = {"description": "over uvicorn's limit_concurrency (cloud.http.max_concurrency)",
               "content": {"text/plain": {"schema": {"type": "string"}}}}
 HEALTH = {"type": "object", "required": ["live", "ready"], "properties": {
@@ -72,9 +78,13 @@ def document(schema: dict[str, Any], metrics_type: str) -> dict[str, Any]:
     for name in ("HTTPValidationError", "ValidationError"):
         schemas.pop(name, None)
     schemas["Error"] = ERROR_SCHEMA
+    if "Place" in schemas:
+        # messages.Place.__post_init__: an edge id, or both x and y (msgspec cannot say so)
+        schemas["Place"]["anyOf"] = PLACE_NEEDS
     components["securitySchemes"] = SECURITY_SCHEMES
-    for (path, method), (who, statuses) in OPERATIONS.items():
+    for (path, method), (operation_id, who, statuses) in OPERATIONS.items():
         op = schema["paths"][path][method]
+        op["operationId"] = operation_id
         responses = {code: r for code, r in op.get("responses", {}).items()
                      if code.startswith("2")}
         responses.update({str(s): _error(s) for s in statuses})
@@ -90,6 +100,7 @@ def document(schema: dict[str, Any], metrics_type: str) -> dict[str, Any]:
     schema["paths"]["/metrics"]["get"]["responses"]["200"] = {
         "description": "Prometheus text exposition format",
         "content": {metrics_type: {"schema": {"type": "string"}}}}
+    schema["paths"]["/v1/cavs/{cav_id}/route"]["post"]["responses"]["200"]["links"] = ROUTE_LINKS
     waypoints = schema["paths"]["/v1/routes/{route_id}/waypoints.csv"]["get"]["responses"]
     waypoints["200"] = {
         "description": "the route as an Autoware.AI waypoint file (ver3)",

@@ -186,6 +186,26 @@ def test_dt_events_health_metrics_openapi(client: TestClient, service: CloudServ
     assert set(spec["paths"]) == {"/healthz", "/metrics", "/v1/cavs/{cav_id}/route",
                                   "/v1/routes/{route_id}/waypoints.csv", "/v1/dt", "/v1/events",
                                   "/v1/latency"}
+    # the answers the API gives, with its own error body, not FastAPI's validation list
+    route = spec["paths"]["/v1/cavs/{cav_id}/route"]["post"]["responses"]
+    assert {"200", "401", "403", "413", "422", "429", "503"} <= set(route)
+    assert route["422"]["content"]["application/json"]["schema"]["$ref"].endswith("/Error")
+    assert spec["components"]["schemas"]["Error"]["properties"]["detail"]["required"] == [
+        "field", "message"]
+    assert "HTTPValidationError" not in spec["components"]["schemas"]
+    assert "404" in spec["paths"]["/v1/routes/{route_id}/waypoints.csv"]["get"]["responses"]
+    scrape = spec["paths"]["/metrics"]["get"]
+    assert scrape["security"] == [{"reader": []}]
+    assert list(scrape["responses"]["200"]["content"]) == [metrics_type(client)]
+    wrong = client.post("/v1/cavs/cav-1/route", content=b"{}", headers=T1)
+    assert set(wrong.json()["detail"]) == {"field", "message"}
+    missing = client.get("/v1/nothing-here")
+    assert missing.status_code == 404
+    assert set(missing.json()["detail"]) == {"field", "message"}
+
+
+def metrics_type(client: TestClient) -> str:
+    return client.get("/metrics", headers=R).headers["content-type"]
 
 
 def test_events_on_the_route_are_flagged(client: TestClient, service: CloudService) -> None:
