@@ -4,14 +4,19 @@
 #   deploy/install.sh [options] cloud | rsu ID | cav ID
 #
 # Creates the `smdt` system user, a venv under /opt/smdt with the package, the deployment
-# under /etc/smdt (deployment.yaml plus the network, DBC and angle files next to it), the
-# systemd units, and enables the unit of the role. Running it again changes only what differs.
+# under /etc/smdt (deployment.yaml plus the network, DBC and angle files next to it, 0640
+# root:smdt in a 0750 folder), the device's own secret (a CAV's token: /etc/smdt/secrets/ID.token,
+# 0600 root:root; systemd hands it to the unit with LoadCredential=), the systemd units, and
+# enables the unit of the role. Running it again changes only what differs.
+#
+# A deployment with inline `token:` values would put every CAV's token on every box: it is
+# refused unless --lab says this is a lab (deployments carry token_sha256 instead).
 set -euo pipefail
 
 usage() {
     cat <<'TXT'
 usage: install.sh [--dry-run] [--config FILE] [--prefix DIR] [--root DIR] [--skip-venv]
-                  [--no-start] cloud | rsu ID | cav ID
+                  [--no-start] [--token FILE] [--lab] cloud | rsu ID | cav ID
 
   --dry-run      print what would be done, change nothing
   --config FILE  deployment YAML to install (default: deploy/field.yaml of this checkout)
@@ -19,12 +24,14 @@ usage: install.sh [--dry-run] [--config FILE] [--prefix DIR] [--root DIR] [--ski
   --root DIR     install into DIR as the file-system root (images, tests); implies --no-start
   --skip-venv    do not create or update the venv (it is provisioned separately)
   --no-start     install and enable nothing with systemctl
+  --token FILE   this CAV's bearer token (needed for 'cav'); installed 0600 root:root
+  --lab          accept a deployment with inline secrets (token:), e.g. deploy/field.yaml
 TXT
 }
 
 here=$(cd "$(dirname "$0")" && pwd)
 src=$(cd "$here/.." && pwd)
-dry=0 skip_venv=0 start=1 root="" prefix=/opt/smdt config="$here/field.yaml"
+dry=0 skip_venv=0 start=1 root="" prefix=/opt/smdt config="$here/field.yaml" token="" lab=0
 while [ $# -gt 0 ]; do
     case "$1" in
         --dry-run) dry=1 ;;
@@ -33,6 +40,8 @@ while [ $# -gt 0 ]; do
         --root) root=${2:?--root needs a directory}; start=0; shift ;;
         --skip-venv) skip_venv=1 ;;
         --no-start) start=0 ;;
+        --token) token=${2:?--token needs a file}; shift ;;
+        --lab) lab=1 ;;
         -h|--help) usage; exit 0 ;;
         -*) echo "install.sh: unknown option $1" >&2; usage >&2; exit 2 ;;
         *) break ;;
@@ -51,6 +60,18 @@ case "$role" in
     *) usage >&2; exit 2 ;;
 esac
 [ -f "$config" ] || { echo "install.sh: no deployment file $config" >&2; exit 2; }
+if [ "$lab" -eq 0 ] && grep -Eq '(^|[[:space:]{,])token:' "$config"; then
+    echo "install.sh: $config has inline token: values (every box would hold every CAV's" \
+         "token); give token_sha256 instead, or pass --lab" >&2
+    exit 2
+fi
+if [ "$role" = cav ]; then
+    [ -n "$token" ] || { echo "install.sh: 'cav' needs --token FILE (its own token)" >&2; exit 2; }
+    [ -f "$token" ] || { echo "install.sh: no token file $token" >&2; exit 2; }
+elif [ -n "$token" ]; then
+    echo "install.sh: --token is for a CAV" >&2
+    exit 2
+fi
 if [ "$dry" -eq 0 ] && [ -z "$root" ] && [ "$(id -u)" -ne 0 ]; then
     echo "install.sh: run as root (or use --dry-run / --root)" >&2
     exit 2
@@ -69,15 +90,24 @@ run() {
     fi
 }
 
-# Copy a file only when it differs; the previous version is kept as FILE.bak.
+# Who owns what: configs root:smdt (the daemons read them, nobody else), secrets root:root.
+# In a --root tree without a smdt group (an image being built) ownership is left to the image.
+own_cfg=() own_secret=()
+if getent group smdt >/dev/null || [ -z "$root" ]; then
+    own_cfg=(-o root -g smdt)
+    own_secret=(-o root -g root)
+fi
+
+# Copy a file only when it differs; the previous version is kept as FILE.bak (same mode).
 place() {
     local from=$1 to=$2 mode=$3
-    if [ -f "$to" ] && cmp -s "$from" "$to"; then
+    shift 3
+    if [ -f "$to" ] && cmp -s "$from" "$to" && [ "$(stat -c %a "$to")" = "${mode#0}" ]; then
         printf 'unchanged: %s\n' "$to"
         return
     fi
     [ -f "$to" ] && run cp -p "$to" "$to.bak"
-    run install -m "$mode" "$from" "$to"
+    run install -m "$mode" "$@" "$from" "$to"
 }
 
 echo "SMDT install: role=$role${id:+ id=$id} unit=$unit config=$config root=${root:-/}"
@@ -103,13 +133,19 @@ if [ "$skip_venv" -eq 0 ]; then
 fi
 
 # 3. The deployment: the YAML as deployment.yaml, and the data files beside it.
-[ -d "$etc" ] && echo "unchanged: $etc" || run install -d -m 0755 "$etc"
-place "$config" "$etc/deployment.yaml" 0644
+[ -d "$etc" ] && echo "unchanged: $etc" || run install -d -m 0750 "${own_cfg[@]}" "$etc"
+place "$config" "$etc/deployment.yaml" 0640 "${own_cfg[@]}"
 shopt -s nullglob
 for data in "$(dirname "$config")"/*.net.xml "$(dirname "$config")"/*.dbc \
             "$(dirname "$config")"/*.csv; do
-    place "$data" "$etc/$(basename "$data")" 0644
+    place "$data" "$etc/$(basename "$data")" 0640 "${own_cfg[@]}"
 done
+# The device's own secret: only root reads it; systemd copies it for the unit (LoadCredential=)
+if [ -n "$token" ]; then
+    [ -d "$etc/secrets" ] && echo "unchanged: $etc/secrets" \
+        || run install -d -m 0700 "${own_secret[@]}" "$etc/secrets"
+    place "$token" "$etc/secrets/$id.token" 0600 "${own_secret[@]}"
+fi
 if [ "$skip_venv" -eq 0 ] && [ "$dry" -eq 0 ]; then
     run "$venv/bin/smdt" validate "$etc/deployment.yaml"
     if [ "$role" != cloud ]; then

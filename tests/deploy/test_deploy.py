@@ -68,7 +68,10 @@ def install(*args: str) -> subprocess.CompletedProcess[str]:
 
 def test_install_dry_run_prints_and_changes_nothing(tmp_path: Path) -> None:
     prefix = tmp_path / "opt"
-    done = install("--dry-run", "--prefix", str(prefix), "cav", "cav-1")
+    token = tmp_path / "cav-1.token"
+    token.write_text("demo-token-cav-1-robocar\n")
+    done = install("--dry-run", "--lab", "--token", str(token), "--prefix", str(prefix), "cav",
+                   "cav-1")
     assert done.returncode == 0, done.stderr
     out = done.stdout
     assert re.search(r"would run: useradd .*smdt$", out, re.M) or "unchanged: user smdt" in out
@@ -76,24 +79,51 @@ def test_install_dry_run_prints_and_changes_nothing(tmp_path: Path) -> None:
     assert "pip install" in out
     assert "/etc/smdt/deployment.yaml" in out
     assert "would run: systemctl enable --now smdt-cav@cav-1.service" in out
+    assert re.search(r"would run: install -m 0600 .*cav-1.token /etc/smdt/secrets/cav-1.token$",
+                     out, re.M)
+    assert "demo-token-cav-1-robocar" not in out  # the secret's path is printed, never its value
     assert not prefix.exists()
 
 
 @pytest.mark.parametrize(("role", "unit"), [(["cloud"], "smdt-cloud.service"),
                                             (["rsu", "rsu-3"], "smdt-rsu@rsu-3.service")])
 def test_install_into_a_root_is_idempotent(tmp_path: Path, role: list[str], unit: str) -> None:
-    first = install("--root", str(tmp_path), "--skip-venv", *role)
+    first = install("--root", str(tmp_path), "--skip-venv", "--lab", *role)
     assert first.returncode == 0, first.stderr
     assert f"done: {unit}" in first.stdout
     etc = tmp_path / "etc" / "smdt"
     assert (etc / "deployment.yaml").read_text() == (ROOT / "deploy/field.yaml").read_text()
+    assert etc.stat().st_mode & 0o777 == 0o750
+    for path in etc.iterdir():
+        assert path.stat().st_mode & 0o777 == 0o640, path
     for name in UNIT_FILES:
         assert (tmp_path / "etc/systemd/system" / name).is_file()
-    second = install("--root", str(tmp_path), "--skip-venv", *role)
+    second = install("--root", str(tmp_path), "--skip-venv", "--lab", *role)
     assert second.returncode == 0
     changed = [line for line in second.stdout.splitlines() if line.startswith("run:")]
     assert changed == [], changed
     assert not list(etc.glob("*.bak"))
+
+
+def test_install_keeps_secrets_to_their_device(tmp_path: Path) -> None:
+    # the lab file has every CAV's token inline: refused without --lab
+    refused = install("--root", str(tmp_path), "--skip-venv", "rsu", "rsu-1")
+    assert refused.returncode == 2
+    assert "inline token" in refused.stderr
+    # a CAV needs its own token file, installed 0600 in a 0700 folder
+    assert install("--root", str(tmp_path), "--skip-venv", "--lab", "cav", "cav-1").returncode == 2
+    token = tmp_path / "given.token"
+    token.write_text("demo-token-cav-1-robocar\n")
+    done = install("--root", str(tmp_path), "--skip-venv", "--lab", "--token", str(token), "cav",
+                   "cav-1")
+    assert done.returncode == 0, done.stderr
+    secrets = tmp_path / "etc/smdt/secrets"
+    assert secrets.stat().st_mode & 0o777 == 0o700
+    assert (secrets / "cav-1.token").stat().st_mode & 0o777 == 0o600
+    assert (secrets / "cav-1.token").read_text() == token.read_text()
+    assert list(secrets.iterdir()) == [secrets / "cav-1.token"]  # no other CAV's token
+    unit = directives(tmp_path / "etc/systemd/system/smdt-cav@.service")
+    assert unit["LoadCredential"] == "token:/etc/smdt/secrets/%i.token"
 
 
 @pytest.mark.parametrize("args", [[], ["rsu"], ["cloud", "x"], ["cav", "a/b"], ["tram", "t1"]])
