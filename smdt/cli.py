@@ -16,6 +16,7 @@ from smdt.errors import SmdtError
 # name -> (module, one-line help). A module's `main(argv)` gets the arguments after the name.
 COMMANDS: dict[str, tuple[str, str]] = {
     "validate": ("smdt.validate", "check a deployment YAML and print every error with its path"),
+    "token": ("smdt.token_cli", "make a bearer token file (`token new`), print its sha256"),
     "cloud": ("smdt.cloud.daemon", "run the cloud DT engine and navigation service"),
     "rsu": ("smdt.agents.rsu.daemon", "run an RSU edge daemon (or `rsu replay BAG`)"),
     "cav": ("smdt.agents.cav.daemon", "run a CAV edge daemon"),
