@@ -18,6 +18,7 @@ DBC = ROOT / "deploy" / "field_vehicle.dbc"
 SITE = "rig"
 CAV = "cav-1"
 TOKEN = "rig-token-cav-1-0123456789"
+READER = "rig-read-token-operator-0123"  # an operator's token for the cloud's /metrics
 LINKS = (("wimax", "wimax"), ("wifi", "wifi"), ("mmwave", "mmwave"))
 ROUTES = [{"id": "route-1", "edges": ["O2A", "A2B", "B2C", "C2E"], "default": True},
           {"id": "route-2", "edges": ["O2A", "A2D", "D2C", "C2E"]}]
@@ -111,7 +112,8 @@ def rig_deployment(o: RigOptions, p: dict[str, int],
     return {"site": SITE, "network": {"net": str(NET), "speed_limit_kmh": 20},
             "transport": {"cloud": {"mode": "router",
                                     "listen": [f"tcp/{o.cloud_host}:{p['zenoh']}"]}},
-            "cloud": {"http": {"host": o.cloud_host, "port": p["http"]}, "dt_rate_hz": 10,
+            "cloud": {"http": {"host": o.cloud_host, "port": p["http"],
+                               "readers": [{"name": "rig", "token": READER}]}, "dt_rate_hz": 10,
                       "thresholds": o.thresholds},
             "cavs": [cav], "routes": ROUTES}
 

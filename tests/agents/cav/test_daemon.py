@@ -10,7 +10,7 @@ import requests
 from prometheus_client.parser import text_string_to_metric_families
 
 from smdt.fakes.rigs.cav import CavRig
-from smdt.fakes.rigs.cav_field import RigOptions
+from smdt.fakes.rigs.cav_field import READER, RigOptions
 
 pytestmark = pytest.mark.timeout(120)
 
@@ -58,7 +58,8 @@ def reconnect(rig: CavRig, start: int, timeout: float) -> tuple[float, list[int]
 
 
 def cloud_ingest(rig: CavRig, name: str) -> float:
-    text = requests.get(f"http://127.0.0.1:{rig.ports['http']}/metrics", timeout=2).text
+    text = requests.get(f"http://127.0.0.1:{rig.ports['http']}/metrics", timeout=2,
+                        headers={"Authorization": f"Bearer {READER}"}).text
     for fam in text_string_to_metric_families(text):
         for smp in fam.samples:
             if smp.name == name and smp.labels == {"topic": "cav/state", "source": "cav-1"}:
