@@ -25,7 +25,7 @@ def run(config_path: str) -> int:
     try:
         node = CloudNode(service)
         node.open()
-        start_metrics(dep.cloud.metrics_port, service.metrics.registry, dep.cloud.http.host)
+        start_metrics(dep.cloud.metrics_port, service.metrics.registry, dep.cloud.metrics_host)
         service.ready = True
         lifecycle.ready(f"site {dep.site}: zenoh {dep.transport.cloud.listen}, "
                         f"http {dep.cloud.http.host}:{dep.cloud.http.port}")

@@ -166,7 +166,8 @@ class CloudConfig(Model):
     waypoint_spacing_m: Annotated[float, Field(gt=0, le=50)] = 1.0
     a_comfy_mps2: Positive = A_COMFY
     thresholds: Thresholds = Thresholds()
-    metrics_port: Port | None = None
+    metrics_port: Port | None = None  # a second, token-less /metrics: bind it to an operator
+    metrics_host: str = "127.0.0.1"  # address only (the API's /metrics needs a read token)
 
 
 class LidarConfig(Model):
