@@ -60,7 +60,9 @@ def create_app(service: CloudService) -> FastAPI:
     _v1(app, service)
     http = service.dep.cloud.http
     app.add_middleware(RateLimit, service=service,
-                       limiter=RateLimiter(http.rate_per_client_hz, http.rate_burst))
+                       limiter=RateLimiter(http.rate_per_client_hz, http.rate_burst),
+                       health=RateLimiter(http.health_rate_per_client_hz,
+                                          max(1, round(2 * http.health_rate_per_client_hz))))
 
     def openapi() -> dict[str, Any]:
         if app.openapi_schema is None:
@@ -74,22 +76,26 @@ def create_app(service: CloudService) -> FastAPI:
 
 
 class RateLimit:
-    """ASGI middleware: one token of the client address's bucket per request, 429 when empty."""
+    """ASGI middleware: one token of the client address's bucket per request, 429 when empty
+    (the link probes' /healthz has a bucket of its own, so probing never starves the API)."""
 
-    def __init__(self, app: ASGIApp, service: CloudService, limiter: RateLimiter) -> None:
-        self.app, self.service, self.limiter = app, service, limiter
+    def __init__(self, app: ASGIApp, service: CloudService, limiter: RateLimiter,
+                 health: RateLimiter) -> None:
+        self.app, self.service, self.limiter, self.health = app, service, limiter, health
 
     async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
         if scope["type"] != "http":
             await self.app(scope, receive, send)
             return
         client = scope.get("client") or ("?", 0)
-        ok, wait = self.limiter.allow(str(client[0]), self.service.clock())
+        path = scope.get("path", "")
+        limiter = self.health if path == "/healthz" else self.limiter
+        ok, wait = limiter.allow(str(client[0]), self.service.clock())
         if ok:
             await self.app(scope, receive, send)
             return
-        self.service.metrics.http_errors.labels(_endpoint(scope.get("path", "")), "429").inc()
-        response = _body(429, "", f"more than {self.limiter.rate:g} requests/s from this "
+        self.service.metrics.http_errors.labels(_endpoint(path), "429").inc()
+        response = _body(429, "", f"more than {limiter.rate:g} requests/s from this "
                                   "address; slow down")
         response.headers["Retry-After"] = retry_after(wait)
         await response(scope, receive, send)

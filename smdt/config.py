@@ -139,6 +139,8 @@ class HttpConfig(Model):
     max_concurrency: Annotated[int, Field(ge=1, le=100_000)] = 100  # connections + tasks
     rate_per_client_hz: Annotated[float, Field(gt=0, le=100_000)] = 20.0  # requests/s per address
     rate_burst: Annotated[int, Field(ge=1, le=100_000)] = 40
+    # GET /healthz has its own bucket: each radio of each CAV probes it every 0.1-0.2 s
+    health_rate_per_client_hz: Annotated[float, Field(gt=0, le=100_000)] = 200.0
     readers: list[ReaderConfig] = []  # operator read tokens for /metrics and the DT views
 
 

@@ -50,6 +50,7 @@ def test_rate_limit_answers_429(field_deployment: Deployment) -> None:
         update={"http": http})})
     clock = [1000.0]
     service = CloudService(dep, clock=lambda: clock[0])
+    service.ready = True
     client = TestClient(create_app(service))
     assert client.get("/v1/events", headers=R).status_code == 200
     assert client.get("/v1/events", headers=R).status_code == 200
@@ -60,9 +61,12 @@ def test_rate_limit_answers_429(field_deployment: Deployment) -> None:
     assert "requests/s" in limited.json()["detail"]["message"]
     clock[0] += 1.0
     assert client.get("/v1/events", headers=R).status_code == 200
+    # probes of /healthz have their own bucket: an exhausted API bucket does not fail them
+    assert client.get("/v1/events", headers=R).status_code == 429
+    assert all(client.get("/healthz").status_code == 200 for _ in range(5))
     counted = service.metrics.registry.get_sample_value(
         "smdt_http_client_errors_total", {"endpoint": "events", "code": "429"})
-    assert counted == 1.0
+    assert counted == 2.0
 
 
 def _chunked_upload(port: int, path: str, headers: dict[str, str], chunk: bytes,
