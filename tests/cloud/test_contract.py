@@ -40,7 +40,8 @@ expected-statuses = ["2xx", "401", "403", "404", "422", "429"]
 @pytest.mark.timeout(900)
 def test_schemathesis_all_checks_find_no_failure(start_cloud, tmp_path: Path) -> None:
     # one fuzzer from one address sends hundreds of requests a second: no rate limit here
-    cloud = start_cloud(rate_per_client_hz=100_000, rate_burst=100_000)
+    cloud = start_cloud(rate_per_client_hz=100_000, rate_burst=100_000,
+                        health_rate_per_client_hz=100_000)
     config = tmp_path / "schemathesis.toml"
     config.write_text(CONFIG)
     st = Path(sys.executable).with_name("st")
