@@ -119,3 +119,18 @@ def test_chunked_upload_stops_at_the_limit_while_streaming(start_cloud) -> None:
     assert answer.startswith(b"HTTP/1.1 401"), answer[:200]
     # and the daemon still serves
     assert requests.get(f"{cloud['http']}/v1/events", headers=R, timeout=30).status_code == 200
+
+
+@pytest.mark.slow
+def test_concurrency_limit_answers_503_then_recovers(start_cloud, wait_until) -> None:
+    cloud = start_cloud(max_concurrency=4)
+    idle = [socket.create_connection(("127.0.0.1", cloud["port"]), timeout=30) for _ in range(4)]
+    try:
+        # uvicorn counts open connections: with four held idle, the next request is refused
+        assert wait_until(lambda: requests.get(f"{cloud['http']}/healthz",
+                                               timeout=30).status_code == 503, timeout=30)
+    finally:
+        for sock in idle:
+            sock.close()
+    assert wait_until(lambda: requests.get(f"{cloud['http']}/healthz",
+                                           timeout=30).status_code == 200, timeout=30)
