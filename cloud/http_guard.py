@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import logging
 import math
+import threading
 from collections import OrderedDict
 from dataclasses import dataclass
 
@@ -95,10 +96,14 @@ class AuthFailures:
     def __init__(self, period_s: float = 60.0) -> None:
         self.limiter = EveryMinute(period_s)
         self._since: dict[str, int] = dict.fromkeys(AUTH_REASONS, 0)
+        self._lock = threading.Lock()  # sync endpoints run in Starlette's thread pool
 
     def record(self, reason: str, client: str, path: str, now: float) -> None:
-        self._since[reason] += 1
-        if self.limiter.allow(reason, now):
-            log.warning("failed authentication (%s) from %s on %s; %d such since the last line",
-                        reason, client, path, self._since[reason])
-            self._since[reason] = 0
+        with self._lock:
+            self._since[reason] += 1
+            if not self.limiter.allow(reason, now):
+                return
+            count, self._since[reason] = self._since[reason], 0
+        # %r: a path is the client's text (a decoded %0A must not start a forged log line)
+        log.warning("failed authentication (%s) from %s on %r; %d such since the last line",
+                    reason, client, path, count)

@@ -104,9 +104,10 @@ def test_reader_token_and_failed_authentications(client: TestClient, service: Cl
     assert failures("unknown") == before["unknown"] + 4 + 1 + 3
     assert failures("forbidden") == before["forbidden"] + 4
     lines = [r.getMessage() for r in caplog.records if r.name == "smdt.cloud.http"]
-    # throttled: the unknown-token line of this period was already written above
-    assert len(lines) <= 1
-    assert not any("wrong-token" in line for line in lines)
+    # throttled: at most one line per reason in this minute, for 23 failures
+    for reason in ("missing", "unknown", "forbidden"):
+        assert sum(f"({reason})" in line for line in lines) <= 1, lines
+    assert not any("wrong-token" in line or "robocar" in line for line in lines)
     assert "smdt_http_auth_failures_total" in client.get("/metrics", headers=R).text
 
 
