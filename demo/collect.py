@@ -101,15 +101,21 @@ def reader_token(dep: Deployment) -> str:
     return token.get_secret_value()
 
 
+def _get(url: str, auth: dict[str, str], **params: float) -> requests.Response:
+    """A GET of the cloud's API that must succeed (an HTTPError names the status otherwise)."""
+    resp = requests.get(url, params=params, headers=auth, timeout=HTTP_S)
+    resp.raise_for_status()
+    return resp
+
+
 def collect(run: CaseRun) -> dict[str, Any]:
     spec, dep = run.spec, run.dep
     base = f"http://127.0.0.1:{run.ports.http}"
     auth = {"Authorization": f"Bearer {reader_token(dep)}"}
-    metrics = requests.get(f"{base}/metrics", headers=auth, timeout=HTTP_S).text
-    events = requests.get(f"{base}/v1/events", headers=auth, timeout=HTTP_S).json()
+    metrics = _get(f"{base}/metrics", auth).text
+    events = _get(f"{base}/v1/events", auth).json()
     # Table VII over the drive itself (from "begin"), not over the processes' start-up
-    window = requests.get(f"{base}/v1/latency", params={"since": run.begun_at}, headers=auth,
-                          timeout=HTTP_S).json()
+    window = _get(f"{base}/v1/latency", auth, since=run.begun_at).json()
     seen = [*events.get("active", []), *events.get("cleared", [])]
     event = next((e for e in seen if e["kind"] == spec.expected_kind
                   and e["element"] == spec.expected_element), None)
