@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import math
 import struct
-from datetime import UTC, datetime
+from datetime import datetime, timezone
 
 from smdt.drivers.robosense import Calibration
 from smdt.drivers.robosense.models import DISTANCE_UNIT_M, ONE_TURN, LidarModel, TimestampKind
@@ -21,7 +21,7 @@ def _packet_time(pkt: bytes, model: LidarModel) -> float:
         hi, lo, usec = struct.unpack_from(">HII", pkt, 10)
         return ((hi << 32) | lo) + usec * 1e-6
     yy, mo, dd, hh, mi, ss, ms, us = struct.unpack_from(">6BHH", pkt, 20)
-    stamp = datetime(2000 + yy, mo, dd, hh, mi, ss, tzinfo=UTC).timestamp()
+    stamp = datetime(2000 + yy, mo, dd, hh, mi, ss, tzinfo=timezone.utc).timestamp()
     return stamp + ms * 1e-3 + us * 1e-6
 
 

@@ -3,7 +3,8 @@
 #
 #   deploy/install.sh [options] cloud | rsu ID | cav ID
 #
-# Creates the `smdt` system user, a venv under /opt/smdt with the package, the deployment
+# Creates the `smdt` system user, a venv under /opt/smdt with the package and the role's extra
+# (`smdt[cloud]`, `smdt[rsu]`, `smdt[cav]`; deploy/check_wheels.sh checks a platform), the deployment
 # under /etc/smdt (deployment.yaml plus the network, DBC and angle files next to it), the
 # systemd units, and enables the unit of the role. Running it again changes only what differs.
 set -euo pipefail
@@ -99,7 +100,8 @@ if [ "$skip_venv" -eq 0 ]; then
     else
         run python3 -m venv "$venv"
     fi
-    run "$venv/bin/python" -m pip install --quiet --upgrade "$src"
+    # the role's extra only: a vehicle gets no web server, a roadside unit no CAN stack
+    run "$venv/bin/python" -m pip install --quiet --upgrade "$src[$role]"
 fi
 
 # 3. The deployment: the YAML as deployment.yaml, and the data files beside it.

@@ -7,9 +7,10 @@ reported with its path (``events.duration_s: ...``), as for deployments (smdt.co
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Annotated, Literal, Self
+from typing import Annotated, Literal
 
 from pydantic import Field, model_validator
+from typing_extensions import Self
 
 from smdt.config import (
     Model,

@@ -118,8 +118,10 @@ def sweep(base: SimConfig, out: Path, *, seeds: int | None = None, jobs: int = 1
     progress = Progress(len(todo), stream)
     ctx = multiprocessing.get_context("spawn")
     failures: list[str] = []
-    with ProcessPoolExecutor(max_workers=max(1, jobs), mp_context=ctx,
-                             max_tasks_per_child=1) as pool:
+    # a fresh process per point keeps libsumo's process-global state apart; Python 3.10 has
+    # no max_tasks_per_child, so there a worker runs several points one after another
+    fresh = {"max_tasks_per_child": 1} if sys.version_info >= (3, 11) else {}
+    with ProcessPoolExecutor(max_workers=max(1, jobs), mp_context=ctx, **fresh) as pool:
         futures: dict[Future[dict[str, Any]], Point] = {
             pool.submit(run_point, p, base, runs / p.key): p for p in todo}
         pending = set(futures)

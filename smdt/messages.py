@@ -66,8 +66,11 @@ VEHICLE_LABELS: Final = frozenset(
 )
 
 
-class Mode(enum.StrEnum):
-    """Driving mode a CAV reports."""
+class Mode(str, enum.Enum):
+    """Driving mode a CAV reports (a str enum spelled for Python 3.10: no enum.StrEnum)."""
+
+    def __str__(self) -> str:
+        return str(self.value)
 
     AUTONOMOUS = "autonomous"
     STANDALONE = "standalone"  # no radio link: keeps its last confirmed route

@@ -73,7 +73,7 @@ def test_install_dry_run_prints_and_changes_nothing(tmp_path: Path) -> None:
     out = done.stdout
     assert re.search(r"would run: useradd .*smdt$", out, re.M) or "unchanged: user smdt" in out
     assert f"would run: python3 -m venv {prefix}/venv" in out
-    assert "pip install" in out
+    assert re.search(r"would run: \S+/venv/bin/python -m pip install .*\[cav\]$", out, re.M), out
     assert "/etc/smdt/deployment.yaml" in out
     assert "would run: systemctl enable --now smdt-cav@cav-1.service" in out
     assert not prefix.exists()

@@ -13,7 +13,7 @@ import json
 import logging
 import time
 from collections import Counter
-from datetime import UTC, datetime
+from datetime import datetime, timezone
 from pathlib import Path
 from typing import Any
 
@@ -54,10 +54,10 @@ LATCHED = Qos(QosHistory.KEEP_LAST, 1, QosReliability.RELIABLE, QosDurability.TR
 
 
 def free_bag_path(path: Path, now: float) -> Path:
-    """`path`, or beside it with the UTC time appended when a bag is already there."""
+    """`path`, or beside it with the timezone.utc time appended when a bag is already there."""
     if not path.exists():
         return path
-    suffix = datetime.fromtimestamp(now, UTC).strftime("%Y%m%dT%H%M%SZ")
+    suffix = datetime.fromtimestamp(now, timezone.utc).strftime("%Y%m%dT%H%M%SZ")
     candidate = path.with_name(f"{path.name}-{suffix}")
     n = 1
     while candidate.exists():

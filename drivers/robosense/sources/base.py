@@ -13,9 +13,10 @@ import threading
 from abc import ABC, abstractmethod
 from collections.abc import Callable, Sequence
 from types import TracebackType
-from typing import Any, Self
+from typing import Any
 
 import numpy as np
+from typing_extensions import Self
 
 from smdt.drivers.robosense.errors import LidarSourceError
 from smdt.drivers.robosense.frames import LidarFrame
