@@ -63,8 +63,8 @@ def demo_deployment(field_yaml: Path, run: Path, ports: Ports, *,
             cav["autoware"]["waypoint_dir"] = str(state / "waypoints")
         metrics = ports.metrics.setdefault(cid, free_port())
         cav["metrics_port"] = metrics
-        cav["can"] = {"interface": "udp_multicast", "channel": can_group(metrics),
-                      "dbc": str((src / cav["can"]["dbc"]).resolve())}
+        cav["can"] = {**cav["can"], "interface": "udp_multicast", "channel": can_group(metrics),
+                      "dbc": str((src / cav["can"]["dbc"]).resolve())}  # signals, counters kept
         cav["standalone"]["queue_dir"] = str(state / "queue")
         links = ports.links.setdefault(cid, {})
         for link in cav["links"]:

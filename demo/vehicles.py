@@ -18,7 +18,7 @@ import numpy as np
 from smdt.config import AutowareZenoh, CavConfig, ZenohConfig
 from smdt.drivers.autoware.bridge import open_bridge
 from smdt.drivers.autoware.messages import MapPose
-from smdt.drivers.can.vehicle import load_dbc
+from smdt.drivers.can.vehicle import load_map
 from smdt.fakes.autoware.ai import FakeAutowareAi
 from smdt.fakes.autoware.universe import FakeAutowareUniverse
 from smdt.fakes.vehicle.ecu import FakeEcu
@@ -46,7 +46,7 @@ class CavStack:
         else:
             self.universe = FakeAutowareUniverse(self.bridge)
         bus = can.Bus(interface=cav.can.interface, channel=cav.can.channel)
-        self.ecu = FakeEcu(bus, load_dbc(str(cav.can.dbc))).start()
+        self.ecu = FakeEcu(bus, load_map(cav.can)).start()
         self._given: object = None
 
     def publish(self, pose: MapPose, speed: float, objects: Sequence[Object], stamp: float) -> None:

@@ -61,7 +61,18 @@ cavs:
     autoware:
       flavour: ai
       waypoint_dir: /var/lib/smdt/cav-1/waypoints
-    can: {interface: socketcan, channel: can0, dbc: field_vehicle.dbc}
+    # The field DBC as it is: SMDT's default signal names, each frame's 4-bit rolling counter
+    # checked (a repeated one is a stale frame). A vendor DBC adds `signals:` (see README).
+    can: &field_can
+      interface: socketcan
+      channel: can0
+      bitrate: 500000
+      dbc: field_vehicle.dbc
+      frames:
+        VEHICLE_SPEED: {counter: counter}
+        GEAR_STATE: {counter: counter}
+        AUTONOMY_STATE: {counter: counter}
+        SMDT_MODE_CMD: {counter: counter}
     # Probes every 0.1 s with a 0.3 s timeout: a dead radio is called down within
     # 0.3 + 2 x 0.1 s and traffic is on the next one in <= 1 s (`smdt bench links`).
     links:
@@ -79,7 +90,7 @@ cavs:
     lidar_model: RS32
     autoware:
       flavour: universe
-    can: {interface: socketcan, channel: can0, dbc: field_vehicle.dbc}
+    can: *field_can
     links:
       - {name: wimax, kind: wimax, priority: 1, http: "http://127.0.0.1:18091", zenoh: "tcp/127.0.0.1:17491", probe_interval_s: 0.1, probe_timeout_s: 0.3}
       - {name: wifi, kind: wifi, priority: 2, http: "http://127.0.0.1:18092", zenoh: "tcp/127.0.0.1:17492", probe_interval_s: 0.1, probe_timeout_s: 0.3}

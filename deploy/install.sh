@@ -129,6 +129,30 @@ for file in "$src"/systemd/*.service; do
     place "$file" "$units/$(basename "$file")" 0644
 done
 
+# 4b. A vehicle's CAN bitrate belongs to the interface, not to python-can (which ignores it on
+# socketcan): systemd-networkd sets it from the deployment ([CAN] BitRate=, systemd.network(5));
+# the CAV daemon refuses a bus running at another rate.
+py="$venv/bin/python"
+[ -x "$py" ] || py=${PYTHON:-python3}
+if [ "$role" = cav ]; then
+    if can=$("$py" -c "import sys; from smdt.config import load_deployment as l; \
+c = l(sys.argv[1]).cav(sys.argv[2]).can; \
+print(c.channel, c.bitrate) if c is not None and c.interface == 'socketcan' else None" \
+            "$config" "$id" 2>/dev/null) && [ -n "$can" ]; then
+        read -r channel bitrate <<<"$can"
+        network="$root/etc/systemd/network"
+        [ -d "$network" ] && echo "unchanged: $network" || run install -d -m 0755 "$network"
+        tmp=$(mktemp)
+        printf '# written by SMDT install.sh from %s\n[Match]\nName=%s\n\n[CAN]\nBitRate=%s\n' \
+            "$(basename "$config")" "$channel" "$bitrate" >"$tmp"
+        place "$tmp" "$network/80-smdt-$channel.network" 0644
+        rm -f "$tmp"
+        if [ "$start" -eq 1 ]; then run systemctl restart systemd-networkd; fi
+    else
+        echo "not written: the CAN bitrate file (no socketcan bus for $id, or smdt not importable by $py)"
+    fi
+fi
+
 # 5. Enable and start the role's unit.
 if [ "$start" -eq 1 ]; then
     run systemctl daemon-reload

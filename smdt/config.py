@@ -193,15 +193,74 @@ class RsuConfig(Model):
     metrics_port: Port | None = None
 
 
+class CanSignalRef(Model):
+    """One signal of the vehicle's DBC. Its physical value (the DBC's scaling applied) times
+    `scale` plus `offset` is SMDT's unit; `values` names raw codes (SMDT name -> codes)."""
+
+    frame: Annotated[str, Field(min_length=1, max_length=128)]
+    signal: Annotated[str, Field(min_length=1, max_length=128)]
+    scale: Finite = 1.0
+    offset: Finite = 0.0
+    values: dict[str, list[int]] | None = None
+
+
+class CanFrameIntegrity(Model):
+    """How a frame proves it is fresh and whole, where the vendor's DBC defines it: a rolling
+    counter signal (must step by one; a repeated value is a stale frame) and a checksum signal
+    (one byte-aligned byte over the other bytes of the frame)."""
+
+    counter: str | None = None
+    checksum: str | None = None
+    algorithm: Literal["crc8_sae_j1850", "xor8", "sum8"] = "crc8_sae_j1850"
+
+
+def _field(frame: str, signal: str, **more: Any) -> CanSignalRef:
+    return CanSignalRef(frame=frame, signal=signal, **more)
+
+
+class CanSignals(Model):
+    """SMDT's inputs (speed in m/s, gear, autonomy, driver override) and its mode output, mapped
+    onto the vehicle's frames and signals. The defaults are deploy/field_vehicle.dbc's names."""
+
+    speed: CanSignalRef = _field("VEHICLE_SPEED", "speed_kph", scale=1 / 3.6)
+    speed_valid: CanSignalRef | None = _field("VEHICLE_SPEED", "speed_valid")
+    gear: CanSignalRef = _field("GEAR_STATE", "gear")
+    autonomy: CanSignalRef = _field("AUTONOMY_STATE", "autonomy_state")
+    driver_override: CanSignalRef | None = _field("AUTONOMY_STATE", "driver_override")
+    mode: CanSignalRef = _field("SMDT_MODE_CMD", "mode",
+                                values={"manual": [0], "autonomous": [1], "standalone": [2]})
+    standalone: CanSignalRef | None = _field("SMDT_MODE_CMD", "standalone")
+    link_up: CanSignalRef | None = _field("SMDT_MODE_CMD", "link_up")
+    route_version: CanSignalRef | None = _field("SMDT_MODE_CMD", "route_version")
+
+    @model_validator(mode="after")
+    def _one_output_frame(self) -> Self:
+        for name in ("standalone", "link_up", "route_version"):
+            ref = getattr(self, name)
+            if ref is not None and ref.frame != self.mode.frame:
+                raise ValueError(f"{name} is written with the mode: its frame must be "
+                                 f"{self.mode.frame!r}, not {ref.frame!r}")
+        modes = set(self.mode.values or {})
+        if modes != {"manual", "autonomous", "standalone"}:
+            raise ValueError("mode.values must give the codes of manual, autonomous and "
+                             "standalone")
+        return self
+
+
 class CanConfig(Model):
     """python-can bus of the vehicle: socketcan on the car; `virtual` (one process) or
     `udp_multicast` (channel = an IPv4/IPv6 multicast group, one per vehicle; between
-    processes of one host) where a fake ECU stands in for the car."""
+    processes of one host) where a fake ECU stands in for the car. A vendor DBC is used as it
+    is: `signals` maps SMDT's inputs and output onto it, `frames` names its counters and
+    checksums. The socketcan bitrate is the interface's (set by systemd-networkd or
+    `ip link set can0 type can bitrate N`); the daemon refuses a bus running at another."""
 
     interface: Literal["socketcan", "virtual", "udp_multicast"] = "socketcan"
     channel: str = "can0"
     dbc: RelPath
     bitrate: Annotated[int, Field(ge=10_000, le=8_000_000)] = 500_000
+    signals: CanSignals = CanSignals()
+    frames: dict[str, CanFrameIntegrity] = {}
 
 
 class AutowareConfig(Model):

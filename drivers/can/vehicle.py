@@ -1,37 +1,43 @@
 """CAN vehicle interface: python-can bus + cantools DBC; reads speed, gear, autonomy; writes mode.
 
-Signal names are those of the example DBC `deploy/field_vehicle.dbc` (VEHICLE_SPEED,
-GEAR_STATE, AUTONOMY_STATE from the vehicle; SMDT_MODE_CMD written by SMDT). A real
-vehicle's vendor DBC is mapped onto these names in the deployment's DBC file.
+The vendor's DBC is used as it is: `drivers.can.mapping` maps SMDT's inputs and its mode
+output onto the vendor's frames and signals (`cavs[].can.signals`; the defaults are the names of
+the example `deploy/field_vehicle.dbc`), only those frames pass the bus filter (python-can
+`can_filters`), and counters and checksums are checked where the deployment names them
+(`cavs[].can.frames`). On socketcan python-can does not set the bitrate (the kernel interface
+owns it, `ip link set can0 type can bitrate N`, iproute2's ip/iplink_can.c): the daemon reads
+the running bitrate from `ip -details -json link show` and refuses to start on another.
 """
 
 from __future__ import annotations
 
+import json
 import logging
+import shutil
+import subprocess
 import threading
 import time
+from collections import Counter as Tally
 from collections.abc import Callable
 from dataclasses import dataclass, replace
+from typing import Any
 
 import can
 import cantools
 from cantools.database.can import Database
 
 from smdt.config import CanConfig
+from smdt.drivers.can.mapping import IntegrityError, MappingError, VehicleMap
 from smdt.errors import SmdtError
 from smdt.logs import EveryMinute
 
 log = logging.getLogger(__name__)
 
-SPEED_FRAME = "VEHICLE_SPEED"
-GEAR_FRAME = "GEAR_STATE"
-AUTONOMY_FRAME = "AUTONOMY_STATE"
-MODE_FRAME = "SMDT_MODE_CMD"
-MODE_CODES = {"manual": 0, "autonomous": 1, "standalone": 2}
+MODE_CODES = {"manual": 0, "autonomous": 1, "standalone": 2}  # the field DBC's SMDT_MODE_CMD
 
 
 class CanError(SmdtError, OSError):
-    """The CAN bus cannot be opened or written, or the DBC lacks a frame SMDT needs."""
+    """The CAN bus cannot be opened or written, or the DBC does not fit the deployment."""
 
 
 @dataclass(frozen=True)
@@ -52,25 +58,60 @@ class VehicleStatus:
 
 
 def load_dbc(path: str) -> Database:
-    """Load a DBC and check it has the frames SMDT reads and writes."""
+    """Load a DBC (what it must hold is checked against the deployment by `load_map`)."""
     try:
         db = cantools.database.load_file(path)
     except (OSError, cantools.database.UnsupportedDatabaseFormatError) as err:
         raise CanError(f"{path}: cannot load DBC: {err}") from err
     if not isinstance(db, Database):
         raise CanError(f"{path}: not a CAN database")
-    names = {m.name for m in db.messages}
-    missing = sorted({SPEED_FRAME, GEAR_FRAME, AUTONOMY_FRAME, MODE_FRAME} - names)
-    if missing:
-        raise CanError(f"{path}: DBC has no frame(s) {', '.join(missing)}")
     return db
 
 
-def open_bus(cfg: CanConfig) -> can.BusABC:
-    """The configured python-can bus (socketcan on the vehicle, virtual or udp_multicast with a
-    fake ECU)."""
+def load_map(cfg: CanConfig) -> VehicleMap:
+    """The deployment's signal mapping on its DBC, checked (CanError names field and file)."""
     try:
-        return can.Bus(interface=cfg.interface, channel=cfg.channel, bitrate=cfg.bitrate)
+        return VehicleMap.build(cfg, load_dbc(str(cfg.dbc)), cfg.dbc)
+    except MappingError as err:
+        raise CanError(str(err)) from err
+
+
+def socketcan_bitrate(channel: str, ip_json: str | None = None) -> int | None:
+    """The bitrate CHANNEL runs at (None: unknown or not a CAN interface). IP_JSON is the
+    output of `ip -details -json link show dev CHANNEL`; read from `ip` when not given."""
+    if ip_json is None:
+        ip = shutil.which("ip")
+        if ip is None:
+            return None
+        done = subprocess.run([ip, "-details", "-json", "link", "show", "dev", channel],
+                              capture_output=True, text=True, timeout=5, check=False)
+        if done.returncode != 0:
+            return None
+        ip_json = done.stdout
+    try:
+        links = json.loads(ip_json)
+        rate = links[0]["linkinfo"]["info_data"]["bittiming"]["bitrate"]
+    except (ValueError, LookupError, TypeError):
+        return None
+    return int(rate)
+
+
+def open_bus(cfg: CanConfig, filters: list[dict[str, Any]] | None = None) -> can.BusABC:
+    """The configured python-can bus (socketcan on the vehicle, virtual or udp_multicast with a
+    fake ECU), passing only FILTERS' frames."""
+    if cfg.interface == "socketcan":
+        running = socketcan_bitrate(cfg.channel)
+        if running is None:
+            log.warning("cannot read the bitrate of %s (no `ip` or not a CAN interface); "
+                        "the deployment expects %d bit/s", cfg.channel, cfg.bitrate)
+        elif running != cfg.bitrate:
+            raise CanError(f"{cfg.channel} runs at {running} bit/s, the deployment says "
+                           f"can.bitrate {cfg.bitrate}: set it with `ip link set {cfg.channel} "
+                           f"type can bitrate {cfg.bitrate}` (install.sh writes a "
+                           "systemd-networkd file for it)")
+    try:
+        return can.Bus(interface=cfg.interface, channel=cfg.channel, bitrate=cfg.bitrate,
+                       can_filters=filters)
     except (can.CanError, OSError, ValueError) as err:
         raise CanError(f"cannot open CAN {cfg.interface}:{cfg.channel}: {err}") from err
 
@@ -78,25 +119,24 @@ def open_bus(cfg: CanConfig) -> can.BusABC:
 class CanVehicle:
     """Decodes vehicle frames on a python-can Notifier thread; `send_mode` writes the mode frame."""
 
-    def __init__(self, bus: can.BusABC, db: Database,
+    def __init__(self, bus: can.BusABC, vehicle_map: VehicleMap,
                  clock: Callable[[], float] = time.monotonic) -> None:
         self.bus = bus
-        self.db = db
+        self.map = vehicle_map
         self.clock = clock
         self.bad_frames = 0
         self.frames = 0
+        self.refused: Tally[str] = Tally()  # why frames were refused: decode, checksum, counter
         self._status = VehicleStatus()
         self._lock = threading.Condition()
         self._counter = 0
-        self._mode_msg = db.get_message_by_name(MODE_FRAME)
-        self._ids = {db.get_message_by_name(n).frame_id: n
-                     for n in (SPEED_FRAME, GEAR_FRAME, AUTONOMY_FRAME)}
         self._throttle = EveryMinute()
         self._notifier: can.Notifier | None = None
 
     @classmethod
     def open(cls, cfg: CanConfig) -> CanVehicle:
-        return cls(open_bus(cfg), load_dbc(str(cfg.dbc)))
+        vehicle_map = load_map(cfg)
+        return cls(open_bus(cfg, vehicle_map.filters()), vehicle_map)
 
     def start(self) -> None:
         self._notifier = can.Notifier(self.bus, [self.on_frame], timeout=0.1)
@@ -113,48 +153,38 @@ class CanVehicle:
             return self._status if ok else None
 
     def on_frame(self, frame: can.Message) -> None:
-        """Decode one received frame; a malformed one is counted and logged, never raised."""
-        name = self._ids.get(frame.arbitration_id)
-        if name is None or frame.is_error_frame:
+        """Decode one received frame; a malformed or stale one is counted and logged, never
+        raised."""
+        if frame.is_error_frame or not self.map.reads(frame.arbitration_id):
             return
         try:
-            sig = self.db.decode_message(frame.arbitration_id, bytes(frame.data),
-                                         decode_choices=False)
+            values = self.map.read(frame.arbitration_id, bytes(frame.data))
         except (ValueError, KeyError, cantools.database.DecodeError) as err:
+            reason = err.reason if isinstance(err, IntegrityError) else "decode"
             self.bad_frames += 1
-            if self._throttle.allow(name):
-                log.warning("bad CAN frame %s (0x%x, %d bytes): %s", name,
-                            frame.arbitration_id, len(frame.data), err)
+            self.refused[reason] += 1
+            if self._throttle.allow(f"{frame.arbitration_id}:{reason}"):
+                log.warning("bad CAN frame 0x%x (%d bytes, %s): %s", frame.arbitration_id,
+                            len(frame.data), reason, err)
             return
         now = self.clock()
         self.frames += 1
         with self._lock:
-            self._status = self._apply(self._status, name, sig, now)
+            self._status = _apply(self._status, values, now,
+                                  valid_signal="speed_valid" in self.map.signals)
             self._lock.notify_all()
 
-    def _apply(self, st: VehicleStatus, name: str, sig: dict, now: float) -> VehicleStatus:
-        msg = self.db.get_message_by_name(name)
-        if name == SPEED_FRAME:
-            return replace(st, speed_mps=float(sig["speed_kph"]) / 3.6,
-                            speed_valid=bool(sig.get("speed_valid", 1)), speed_at=now)
-        if name == GEAR_FRAME:
-            return replace(st, gear=_choice(msg, "gear", sig["gear"]), gear_at=now)
-        return replace(st, autonomy=_choice(msg, "autonomy_state", sig["autonomy_state"]),
-                        driver_override=bool(sig.get("driver_override", 0)), autonomy_at=now)
-
     def send_mode(self, mode: str, *, standalone: bool, link_up: bool, route_version: int) -> None:
-        """Write SMDT_MODE_CMD (mode name of smdt.messages.Mode); raises CanError on failure."""
-        self._counter = (self._counter + 1) % 16
-        data = self._mode_msg.encode({
-            "mode": MODE_CODES[mode], "standalone": int(standalone), "link_up": int(link_up),
-            "route_version": route_version % 65536, "counter": self._counter,
-        })
-        frame = can.Message(arbitration_id=self._mode_msg.frame_id, data=data,
-                            is_extended_id=self._mode_msg.is_extended_frame)
+        """Write the mode frame (mode name of smdt.messages.Mode); raises CanError on failure."""
+        self._counter += 1
+        frame_id, data, extended = self.map.mode_frame(
+            {"mode": mode, "standalone": standalone, "link_up": link_up,
+             "route_version": route_version % 65536}, self._counter)
+        frame = can.Message(arbitration_id=frame_id, data=data, is_extended_id=extended)
         try:
             self.bus.send(frame, timeout=0.05)
         except can.CanError as err:
-            raise CanError(f"cannot send {MODE_FRAME}: {err}") from err
+            raise CanError(f"cannot send the mode frame 0x{frame_id:x}: {err}") from err
 
     def close(self) -> None:
         if self._notifier is not None:
@@ -162,8 +192,18 @@ class CanVehicle:
         self.bus.shutdown()
 
 
-def _choice(msg: cantools.database.can.Message, signal: str, raw: float) -> str:
-    choices = msg.get_signal_by_name(signal).choices or {}
-    value = choices.get(int(raw))
-    return str(value) if value is not None else str(int(raw))
-
+def _apply(st: VehicleStatus, values: dict[str, Any], now: float,
+           valid_signal: bool) -> VehicleStatus:
+    """The status after one frame's VALUES; without a validity signal every speed is valid."""
+    if "speed_valid" in values:
+        st = replace(st, speed_valid=bool(values["speed_valid"]))
+    if "speed" in values:
+        st = replace(st, speed_mps=float(values["speed"]), speed_at=now,
+                     speed_valid=st.speed_valid if valid_signal else True)
+    if "gear" in values:
+        st = replace(st, gear=str(values["gear"]), gear_at=now)
+    if "autonomy" in values:
+        st = replace(st, autonomy=str(values["autonomy"]), autonomy_at=now)
+    if "driver_override" in values:
+        st = replace(st, driver_override=bool(values["driver_override"]))
+    return st

@@ -15,6 +15,9 @@ from smdt.messages import CavState, ObjectList
 ROOT = Path(__file__).resolve().parents[2]
 NET = ROOT / "deploy" / "field.net.xml"
 DBC = ROOT / "deploy" / "field_vehicle.dbc"
+# the field DBC's frames each carry a 4-bit rolling counter (as deploy/field.yaml declares)
+FIELD_DBC_COUNTERS = {frame: {"counter": "counter"} for frame in (
+    "VEHICLE_SPEED", "GEAR_STATE", "AUTONOMY_STATE", "SMDT_MODE_CMD")}
 SITE = "rig"
 CAV = "cav-1"
 TOKEN = "rig-token-cav-1-0123456789"
@@ -107,7 +110,7 @@ def rig_deployment(o: RigOptions, p: dict[str, int],
         "metrics_port": p["metrics"]}
     if o.can:
         cav["can"] = {"interface": "virtual", "channel": f"rig-{p['zenoh']}",
-                      "dbc": str(DBC)}
+                      "dbc": str(DBC), "frames": FIELD_DBC_COUNTERS}
     return {"site": SITE, "network": {"net": str(NET), "speed_limit_kmh": 20},
             "transport": {"cloud": {"mode": "router",
                                     "listen": [f"tcp/{o.cloud_host}:{p['zenoh']}"]}},

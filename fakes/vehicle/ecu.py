@@ -1,34 +1,28 @@
 """Fake vehicle ECU on a python-can bus: sends speed, gear and autonomy; receives the mode frame.
 
-It speaks the same DBC as the real vehicle (`deploy/field_vehicle.dbc`). Speed and states can
-be changed at runtime; every decoded SMDT_MODE_CMD is kept (and handed to `on_mode`).
+It speaks the vehicle's DBC through the deployment's mapping (`smdt.drivers.can.mapping`), as
+the real vehicle would: its frames carry the rolling counters and checksums the deployment
+names, and it refuses a mode frame whose checksum is wrong or whose counter repeats (counted in
+`refused`), as a vendor gateway does. `faults` makes it misbehave on purpose: "checksum" sends
+wrong checksums, "stuck_counter" repeats the counter.
 """
 
 from __future__ import annotations
 
 import threading
+from collections import Counter as Tally
 from collections.abc import Callable
 from dataclasses import dataclass
 
 import can
-from cantools.database.can import Database
+import cantools
 
-from smdt.drivers.can.vehicle import (
-    AUTONOMY_FRAME,
-    GEAR_FRAME,
-    MODE_CODES,
-    MODE_FRAME,
-    SPEED_FRAME,
-)
-
-MODE_NAMES = {code: name for name, code in MODE_CODES.items()}
-GEARS = {"P": 0, "R": 1, "N": 2, "D": 3, "B": 4}
-AUTONOMY = {"MANUAL": 0, "READY": 1, "AUTONOMOUS": 2, "FAULT": 3}
+from smdt.drivers.can.mapping import IntegrityError, VehicleMap, encode
 
 
 @dataclass(frozen=True)
 class ModeCommand:
-    """One SMDT_MODE_CMD as the ECU decoded it."""
+    """One mode frame as the ECU decoded it."""
 
     mode: str
     standalone: bool
@@ -40,10 +34,10 @@ class ModeCommand:
 class FakeEcu:
     """Sends the vehicle frames at `rate_hz` on its own bus object; records SMDT's mode frames."""
 
-    def __init__(self, bus: can.BusABC, db: Database, *, rate_hz: float = 50.0,
+    def __init__(self, bus: can.BusABC, vehicle_map: VehicleMap, *, rate_hz: float = 50.0,
                  on_mode: Callable[[ModeCommand], None] | None = None) -> None:
         self.bus = bus
-        self.db = db
+        self.map = vehicle_map
         self.period_s = 1.0 / rate_hz
         self.on_mode = on_mode
         self.speed_kph = 0.0
@@ -51,11 +45,14 @@ class FakeEcu:
         self.gear = "D"
         self.autonomy = "AUTONOMOUS"
         self.driver_override = False
+        self.faults: set[str] = set()
         self.modes: list[ModeCommand] = []
+        self.refused: Tally[str] = Tally()
         self.changed = threading.Condition()
         self._stop = threading.Event()
         self._counter = 0
-        self._mode_id = db.get_message_by_name(MODE_FRAME).frame_id
+        assert vehicle_map.output is not None
+        self._mode_id = vehicle_map.output.message.frame_id
         self._threads: list[threading.Thread] = []
 
     def start(self) -> FakeEcu:
@@ -75,24 +72,26 @@ class FakeEcu:
             ok = self.changed.wait_for(lambda: any(pred(m) for m in self.modes), timeout)
             return next((m for m in reversed(self.modes) if pred(m)), None) if ok else None
 
-    def _frame(self, name: str, signals: dict[str, float]) -> can.Message:
-        msg = self.db.get_message_by_name(name)
-        return can.Message(arbitration_id=msg.frame_id, data=msg.encode(signals),
-                           is_extended_id=msg.is_extended_frame)
+    def frames(self) -> list[can.Message]:
+        """One of each vehicle frame with the current state, counters stepped."""
+        if "stuck_counter" not in self.faults:
+            self._counter += 1
+        values = {"speed": self.speed_kph / 3.6, "speed_valid": self.speed_valid,
+                  "gear": self.gear, "autonomy": self.autonomy,
+                  "driver_override": self.driver_override}
+        out = []
+        for entry in self.map.frames.values():
+            frame_id, data, extended = encode(entry, self.map.signals, values, self._counter)
+            if "checksum" in self.faults and entry.checksum_byte is not None:
+                data = bytearray(data)
+                data[entry.checksum_byte] ^= 0x5A
+                data = bytes(data)
+            out.append(can.Message(arbitration_id=frame_id, data=data, is_extended_id=extended))
+        return out
 
     def _send_loop(self) -> None:
         while not self._stop.wait(self.period_s):
-            self._counter = (self._counter + 1) % 16
-            frames = [
-                self._frame(SPEED_FRAME, {"speed_kph": self.speed_kph,
-                                          "speed_valid": int(self.speed_valid),
-                                          "counter": self._counter}),
-                self._frame(GEAR_FRAME, {"gear": GEARS[self.gear], "counter": self._counter}),
-                self._frame(AUTONOMY_FRAME, {"autonomy_state": AUTONOMY[self.autonomy],
-                                             "driver_override": int(self.driver_override),
-                                             "counter": self._counter}),
-            ]
-            for frame in frames:
+            for frame in self.frames():
                 try:
                     self.bus.send(frame)
                 except can.CanError:
@@ -103,12 +102,20 @@ class FakeEcu:
             frame = self.bus.recv(timeout=0.1)
             if frame is None or frame.arbitration_id != self._mode_id:
                 continue
-            sig = self.db.decode_message(frame.arbitration_id, bytes(frame.data),
-                                         decode_choices=False)
-            cmd = ModeCommand(mode=MODE_NAMES.get(int(sig["mode"]), str(sig["mode"])),
-                              standalone=bool(sig["standalone"]), link_up=bool(sig["link_up"]),
-                              route_version=int(sig["route_version"]),
-                              counter=int(sig["counter"]))
+            try:
+                sig = self.map.read_mode(bytes(frame.data))
+            except IntegrityError as err:
+                self.refused[err.reason] += 1
+                continue
+            except (ValueError, KeyError, cantools.database.DecodeError):
+                self.refused["decode"] += 1
+                continue
+            counter = self.map.output.counter if self.map.output is not None else None
+            cmd = ModeCommand(mode=str(sig["mode"]), standalone=bool(sig.get("standalone")),
+                              link_up=bool(sig.get("link_up")),
+                              route_version=int(sig.get("route_version", 0)),
+                              counter=counter.last if counter and counter.last is not None
+                              else 0)
             with self.changed:
                 self.modes.append(cmd)
                 del self.modes[:-1000]

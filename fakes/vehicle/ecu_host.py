@@ -21,7 +21,7 @@ import zenoh
 from smdt import keys
 from smdt.agents.cav import daemon
 from smdt.config import ZenohConfig, load_deployment
-from smdt.drivers.can.vehicle import load_dbc
+from smdt.drivers.can.vehicle import load_map
 from smdt.fakes.vehicle.ecu import FakeEcu, ModeCommand
 from smdt.transport import open_session
 
@@ -57,7 +57,7 @@ def main(argv: Sequence[str]) -> int:
     def on_mode(cmd: ModeCommand) -> None:
         report.put(json.dumps(dataclasses.asdict(cmd)).encode())
 
-    ecu = FakeEcu(can.Bus(interface="virtual", channel=cav.can.channel), load_dbc(str(cav.can.dbc)),
+    ecu = FakeEcu(can.Bus(interface="virtual", channel=cav.can.channel), load_map(cav.can),
                   on_mode=on_mode).start()
     ecu.speed_kph = args.speed_kph
 
