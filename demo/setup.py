@@ -70,6 +70,8 @@ def demo_deployment(field_yaml: Path, run: Path, ports: Ports, *,
         for link in cav["links"]:
             http, zen = links.setdefault(link["name"], (free_port(), free_port()))
             link["http"], link["zenoh"] = f"http://127.0.0.1:{http}", f"tcp/127.0.0.1:{zen}"
+            for real in ("interface", "source"):  # the field's radios; here loopback proxies
+                link.pop(real, None)
         ports.radio_control.setdefault(cid, free_port())
     return dep
 

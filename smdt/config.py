@@ -17,6 +17,7 @@ from pydantic import (
     BaseModel,
     ConfigDict,
     Field,
+    IPvAnyAddress,
     SecretStr,
     ValidationError,
     ValidationInfo,
@@ -283,6 +284,10 @@ class LinkConfig(Model):
     priority: Annotated[int, Field(ge=1, le=100)]  # 1 = preferred
     http: Url
     zenoh: Locator | None = None
+    # the radio's network interface (e.g. wwan0) and/or its source address: zenoh, HTTP and
+    # probes of this link leave by it (agents.cav.links.interface), not by the default route
+    interface: Annotated[str, Field(pattern=r"^[A-Za-z0-9_.:\-]{1,15}$")] | None = None
+    source: IPvAnyAddress | None = None
     probe_interval_s: Annotated[float, Field(gt=0, le=60)] = 0.2
     probe_timeout_s: Annotated[float, Field(gt=0, le=60)] = 0.5
     failure_latency_ms: Positive = 1000.0

@@ -24,6 +24,7 @@ from smdt.agents.cav.autoware.local_commands import subscribe_destination
 from smdt.agents.cav.autoware.sink import RouteSink
 from smdt.agents.cav.autoware.universe import UniverseRouteSink
 from smdt.agents.cav.links.cloud_client import CloudClient
+from smdt.agents.cav.links.interface import zenoh_endpoint
 from smdt.agents.cav.links.policy import choose
 from smdt.agents.cav.links.probe import Prober, ProbeResult
 from smdt.agents.cav.links.quality import LinkStatus, LinkThresholds, LinkTracker
@@ -175,7 +176,7 @@ class CavNode:
         for link in cav.links:
             if link.zenoh:
                 ep = self.endpoints[link.name] = ZenohLink(
-                    link.name, link.zenoh, keys.cav_route(self.site, cav.id),
+                    link.name, zenoh_endpoint(link), keys.cav_route(self.site, cav.id),
                     on_route=self.route.on_push, on_bad=self._bad_push,
                     uplink_keys=(keys.cav_state(self.site, cav.id),
                                  keys.cav_objects(self.site, cav.id))).start()

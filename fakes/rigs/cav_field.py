@@ -82,6 +82,7 @@ class RigOptions:
     # (e.g. ["ip", "netns", "exec", "vehicle"]).
     notify: bool = False  # give the CAV a NOTIFY_SOCKET (and a 2 s watchdog), record what it says
     link_hosts: dict[str, str] | None = None
+    link_interfaces: dict[str, str] | None = None  # each link's own interface (netns test)
     cloud_host: str = "127.0.0.1"
     autoware_host: str = "127.0.0.1"
     cav_wrapper: tuple[str, ...] = ()
@@ -96,6 +97,7 @@ def rig_deployment(o: RigOptions, p: dict[str, int],
               "http": link_address(name)[0], "zenoh": link_address(name)[1],
               "probe_interval_s": o.probe_interval_s, "probe_timeout_s": o.probe_timeout_s,
               "down_count": o.down_count, "up_count": o.up_count}
+             | ({"interface": o.link_interfaces[name]} if o.link_interfaces else {})
              for i, (name, kind) in enumerate(LINKS)]
     autoware: dict[str, Any] = {"flavour": o.flavour, "zenoh": {
         "mapping": "ros2dds", "connect": [f"tcp/{o.autoware_host}:{p['autoware']}"],

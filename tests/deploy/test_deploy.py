@@ -36,7 +36,8 @@ def test_unit_has_the_field_directives(name: str) -> None:
     assert d["StateDirectory"].startswith("smdt/")
     assert d["ProtectSystem"] == "strict"
     assert d["NoNewPrivileges"] == "true"
-    assert d["CapabilityBoundingSet"] == ""
+    # the CAV binds each radio link to its interface (SO_BINDTODEVICE): CAP_NET_RAW, no more
+    assert d["CapabilityBoundingSet"] == ("CAP_NET_RAW" if name.startswith("smdt-cav") else "")
     assert "--config /etc/smdt/deployment.yaml" in d["ExecStart"]
     if "@" in name:
         assert d["ExecStart"].endswith("--id %i")

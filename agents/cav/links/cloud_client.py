@@ -14,6 +14,7 @@ from urllib.parse import urlsplit
 
 import requests
 
+from smdt.agents.cav.links.interface import http_session
 from smdt.config import LinkConfig
 from smdt.errors import MessageError, SmdtError
 from smdt.messages import RouteReply, RouteRequest, decode_json, encode_json
@@ -50,7 +51,7 @@ class CloudClient:
         self.cav_id = cav_id
         self.request_timeout_s = request_timeout_s
         self.download_timeout_s = download_timeout_s
-        self._http = requests.Session()
+        self._http = http_session(link)  # leaves by the link's own interface
         self._http.headers.update({"Authorization": f"Bearer {token}"})
 
     def _get_or_post(self, what: str, method: str, url: str, timeout: float,

@@ -1,6 +1,7 @@
 """Active probes per radio: `GET /healthz` on the cloud through that link, at a sub-second interval.
 
-Each probe is a fresh connection (it measures the path, not a pooled socket) and runs on a
+Each probe is a fresh connection (it measures the path, not a pooled socket), leaves by the
+link's own interface (links.interface), and runs on a
 worker, so a probe that hangs until its timeout does not delay the next one: a dead link is
 seen `probe_timeout_s + (down_count - 1) * probe_interval_s` after it died. Results go to a
 queue the daemon's loop drains into the link trackers.
@@ -18,6 +19,7 @@ from dataclasses import dataclass
 
 import requests
 
+from smdt.agents.cav.links.interface import http_session
 from smdt.config import LinkConfig
 
 HEALTH_PATH = "/healthz"
@@ -31,11 +33,13 @@ class ProbeResult:
     error: str = ""
 
 
-def http_probe(url: str, timeout_s: float) -> tuple[float | None, str]:
-    """One GET; (RTT in ms or None, why it failed)."""
+def http_probe(url: str, timeout_s: float,
+               session: requests.Session | None = None) -> tuple[float | None, str]:
+    """One GET (through SESSION: the link's interface); (RTT in ms or None, why it failed)."""
     t0 = time.perf_counter()
+    get = session.get if session is not None else requests.get
     try:
-        resp = requests.get(url, timeout=(timeout_s, timeout_s), headers={"Connection": "close"})
+        resp = get(url, timeout=(timeout_s, timeout_s), headers={"Connection": "close"})
     except requests.RequestException as err:
         return None, type(err).__name__
     rtt = (time.perf_counter() - t0) * 1e3
@@ -50,10 +54,13 @@ class Prober:
     """One scheduling thread and a small worker pool per link."""
 
     def __init__(self, links: list[LinkConfig], results: queue.SimpleQueue[ProbeResult], *,
-                 probe: Callable[[str, float], tuple[float | None, str]] = http_probe,
+                 probe: Callable[[str, float], tuple[float | None, str]] | None = None,
                  clock: Callable[[], float] = time.monotonic) -> None:
         self.links = links
         self.results = results
+        # by default each link probes through its own interface (links.interface)
+        self._sessions = ({} if probe is not None
+                          else {link.name: http_session(link) for link in links})
         self.probe = probe
         self.clock = clock
         self._stop = threading.Event()
@@ -83,7 +90,10 @@ class Prober:
             self._stop.wait(max(0.0, next_at - self.clock()))
 
     def _one(self, name: str, url: str, timeout_s: float, sent_at: float) -> None:
-        rtt, error = self.probe(url, timeout_s)
+        if self.probe is not None:
+            rtt, error = self.probe(url, timeout_s)
+        else:
+            rtt, error = http_probe(url, timeout_s, self._sessions[name])
         self.results.put(ProbeResult(name, sent_at, rtt, error))
 
     def stop(self) -> None:
@@ -92,3 +102,5 @@ class Prober:
             t.join(timeout=2.0)
         for pool in self._pools:
             pool.shutdown(wait=False, cancel_futures=True)
+        for session in self._sessions.values():
+            session.close()
