@@ -70,6 +70,25 @@ class Pose(Model):
     roll_deg: Annotated[float, Field(ge=-90, le=90)] = 0.0
 
 
+class FrameConfig(Model):
+    """How the device's own map frame (its Autoware map) lies in the net's (smdt.frames):
+    rigid, net = R(yaw_deg) · device + (x, y) and z + z; or geo-referenced by the vehicle's
+    Autoware map_projector_info.yaml against the SUMO net's <location> projection."""
+
+    x: Finite = 0.0
+    y: Finite = 0.0
+    z: Finite = 0.0
+    yaw_deg: Annotated[float, Field(ge=-360, le=360)] = 0.0
+    projector: RelPath | None = None
+
+    @model_validator(mode="after")
+    def _one_kind(self) -> Self:
+        if self.projector is not None and (self.x or self.y or self.yaw_deg):
+            raise ValueError("a frame is either rigid (x, y, yaw_deg) or geo-referenced "
+                             "(projector), not both")
+        return self
+
+
 class PlaceConfig(Model):
     """A configured point on the network: an edge and an offset along it (m); on the wire a
     destination is a smdt.messages.Place."""
@@ -184,6 +203,7 @@ class RecordConfig(Model):
 
 class RsuConfig(Model):
     id: DeviceId
+    frame: FrameConfig | None = None  # its Autoware map frame in the net's
     pose: Pose
     range_m: Positive = 40.0  # what the RSU reports and the cloud counts as observed
     rate_hz: Annotated[float, Field(gt=0, le=50)] = 10.0
@@ -307,6 +327,7 @@ class StandaloneConfig(Model):
 
 class CavConfig(Model):
     id: DeviceId
+    frame: FrameConfig | None = None  # its Autoware map frame in the net's
     name: str = ""
     token: Annotated[SecretStr, AfterValidator(_long_enough)]
     v_max_kmh: Annotated[float, Field(gt=0, le=200)] = 20.0

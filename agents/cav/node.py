@@ -15,10 +15,12 @@ import time
 from collections.abc import Callable
 from pathlib import Path
 
+import numpy as np
 import zenoh
 
 from smdt import keys
 from smdt.agents.cav.autoware.ai import AiWaypointSink, ZenohLoaderTrigger
+from smdt.agents.cav.autoware.framed import FramedSink
 from smdt.agents.cav.autoware.listen import AutowareInputs
 from smdt.agents.cav.autoware.local_commands import subscribe_destination
 from smdt.agents.cav.autoware.sink import RouteSink
@@ -41,6 +43,7 @@ from smdt.drivers.autoware.bridge import AutowareBridge, open_bridge, resolve_ma
 from smdt.drivers.autoware.routing import RoutingClient
 from smdt.drivers.can.vehicle import CanVehicle
 from smdt.errors import MessageError, SmdtError
+from smdt.frames import device_frame, objects_to_net
 from smdt.lifecycle import Closers
 from smdt.logs import EveryMinute
 from smdt.messages import CavState, Mode, Object, ObjectList, Place, encode
@@ -93,6 +96,8 @@ class CavNode:
             self._closers.push("disk queue", self.queue.close)
             self.memory = RouteMemory(state_dir)
             self.net = load_roadnet(dep.network.net)
+            # the vehicle's Autoware map frame in the net's (poses up, objects up, routes down)
+            self.frame = device_frame(cav.frame, dep.network.net, f"cav {cav.id}: frame")
             gap = max_gap_m(dep)
             self.initial = self.memory.load(self.net, gap) or default_route(dep, cav, self.net, gap)
             token = cav.token.get_secret_value()
@@ -105,7 +110,8 @@ class CavNode:
             self.metrics.budget.set(service_budget_s(v) * 1e3)
             # active_link and destination are read by the route worker, which open() starts
             self.route = RouteService(
-                cav_id=cav.id, sink=self.sink, clients=self.clients,
+                cav_id=cav.id, clients=self.clients,
+                sink=self.sink if self.frame.is_identity else FramedSink(self.sink, self.frame),
                 active_link=self._active_link, destination=self._destination,
                 next_seq=self.queue.next_seq, net=self.net, s_thre_m=s_thre(v),
                 budget_ms=service_budget_s(v) * 1e3, max_gap_m=gap, memory=self.memory,
@@ -162,7 +168,8 @@ class CavNode:
             assert cav.autoware.waypoint_dir is not None
             self.sink = AiWaypointSink(Path(cav.autoware.waypoint_dir),
                                        ZenohLoaderTrigger(self.autoware_session, aw.namespace))
-        self.inputs = AutowareInputs(self.bridge, lambda objs, t: self.objects.put((objs, t)))
+        self.inputs = AutowareInputs(
+            self.bridge, lambda objs, t: self.objects.put((objects_to_net(self.frame, objs), t)))
         self._closers.push("Autoware inputs", self.inputs.close)
         if self.autoware_session is not None:
             command_sub = subscribe_destination(self.autoware_session, aw.namespace,
@@ -276,6 +283,11 @@ class CavNode:
 
     def _uplink(self, now: float) -> None:
         pose = self.inputs.pose() if self.inputs else None
+        if pose is not None and not self.frame.is_identity:
+            xy, z, yaw = self.frame.to_net(np.array([[pose.x, pose.y]]), np.array([pose.z]),
+                                           np.array([pose.yaw]))
+            pose = dataclasses.replace(pose, x=float(xy[0, 0]), y=float(xy[0, 1]),
+                                       z=float(z[0]), yaw=float(yaw[0]))
         if pose is not None:
             speed = self._speed(pose.speed, now)
             local_ms = max(0.0, (pose.received - pose.stamp) * 1e3)

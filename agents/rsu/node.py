@@ -22,6 +22,7 @@ from smdt.agents.rsu.perception.lidar import LidarPerception
 from smdt.agents.rsu.perception.protocol import Perceived, Perception
 from smdt.agents.rsu.uplink import Uplink
 from smdt.config import Deployment, RsuConfig
+from smdt.frames import DeviceFrame, device_frame
 from smdt.lifecycle import Closers
 from smdt.logs import EveryMinute
 from smdt.transport import open_session
@@ -32,10 +33,12 @@ HEALTH_PERIOD_S = 1.0
 POLL_S = 0.05  # longest the loop waits for input before it looks at health and the stop flag
 
 
-def open_perception(rsu: RsuConfig, session: zenoh.Session) -> Perception:
-    """The perception source `perception.source` names: builtin (LiDAR) or autoware."""
+def open_perception(rsu: RsuConfig, session: zenoh.Session, frame: DeviceFrame) -> Perception:
+    """The perception source `perception.source` names: builtin (LiDAR: its `pose` places the
+    sensor in the net's frame) or autoware (objects in Autoware's map frame, brought into the
+    net's by the RSU's `frame`)."""
     if rsu.perception.source == "autoware":
-        return AutowarePerception(rsu, session)
+        return AutowarePerception(rsu, session, frame=frame)
     return LidarPerception(rsu)
 
 
@@ -43,7 +46,8 @@ class RsuNode:
     """One RSU: its zenoh session, perception source, uplink, metrics, health and recorder."""
 
     def __init__(self, dep: Deployment, rsu_id: str,
-                 perception: Callable[[RsuConfig, zenoh.Session], Perception] = open_perception,
+                 perception: Callable[[RsuConfig, zenoh.Session, DeviceFrame], Perception]
+                 = open_perception,
                  ) -> None:
         self.site = dep.site
         self.rsu = dep.rsu(rsu_id)
@@ -55,7 +59,8 @@ class RsuNode:
         try:
             self.uplink = Uplink(self.session, dep.site, rsu_id)
             self._closers.push("uplink", self.uplink.close)
-            self.perception = opened = perception(self.rsu, self.session)
+            frame = device_frame(self.rsu.frame, dep.network.net, f"rsu {rsu_id}: frame")
+            self.perception = opened = perception(self.rsu, self.session, frame)
             if self.rsu.record.bag is not None:
                 self.recorder = BagRecorder(self.rsu.record.bag, site=dep.site, rsu=self.rsu,
                                             points=self.rsu.record.points)

@@ -48,6 +48,7 @@ from smdt.fakes.rigs.cav_field import (
 from smdt.fakes.rigs.ports import free_port
 from smdt.fakes.vehicle.ecu_host import mode_key, set_key
 from smdt.fakes.vehicle.motion import VehicleFeed
+from smdt.frames import device_frame
 from smdt.messages import CavState, Label, Object, ObjectList
 from smdt.roadnet.sumo import load_roadnet
 from smdt.transport import open_session, subscribe
@@ -181,6 +182,9 @@ class CavRig:
         self.autoware_session = s
         bridge = open_bridge(AutowareZenoh(mapping="ros2dds", namespace="cav1"), session=s)
         start = self._default_path()
+        frame = device_frame(self.dep.cav(CAV).frame, NET, "rig frame")
+        if not frame.is_identity:  # Autoware drives in its own map frame
+            start = frame.to_device(start, np.zeros(len(start)), np.zeros(len(start)))[0]
         if self.o.flavour == "ai":
             self.ai = FakeAutowareAi(bridge, s, "cav1", load_delay_s=self.o.load_delay_s)
             path = lambda: self.ai.lane_xy() if self.ai.loader.lanes else start  # noqa: E731

@@ -35,6 +35,8 @@ class Arrival:
     active_link: str = ""
     route_id: str = ""
     route_version: int = 0
+    x: float = 0.0
+    y: float = 0.0
 
 
 @dataclass
@@ -48,7 +50,7 @@ class Observer:
     def on_state(self, _key: str, m: CavState) -> None:
         with self.changed:
             self.states.append(Arrival(time.time(), m.seq, m.stamp, m.mode.value,
-                                       m.active_link, m.route_id, m.route_version))
+                                       m.active_link, m.route_id, m.route_version, m.x, m.y))
             self.changed.notify_all()
 
     def on_objects(self, _key: str, m: ObjectList) -> None:
@@ -83,6 +85,7 @@ class RigOptions:
     notify: bool = False  # give the CAV a NOTIFY_SOCKET (and a 2 s watchdog), record what it says
     link_hosts: dict[str, str] | None = None
     link_interfaces: dict[str, str] | None = None  # each link's own interface (netns test)
+    frame: dict[str, Any] | None = None  # the CAV's map frame in the net's (its `frame`)
     cloud_host: str = "127.0.0.1"
     autoware_host: str = "127.0.0.1"
     cav_wrapper: tuple[str, ...] = ()
@@ -110,6 +113,8 @@ def rig_deployment(o: RigOptions, p: dict[str, int],
                        "queue_max": o.queue_max},
         "destination": {"edge": "C2E", "pos": 30}, "default_route": "route-1",
         "metrics_port": p["metrics"]}
+    if o.frame:
+        cav["frame"] = o.frame
     if o.can:
         cav["can"] = {"interface": "virtual", "channel": f"rig-{p['zenoh']}",
                       "dbc": str(DBC), "frames": FIELD_DBC_COUNTERS}

@@ -21,6 +21,7 @@ from smdt.config import RsuConfig
 from smdt.drivers.autoware.bridge import SENSOR_QOS, Handle, open_bridge
 from smdt.drivers.autoware.convert import convert_objects
 from smdt.drivers.autoware.messages import DETECTED_OBJECTS, TRACKED_OBJECTS
+from smdt.frames import DeviceFrame, objects_to_net
 from smdt.logs import EveryMinute
 
 if TYPE_CHECKING:
@@ -54,8 +55,10 @@ class AutowarePerception:
     kind = "autoware"
 
     def __init__(self, rsu: RsuConfig, session: zenoh.Session | None,
-                 clock: Callable[[], float] = time.time) -> None:
+                 clock: Callable[[], float] = time.time, *,
+                 frame: DeviceFrame | None = None) -> None:
         self.rsu = rsu
+        self.frame = frame or DeviceFrame.identity()  # Autoware's map frame in the net's
         self.topic = rsu.perception.topic
         self.msgtype = object_type(self.topic)
         cfg = rsu.perception.autoware
@@ -104,7 +107,7 @@ class AutowarePerception:
             if self._limiter.allow("convert"):
                 log.warning("cannot convert Autoware objects on %s: %s", self.topic, err)
             return None
-        objects, far = in_range(conv.objects, self.rsu)
+        objects, far = in_range(objects_to_net(self.frame, conv.objects), self.rsu)
         now = self._clock()
         lag = now - conv.stamp
         t_rsu = lag if 0.0 <= lag <= MAX_LAG_S else time.perf_counter() - t0
