@@ -34,6 +34,9 @@ def _parser() -> argparse.ArgumentParser:
     sw.add_argument("--out", required=True, type=Path)
     sw.add_argument("--seeds", type=int, help="seeds per point (default: the config's)")
     sw.add_argument("--jobs", type=int, default=1, help="worker processes")
+    sw.add_argument("--scheduler", metavar="ADDRESS",
+                    help="run on this Dask distributed cluster (e.g. tcp://10.0.0.5:8786) "
+                         "instead of local processes; --out must be on a shared file system")
     sw.add_argument("--report-only", action="store_true",
                     help="only rebuild the CSV, markdown and plots from finished runs")
     return parser
@@ -88,7 +91,8 @@ def _sweep(args: argparse.Namespace) -> int:
     cfg = load_sim_config(args.config)
     failures: list[str] = []
     if not args.report_only:
-        ran, failures = sweep(cfg, args.out, seeds=args.seeds, jobs=args.jobs)
+        ran, failures = sweep(cfg, args.out, seeds=args.seeds, jobs=args.jobs,
+                               scheduler=args.scheduler)
         if not ran and _report_is_current(args.out):
             print(f"{args.out / 'summary.md'} is up to date")
             return 1 if failures else 0

@@ -106,3 +106,24 @@ def test_bad_config_names_the_field(tiny: Path, tmp_path: Path) -> None:
     assert "events.duration_s" in done.stderr
     assert "sensing.rsu_range" in done.stderr
     assert "Traceback" not in done.stderr
+
+
+def test_sweep_on_a_dask_cluster_writes_the_same_runs_and_resumes_locally(
+        tiny: Path, tmp_path: Path) -> None:
+    from distributed import LocalCluster
+
+    out = tmp_path / "sweep"
+    with LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
+                      dashboard_address=None) as cluster:
+        done = smdt("sim", "sweep", "--config", tiny, "--out", out, "--scheduler",
+                    cluster.scheduler_address)
+    assert done.returncode == 0, done.stderr
+    assert "2 runs, 0 already done" in done.stderr
+    assert "2/2 runs" in done.stderr  # the same progress bar
+    for name in ("dt-rsucav-u004-e01-s003", "static-u004-e01-s003"):
+        body = json.loads((out / "runs" / name / "results.json").read_text())
+        assert body["run_key"] == name
+    assert (out / "summary.md").is_file()
+    again = smdt("sim", "sweep", "--config", tiny, "--out", out, "--jobs", "1")
+    assert again.returncode == 0, again.stderr
+    assert "2 runs, 2 already done" in again.stderr  # the cluster's runs count as done
