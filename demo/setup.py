@@ -64,13 +64,15 @@ def demo_deployment(field_yaml: Path, run: Path, ports: Ports, *,
             cav["autoware"]["waypoint_dir"] = str(state / "waypoints")
         metrics = ports.metrics.setdefault(cid, free_port())
         cav["metrics_port"] = metrics
-        cav["can"] = {"interface": "udp_multicast", "channel": can_group(metrics),
-                      "dbc": str((src / cav["can"]["dbc"]).resolve())}
+        cav["can"] = {**cav["can"], "interface": "udp_multicast", "channel": can_group(metrics),
+                      "dbc": str((src / cav["can"]["dbc"]).resolve())}  # signals, counters kept
         cav["standalone"]["queue_dir"] = str(state / "queue")
         links = ports.links.setdefault(cid, {})
         for link in cav["links"]:
             http, zen = links.setdefault(link["name"], (free_port(), free_port()))
             link["http"], link["zenoh"] = f"http://127.0.0.1:{http}", f"tcp/127.0.0.1:{zen}"
+            for real in ("interface", "source"):  # the field's radios; here loopback proxies
+                link.pop(real, None)
         ports.radio_control.setdefault(cid, free_port())
     return dep
 

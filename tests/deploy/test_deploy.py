@@ -36,7 +36,8 @@ def test_unit_has_the_field_directives(name: str) -> None:
     assert d["StateDirectory"].startswith("smdt/")
     assert d["ProtectSystem"] == "strict"
     assert d["NoNewPrivileges"] == "true"
-    assert d["CapabilityBoundingSet"] == ""
+    # the CAV binds each radio link to its interface (SO_BINDTODEVICE): CAP_NET_RAW, no more
+    assert d["CapabilityBoundingSet"] == ("CAP_NET_RAW" if name.startswith("smdt-cav") else "")
     assert "--config /etc/smdt/deployment.yaml" in d["ExecStart"]
     if "@" in name:
         assert d["ExecStart"].endswith("--id %i")
@@ -76,7 +77,7 @@ def test_install_dry_run_prints_and_changes_nothing(tmp_path: Path) -> None:
     out = done.stdout
     assert re.search(r"would run: useradd .*smdt$", out, re.M) or "unchanged: user smdt" in out
     assert f"would run: python3 -m venv {prefix}/venv" in out
-    assert "pip install" in out
+    assert re.search(r"would run: \S+/venv/bin/python -m pip install .*\[cav\]$", out, re.M), out
     assert "/etc/smdt/deployment.yaml" in out
     assert "would run: systemctl enable --now smdt-cav@cav-1.service" in out
     assert re.search(r"would run: install -m 0600 .*cav-1.token /etc/smdt/secrets/cav-1.token$",
@@ -131,3 +132,14 @@ def test_install_rejects_bad_roles(args: list[str]) -> None:
     done = install("--dry-run", *args)
     assert done.returncode == 2
     assert "Traceback" not in done.stderr
+
+
+def test_install_writes_the_vehicle_can_bitrate_for_systemd_networkd(tmp_path: Path) -> None:
+    env = {**os.environ, "PYTHON": sys.executable}
+    done = subprocess.run(["bash", str(INSTALL), "--root", str(tmp_path), "--skip-venv", "cav",
+                           "cav-1"], capture_output=True, text=True, check=False, timeout=120,
+                          env=env)
+    assert done.returncode == 0, done.stderr
+    network = (tmp_path / "etc/systemd/network/80-smdt-can0.network").read_text()
+    assert "[Match]\nName=can0\n" in network
+    assert "[CAN]\nBitRate=500000\n" in network  # deploy/field.yaml cavs[0].can.bitrate
