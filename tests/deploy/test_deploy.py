@@ -136,9 +136,11 @@ def test_install_rejects_bad_roles(args: list[str]) -> None:
 
 def test_install_writes_the_vehicle_can_bitrate_for_systemd_networkd(tmp_path: Path) -> None:
     env = {**os.environ, "PYTHON": sys.executable}
-    done = subprocess.run(["bash", str(INSTALL), "--root", str(tmp_path), "--skip-venv", "cav",
-                           "cav-1"], capture_output=True, text=True, check=False, timeout=120,
-                          env=env)
+    token = tmp_path / "cav-1.token"
+    token.write_text("demo-token-cav-1-robocar\n")
+    done = subprocess.run(["bash", str(INSTALL), "--root", str(tmp_path), "--skip-venv", "--lab",
+                           "--token", str(token), "cav", "cav-1"], capture_output=True,
+                          text=True, check=False, timeout=120, env=env)
     assert done.returncode == 0, done.stderr
     network = (tmp_path / "etc/systemd/network/80-smdt-can0.network").read_text()
     assert "[Match]\nName=can0\n" in network
