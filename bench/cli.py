@@ -15,6 +15,7 @@ BENCHES: dict[str, tuple[str, str]] = {
     "detect": ("smdt.bench.detect_chain",
                "detector recall and error by range band through fake RS80 packets, vs baseline"),
     "links": ("smdt.bench.links", "link switch, standalone, resync and T_svc with injected delay"),
+    "load": ("smdt.bench.load", "RSUs one real cloud takes in: objects/s, DT age, CPU, RSS, shed"),
     "sim": ("smdt.bench.sim", "a paper-scale SUMO run with the DT in the loop beside SUMO alone"),
 }
 

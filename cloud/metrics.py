@@ -3,9 +3,10 @@
 Latency terms (seconds): i2c (receive - stamp of RSU object lists), rsu_compute (stamp -
 sensed_at, T_RSU), v2c (receive - stamp of CAV messages, one way), cloud_monitoring (one engine
 step: fuse, match, link state, events), cloud_planning (route planning), localization
-(CavState.localization_ms). Each is a histogram plus min/max gauges, as Table VII reports them,
-and the recent samples are kept (bounded) so `window(since)` can give max / min / mean of any
-recent period, e.g. one test drive (`GET /v1/latency?since=`).
+(CavState.localization_ms), dt_age (stamp of an object list -> taken into the DT, the age the
+twin's view has when it is built). Each is a histogram plus min/max gauges, as Table VII
+reports them, and the recent samples are kept (bounded) so `window(since)` can give max /
+min / mean / p50 / p99 of any recent period, e.g. one test drive (`GET /v1/latency?since=`).
 """
 
 from __future__ import annotations
@@ -20,7 +21,8 @@ from prometheus_client.registry import Collector
 
 from smdt.cloud.monitoring.seq_stats import IngestStats
 
-TERMS = ("i2c", "rsu_compute", "v2c", "cloud_monitoring", "cloud_planning", "localization")
+TERMS = ("i2c", "rsu_compute", "v2c", "cloud_monitoring", "cloud_planning", "localization",
+         "dt_age")
 RECENT_SAMPLES = 100_000  # per term: minutes of samples at the field's rates
 BUCKETS = (0.0005, 0.001, 0.002, 0.005, 0.01, 0.02, 0.05, 0.1, 0.2, 0.5, 1.0, 2.0, 5.0)
 
@@ -84,6 +86,9 @@ class CloudMetrics:
                               registry=self.registry)
         self.http_errors = Counter("smdt_http_client_errors", "4xx answers", ["endpoint", "code"],
                                    registry=self.registry)
+        self.shed = Counter("smdt_ingest_shed", "arrivals shed by the ingest queue (the oldest "
+                            "of a source, when the DT falls behind)", ["stream"],
+                            registry=self.registry)
         self.rsu_reported = Gauge("smdt_rsu_reported_compute_seconds",
                                   "T_RSU an RSU reports in its health", ["rsu"],
                                   registry=self.registry)
@@ -108,7 +113,11 @@ class CloudMetrics:
         for term, recent in self._recent.items():
             values = [v for t, v in list(recent) if t >= since]
             if values:
-                out[term] = {"max_ms": max(values) * 1e3, "min_ms": min(values) * 1e3,
+                ordered = sorted(values)
+                out[term] = {"max_ms": ordered[-1] * 1e3, "min_ms": ordered[0] * 1e3,
                              "mean_ms": sum(values) / len(values) * 1e3,
+                             "p50_ms": ordered[len(ordered) // 2] * 1e3,
+                             "p99_ms": ordered[min(len(ordered) - 1,
+                                                   int(len(ordered) * 0.99))] * 1e3,
                              "count": float(len(values))}
         return out

@@ -2,14 +2,14 @@
 
 The constructor opens the zenoh session (subscribers to every device stream, the DT publishers);
 `open()` starts the HTTP API (uvicorn in a thread); `step()` drains what zenoh callbacks queued
-into the engine, steps it, pushes changed routes on cav/<id>/route and publishes the snapshot
-and event changes; `close()` stops HTTP, then zenoh.
+(cloud.ingest_queue: bounded per source, oldest shed first) into the engine, steps it, pushes
+changed routes on cav/<id>/route and publishes the snapshot and event changes; `close()` stops
+HTTP, then zenoh.
 """
 
 from __future__ import annotations
 
 import logging
-import queue
 import threading
 import time
 from dataclasses import dataclass
@@ -20,6 +20,7 @@ import zenoh
 
 from smdt import keys
 from smdt.cloud.api import create_app
+from smdt.cloud.ingest_queue import IngestQueue
 from smdt.cloud.service import CloudService
 from smdt.errors import MessageError, TransportError
 from smdt.lifecycle import Closers
@@ -51,7 +52,9 @@ class CloudNode:
     def __init__(self, service: CloudService) -> None:
         self.service = service
         self.dep = service.dep
-        self.inbox: queue.SimpleQueue[Arrival] = queue.SimpleQueue()
+        # bounded per source, newest kept: a cloud that falls behind sheds old lists
+        self.inbox: IngestQueue[Arrival] = IngestQueue(self.dep.cloud.ingest_per_source)
+        self._shed_seen: dict[str, int] = {}
         self.limiter = EveryMinute()
         self._pubs: dict[str, Publisher[Any]] = {}
         self._subs: list[zenoh.Subscriber] = []
@@ -144,6 +147,7 @@ class CloudNode:
         if isinstance(msg, ObjectList):
             if not engine.ingest_objects(msg, a.received, a.role):
                 return
+            metrics.observe("dt_age", self.service.clock() - msg.stamp)
             if a.role == "rsu":
                 metrics.observe("i2c", a.received - msg.stamp)
                 if msg.sensed_at > 0:
@@ -162,14 +166,15 @@ class CloudNode:
         service = self.service
         now = service.clock()
         with service.lock:
-            while True:
-                try:
-                    self._apply(self.inbox.get_nowait())
-                except queue.Empty:
-                    break
+            for arrival in self.inbox.drain():
+                self._apply(arrival)
             result = service.engine.step(now)
             replies = [service.reply(r, now) for r in result.replanned]
             snapshot = encode(service.snapshot())
+        for stream, n in list(self.inbox.shed.items()):
+            if n > self._shed_seen.get(stream, 0):
+                service.metrics.shed.labels(stream).inc(n - self._shed_seen.get(stream, 0))
+                self._shed_seen[stream] = n
         service.metrics.observe("cloud_monitoring", result.monitoring_ms / 1e3)
         if result.replanned:
             service.metrics.observe("cloud_planning", result.planning_ms / 1e3)

@@ -158,6 +158,8 @@ class CloudConfig(Model):
     a_comfy_mps2: Positive = A_COMFY
     thresholds: Thresholds = Thresholds()
     metrics_port: Port | None = None
+    # arrivals a source may have waiting for the DT step; beyond it the oldest are shed
+    ingest_per_source: Annotated[int, Field(ge=1, le=1000)] = 4
 
 
 class LidarConfig(Model):

@@ -187,7 +187,8 @@ def test_latency_window(field_deployment: Deployment) -> None:
     assert local.get("/v1/latency").status_code == 401
     got = local.get("/v1/latency", params={"since": 1005}, headers=T1).json()
     assert got["i2c"] == {"max_ms": pytest.approx(3.0), "min_ms": pytest.approx(1.0),
-                          "mean_ms": pytest.approx(2.0), "count": 3}
+                          "mean_ms": pytest.approx(2.0), "p50_ms": pytest.approx(2.0),
+                          "p99_ms": pytest.approx(3.0), "count": 3}
     assert got["v2c"]["count"] == 1
     assert local.get("/v1/latency", params={"since": 0}, headers=T1).json()["i2c"]["count"] == 4
     assert local.get("/v1/latency", params={"since": "soon"}, headers=T1).status_code == 422

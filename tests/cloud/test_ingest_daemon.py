@@ -57,7 +57,7 @@ def test_each_stream_counts_good_bad_and_duplicate(node: CloudNode, role: str, t
 def test_a_message_whose_src_is_not_its_key_is_rejected(node: CloudNode) -> None:
     on_message, _ = node._on("rsu", "objects")
     on_message("smdt/tokyotech/rsu/rsu-2/objects", ObjectList(src="rsu-1", seq=0, stamp=1.0))
-    arrival = node.inbox.get_nowait()
+    (arrival,) = node.inbox.drain()
     assert arrival.error is not None
     assert arrival.error.field == "src"
     node._apply(arrival)
