@@ -8,17 +8,32 @@ session and the HTTP server are up; SIGTERM drains and exits 0.
 from __future__ import annotations
 
 import argparse
+import logging
+import os
+from pathlib import Path
 
 from smdt.cloud.node import CloudNode
 from smdt.cloud.service import CloudService
+from smdt.cloud.twin import DigitalTwin
 from smdt.config import load_deployment
 from smdt.lifecycle import Lifecycle, start_metrics
 from smdt.logs import add_log_arguments, setup_logging_from
 
+log = logging.getLogger("smdt.cloud")
+
 
 def run(config_path: str) -> int:
     dep = load_deployment(config_path)
-    service = CloudService(dep)
+    # the route journal: the config's folder, else the unit's StateDirectory= (systemd sets
+    # $STATE_DIRECTORY), else memory only (route versions restart at a restart)
+    state = dep.cloud.state_dir or (Path(os.environ["STATE_DIRECTORY"].split(":")[0])
+                                    if os.environ.get("STATE_DIRECTORY") else None)
+    if state is None:
+        log.warning("no cloud.state_dir and no $STATE_DIRECTORY: the route store is in memory "
+                    "only, and route versions start again after a restart")
+    service = CloudService(dep, DigitalTwin.from_deployment(dep, state))
+    if service.engine.nav.restored:
+        log.info("route store restored from %s: %d users", state, service.engine.nav.restored)
     lifecycle = Lifecycle("cloud")
     lifecycle.install_signal_handlers()
     node: CloudNode | None = None

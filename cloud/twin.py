@@ -13,6 +13,7 @@ import time
 from dataclasses import dataclass, field
 from itertools import chain
 from operator import attrgetter
+from pathlib import Path
 
 import numpy as np
 
@@ -21,6 +22,7 @@ from smdt.cloud.events.hold import EventHold
 from smdt.cloud.monitoring.fusion import Fusion, Reports
 from smdt.cloud.monitoring.monitor import Monitor
 from smdt.cloud.monitoring.seq_stats import IngestStats
+from smdt.cloud.navigation.journal import RouteJournal
 from smdt.cloud.navigation.navigator import Navigator, Trip
 from smdt.cloud.navigation.route_store import RouteVersion
 from smdt.cloud.routing.graph import LinkGraph
@@ -82,8 +84,10 @@ class DigitalTwin:
         link_mid = np.array([_midpoint(net.link_shape(i)) for i in range(net.n_links)])
         self.events = EventBook(net.node_ids, net.link_ids, net.node_xy, link_mid, th,
                                 src=config.src)
+        journal = (RouteJournal(config.state_dir / "routes.sqlite")
+                   if config.state_dir is not None else None)
         self.nav = Navigator(net, self.graph, self.v_free, config.waypoint_spacing_m,
-                             config.a_comfy)
+                             config.a_comfy, journal=journal)
         self.ingest = IngestStats()
         self._sources: list[str] = []
         self._source_index: dict[str, int] = {}
@@ -100,13 +104,14 @@ class DigitalTwin:
         self.blocked = np.zeros(net.n_links, dtype=bool)
 
     @staticmethod
-    def from_deployment(dep: Deployment) -> DigitalTwin:
-        """Load the deployment's network and build the engine with its parameters."""
+    def from_deployment(dep: Deployment, state_dir: Path | None = None) -> DigitalTwin:
+        """Load the deployment's network and build the engine with its parameters (its route
+        journal in STATE_DIR, else in cloud.state_dir, else nowhere)."""
         net = load_roadnet(dep.network.net, jam_density=dep.network.jam_density_per_lane)
         # sumolib's object graph of the file is cyclic garbage by now (a million objects for a
         # city): free it at once rather than in the first DT steps' GC passes
         gc.collect()
-        return DigitalTwin(net, EngineConfig.from_deployment(dep))
+        return DigitalTwin(net, EngineConfig.from_deployment(dep, state_dir))
 
     # ---- feeding -------------------------------------------------------------------------
     @property

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 from dataclasses import dataclass, field
+from pathlib import Path
 
 from smdt.config import A_COMFY, Deployment, Thresholds
 
@@ -30,9 +31,10 @@ class EngineConfig:
     match_max_dist_m: float = 5.0  # objects farther from every lane are off the network
     event_hold_s: float = 0.0  # keep an event this long while its place is unobserved
     src: str = "cloud"  # sender id of what the cloud publishes
+    state_dir: Path | None = None  # the route store's journal lives here (None: memory only)
 
     @staticmethod
-    def from_deployment(dep: Deployment) -> EngineConfig:
+    def from_deployment(dep: Deployment, state_dir: Path | None = None) -> EngineConfig:
         limit = dep.network.speed_limit_kmh
         return EngineConfig(
             thresholds=dep.cloud.thresholds,
@@ -42,4 +44,5 @@ class EngineConfig:
             rsus=tuple(RsuSite(r.id, r.pose.x, r.pose.y, r.range_m) for r in dep.rsus),
             cav_sensing={c.id: c.sensing_range_m for c in dep.cavs},
             cav_v_max={c.id: c.v_max_mps for c in dep.cavs},
+            state_dir=state_dir or dep.cloud.state_dir,
         )

@@ -158,6 +158,9 @@ class CloudConfig(Model):
     a_comfy_mps2: Positive = A_COMFY
     thresholds: Thresholds = Thresholds()
     metrics_port: Port | None = None
+    # the route store's journal (routes.sqlite): versions continue across a restart; by default
+    # systemd's $STATE_DIRECTORY (the unit's StateDirectory=), else memory only
+    state_dir: RelPath | None = None
     # arrivals a source may have waiting for the DT step; beyond it the oldest are shed
     ingest_per_source: Annotated[int, Field(ge=1, le=1000)] = 4
 

@@ -16,6 +16,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from smdt.cloud.events.book import EventBook
+from smdt.cloud.navigation.journal import RouteJournal, SavedRoute
 from smdt.cloud.navigation.route_store import Facts, RouteStore, RouteVersion, User
 from smdt.cloud.routing import (
     DEGRADED,
@@ -48,11 +49,13 @@ class Navigator:
     """Plans and re-plans users' routes on the current journey times and blocked links."""
 
     def __init__(self, net: RoadNet, graph: LinkGraph, v_free: np.ndarray, spacing_m: float,
-                 a_comfy: float, *, tuning: Tuning = Tuning()) -> None:
+                 a_comfy: float, *, tuning: Tuning = Tuning(),
+                 journal: RouteJournal | None = None) -> None:
         self.net, self.graph, self.v_free = net, graph, v_free
         self.spacing_m, self.a_comfy, self.tuning = spacing_m, a_comfy, tuning
-        self.store = RouteStore(tuning.keep_versions)
+        self.store = RouteStore(tuning.keep_versions, journal)
         self.t_free = np.divide(net.link_length, v_free)
+        self.restored = self.store.restore(self._restored)
         # bounds for the goal-directed planner, from the network's own speed limits: they stay
         # lower bounds under any cap of v_free
         self.landmarks = Landmarks.build(graph, net.link_length / net.link_v_free, tuning=tuning)
@@ -72,6 +75,22 @@ class Navigator:
         return build_waypoints(self.net, route.links, start_offset=route.start_offset,
                                end_offset=route.end_offset, spacing_m=self.spacing_m,
                                v_max_kmh=v_max_kmh, v_free=self.v_free)
+
+    def _restored(self, saved: SavedRoute) -> RouteVersion:
+        """A version from the journal; its facts are worked out again at free flow."""
+        def facts(r: RouteVersion) -> Facts:
+            if not r.links.size:
+                return Facts("", [], 0.0, 0.0)
+            return Facts("", [], float(self.net.route_length(r.links, r.start_offset,
+                                                             r.end_offset)),
+                         self.eta(r.links, r.start_offset, r.end_offset, self.t_free))
+
+        return RouteVersion(route_id=saved.route_id, version=saved.version,
+                            user_id=saved.user_id, links=saved.links,
+                            start_offset=saved.start_offset, end_offset=saved.end_offset,
+                            status=saved.status, planner_ms=saved.planner_ms,
+                            created_at=saved.created_at, explain=facts,
+                            make_waypoints=self._waypoints)
 
     def _event_links(self, event: Event) -> np.ndarray:
         if event.where == "link":

@@ -2,7 +2,8 @@
 
 A route id names one trip of one user (user + destination); its version grows each time the
 cloud changes the links of that trip. The last few versions are kept so that a CAV can fetch
-exactly the waypoint file whose sha256 it was told.
+exactly the waypoint file whose sha256 it was told. With a journal (navigation.journal) every
+change is also on disk, and `restore` brings the store back after a restart.
 """
 
 from __future__ import annotations
@@ -14,6 +15,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from smdt.cloud.navigation.journal import RouteJournal, SavedRoute, SavedUser
 from smdt.waypoints import Waypoints
 
 
@@ -100,15 +102,34 @@ class User:
 class RouteStore:
     """Users by id, routes by id (the last `keep_versions` versions each)."""
 
-    def __init__(self, keep_versions: int) -> None:
+    def __init__(self, keep_versions: int, journal: RouteJournal | None = None) -> None:
         self.keep_versions = keep_versions
+        self.journal = journal
         self.users: dict[str, User] = {}
         self._routes: dict[str, OrderedDict[int, RouteVersion]] = {}
         self._trip = itertools.count(1)
         self._csr: tuple[list[str], np.ndarray, np.ndarray] | None = None
 
     def new_route_id(self, user_id: str) -> str:
-        return f"{user_id}-{next(self._trip)}"[:64]
+        trip = next(self._trip)
+        if self.journal is not None:
+            self.journal.set_trip(trip)
+        return f"{user_id}-{trip}"[:64]
+
+    def restore(self, make: Callable[[SavedRoute], RouteVersion]) -> int:
+        """Load the journal's users and routes (MAKE rebuilds a version); how many users."""
+        if self.journal is None:
+            return 0
+        users, routes, trip = self.journal.load()
+        self._trip = itertools.count(trip + 1)
+        for saved in routes:
+            self._routes.setdefault(saved.route_id, OrderedDict())[saved.version] = make(saved)
+        for u in users:
+            current = self.route(u.route_id, u.version)
+            self.users[u.user_id] = User(u.user_id, u.dest_link, u.dest_offset, u.v_max,
+                                         u.link, u.offset, current=current)
+        self._csr = None
+        return len(users)
 
     def put(self, user: User, route: RouteVersion) -> None:
         """Install a route version as the user's current route."""
@@ -120,10 +141,19 @@ class RouteStore:
         user.index, user.off_route = 0, False
         self.users[user.user_id] = user
         self._csr = None
+        if self.journal is not None:
+            self.journal.put(
+                SavedUser(user.user_id, user.dest_link, user.dest_offset, user.v_max,
+                          user.link, user.offset, route.route_id, route.version),
+                SavedRoute(route.route_id, route.version, route.user_id, route.links,
+                           route.start_offset, route.end_offset, route.status,
+                           route.planner_ms, route.created_at), self.keep_versions)
 
     def remove(self, user_id: str) -> None:
         if self.users.pop(user_id, None) is not None:
             self._csr = None
+            if self.journal is not None:
+                self.journal.remove(user_id)
 
     def route(self, route_id: str, version: int | None = None) -> RouteVersion | None:
         versions = self._routes.get(route_id)
