@@ -1,4 +1,9 @@
-"""Byte layout of RS32 and RS80 MSOP packets as numpy structured dtypes (one row = one packet)."""
+"""Byte layout of RS32 and RS80 MSOP packets as numpy structured dtypes (one row = one packet).
+
+RS32 bytes 1242-1245 are reserved in the user manual (rs_driver's RS32MsopPkt names them `index`
+and never reads them; real units leave them 0): the layout calls them `reserved` and nothing
+orders or drops packets by them (docs/robosense-notes.md).
+"""
 
 from __future__ import annotations
 
@@ -19,7 +24,7 @@ RS32_BLOCK = np.dtype(
 
 RS32_MSOP = np.dtype(
     {
-        "names": ["magic", "calendar", "ms", "us", "temperature", "blocks", "index", "tail"],
+        "names": ["magic", "calendar", "ms", "us", "temperature", "blocks", "reserved", "tail"],
         "formats": [">u8", ("u1", (6,)), ">u2", ">u2", ("u1", (2,)),
                     (RS32_BLOCK, (RS32.blocks_per_packet,)), ">u4", ">u2"],
         "offsets": [0, 20, 26, 28, 38, RS32.header_len, 1242, 1246],

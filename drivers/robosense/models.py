@@ -50,7 +50,6 @@ class LidarModel:
     min_range: float
     max_range: float
     timestamp_kind: TimestampKind
-    packet_index_offset: int | None
     difop_angle_unit_deg: float
     difop_vert_offset: int
     difop_horiz_offset: int
@@ -113,7 +112,6 @@ RS32 = LidarModel(
     min_range=0.4,
     max_range=230.0,
     timestamp_kind=TimestampKind.CALENDAR,
-    packet_index_offset=1242,
     difop_angle_unit_deg=0.001,
     difop_vert_offset=468,
     difop_horiz_offset=564,
@@ -135,7 +133,6 @@ RS80 = LidarModel(
     min_range=0.4,
     max_range=250.0,
     timestamp_kind=TimestampKind.SECONDS_US,
-    packet_index_offset=None,
     difop_angle_unit_deg=0.01,
     difop_vert_offset=468,
     difop_horiz_offset=852,

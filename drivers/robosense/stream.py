@@ -28,9 +28,8 @@ from smdt.drivers.robosense.msop import (
 )
 from smdt.drivers.robosense.timestamps import packet_times
 
-# How far back a packet may be and still count as reordered (dropped) rather than as the unit
-# having restarted its counter or clock (accepted, and the new value becomes the reference).
-REORDER_WINDOW_PACKETS = 3000
+# How far back a packet's timestamp may be and still count as reordered (dropped) rather than as
+# the unit having reset its clock (accepted, and the new time becomes the reference).
 REORDER_WINDOW_S = 2.0
 
 
@@ -179,12 +178,12 @@ class LidarStream:
         return self._decoder
 
     def _in_order(self, rows: np.ndarray) -> np.ndarray | None:
-        """Mask of packets to keep (RS32 by packet index, RS80 by timestamp); None = all."""
+        """Mask of packets to keep, by the packet timestamp (both models); None = all.
+
+        Never by RS32 bytes 1242-1245: reserved in the manual, zero on real units.
+        """
         view = PacketView(rows, self.model)
-        if self.model.packet_index_offset is not None:
-            keys, window = view.header("index").astype(np.float64), float(REORDER_WINDOW_PACKETS)
-        else:
-            keys, window = packet_times(view, self.model), REORDER_WINDOW_S
+        keys, window = packet_times(view, self.model), REORDER_WINDOW_S
         if keys.size == 0:
             return None
         ahead = self._last_key is None or keys[0] > self._last_key

@@ -50,7 +50,6 @@ class FakeLidar:
     t0: float = DEFAULT_T0
     phase_deg: float = 0.0
     serial: bytes = DEFAULT_SERIAL
-    first_index: int = 0
     temperature_c: float = 41.5
     range_noise_m: float = 0.0
     seed: int = 0
@@ -164,7 +163,7 @@ class FakeLidar:
         temp = round(self.temperature_c / 0.0625)
         if model.timestamp_kind is TimestampKind.CALENDAR:
             rec["calendar"], rec["ms"], rec["us"] = _calendar_fields(us)
-            rec["index"] = (self.first_index + packets) % (1 << 32)
+            # bytes 1242-1245 stay zero: reserved, as a real unit leaves them
             rec["tail"] = 0x00FF
             rec["temperature"] = [(temp & 0x1F) << 3, (temp >> 5) & 0x7F]
         else:

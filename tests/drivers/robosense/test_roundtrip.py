@@ -105,19 +105,34 @@ def test_split_angle_starts_frames_there() -> None:
     assert azimuth == pytest.approx(180.0, abs=8.0)  # within the largest horizontal offset
 
 
-def test_packet_timestamps_and_index_count_up() -> None:
-    empty = Scene(ground_z=None)
-    fake = FakeLidar(RS32, empty, first_index=4_294_967_290)  # the uint32 index wraps
-    packets = render_revolution(RS32, empty, first_index=4_294_967_290)
-    assert np.array_equal(packets, fake.revolution(0))  # pure: same arguments, same bytes
-    index = packets[:, 1242:1246].copy().view(">u4").ravel()
-    assert index[0] == 4_294_967_290
-    assert index[6] == 0
-    stream = LidarStream(RS32)
-    stream.feed_difop(fake.difop())
-    stream.feed_msop(packets)
-    assert stream.counters.out_of_order == 1  # the wrap looks like a restart, and is counted
-    assert stream.counters.points == 0  # an empty scene returns nothing
+def test_rs32_reserved_bytes_are_zero_and_never_order_packets() -> None:
+    """Bytes 1242-1245 are reserved (the manual; real units send 0): a stream of such packets
+    decodes to one frame per revolution, ordered by the packet timestamps alone."""
+    sc = Scene(ground_z=GROUND_Z)
+    fake = FakeLidar(RS32, sc)
+    packets = np.concatenate([fake.revolution(r) for r in range(3)])
+    assert not packets[:, 1242:1246].any()  # the fake leaves them zero, as the sensor does
+    assert np.array_equal(packets[: len(fake.revolution(0))], render_revolution(RS32, sc))
+    frames, stream = decode_all(fake, packets)
+    assert stream.counters.out_of_order == 0
+    complete = [f for f in frames if f.complete]
+    assert len(complete) >= 2  # not "one frame of a few hundred points"
+    assert all(len(f) > 30_000 for f in complete)  # 32 beams x ~1800 firings on the ground
+    # Whatever a unit leaves there changes nothing: random bytes decode identically.
+    noisy = packets.copy()
+    noisy[:, 1242:1246] = np.random.default_rng(7).integers(0, 256, (len(noisy), 4))
+    again, stream2 = decode_all(fake, noisy)
+    assert stream2.counters.out_of_order == 0
+    assert [len(f) for f in again] == [len(f) for f in frames]
+
+
+def test_rs32_packets_are_ordered_by_timestamp() -> None:
+    fake = FakeLidar(RS32, Scene(ground_z=GROUND_Z))
+    packets = fake.revolution(0)
+    late = np.concatenate([packets[:100], packets[50:51], packets[100:]])  # a duplicate, late
+    _, stream = decode_all(fake, late)
+    assert stream.counters.out_of_order == 1
+    assert stream.counters.msop == len(packets) + 1
 
 
 def test_rpm_from_difop_sets_frame_period() -> None:
