@@ -50,7 +50,9 @@ def demo_deployment(field_yaml: Path, run: Path, ports: Ports, *,
     dep["cloud"]["http"] = {"host": "127.0.0.1", "port": ports.http}
     for rsu in dep["rsus"]:
         msop, difop = ports.lidar.setdefault(rsu["id"], (free_port(), free_port()))
-        rsu["lidar"].update(host="127.0.0.1", msop_port=msop, difop_port=difop)
+        # the fake units send from loopback: bind it and take packets only from it
+        rsu["lidar"].update(host="127.0.0.1", sensor_host="127.0.0.1", msop_port=msop,
+                            difop_port=difop)
         rsu["rate_hz"] = rsu_rate_hz
     for cav in dep["cavs"]:
         cid = cav["id"]

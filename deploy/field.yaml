@@ -35,21 +35,25 @@ cloud:
     floor_speed_mps: 0.5
     cav_sensing_range_m: 40
 
+# Each RSU is its own Jetson wired to its own RS80 on the unit's factory network: the unit
+# (192.168.1.200) sends MSOP to port 6699 and DIFOP to 7788 of the host address set in its web
+# page (192.168.1.102, the Jetson's LiDAR-side interface). The receiver binds that address and
+# takes packets only from the unit; `smdt demo` moves both onto loopback.
 rsus:
   - id: rsu-1
     pose: {x: 6.0, y: -6.0, z: 4.5, yaw_deg: 135}
     range_m: 40
-    lidar: {model: RS80, source: udp, host: 127.0.0.1, msop_port: 6699, difop_port: 7788}
+    lidar: {model: RS80, source: udp, host: 192.168.1.102, sensor_host: 192.168.1.200}
     perception: {source: builtin}
   - id: rsu-2
     pose: {x: -82.0, y: 82.0, z: 4.5, yaw_deg: -45}
     range_m: 40
-    lidar: {model: RS80, source: udp, host: 127.0.0.1, msop_port: 6701, difop_port: 7790}
+    lidar: {model: RS80, source: udp, host: 192.168.1.102, sensor_host: 192.168.1.200}
     perception: {source: builtin}
   - id: rsu-3
     pose: {x: -82.0, y: -10.0, z: 4.5, yaw_deg: 45}
     range_m: 40
-    lidar: {model: RS80, source: udp, host: 127.0.0.1, msop_port: 6703, difop_port: 7792}
+    lidar: {model: RS80, source: udp, host: 192.168.1.102, sensor_host: 192.168.1.200}
     perception: {source: builtin}
 
 cavs:

@@ -6,6 +6,7 @@ problem is reported with its path (``cavs[1].links[0].priority: ...``) by `load_
 
 from __future__ import annotations
 
+import ipaddress
 import math
 import re
 from pathlib import Path
@@ -139,10 +140,25 @@ class CloudConfig(Model):
     metrics_port: Port | None = None
 
 
+def _ipv4(value: str) -> str:
+    try:
+        return str(ipaddress.IPv4Address(value))
+    except ValueError:
+        raise ValueError(f"{value!r} is not an IPv4 address") from None
+
+
+IPv4 = Annotated[str, AfterValidator(_ipv4)]
+
+
 class LidarConfig(Model):
+    """`host`: the RSU's own address on the sensor network, which the receiver binds (the host
+    IP set in the unit, RoboSense default 192.168.1.102); `sensor_host`: the unit's address
+    (default 192.168.1.200): packets from any other sender are dropped and counted."""
+
     model: Literal["RS32", "RS80"]
     source: Literal["udp", "pcap"] = "udp"
-    host: str = "0.0.0.0"
+    host: IPv4 = "0.0.0.0"
+    sensor_host: IPv4 | None = None
     msop_port: Port = 6699
     difop_port: Port = 7788
     pcap: RelPath | None = None

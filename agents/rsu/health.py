@@ -12,7 +12,8 @@ Status = Literal["ok", "degraded", "down"]
 
 # Counters whose increase makes the period "degraded", by what they mean.
 BAD_INPUT = ("wrong_length", "bad_magic", "bad_block_flag", "bad_field", "out_of_order",
-             "uncalibrated", "difop_invalid_angles", "malformed", "bad_attachment")
+             "uncalibrated", "difop_invalid_angles", "malformed", "bad_attachment",
+             "wrong_source", "difop_calibration_changed", "difop_rpm_changed")
 OVERLOAD = ("frames_skipped_busy", "messages_skipped_busy", "frames_dropped")
 FAULTS = ("detector_errors", "callback_errors", "convert_errors", "objects_invalid")
 PROBLEMS = BAD_INPUT + OVERLOAD + FAULTS

@@ -2,10 +2,17 @@
 
 Every LiDAR source (UDP, pcap replay, fakes) hands payloads to a LidarStream; it never raises
 on bad input, it counts it.
+
+A running stream trusts only the first DIFOP: rs_driver (`decoder_RS80.hpp`, `difop_flag_`) takes
+the angle tables once and never again; here rpm and return mode are locked the same way, so a
+forged DIFOP can change neither the geometry nor the frame timing (issue 13's attack). A DIFOP
+that differs is counted (`difop_calibration_changed`, `difop_rpm_changed`), logged once a
+minute, and not applied; a unit that really was reconfigured needs its receiver restarted.
 """
 
 from __future__ import annotations
 
+import logging
 from collections.abc import Sequence
 from dataclasses import asdict, dataclass
 
@@ -27,6 +34,9 @@ from smdt.drivers.robosense.msop import (
     classify,
 )
 from smdt.drivers.robosense.timestamps import packet_times
+from smdt.logs import EveryMinute
+
+log = logging.getLogger(__name__)
 
 # How far back a packet's timestamp may be and still count as reordered (dropped) rather than as
 # the unit having reset its clock (accepted, and the new time becomes the reference).
@@ -35,7 +45,8 @@ REORDER_WINDOW_S = 2.0
 
 @dataclass
 class LidarCounters:
-    """What a stream has seen; `packets` counts every payload, good or bad, on either port."""
+    """What a stream has seen; `packets` counts every payload from the unit, good or bad, on
+    either port; `wrong_source` counts those from any other address (not in `packets`)."""
 
     packets: int = 0
     msop: int = 0
@@ -47,6 +58,9 @@ class LidarCounters:
     out_of_order: int = 0
     uncalibrated: int = 0
     difop_invalid_angles: int = 0
+    difop_calibration_changed: int = 0
+    difop_rpm_changed: int = 0
+    wrong_source: int = 0
     frames: int = 0
     points: int = 0
 
@@ -59,7 +73,8 @@ class LidarStream:
 
     An angle CSV given as `calibration` wins over the DIFOP's tables (as in the vendor driver);
     without one, MSOP is dropped (and counted as `uncalibrated`) until a DIFOP with valid
-    tables arrives. rpm and return mode always follow the latest DIFOP.
+    tables arrives, and those tables are then locked. rpm and return mode come from the first
+    decodable DIFOP (until then from the arguments) and are locked too.
     """
 
     def __init__(
@@ -85,13 +100,15 @@ class LidarStream:
         self._assembler = FrameAssembler(split_deg=split_deg, model=self.model.name)
         self._decoder: MsopDecoder | None = None
         self._last_key: float | None = None
+        self._limiter = EveryMinute()
 
     @property
     def calibrated(self) -> bool:
         return self.calibration is not None
 
     def feed_difop(self, payload: bytes) -> DifopInfo | None:
-        """Take one DIFOP payload; returns what it says, or None when it is not a DIFOP."""
+        """Take one DIFOP payload; returns what it says, or None when it is not a DIFOP.
+        Only the first one's rpm, return mode and (valid) angle tables are applied."""
         self.counters.packets += 1
         self.counters.difop += 1
         try:
@@ -99,19 +116,38 @@ class LidarStream:
         except PacketError as err:
             self._count(err.reason)
             return None
-        self.difop = info
-        calib = info.calibration
-        if calib is None:
+        if info.calibration is None:
             self.counters.difop_invalid_angles += 1
-        new_calib = self._fixed_calibration or calib or self.calibration
-        if (
-            info.rpm != self.rpm
-            or info.return_mode is not self.return_mode
-            or (new_calib is not None and not new_calib.same_angles(self.calibration))
-        ):
-            self._decoder = None
-        self.rpm, self.return_mode, self.calibration = info.rpm, info.return_mode, new_calib
+        if self.difop is None:
+            self.difop = info
+            if info.rpm != self.rpm or info.return_mode is not self.return_mode:
+                self._decoder = None
+            self.rpm, self.return_mode = info.rpm, info.return_mode
+        elif info.rpm != self.rpm or info.return_mode is not self.return_mode:
+            self.counters.difop_rpm_changed += 1
+            self._reject(info, f"rpm {info.rpm}, return mode {info.return_mode.value} (locked: "
+                               f"{self.rpm}, {self.return_mode.value})")  # fmt: skip
+        calib = info.calibration
+        if calib is not None and self._fixed_calibration is None:
+            if self.calibration is None:
+                self.calibration = calib
+                self._decoder = None
+            elif not calib.same_angles(self.calibration):
+                self.counters.difop_calibration_changed += 1
+                self._reject(info, "angle tables that differ from the locked ones")
         return info
+
+    def _reject(self, info: DifopInfo, what: str) -> None:
+        if self._limiter.allow(what.split(" ", 1)[0]):
+            log.warning("%s: DIFOP of %s says %s: not applied (a running receiver keeps its "
+                        "first DIFOP; restart it if the unit was reconfigured; counted as "
+                        "difop_rpm_changed %d, difop_calibration_changed %d)", self.model.name,
+                        info.serial, what, self.counters.difop_rpm_changed,
+                        self.counters.difop_calibration_changed)
+
+    def count_wrong_source(self, n: int = 1) -> None:
+        """Payloads a source dropped because they came from another address than the unit's."""
+        self.counters.wrong_source += n
 
     def feed_msop(self, payloads: Sequence[bytes] | np.ndarray) -> list[LidarFrame]:
         """Take MSOP payloads (a list of bytes or a (P, 1248) array); returns finished frames."""

@@ -32,9 +32,11 @@ COUNTERS = ("frames_partial", "frames_skipped_rate", "frames_skipped_busy", "pro
 def source_settings(lidar: LidarConfig) -> tuple[str, dict[str, Any]]:
     """`open_source` name and options for the `lidar:` section of an RSU.
 
-    A capture (`source: pcap`) is replayed at the sensor's own pace, once.
+    A capture (`source: pcap`) is replayed at the sensor's own pace, once. With `sensor_host`,
+    only that sender's packets are taken (on the wire and in a capture).
     """
     options: dict[str, Any] = {
+        "sensor_host": lidar.sensor_host,
         "msop_port": lidar.msop_port,
         "difop_port": lidar.difop_port,
         "min_range": lidar.min_range_m,

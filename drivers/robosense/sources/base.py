@@ -21,6 +21,7 @@ from smdt.drivers.robosense.errors import LidarSourceError
 from smdt.drivers.robosense.frames import LidarFrame
 from smdt.drivers.robosense.models import LidarModel
 from smdt.drivers.robosense.stream import LidarStream
+from smdt.logs import EveryMinute
 
 log = logging.getLogger(__name__)
 
@@ -40,8 +41,10 @@ class LidarSource(ABC):
     order, and should return quickly; an exception it raises is logged and counted
     (`callback_errors`), never fatal. Without a callback, frames wait in a bounded queue read
     with `recv`; when it is full the oldest frame is dropped (`frames_dropped`).
-    Keyword options (calibration, return_mode, rpm, min_range, max_range, split_deg) are those
-    of LidarStream.
+    `sensor_host`: the unit's IP address; a payload from any other address is dropped and
+    counted (`wrong_source`) before it reaches the stream (None: any sender is taken).
+    Keyword options (calibration, return_mode, rpm, min_range, max_range, split_deg,
+    calendar_tz) are those of LidarStream.
     """
 
     def __init__(
@@ -50,9 +53,12 @@ class LidarSource(ABC):
         *,
         on_frame: FrameCallback | None = None,
         queue_size: int = 16,
+        sensor_host: str | None = None,
         **stream_options: Any,
     ) -> None:
         self.stream = LidarStream(model, **stream_options)
+        self.sensor_host = sensor_host
+        self._limiter = EveryMinute()
         self._on_frame = on_frame
         self._frames: queue.Queue[LidarFrame] = queue.Queue(maxsize=max(1, queue_size))
         self._lock = threading.Lock()
@@ -130,6 +136,19 @@ class LidarSource(ABC):
             log.exception("LiDAR source %s stopped", type(self).__name__)
         finally:
             self.finished.set()
+
+    def _from_sensor(self, address: str) -> bool:
+        """Is `address` the unit's? Counts (and logs once a minute) a payload that is not."""
+        if self.sensor_host is None or address == self.sensor_host:
+            return True
+        with self._changed:
+            self.stream.count_wrong_source()
+            count = self.stream.counters.wrong_source
+        if self._limiter.allow("wrong_source"):
+            log.warning("LiDAR packet from %s dropped: only the sensor %s is accepted "
+                        "(%d dropped so far, logged once a minute)", address, self.sensor_host,
+                        count)
+        return False
 
     def _handle_difop(self, payload: bytes) -> None:
         with self._changed:

@@ -4,12 +4,13 @@ from __future__ import annotations
 
 import threading
 import time
+from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
 from smdt.drivers.robosense.models import DIFOP_PORT, MSOP_PORT, LidarModel
 from smdt.drivers.robosense.sources.base import LidarSource
-from smdt.drivers.robosense.sources.capture import CaptureReader
+from smdt.drivers.robosense.sources.capture import CaptureReader, UdpPayload
 
 
 class PcapLidarSource(LidarSource):
@@ -17,7 +18,8 @@ class PcapLidarSource(LidarSource):
 
     `realtime` paces packets by their capture timestamps (divided by `speed`); `loop` starts
     over at the end. At the end of the capture the frame in progress is delivered and
-    `finished` is set. A bad file raises CaptureError here, at construction.
+    `finished` is set. A bad file raises CaptureError here, at construction. With
+    `sensor_host`, datagrams from other senders are dropped and counted, as on the wire.
     """
 
     def __init__(
@@ -51,12 +53,18 @@ class PcapLidarSource(LidarSource):
                 break
         self._handle_end()
 
+    def _unit_payloads(self) -> Iterator[UdpPayload]:
+        """The capture's datagrams, less those to the unit's ports from another sender."""
+        for payload in CaptureReader(self.path):
+            if payload.dst_port not in self._ports or self._from_sensor(payload.src):
+                yield payload
+
     def _replay_once(self, stop: threading.Event) -> None:
         msop_port, difop_port = self._ports
         batch: list[bytes] = []
         start_wall: float | None = None
         first_ts = 0.0
-        for payload in CaptureReader(self.path):
+        for payload in self._unit_payloads():
             if stop.is_set():
                 return
             if self._realtime:

@@ -19,6 +19,11 @@ POLL_S = 0.1  # how often the loop looks at the stop flag while the unit is sile
 class UdpLidarSource(LidarSource):
     """Binds `host:msop_port` and `host:difop_port` at construction (port 0 picks a free one).
 
+    `host` is the RSU's own address on the sensor's network (a real unit sends to the host IP
+    set in its web page, RoboSense default 192.168.1.102), not loopback; with `sensor_host`
+    (the unit's address, default 192.168.1.200) datagrams from any other sender are dropped
+    and counted as `wrong_source` (issue 13: a forged DIFOP from the field network).
+
     MSOP datagrams are collected for up to `batch_window_s` (or `max_batch` packets) and decoded
     together: one numpy pass per batch rather than per packet, for a few ms of latency.
     """
@@ -93,17 +98,20 @@ class UdpLidarSource(LidarSource):
     def _drain_msop(self, batch: list[bytes]) -> None:
         while len(batch) < self._max_batch:
             try:
-                batch.append(self._msop.recv(RECV_SIZE))
+                payload, sender = self._msop.recvfrom(RECV_SIZE)
             except OSError:  # nothing left (BlockingIOError), or an ICMP error: not fatal
                 return
+            if self._from_sensor(sender[0]):
+                batch.append(payload)
 
     def _drain_difop(self) -> None:
         while True:
             try:
-                payload = self._difop.recv(RECV_SIZE)
+                payload, sender = self._difop.recvfrom(RECV_SIZE)
             except OSError:
                 return
-            self._handle_difop(payload)
+            if self._from_sensor(sender[0]):
+                self._handle_difop(payload)
 
     def _close(self) -> None:
         self._msop.close()

@@ -30,7 +30,8 @@ from smdt.agents.rsu.node import RsuNode
 from smdt.config import Pose, load_deployment
 from smdt.drivers.autoware import messages as msgs
 from smdt.drivers.autoware import types
-from smdt.fakes.lidar.output import UdpLidarSender, write_pcap
+from smdt.drivers.robosense import Calibration
+from smdt.fakes.lidar.output import LIDAR_IP, UdpLidarSender, write_pcap
 from smdt.fakes.lidar.scene import Box, Scene
 from smdt.fakes.lidar.unit import FakeLidar
 from smdt.fakes.rigs.ports import free_port
@@ -50,6 +51,7 @@ def field_copy(tmp_path: Path, zenoh_port: int, **rsu3: Any) -> Path:
     dep["network"]["net"] = str(FIELD.parent / dep["network"]["net"])
     dep["transport"]["edge"] = {"mode": "client", "connect": [f"tcp/127.0.0.1:{zenoh_port}"]}
     (rsu,) = [r for r in dep["rsus"] if r["id"] == "rsu-3"]
+    rsu["lidar"].update(host="127.0.0.1", sensor_host="127.0.0.1")  # the field's, on loopback
     for section, values in rsu3.items():
         rsu[section] = {**rsu.get(section, {}), **values} if isinstance(values, dict) else values
     path = tmp_path / "field.yaml"
@@ -222,6 +224,47 @@ def test_lidar_packets_become_map_objects_and_health(tmp_path, router, spawn) ->
                                                                          recorded)
 
 
+def test_forged_difops_change_nothing_in_a_running_rsu(tmp_path, router, spawn) -> None:
+    """Issue 13's attack: a DIFOP with another rpm and angle table, from another host of the
+    field network and from the sensor's own address. The first is dropped as wrong_source, the
+    second counted and not applied; the RSU keeps reporting the car where it stands."""
+    port, session = router
+    msop, difop = free_port(socket.SOCK_DGRAM), free_port(socket.SOCK_DGRAM)
+    config = field_copy(tmp_path, port, lidar={"msop_port": msop, "difop_port": difop})
+    inbox = Inbox(session)
+    daemon = spawn(config)
+    fake = fake_rsu3(time.time())
+    tilted = Calibration(fake.angles.vert_deg + 3.0, fake.angles.horiz_deg)
+    forged = FakeLidar("RS80", corner_scene(time.time()), calibration=tilted, rpm=1200).difop()
+    with (UdpLidarSender(fake, "127.0.0.1", msop, difop) as tx,
+          socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as attacker):  # fmt: skip
+        attacker.bind(("127.0.0.2", 0))
+        daemon.wait_notify("READY", poke=tx.send_difop)
+        fake = tx.fake = fake_rsu3(time.time())
+        done = threading.Event()
+        sending = threading.Thread(target=tx.send, kwargs={"revolutions": 60, "speed": 1.0,
+                                                           "stop": done})
+        sending.start()
+        try:
+            inbox.wait_for(ObjectList, lambda m: near(m, Label.CAR, CAR_XY))
+            attacker.sendto(forged, ("127.0.0.1", difop))
+            tx.send_difop(forged)  # as if from the sensor's address
+            hit = inbox.wait_for(Health, lambda h: h.counters.get("wrong_source", 0) >= 1
+                                 and h.counters.get("difop_rpm_changed", 0) >= 1)
+            assert hit.counters["difop_calibration_changed"] >= 1
+            assert hit.status == "degraded"
+            # objects sensed after the forged DIFOPs still put the car where it stands
+            after = inbox.wait_for(ObjectList, lambda m: m.sensed_at > hit.stamp
+                                   and near(m, Label.CAR, CAR_XY))
+            assert after.src == "rsu-3"
+        finally:
+            done.set()
+            sending.join()
+    assert "127.0.0.2" in daemon.output()
+    assert "not applied" in daemon.output()
+    assert daemon.stop() == 0
+
+
 @pytest.mark.parametrize("mapping", ["ros2dds", "rmw_zenoh"])
 def test_autoware_objects_through_both_mappings(tmp_path, router, spawn, mapping,
                                                 rmw_key) -> None:
@@ -284,10 +327,11 @@ def test_autoware_objects_through_both_mappings(tmp_path, router, spawn, mapping
 def test_a_capture_through_the_node_in_process(tmp_path) -> None:
     """`lidar.source: pcap` (paced like the sensor), the same node the daemon runs."""
     capture = tmp_path / "rsu3.pcap"
-    write_pcap(capture, fake_rsu3(time.time()), revolutions=6, msop_port=6703, difop_port=7792)
+    write_pcap(capture, fake_rsu3(time.time()), revolutions=6)  # from the unit's LIDAR_IP
     port = free_port()
     # rsu.zenoh overrides transport.edge: a peer of its own, no router needed in-process
-    config = field_copy(tmp_path, port, lidar={"source": "pcap", "pcap": str(capture)},
+    config = field_copy(tmp_path, port, lidar={"source": "pcap", "pcap": str(capture),
+                                               "sensor_host": LIDAR_IP},
                         zenoh={"mode": "peer", "listen": [f"tcp/127.0.0.1:{port}"]})
     got: queue.Queue[ObjectList | Health] = queue.Queue()
     node = RsuNode(load_deployment(config), "rsu-3")

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import socket
 import threading
 
 import numpy as np
@@ -155,3 +156,40 @@ def test_pcap_source_replays_a_capture(tmp_path) -> None:
     assert frames[2] is not None
     assert not frames[2].complete  # the trailing blocks, flushed at the end of the capture
     assert source.counters["msop"] == 2 * fake.packets_per_revolution
+
+
+def test_only_the_sensor_address_is_heard(caplog) -> None:
+    """A receiver bound to one address with `sensor_host`: another sender on the network (here
+    127.0.0.2, a second loopback address) is counted as wrong_source, and its forged DIFOP
+    changes nothing; the unit's own packets decode as usual."""
+    fake = FakeLidar(RS80, SCENE)
+    forged = FakeLidar(RS80, SCENE, rpm=1200).difop()
+    with (udp_source(RS80, sensor_host="127.0.0.1") as source, sender_for(source, fake) as unit,
+          socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as attacker):  # fmt: skip
+        assert source.msop_address[0] == "127.0.0.1"
+        attacker.bind(("127.0.0.2", 0))
+        attacker.sendto(forged, source.difop_address)
+        attacker.sendto(fake.render(0, 1)[0].tobytes(), source.msop_address)
+        assert source.wait_for("wrong_source", 2, WAIT_S)
+        assert source.counters["packets"] == 0  # not the unit's: not in its packet count
+        assert not source.stream.calibrated
+        unit.send_difop()
+        send_paced(unit, source, fake.render(0, 2 * fake.packets_per_revolution))
+        assert source.wait_for("frames", 1, WAIT_S)
+        attacker.sendto(forged, source.difop_address)
+        assert source.wait_for("wrong_source", 3, WAIT_S)
+    assert source.stream.rpm == 600
+    assert source.counters["difop_rpm_changed"] == 0
+    assert "127.0.0.2" in caplog.text
+
+
+def test_the_receiver_binds_the_configured_address() -> None:
+    with udp_source(RS32) as first:
+        port = first.msop_address[1]
+        # another address of the host, same port: a separate socket, so the bind was specific
+        other = open_source("udp", RS32, host="127.0.0.2", msop_port=port, difop_port=0)
+        assert isinstance(other, UdpLidarSource)
+        try:
+            assert other.msop_address == ("127.0.0.2", port)
+        finally:
+            other.stop()
