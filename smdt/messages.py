@@ -199,6 +199,8 @@ class Health(Header, kw_only=True):
     counters: Annotated[dict[Annotated[str, msgspec.Meta(max_length=64)], Count],
                         msgspec.Meta(max_length=64)] = {}
     t_rsu_ms: Millis = 0.0
+    # the sensor's own temperature (RoboSense: from its packets), None where it reports none
+    temperature_c: Annotated[float, msgspec.Meta(ge=-256.0, le=256.0)] | None = None
 
 
 class LinkState(Struct, kw_only=True):

@@ -27,7 +27,8 @@ INPUT_COUNTERS = ("packets", "received")  # LiDAR packets, or Autoware messages
 @dataclass(frozen=True)
 class HealthReport:
     """rates: per second over the period, plus `t_rsu_max_ms`; counters: totals since start;
-    t_rsu_ms: mean T_RSU of the period; problems: PROBLEMS counters that grew, by how much."""
+    t_rsu_ms: mean T_RSU of the period; problems: PROBLEMS counters that grew, by how much;
+    temperature_c: the sensor's own temperature, where it reports one."""
 
     status: Status
     reason: str
@@ -35,6 +36,7 @@ class HealthReport:
     counters: dict[str, int]
     t_rsu_ms: float
     problems: dict[str, int]
+    temperature_c: float | None = None
 
 
 class HealthTracker:
@@ -53,7 +55,7 @@ class HealthTracker:
         return now - self._start >= self.period_s
 
     def report(self, now: float, counters: dict[str, int], *, ready: bool,
-               failure: str | None = None) -> HealthReport:
+               failure: str | None = None, temperature_c: float | None = None) -> HealthReport:
         elapsed = max(now - self._start, 1e-9)
         delta = {k: v - self._last.get(k, 0) for k, v in counters.items()}
         rates = {name: round(delta.get(key, 0) / elapsed, 3) for key, name in RATES.items()
@@ -77,4 +79,5 @@ class HealthTracker:
         else:
             status, reason = "ok", ""
         self._start, self._last, self._samples = now, dict(counters), []
-        return HealthReport(status, reason, rates, dict(counters), round(t_mean, 3), problems)
+        return HealthReport(status, reason, rates, dict(counters), round(t_mean, 3), problems,
+                            temperature_c)

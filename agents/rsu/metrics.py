@@ -48,6 +48,12 @@ class _LastReport(Collector):
         for name in STATUSES:
             status.add_metric([self.rsu_id, name], float(report.status == name))
         yield status
+        if report.temperature_c is not None:
+            temp = GaugeMetricFamily("smdt_rsu_lidar_temperature_celsius",
+                                     "the LiDAR's own temperature, from its packets",
+                                     labels=["rsu"])
+            temp.add_metric([self.rsu_id], report.temperature_c)
+            yield temp
 
 
 class RsuMetrics:

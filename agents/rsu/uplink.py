@@ -36,9 +36,10 @@ class Uplink:
         return msg
 
     def send_health(self, status: Status, rates: dict[str, float], counters: dict[str, int],
-                    t_rsu_ms: float) -> Health:
+                    t_rsu_ms: float, temperature_c: float | None = None) -> Health:
         msg = Health(src=self.rsu_id, seq=self.health_seq, stamp=self._clock(), status=status,
-                     rates=rates, counters=counters, t_rsu_ms=t_rsu_ms)
+                     rates=rates, counters=counters, t_rsu_ms=t_rsu_ms,
+                     temperature_c=temperature_c)
         self._health.put(msg)
         self.health_seq += 1
         return msg

@@ -33,6 +33,7 @@ from smdt.drivers.robosense.msop import (
     check_range,
     classify,
 )
+from smdt.drivers.robosense.temperature import temperatures_c
 from smdt.drivers.robosense.timestamps import packet_times
 from smdt.logs import EveryMinute
 
@@ -97,6 +98,7 @@ class LidarStream:
         check_range(self.model, min_range, max_range)  # fail now, not on the first packet
         self.counters = LidarCounters()
         self.difop: DifopInfo | None = None
+        self.temperature_c: float | None = None  # the unit's, from the latest good packet
         self._assembler = FrameAssembler(split_deg=split_deg, model=self.model.name)
         self._decoder: MsopDecoder | None = None
         self._last_key: float | None = None
@@ -183,6 +185,8 @@ class LidarStream:
             rows = rows[keep]
         if rows.shape[0] == 0:
             return []
+        self.temperature_c = float(temperatures_c(PacketView(rows[-1:], self.model),
+                                                  self.model)[0])  # fmt: skip
         batch = self._get_decoder().decode(rows, check=False)
         frames = self._assembler.push(batch)
         self.counters.points += len(batch)

@@ -26,6 +26,7 @@ from smdt.drivers.robosense.models import (
     TimestampKind,
     model_by_name,
 )
+from smdt.drivers.robosense.temperature import encode_temperature
 from smdt.fakes.lidar.calibration import default_calibration
 from smdt.fakes.lidar.scene import SCENE_EPOCH, Box, Scene
 from smdt.fakes.lidar.spin import Head, cast_spinning
@@ -160,16 +161,14 @@ class FakeLidar:
         blocks["channels"]["distance"] = raw
         blocks["channels"]["intensity"] = intensity
         us = np.round(pkt_time * 1e6).astype(np.int64)
-        temp = round(self.temperature_c / 0.0625)
+        rec["temperature"] = encode_temperature(model, self.temperature_c)
         if model.timestamp_kind is TimestampKind.CALENDAR:
             rec["calendar"], rec["ms"], rec["us"] = _calendar_fields(us)
             # bytes 1242-1245 stay zero: reserved, as a real unit leaves them
             rec["tail"] = 0x00FF
-            rec["temperature"] = [(temp & 0x1F) << 3, (temp >> 5) & 0x7F]
         else:
             sec = us // 1_000_000
             rec["sec_hi"], rec["sec_lo"], rec["usec"] = sec >> 32, sec & 0xFFFFFFFF, us % 1_000_000
-            rec["temperature"] = [(temp >> 4) & 0x7F, (temp & 0x0F) << 4]
             if self.dual:
                 blocks["return_id"][:, 1::2] = 1
         return rec.view(np.uint8).reshape(packets.size, PACKET_LEN)

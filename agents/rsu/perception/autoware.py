@@ -89,6 +89,9 @@ class AutowarePerception:
     def ready(self) -> bool:
         return self._sub is not None
 
+    def temperature_c(self) -> float | None:
+        return None  # Autoware's objects say nothing of the sensor
+
     def failure(self) -> str | None:
         return None
 

@@ -99,6 +99,9 @@ class LidarPerception:
         """Receiving: calibrated (DIFOP seen, or an angle CSV) and packets coming in."""
         return self.source.stream.calibrated and self.source.counters["packets"] > 0
 
+    def temperature_c(self) -> float | None:
+        return self.source.temperature_c
+
     def failure(self) -> str | None:
         if not self.source.finished.is_set():
             return None

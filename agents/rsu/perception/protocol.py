@@ -59,6 +59,10 @@ class Perception(Protocol):
         """Wait up to `timeout` s for input and turn it into a result (None: nothing usable)."""
         ...
 
+    def temperature_c(self) -> float | None:
+        """The sensor's own temperature (°C) where it reports one, for Health."""
+        ...
+
     def failure(self) -> str | None:
         """Why the source stopped for good, or None while it runs."""
         ...

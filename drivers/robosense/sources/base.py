@@ -83,6 +83,12 @@ class LidarSource(ABC):
             snap["callback_errors"] = self._callback_errors
         return snap
 
+    @property
+    def temperature_c(self) -> float | None:
+        """The unit's temperature from its latest good MSOP packet (None before one)."""
+        with self._lock:
+            return self.stream.temperature_c
+
     def wait_for(self, counter: str, value: int, timeout: float | None = None) -> bool:
         """Block until `counters[counter] >= value` (True) or `timeout` s pass (False)."""
         with self._changed:

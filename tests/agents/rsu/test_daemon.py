@@ -190,12 +190,14 @@ def test_lidar_packets_become_map_objects_and_health(tmp_path, router, spawn) ->
             assert len(first.objects) == 2
             health = inbox.wait_for(Health, lambda h: h.counters.get("published", 0) > 0)
             assert health.rates["packets_per_s"] > 0
+            assert health.temperature_c == fake.temperature_c  # the unit's, from its packets
             assert health.counters["frames"] > 0
             assert health.t_rsu_ms > 0
             assert health.rates["t_rsu_max_ms"] >= health.t_rsu_ms
             scraped = requests.get(f"http://127.0.0.1:{metrics_port}/metrics", timeout=5).text
             assert 'smdt_rsu_events_total{name="frames",rsu="rsu-3"}' in scraped
             assert "smdt_rsu_t_rsu_seconds_count" in scraped
+            assert 'smdt_rsu_lidar_temperature_celsius{rsu="rsu-3"} 41.5' in scraped
 
             # Bad packets on the daemon's MSOP port are counted; the objects keep coming.
             tx.send_msop(b"\x00" * 100)
