@@ -18,10 +18,12 @@ from smdt.drivers.robosense.models import (
     DIFOP_PORT,
     MODELS,
     MSOP_PORT,
+    RS32,
     LidarModel,
     ReturnMode,
     detect_model,
     model_by_name,
+    models_with_magic,
 )
 from smdt.drivers.robosense.msop import check_range
 from smdt.drivers.robosense.sources.capture import Capture, read_capture
@@ -38,7 +40,8 @@ def _parser() -> argparse.ArgumentParser:
     common = argparse.ArgumentParser(add_help=False)
     common.add_argument("capture", help="pcap or pcapng capture of the unit's UDP traffic")
     common.add_argument("--model", choices=sorted(MODELS), type=str.upper,
-                        help="RS32 or RS80 (default: from the MSOP magic bytes)")  # fmt: skip
+                        help="RS32 or RS80 (needed: the MSOP magic bytes are shared with "
+                             "other models)")  # fmt: skip
     common.add_argument("--msop-port", type=int, default=MSOP_PORT)
     common.add_argument("--difop-port", type=int, default=DIFOP_PORT)
     dec = sub.add_parser("decode", parents=[common], help="decode the capture into frames (npz)")
@@ -55,14 +58,30 @@ def _parser() -> argparse.ArgumentParser:
     return parser
 
 
+def _magic_of(capture: Capture) -> tuple[str, ...]:
+    for payload in capture.msop[:16]:
+        names = models_with_magic(payload.data)
+        if names:
+            return names
+    return ()
+
+
+def _unknown_model(capture: Capture) -> str:
+    names = _magic_of(capture)
+    if not names:
+        return "unknown model: no MSOP packet starts with a RoboSense magic"
+    return f"unknown model: its MSOP magic is sent by {', '.join(names)}; pass --model"
+
+
 def _model_of(capture: Capture, name: str | None) -> LidarModel:
+    """The model named on the command line, else one the magic bytes prove (never a guess)."""
     if name:
         return model_by_name(name)
     for payload in capture.msop[:16]:
         model = detect_model(payload.data)
         if model is not None:
             return model
-    raise CaptureError(capture.path, "cannot tell the model from any MSOP packet; pass --model")
+    raise CaptureError(capture.path, _unknown_model(capture))
 
 
 def _difops(capture: Capture, model: LidarModel) -> tuple[list[DifopInfo], int]:
@@ -146,12 +165,15 @@ def _print_frames(
 
 def info(args: argparse.Namespace) -> int:
     capture = read_capture(args.capture, msop_port=args.msop_port, difop_port=args.difop_port)
-    model = _model_of(capture, args.model)
-    infos, bad = _difops(capture, model)
-    print(f"{args.capture}: {model.name}")
+    try:
+        model: LidarModel | None = _model_of(capture, args.model)
+    except CaptureError:
+        model = None
+    print(f"{args.capture}: {model.name if model else _unknown_model(capture)}")
     span = capture.msop[-1].ts - capture.msop[0].ts if len(capture.msop) > 1 else 0.0
     rate = f", {(len(capture.msop) - 1) / span:.0f} packets/s" if span > 0 else ""
     print(f"  MSOP: {len(capture.msop)} packets on port {args.msop_port}{rate}")
+    infos, bad = _difops(capture, model or RS32)  # the header fields are every model's
     print(f"  DIFOP: {len(capture.difop)} packets on port {args.difop_port}"
           + (f" ({bad} undecodable)" if bad else ""))  # fmt: skip
     if capture.truncated:
@@ -161,6 +183,10 @@ def info(args: argparse.Namespace) -> int:
     difop = _first_valid(infos) or infos[0]
     print(f"  serial: {difop.serial}")
     print(f"  rpm: {difop.rpm} ({difop.rpm / 60:.0f} Hz)")
+    if model is None:  # the code's meaning and the tables' layout depend on the model
+        print(f"  return mode: 0x{difop.return_code:02X}")
+        print("  angle tables: not read (pass --model)")
+        return 0
     print(f"  return mode: {difop.return_mode.value} (0x{difop.return_code:02X})")
     for name, table, problem in (
         ("vertical", difop.vert_deg, difop.vert_problem),

@@ -152,9 +152,25 @@ def model_by_name(name: str | LidarModel) -> LidarModel:
         raise ValueError(f"unknown LiDAR model {name!r}; one of {', '.join(MODELS)}") from None
 
 
+# MSOP magic -> every model rs_driver gives it (the `msop id` of each decoder's getConstParam):
+# the magic tells the family, never the model, so nothing guesses a model from it.
+SHARED_MAGIC: dict[bytes, tuple[str, ...]] = {
+    RS32.msop_magic: ("RS16", "RS32", "RS-BP"),
+    RS80.msop_magic: ("RS48", "RS80", "RS128", "Helios"),
+}
+
+
+def models_with_magic(msop: bytes) -> tuple[str, ...]:
+    """The models whose MSOP packets start like this payload (empty: no RoboSense magic)."""
+    for magic, names in SHARED_MAGIC.items():
+        if msop[: len(magic)] == magic:
+            return names
+    return ()
+
+
 def detect_model(msop: bytes) -> LidarModel | None:
-    """The model whose MSOP magic starts this payload, or None."""
-    for model in MODELS.values():
-        if msop[: len(model.msop_magic)] == model.msop_magic:
-            return model
-    return None
+    """The model a payload comes from when its magic bytes say so unambiguously; None
+    otherwise, which today is always: RS32's magic is also RS16's and RS-BP's, RS80's also
+    RS48's, RS128's and Helios's (see SHARED_MAGIC). Configure the model instead."""
+    names = models_with_magic(msop)
+    return MODELS[names[0]] if len(names) == 1 and names[0] in MODELS else None

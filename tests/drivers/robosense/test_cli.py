@@ -63,7 +63,7 @@ def test_decode_rs80_dual_pcapng_with_range_filter(tmp_path: Path) -> None:
     cap = tmp_path / "rs80.pcapng"
     write_pcap(cap, FakeLidar("RS80", SCENE, return_mode=ReturnMode.DUAL), revolutions=2)
     out = tmp_path / "f.npz"
-    done = smdt("decode", str(cap), "--max-range", "20", "--out", str(out))  # model detected
+    done = smdt("decode", str(cap), "--model", "RS80", "--max-range", "20", "--out", str(out))
     assert done.returncode == 0, done.stderr
     assert "RS80" in done.stdout
     with np.load(out) as npz:
@@ -76,18 +76,19 @@ def test_decode_without_difop_needs_angles(tmp_path: Path) -> None:
     items = [p for p in timeline(fake, revolutions=2) if p.kind == "msop"]
     cap = tmp_path / "nodifop.pcap"
     write_pcap(cap, FakeLidar("RS32", Scene(), serial=b"\0" * 6), revolutions=0, extra=items)
-    done = smdt("decode", str(cap), "--out", str(tmp_path / "x.npz"))
+    done = smdt("decode", str(cap), "--model", "RS32", "--out", str(tmp_path / "x.npz"))
     assert done.returncode == 2
     assert "nodifop.pcap: no DIFOP packet on port 7788; pass --angles" in done.stderr
     angles = tmp_path / "unit.csv"
     write_angle_csv(angles, fake.angles)
-    done = smdt("decode", str(cap), "--angles", str(angles), "--out", str(tmp_path / "x.npz"))
+    done = smdt("decode", str(cap), "--model", "RS32", "--angles", str(angles),
+                "--out", str(tmp_path / "x.npz"))
     assert done.returncode == 0, done.stderr
     assert "3 frames" in done.stdout  # two complete revolutions and the trailing blocks
 
 
 def test_info_prints_what_difop_says(rs32_pcap: Path) -> None:
-    done = smdt("info", str(rs32_pcap))
+    done = smdt("info", str(rs32_pcap), "--model", "RS32")
     assert done.returncode == 0, done.stderr
     out = done.stdout
     assert "RS32" in out
@@ -96,6 +97,26 @@ def test_info_prints_what_difop_says(rs32_pcap: Path) -> None:
     assert "return mode: strongest (0x01)" in out
     assert "vertical angles: 32 found, -25.000..15.000 deg" in out
     assert "MSOP: 453 packets" in out
+
+
+def test_info_says_unknown_model_when_the_magic_is_shared(rs32_pcap: Path) -> None:
+    """RS32's MSOP magic is also RS16's and RS-BP's (rs_driver): no guess, no angle tables."""
+    done = smdt("info", str(rs32_pcap))
+    assert done.returncode == 0, done.stderr
+    assert "unknown model: its MSOP magic is sent by RS16, RS32, RS-BP; pass --model" in done.stdout
+    assert "RS32:" not in done.stdout
+    assert "serial: 5A1B2C3D4E5F" in done.stdout
+    assert "rpm: 600 (10 Hz)" in done.stdout
+    assert "angle tables: not read (pass --model)" in done.stdout
+
+
+def test_decode_refuses_to_guess_the_model(tmp_path: Path) -> None:
+    cap = tmp_path / "rs80.pcap"
+    write_pcap(cap, FakeLidar("RS80", SCENE), revolutions=1)
+    done = smdt("decode", str(cap), "--out", str(tmp_path / "o.npz"))
+    assert done.returncode == 2
+    assert "rs80.pcap: unknown model: its MSOP magic is sent by RS48, RS80, RS128, Helios" in (
+        done.stderr)
 
 
 def test_info_reports_invalid_angle_table(tmp_path: Path) -> None:
@@ -108,7 +129,7 @@ def test_info_reports_invalid_angle_table(tmp_path: Path) -> None:
     ]
     cap = tmp_path / "bad.pcap"
     write_pcap(cap, fake, revolutions=0, extra=items)
-    done = smdt("info", str(cap))
+    done = smdt("info", str(cap), "--model", "RS80")
     assert done.returncode == 0, done.stderr
     assert "horizontal angles: invalid (channel 0 has sign 0xFF)" in done.stdout
     assert "vertical angles: 80 found" in done.stdout
@@ -133,7 +154,7 @@ def test_truncated_capture_still_decodes(rs32_pcap: Path, tmp_path: Path) -> Non
     cut.write_bytes(data[: len(data) // 2 + 7])
     capture = read_capture(cut)
     assert capture.truncated or len(capture.msop[-1].data) < 1248
-    done = smdt("decode", str(cut), "--out", str(tmp_path / "c.npz"))
+    done = smdt("decode", str(cut), "--model", "RS32", "--out", str(tmp_path / "c.npz"))
     assert done.returncode == 0, done.stderr
     assert "frames" in done.stdout
 
