@@ -9,6 +9,7 @@ from __future__ import annotations
 import ipaddress
 import math
 import re
+import zoneinfo
 from pathlib import Path
 from typing import Annotated, Any, Literal, Self, TypeVar
 
@@ -150,10 +151,25 @@ def _ipv4(value: str) -> str:
 IPv4 = Annotated[str, AfterValidator(_ipv4)]
 
 
+def _time_zone(value: str) -> str:
+    if value.upper() == "UTC" or value.lower() == "local":
+        return value
+    try:
+        zoneinfo.ZoneInfo(value)
+    except (zoneinfo.ZoneInfoNotFoundError, ValueError):
+        raise ValueError(f"unknown time zone {value!r}: use UTC, local or an IANA name") from None
+    return value
+
+
+TimeZone = Annotated[str, AfterValidator(_time_zone)]
+
+
 class LidarConfig(Model):
     """`host`: the RSU's own address on the sensor network, which the receiver binds (the host
     IP set in the unit, RoboSense default 192.168.1.102); `sensor_host`: the unit's address
-    (default 192.168.1.200): packets from any other sender are dropped and counted."""
+    (default 192.168.1.200): packets from any other sender are dropped and counted.
+    `calendar_tz`: the zone of the RS32's calendar timestamp (UTC, local = the host's, or an
+    IANA name); the RS80 sends seconds since the epoch and ignores it."""
 
     model: Literal["RS32", "RS80"]
     source: Literal["udp", "pcap"] = "udp"
@@ -166,6 +182,7 @@ class LidarConfig(Model):
     min_range_m: NonNeg = 0.4
     max_range_m: Positive = 200.0
     split_angle_deg: Annotated[float, Field(ge=0, lt=360)] = 0.0
+    calendar_tz: TimeZone = "UTC"
 
     @model_validator(mode="after")
     def _pcap_source_needs_file(self) -> Self:

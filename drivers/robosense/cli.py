@@ -28,6 +28,7 @@ from smdt.drivers.robosense.models import (
 from smdt.drivers.robosense.msop import check_range
 from smdt.drivers.robosense.sources.capture import Capture, read_capture
 from smdt.drivers.robosense.stream import LidarStream
+from smdt.drivers.robosense.timestamps import calendar_zone
 
 DECODE_BATCH = 2048
 _POINT_FIELDS = ("x", "y", "z", "intensity", "ring", "t")
@@ -53,6 +54,8 @@ def _parser() -> argparse.ArgumentParser:
         "--return-mode", choices=modes, help="override the DIFOP's (dual needs it without DIFOP)"
     )
     dec.add_argument("--split-deg", type=float, default=0.0, help="frame split azimuth (deg)")
+    dec.add_argument("--calendar-tz", default="UTC",
+                     help="zone of the RS32 calendar timestamps: UTC, local or an IANA name")
     dec.add_argument("--out", required=True, help="output .npz of points and frame indices")
     sub.add_parser("info", parents=[common], help="print the DIFOP's rpm, mode, serial, angles")
     return parser
@@ -121,6 +124,7 @@ def decode(args: argparse.Namespace) -> int:
         min_range=args.min_range,
         max_range=args.max_range,
         split_deg=args.split_deg,
+        calendar_tz=args.calendar_tz,
     )
     frames: list[LidarFrame] = []
     rows = [p.data for p in capture.msop]
@@ -209,6 +213,10 @@ def main(argv: Sequence[str]) -> int:
             check_range(model_by_name(args.model or "RS32"), args.min_range, args.max_range)
         except ValueError as err:
             parser.error(str(err))
+        try:
+            calendar_zone(args.calendar_tz)
+        except ValueError as err:
+            parser.error(f"--calendar-tz: {err}")
         if Path(args.out).suffix != ".npz":
             parser.error(f"--out {args.out}: expected a .npz file name")
         return decode(args)

@@ -23,7 +23,7 @@ from smdt.drivers.robosense.models import (
     LidarModel,
     ReturnMode,
 )
-from smdt.drivers.robosense.timestamps import packet_times, timestamps_valid
+from smdt.drivers.robosense.timestamps import calendar_zone, packet_times, timestamps_valid
 
 # classify() codes, and the error each one raises in decode().
 OK, BAD_MAGIC, BAD_BLOCK_FLAG, BAD_AZIMUTH, BAD_TIMESTAMP = range(5)
@@ -125,8 +125,10 @@ class MsopDecoder:
         rpm: int = 600,
         min_range: float | None = None,
         max_range: float | None = None,
+        calendar_tz: str = "UTC",
     ) -> None:
         calibration.check_model(model)
+        self._zone = calendar_zone(calendar_tz)
         self.model = model
         self.calibration = calibration
         self.return_mode = return_mode
@@ -180,7 +182,8 @@ class MsopDecoder:
         # float32 throughout: an int32 or float64 operand would silently upcast every array.
         h_block = azimuth.reshape(-1, 1).astype(np.float32)
         diff = self._azimuth_diffs(azimuth).reshape(-1, 1)
-        block_time = (packet_times(view, model)[:, None] + self._block_offset_s[None, :]).ravel()
+        packet_time = packet_times(view, model, self._zone)
+        block_time = (packet_time[:, None] + self._block_offset_s[None, :]).ravel()
         # Chunks go by packet: the strided views cannot be reshaped across packets without a
         # full copy (the packet stride is not a multiple of the block stride).
         distance, intensity = view.channel("distance"), view.channel("intensity")

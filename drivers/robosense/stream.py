@@ -34,7 +34,7 @@ from smdt.drivers.robosense.msop import (
     classify,
 )
 from smdt.drivers.robosense.temperature import temperatures_c
-from smdt.drivers.robosense.timestamps import packet_times
+from smdt.drivers.robosense.timestamps import calendar_zone, packet_times
 from smdt.logs import EveryMinute
 
 log = logging.getLogger(__name__)
@@ -88,8 +88,11 @@ class LidarStream:
         min_range: float | None = None,
         max_range: float | None = None,
         split_deg: float = 0.0,
+        calendar_tz: str = "UTC",
     ) -> None:
         self.model = model_by_name(model)
+        self.calendar_tz = calendar_tz
+        self._zone = calendar_zone(calendar_tz)  # fail now on an unknown zone
         self._fixed_calibration = calibration.check_model(self.model) if calibration else None
         self.calibration = self._fixed_calibration
         self.return_mode = return_mode
@@ -214,6 +217,7 @@ class LidarStream:
                 rpm=self.rpm,
                 min_range=self.min_range,
                 max_range=self.max_range,
+                calendar_tz=self.calendar_tz,
             )
         return self._decoder
 
@@ -223,7 +227,7 @@ class LidarStream:
         Never by RS32 bytes 1242-1245: reserved in the manual, zero on real units.
         """
         view = PacketView(rows, self.model)
-        keys, window = packet_times(view, self.model), REORDER_WINDOW_S
+        keys, window = packet_times(view, self.model, self._zone), REORDER_WINDOW_S
         if keys.size == 0:
             return None
         ahead = self._last_key is None or keys[0] > self._last_key

@@ -1,11 +1,23 @@
-"""MSOP packet timestamps: RS32 calendar fields (taken as UTC), RS80 seconds + microseconds."""
+"""MSOP packet timestamps: RS32 calendar fields, RS80 seconds + microseconds.
+
+The RS32 writes a wall-clock date and time, and which zone that clock keeps is the unit's set-up
+(GPS/PTP: UTC; set by hand: often local time). rs_driver reads it with `mktime`, i.e. as the
+host's local time, or shifted by the zone with ENABLE_STAMP_WITH_LOCAL (`basic_attr.hpp`
+`parseTimeYMD`). Here the zone is a choice, `calendar_tz`: "UTC" (the default), "local" (the
+host's zone, as rs_driver's default build) or an IANA zone name such as "Asia/Tokyo".
+"""
 
 from __future__ import annotations
+
+from datetime import datetime, timezone, tzinfo
+from zoneinfo import ZoneInfo, ZoneInfoNotFoundError
 
 import numpy as np
 
 from smdt.drivers.robosense.layout import PacketView
 from smdt.drivers.robosense.models import LidarModel, TimestampKind
+
+UTC = timezone.utc  # noqa: UP017 - datetime.UTC is 3.11+, the devices run 3.10
 
 _DAYS_IN_MONTH = np.array([0, 31, 29, 31, 30, 31, 30, 31, 31, 30, 31, 30, 31])
 
@@ -48,12 +60,43 @@ def timestamps_valid(view: PacketView, model: LidarModel) -> np.ndarray:
     )
 
 
-def packet_times(view: PacketView, model: LidarModel) -> np.ndarray:
-    """Seconds since the epoch (float64) of each packet's first block."""
+def calendar_zone(name: str) -> tzinfo | None:
+    """The zone of `calendar_tz`: "UTC" -> UTC, "local" -> None (the host's), else IANA."""
+    if name.upper() == "UTC":
+        return UTC
+    if name.lower() == "local":
+        return None
+    try:
+        return ZoneInfo(name)
+    except (ZoneInfoNotFoundError, ValueError) as err:
+        raise ValueError(f"unknown time zone {name!r}: use UTC, local or an IANA name") from err
+
+
+def _utc_offset_s(wall: float, zone: tzinfo | None) -> float:
+    """Offset from UTC (s) of a wall-clock time in `zone` (None: the host's zone)."""
+    naive = datetime.fromtimestamp(wall, UTC).replace(tzinfo=None)
+    aware = naive.astimezone() if zone is None else naive.replace(tzinfo=zone)
+    offset = aware.utcoffset()
+    return offset.total_seconds() if offset is not None else 0.0
+
+
+def _to_utc(wall: np.ndarray, zone: tzinfo | None) -> np.ndarray:
+    """Wall-clock seconds (the calendar read as if UTC) -> seconds since the epoch."""
+    if zone is UTC or wall.size == 0:
+        return wall
+    first, last = _utc_offset_s(float(wall[0]), zone), _utc_offset_s(float(wall[-1]), zone)
+    if first == last:  # the usual case: no daylight-saving change inside the batch
+        return wall - first
+    return wall - np.array([_utc_offset_s(float(w), zone) for w in wall])
+
+
+def packet_times(view: PacketView, model: LidarModel, zone: tzinfo | None = UTC) -> np.ndarray:
+    """Seconds since the epoch (float64) of each packet's first block; `zone` is the RS32
+    calendar's (see `calendar_zone`)."""
     if model.timestamp_kind is TimestampKind.SECONDS_US:
         sec = (view.header("sec_hi").astype(np.int64) << 32) | view.header("sec_lo")
         return sec.astype(np.float64) + view.header("usec") * 1e-6
     yy, month, day, hour, minute, second, ms, us = _calendar(view)
     days = _days_from_civil(2000 + yy, month, day)
     whole = days * 86400 + hour * 3600 + minute * 60 + second
-    return whole.astype(np.float64) + ms * 1e-3 + us * 1e-6
+    return _to_utc(whole.astype(np.float64), zone) + ms * 1e-3 + us * 1e-6

@@ -8,6 +8,7 @@ sensor frame, or in a map frame when the unit is given its `mount` pose there.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from datetime import datetime, timezone, tzinfo
 from typing import Any
 
 import numpy as np
@@ -27,6 +28,7 @@ from smdt.drivers.robosense.models import (
     model_by_name,
 )
 from smdt.drivers.robosense.temperature import encode_temperature
+from smdt.drivers.robosense.timestamps import calendar_zone
 from smdt.fakes.lidar.calibration import default_calibration
 from smdt.fakes.lidar.scene import SCENE_EPOCH, Box, Scene
 from smdt.fakes.lidar.spin import Head, cast_spinning
@@ -52,6 +54,7 @@ class FakeLidar:
     phase_deg: float = 0.0
     serial: bytes = DEFAULT_SERIAL
     temperature_c: float = 41.5
+    calendar_tz: str = "UTC"  # RS32: the zone its clock keeps (see timestamps.calendar_zone)
     range_noise_m: float = 0.0
     seed: int = 0
     mount: SensorPose | None = None
@@ -163,7 +166,8 @@ class FakeLidar:
         us = np.round(pkt_time * 1e6).astype(np.int64)
         rec["temperature"] = encode_temperature(model, self.temperature_c)
         if model.timestamp_kind is TimestampKind.CALENDAR:
-            rec["calendar"], rec["ms"], rec["us"] = _calendar_fields(us)
+            wall = us + _utc_offsets_us(us, calendar_zone(self.calendar_tz))
+            rec["calendar"], rec["ms"], rec["us"] = _calendar_fields(wall)
             # bytes 1242-1245 stay zero: reserved, as a real unit leaves them
             rec["tail"] = 0x00FF
         else:
@@ -194,8 +198,24 @@ class FakeLidar:
         return bytes(pkt)
 
 
+def _utc_offsets_us(us: np.ndarray, zone: tzinfo | None) -> np.ndarray:
+    """Per instant (epoch µs), the zone's offset from UTC in µs (None: the host's zone)."""
+    def offset(t: int) -> int:
+        when = datetime.fromtimestamp(t * 1e-6, timezone.utc)  # noqa: UP017 - 3.10 devices
+        local = when.astimezone() if zone is None else when.astimezone(zone)
+        delta = local.utcoffset()
+        return round(delta.total_seconds() * 1e6) if delta is not None else 0
+
+    if us.size == 0:
+        return np.zeros(0, dtype=np.int64)
+    first, last = offset(int(us[0])), offset(int(us[-1]))
+    if first == last:
+        return np.full(us.shape, first, dtype=np.int64)
+    return np.array([offset(int(t)) for t in us], dtype=np.int64)
+
+
 def _calendar_fields(us: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """RS32 header fields (year-2000, month, day, h, m, s), ms, us of epoch microseconds (UTC)."""
+    """RS32 header fields (year-2000, month, day, h, m, s), ms, us of wall-clock microseconds."""
     stamp = us.astype("datetime64[us]")
     day = stamp.astype("datetime64[D]")
     month = stamp.astype("datetime64[M]")

@@ -56,6 +56,8 @@ def _problems(data: dict, mutate, base: Path) -> list[tuple[str, str]]:
         (lambda d: d["rsus"][0]["lidar"].update(host="lidar.local"), "rsus[0].lidar.host"),
         (lambda d: d["rsus"][1]["lidar"].update(sensor_host="192.168.1"),
          "rsus[1].lidar.sensor_host"),
+        (lambda d: d["rsus"][2]["lidar"].update(calendar_tz="Mars/Olympus"),
+         "rsus[2].lidar.calendar_tz"),
         (lambda d: d["rsus"][0]["pose"].update(x=float("nan")), "rsus[0].pose.x"),
         (lambda d: d["cavs"][0].update(token="short"), "cavs[0].token"),
         (lambda d: d["cavs"][0]["links"][1].update(http="ftp://x"), "cavs[0].links[1].http"),

@@ -42,6 +42,7 @@ def source_settings(lidar: LidarConfig) -> tuple[str, dict[str, Any]]:
         "min_range": lidar.min_range_m,
         "max_range": lidar.max_range_m,
         "split_deg": lidar.split_angle_deg,
+        "calendar_tz": lidar.calendar_tz,
     }
     if lidar.angles_csv is not None:
         options["calibration"] = load_angle_csv(lidar.angles_csv, model_by_name(lidar.model))
