@@ -103,6 +103,39 @@ def link_type_name(linktype: int) -> str:
     return LINK_TYPES.get(linktype, "unsupported")
 
 
+_PCAPNG_SHB = 0x0A0D0D0A
+_PCAPNG_IDB = 0x00000001
+
+
+def pcapng_link_types(fileobj: BinaryIO) -> list[int]:
+    """The link type of every interface of a pcapng file, in order ([] for a classic pcap).
+    dpkt's reader takes the first interface's for every packet, so a file whose interfaces
+    differ must be refused rather than misread."""
+    start = fileobj.tell()
+    try:
+        head = fileobj.read(12)
+        if len(head) < 12 or struct.unpack("<I", head[:4])[0] != _PCAPNG_SHB:
+            return []
+        order = "<" if head[8:12] == b"\x4d\x3c\x2b\x1a" else ">"
+        fileobj.seek(start)
+        types: list[int] = []
+        while len(block := fileobj.read(8)) == 8:
+            kind, length = struct.unpack(order + "II", block)
+            if length < 12:
+                break  # damaged: the packet reader reports it as truncated
+            if kind == _PCAPNG_IDB:
+                body = fileobj.read(4)
+                if len(body) < 4:
+                    break
+                types.append(struct.unpack(order + "H", body[:2])[0])
+                fileobj.seek(length - 12, 1)
+            else:
+                fileobj.seek(length - 8, 1)
+        return types
+    finally:
+        fileobj.seek(start)
+
+
 def _open_reader(path: str, fileobj: BinaryIO) -> dpkt.pcap.Reader:
     try:
         return dpkt.pcap.UniversalReader(fileobj)
@@ -122,6 +155,14 @@ class CaptureReader:
         try:
             self._reader = _open_reader(self.path, self._file)
             self._linktype = int(self._reader.datalink())
+            self._file.seek(0)
+            kinds = sorted(set(pcapng_link_types(self._file)))
+            self._reader = _open_reader(self.path, self._file)  # from the start again
+            if len(kinds) > 1:
+                raise CaptureError(
+                    self.path, f"pcapng interfaces have different link types {kinds}; capture "
+                    "one interface (or -i any), or split it by interface first",
+                )  # fmt: skip
             if self._linktype not in LINK_TYPES:
                 known = ", ".join(f"{n} ({t})" for t, n in sorted(LINK_TYPES.items()))
                 raise CaptureError(

@@ -171,3 +171,27 @@ def test_lidar_cli_reports_an_unknown_link_type(tmp_path, unit) -> None:
     path = write(tmp_path / "u.pcap", 105, [(items[1][0], b"\0" * 40)], False)  # 802.11
     with pytest.raises(CaptureError, match="link type 105"):
         lidar_main(["info", str(path)])
+
+
+def test_pcapng_interfaces_of_different_link_types_are_refused(tmp_path, unit) -> None:
+    """dpkt reads every packet with the first interface's link type: refuse, don't misread."""
+    _, items = unit
+    t, _, data = items[1]
+    head = _block(0x0A0D0D0A, struct.pack("<IHHq", 0x1A2B3C4D, 1, 0, -1))
+    eth = _block(0x00000001, struct.pack("<HHI", 1, 0, 65535))
+    cooked = _block(0x00000001, struct.pack("<HHI", 276, 0, 65535))
+    us = round(t * 1e6)
+
+    def packet(iface: int, frame: bytes) -> bytes:
+        fields = struct.pack("<IIIII", iface, us >> 32, us & 0xFFFFFFFF, len(frame), len(frame))
+        return _block(0x00000006, fields + frame)
+
+    mixed = tmp_path / "mixed.pcapng"
+    mixed.write_bytes(head + eth + cooked + packet(0, ethernet(ipv4(udp(6699, 6699, data))))
+                      + packet(1, sll2(ipv4(udp(6699, 6699, data)))))  # fmt: skip
+    with pytest.raises(CaptureError, match=r"different link types \[1, 276\]"):
+        read_capture(mixed)
+    same = tmp_path / "same.pcapng"
+    frame = ethernet(ipv4(udp(6699, 6699, data)))
+    same.write_bytes(head + eth + eth + packet(0, frame) + packet(1, frame))
+    assert len(read_capture(same).msop) == 2
