@@ -100,7 +100,7 @@ class LidarStream:
         self.min_range, self.max_range = min_range, max_range
         check_range(self.model, min_range, max_range)  # fail now, not on the first packet
         self.counters = LidarCounters()
-        self.difop: DifopInfo | None = None
+        self.difop: DifopInfo | None = None  # the first decodable one: its rpm/mode rule
         self.temperature_c: float | None = None  # the unit's, from the latest good packet
         self._assembler = FrameAssembler(split_deg=split_deg, model=self.model.name)
         self._decoder: MsopDecoder | None = None

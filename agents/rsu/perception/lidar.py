@@ -76,6 +76,9 @@ class LidarPerception:
         self._counts: Counter[str] = Counter(dict.fromkeys(COUNTERS, 0))
         self._limiter = EveryMinute()
         kind, options = source_settings(rsu.lidar)
+        if kind == "udp" and rsu.lidar.sensor_host is None and source_kind is None:
+            log.warning("rsu %s: LiDAR packets are taken from any sender; set "
+                        "rsus[].lidar.sensor_host to the unit's address", rsu.id)
         if source_kind is not None:
             kind, options = source_kind, dict(source_options or {})
         self.source = open_source(kind, rsu.lidar.model, on_frame=self._on_frame, **options)
