@@ -38,6 +38,18 @@ def test_the_run_copy_of_the_field_is_valid_and_uses_its_own_ports(tmp_path: Pat
     assert cav1.autoware.waypoint_dir.is_relative_to(tmp_path)
 
 
+def test_the_field_listens_on_the_real_network_and_the_demo_on_loopback(
+        tmp_path: Path, field_deployment: Deployment) -> None:  # fmt: skip
+    """deploy/field.yaml: each RSU binds its LiDAR-side address and hears only its unit;
+    the demo's copy moves both onto loopback (the fake units send from 127.0.0.1)."""
+    for rsu in field_deployment.rsus:
+        assert (rsu.lidar.host, rsu.lidar.sensor_host) == ("192.168.1.102", "192.168.1.200")
+        assert (rsu.lidar.msop_port, rsu.lidar.difop_port) == (6699, 7788)
+    demo = load_deployment(write_run(tmp_path, Ports(), rsu_rate_hz=5.0))
+    assert {(r.lidar.host, r.lidar.sensor_host) for r in demo.rsus} == {("127.0.0.1",
+                                                                          "127.0.0.1")}
+
+
 def test_a_waypoint_path_becomes_the_route_it_follows(field_deployment: Deployment,
                                                      field_net: RoadNet) -> None:
     dep, net = field_deployment, field_net
