@@ -12,7 +12,8 @@ Status = Literal["ok", "degraded", "down"]
 
 # Counters whose increase makes the period "degraded", by what they mean.
 BAD_INPUT = ("wrong_length", "bad_magic", "bad_block_flag", "bad_field", "out_of_order",
-             "uncalibrated", "difop_invalid_angles", "malformed", "bad_attachment")
+             "uncalibrated", "difop_invalid_angles", "malformed", "bad_attachment",
+             "wrong_source", "difop_calibration_changed", "difop_rpm_changed")
 OVERLOAD = ("frames_skipped_busy", "messages_skipped_busy", "frames_dropped")
 FAULTS = ("detector_errors", "callback_errors", "convert_errors", "objects_invalid")
 PROBLEMS = BAD_INPUT + OVERLOAD + FAULTS
@@ -26,7 +27,8 @@ INPUT_COUNTERS = ("packets", "received")  # LiDAR packets, or Autoware messages
 @dataclass(frozen=True)
 class HealthReport:
     """rates: per second over the period, plus `t_rsu_max_ms`; counters: totals since start;
-    t_rsu_ms: mean T_RSU of the period; problems: PROBLEMS counters that grew, by how much."""
+    t_rsu_ms: mean T_RSU of the period; problems: PROBLEMS counters that grew, by how much;
+    temperature_c: the sensor's own temperature, where it reports one."""
 
     status: Status
     reason: str
@@ -34,6 +36,7 @@ class HealthReport:
     counters: dict[str, int]
     t_rsu_ms: float
     problems: dict[str, int]
+    temperature_c: float | None = None
 
 
 class HealthTracker:
@@ -52,7 +55,7 @@ class HealthTracker:
         return now - self._start >= self.period_s
 
     def report(self, now: float, counters: dict[str, int], *, ready: bool,
-               failure: str | None = None) -> HealthReport:
+               failure: str | None = None, temperature_c: float | None = None) -> HealthReport:
         elapsed = max(now - self._start, 1e-9)
         delta = {k: v - self._last.get(k, 0) for k, v in counters.items()}
         rates = {name: round(delta.get(key, 0) / elapsed, 3) for key, name in RATES.items()
@@ -76,4 +79,5 @@ class HealthTracker:
         else:
             status, reason = "ok", ""
         self._start, self._last, self._samples = now, dict(counters), []
-        return HealthReport(status, reason, rates, dict(counters), round(t_mean, 3), problems)
+        return HealthReport(status, reason, rates, dict(counters), round(t_mean, 3), problems,
+                            temperature_c)
