@@ -168,6 +168,9 @@ class AutowareZenoh(Model):
     connect: list[Locator] = []
     namespace: str = ""  # zenoh-bridge-ros2dds namespace prefix
     domain_id: Annotated[int, Field(ge=0, le=232)] = 0
+    # rmw_zenoh only: the type-hash part of keys. humble = TypeHashNotSupported, jazzy = RIHS01
+    # (Iron and later); auto = learned per endpoint from the peers' liveliness tokens
+    ros_distro: Literal["auto", "humble", "jazzy"] = "auto"
 
 
 class PerceptionConfig(Model):
@@ -208,6 +211,9 @@ class AutowareConfig(Model):
     flavour: Literal["ai", "universe"]
     waypoint_dir: RelPath | None = None  # Autoware.AI: where waypoint_loader reads CSVs
     zenoh: AutowareZenoh = AutowareZenoh()
+    # Universe: after a route is set, change_to_autonomous once Autoware says it is available
+    engage: bool = False
+    engage_timeout_s: Annotated[float, Field(gt=0, le=60)] = 5.0
 
     @model_validator(mode="after")
     def _ai_needs_waypoint_dir(self) -> Self:

@@ -37,6 +37,7 @@ from smdt.agents.cav.uplink.uplink import Uplink
 from smdt.config import Deployment, ZenohConfig, s_thre, service_budget_s
 from smdt.drivers.autoware.backends.zenoh_common import DEFAULT_ROUTER
 from smdt.drivers.autoware.bridge import AutowareBridge, open_bridge, resolve_mapping
+from smdt.drivers.autoware.operation_mode import OperationModeClient
 from smdt.drivers.autoware.routing import RoutingClient
 from smdt.drivers.can.vehicle import CanVehicle
 from smdt.errors import MessageError, SmdtError
@@ -154,7 +155,12 @@ class CavNode:
         if cav.autoware.flavour == "universe":
             self.routing = RoutingClient(self.bridge)
             self._closers.push("Autoware routing client", self.routing.close)
-            self.sink = UniverseRouteSink(self.bridge, self.routing, cav.id)
+            modes = OperationModeClient(self.bridge)
+            self._closers.push("Autoware operation mode client", modes.close)
+            self.sink = UniverseRouteSink(
+                self.bridge, self.routing, cav.id, modes=modes, engage=cav.autoware.engage,
+                engage_timeout_s=cav.autoware.engage_timeout_s,
+                deadline=lambda: self.route.deadline())  # noqa: PLW0108 (self.route comes next)
         else:
             if self.autoware_session is None:
                 raise ValueError("Autoware.AI's loader trigger needs a zenoh mapping, not rclpy")

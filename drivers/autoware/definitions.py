@@ -1,6 +1,8 @@
 """Autoware message and service definitions (ROS 2 .msg text) that rosbags' Jazzy store lacks.
 
-Texts follow autoware_msgs 1.12 (perception, vehicle) and autoware_adapi_msgs 1.9 (routing);
+Texts follow autoware_msgs 1.12 (perception, vehicle) and autoware_adapi_msgs 1.9 (routing;
+operation mode: `autoware_adapi_v1_msgs/operation_mode/msg/OperationModeState.msg` (its mode is
+a uint8) and `operation_mode/srv/ChangeOperationMode.srv`, autowarefoundation/autoware_adapi_msgs);
 `tests/test_autoware_types.py` checks the RIHS01 hashes rosbags computes from them against the
 facts. Constants are kept where the wire meaning depends on them; they do not enter the hash.
 """
@@ -108,6 +110,21 @@ uint16 CHANGING = 4
 builtin_interfaces/Time stamp
 uint16 state
 """,
+    "autoware_adapi_v1_msgs/msg/OperationModeState": """
+uint8 UNKNOWN = 0
+uint8 STOP = 1
+uint8 AUTONOMOUS = 2
+uint8 LOCAL = 3
+uint8 REMOTE = 4
+builtin_interfaces/Time stamp
+uint8 mode
+bool is_autoware_control_enabled
+bool is_in_transition
+bool is_stop_mode_available
+bool is_autonomous_mode_available
+bool is_local_mode_available
+bool is_remote_mode_available
+""",
 }
 
 _ROUTE_POINTS_REQUEST: Final = """
@@ -131,6 +148,12 @@ SERVICES: Final[dict[str, tuple[str, str]]] = {
     "autoware_adapi_v1_msgs/srv/SetRoutePoints": (_ROUTE_POINTS_REQUEST, _ROUTE_POINTS_RESPONSE),
     "autoware_adapi_v1_msgs/srv/ClearRoute": (
         "uint8 structure_needs_at_least_one_member\n",
+        "autoware_adapi_v1_msgs/ResponseStatus status\n",
+    ),
+    # /api/operation_mode/change_to_{stop,autonomous,local,remote}: the mode is in the name.
+    "autoware_adapi_v1_msgs/srv/ChangeOperationMode": (
+        "uint8 structure_needs_at_least_one_member\n",
+        "uint16 ERROR_NOT_AVAILABLE = 1\nuint16 ERROR_IN_TRANSITION = 2\n"
         "autoware_adapi_v1_msgs/ResponseStatus status\n",
     ),
 }

@@ -28,6 +28,9 @@ ROUTE_STATE_TOPIC: Final = "/api/routing/state"
 SET_ROUTE_POINTS: Final = "/api/routing/set_route_points"
 CHANGE_ROUTE_POINTS: Final = "/api/routing/change_route_points"
 CLEAR_ROUTE: Final = "/api/routing/clear_route"
+OPERATION_MODE_TOPIC: Final = "/api/operation_mode/state"
+CHANGE_TO_STOP: Final = "/api/operation_mode/change_to_stop"
+CHANGE_TO_AUTONOMOUS: Final = "/api/operation_mode/change_to_autonomous"
 
 TRACKED_OBJECTS: Final = "autoware_perception_msgs/msg/TrackedObjects"
 DETECTED_OBJECTS: Final = "autoware_perception_msgs/msg/DetectedObjects"
@@ -37,6 +40,8 @@ VELOCITY_REPORT: Final = "autoware_vehicle_msgs/msg/VelocityReport"
 ROUTE_STATE: Final = "autoware_adapi_v1_msgs/msg/RouteState"
 SET_ROUTE_POINTS_SRV: Final = "autoware_adapi_v1_msgs/srv/SetRoutePoints"  # also change_...
 CLEAR_ROUTE_SRV: Final = "autoware_adapi_v1_msgs/srv/ClearRoute"
+OPERATION_MODE_STATE: Final = "autoware_adapi_v1_msgs/msg/OperationModeState"
+CHANGE_OPERATION_MODE_SRV: Final = "autoware_adapi_v1_msgs/srv/ChangeOperationMode"
 
 _AVAILABLE = 2  # orientation_availability
 _BOUNDING_BOX = 0
@@ -136,6 +141,25 @@ def clear_route_request() -> Any:
 
 def clear_route_response(status: Any) -> Any:
     return new(f"{CLEAR_ROUTE_SRV}_Response", status=status)
+
+
+def operation_mode_state(mode: int, stamp: float, *, control: bool = True,
+                         in_transition: bool = False, stop: bool = True,
+                         autonomous: bool = False, local: bool = False,
+                         remote: bool = False) -> Any:
+    """What /api/operation_mode/state carries (flags: is_<mode>_mode_available)."""
+    return new(OPERATION_MODE_STATE, stamp=time_msg(stamp), mode=int(mode),
+               is_autoware_control_enabled=control, is_in_transition=in_transition,
+               is_stop_mode_available=stop, is_autonomous_mode_available=autonomous,
+               is_local_mode_available=local, is_remote_mode_available=remote)
+
+
+def change_operation_mode_request() -> Any:
+    return new(f"{CHANGE_OPERATION_MODE_SRV}_Request", structure_needs_at_least_one_member=0)
+
+
+def change_operation_mode_response(status: Any) -> Any:
+    return new(f"{CHANGE_OPERATION_MODE_SRV}_Response", status=status)
 
 
 def _to_frame(frame_id: str, sensor_pose: Pose | None) -> Transform | None:

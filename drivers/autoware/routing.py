@@ -1,8 +1,14 @@
 """AD API routing client for Autoware Universe: set or change the route as /api/routing/state says.
 
 set_route_points is accepted only in UNSET, change_route_points only in SET; after ARRIVED the
-route is cleared first. A refused reroute (ERROR_REROUTE_FAILED) comes back as a result, not an
-exception: the old route stays in force and the caller must say so to the cloud.
+route is cleared first (autoware_default_adapi `src/routing.cpp`). A refused reroute
+(ERROR_REROUTE_FAILED) comes back as a result, not an exception: the old route stays in force
+and the caller must say so to the cloud. In autonomous mode the mission planner
+(`autoware_mission_planner_universe/src/mission_planner/mission_planner.cpp`,
+on_set_waypoint_route) answers a change with ERROR_INVALID_STATE "Cannot reroute as the planner
+is not in lane following." while the behavior planner runs another module (a lane change, a
+pull-over): such a change is retried until the caller's deadline (the vehicle reaching the
+junction, S_thre after the request) and then reported as a failed reroute with that reason.
 """
 
 from __future__ import annotations
@@ -12,7 +18,7 @@ import logging
 import threading
 import time
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any, Literal
 
 from smdt.drivers.autoware import messages as msgs
@@ -62,21 +68,28 @@ class RouteResult:
     operation: Operation
     state_before: RouteState
     elapsed_s: float
+    attempts: int = 1
+    gave_up: bool = False  # still ERROR_INVALID_STATE when the deadline came
 
     @property
     def reroute_failed(self) -> bool:
-        """Autoware refused the new route as unsafe: the old one is still being driven."""
-        return self.code == RouteCode.ERROR_REROUTE_FAILED
+        """Autoware did not take the new route and drives the old one: refused as unsafe, or a
+        change that stayed ERROR_INVALID_STATE (not in lane following) until the deadline."""
+        return self.code == RouteCode.ERROR_REROUTE_FAILED or (
+            self.operation == "change" and self.code == RouteCode.ERROR_INVALID_STATE
+            and self.gave_up)
 
 
 class RoutingClient:
     """Tracks /api/routing/state (transient local) and calls the routing services over a bridge."""
 
     def __init__(self, bridge: AutowareBridge, *, call_timeout_s: float = 3.0,
-                 state_timeout_s: float = 2.0, clock: Callable[[], float] = time.time) -> None:
+                 state_timeout_s: float = 2.0, retry_s: float = 0.2,
+                 clock: Callable[[], float] = time.time) -> None:
         self.bridge = bridge
         self.call_timeout_s = call_timeout_s
         self.state_timeout_s = state_timeout_s
+        self.retry_s = retry_s
         self._clock = clock
         self._cond = threading.Condition()
         self._state = RouteState.UNKNOWN
@@ -112,9 +125,17 @@ class RoutingClient:
             return self._state
 
     def apply_route(self, goal: msgs.MapPose, waypoints: Sequence[msgs.MapPose] = (), *,
-                    allow_goal_modification: bool = False) -> RouteResult:
-        """Set the route (UNSET, or ARRIVED after a clear) or change it (SET)."""
+                    allow_goal_modification: bool = False,
+                    deadline: float | None = None) -> RouteResult:
+        """Set the route (UNSET, or ARRIVED after a clear) or change it (SET).
+
+        An ERROR_INVALID_STATE answer is retried, on the next state update or every `retry_s`,
+        until `deadline` (time.monotonic(); default state_timeout_s from now): our view of the
+        state may be older than Autoware's, or the planner is not in lane following yet.
+        """
         started = time.monotonic()
+        if deadline is None:
+            deadline = started + self.state_timeout_s
         state = self.wait_for(lambda s: s not in (RouteState.UNKNOWN, RouteState.CHANGING),
                               self.state_timeout_s)
         before = state
@@ -132,17 +153,26 @@ class RoutingClient:
                 return cleared
             self.wait_for(lambda s: s is RouteState.UNSET, self.state_timeout_s)
             state = RouteState.UNSET  # what a successful clear leaves, whether or not seen yet
-        with self._cond:
-            seen = self._updates
         request = msgs.route_points_request(goal, waypoints, self._clock(),
                                             allow_goal_modification=allow_goal_modification)
-        result = self._route_call(state, request, before, started)
-        if result.code == RouteCode.ERROR_INVALID_STATE:
-            # Our view of the state may be older than Autoware's: act on the next update once.
-            newer = self._wait_for_update(seen, self.state_timeout_s)
-            if newer in (RouteState.UNSET, RouteState.SET) and newer != state:
-                result = self._route_call(newer, request, before, started)
-        return result
+        attempts = 0
+        while True:
+            with self._cond:
+                seen = self._updates
+            result = self._route_call(state, request, before, started)
+            attempts += 1
+            if result.code != RouteCode.ERROR_INVALID_STATE:
+                return replace(result, attempts=attempts)
+            remaining = deadline - time.monotonic()
+            if remaining <= 0:
+                return replace(result, attempts=attempts, gave_up=True)
+            newer = self._wait_for_update(seen, min(self.retry_s, remaining))
+            if newer is RouteState.CHANGING:  # someone else's change: wait for its end
+                newer = self.wait_for(lambda s: s is not RouteState.CHANGING,
+                                      max(0.0, deadline - time.monotonic()))
+            if newer not in (RouteState.UNSET, RouteState.SET):
+                return replace(result, attempts=attempts, gave_up=True)
+            state = newer
 
     def _route_call(self, state: RouteState, request: Any, before: RouteState,
                     started: float) -> RouteResult:

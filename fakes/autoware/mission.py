@@ -1,9 +1,13 @@
 """The route state machine of Autoware Universe's mission planner, as a pure object for the fake.
 
-Follows autoware_mission_planner (AD API 1.x): set only in UNSET, change only in SET passing
-through CHANGING and back to SET, clear to UNSET, ARRIVED when the vehicle stands at the goal.
-A reroute that the safety check refuses keeps the old route (ERROR_REROUTE_FAILED). Time comes
-in as arguments; the state callback is how the wiring publishes RouteState.
+Follows autoware_mission_planner_universe (`src/mission_planner/mission_planner.cpp`,
+on_set_waypoint_route and check_reroute_safety; AD API 1.x): set only in UNSET, change only in
+SET passing through CHANGING and back to SET, clear to UNSET, ARRIVED when the vehicle stands
+at the goal. A change needs the operation mode state; in autonomous mode (AUTONOMOUS with
+Autoware control) it is refused with ERROR_INVALID_STATE while the behavior planner is not in
+lane following, and only there is the new route's safety checked (a refused one keeps the old
+route: ERROR_REROUTE_FAILED; a stopped vehicle always passes). Time comes in as arguments; the
+state callback is how the wiring publishes RouteState.
 """
 
 from __future__ import annotations
@@ -81,6 +85,8 @@ class DivergenceCheck:
 
     def __call__(self, current: PlannedRoute, new: PlannedRoute,
                  vehicle: VehicleState) -> str | None:
+        if vehicle.speed < 0.01:  # "if vehicle is stopped, do not check safety"
+            return None
         needed = max(self.min_length_m, vehicle.speed * self.time_threshold_s)
         shared = self.shared_length(current, new)
         if shared >= needed:
@@ -93,11 +99,15 @@ class MissionPlanner:
 
     def __init__(self, *, reroute_check: RerouteCheck | None = None,
                  on_state: Callable[[RouteState, float], None] | None = None,
+                 operation_mode: Callable[[], bool | None] = lambda: False,
                  arrival_distance_m: float = 1.0, arrival_angle_rad: float = math.radians(45),
                  arrival_duration_s: float = 1.0) -> None:
         self.reroute_check: RerouteCheck = reroute_check or DivergenceCheck()
         self.on_state = on_state
+        # True: autonomous driving, False: not, None: no OperationModeState received yet
+        self.operation_mode = operation_mode
         self.planner_ready = True
+        self.reroute_available = True  # the behavior planner is in lane following
         self.arrival_distance_m = arrival_distance_m
         self.arrival_angle_rad = arrival_angle_rad
         self.arrival_duration_s = arrival_duration_s
@@ -138,9 +148,17 @@ class MissionPlanner:
                 return Decision(False, RouteCode.ERROR_INVALID_STATE,
                                 "The route hasn't set yet. Cannot reroute.")
             refused = self._not_ready()
-            if refused is None:
-                self._enter(RouteState.CHANGING, now)
-            return refused
+            if refused is not None:
+                return refused
+            autonomous = self.operation_mode()
+            if autonomous is None:
+                return Decision(False, RouteCode.ERROR_PLANNER_UNREADY,
+                                "Operation mode state is not received.")
+            if autonomous and not self.reroute_available:
+                return Decision(False, RouteCode.ERROR_INVALID_STATE,
+                                "Cannot reroute as the planner is not in lane following.")
+            self._enter(RouteState.CHANGING, now)
+            return None
 
     def finish_change(self, goal: MapPose, waypoints: tuple[MapPose, ...],
                       now: float) -> Decision:
@@ -150,7 +168,8 @@ class MissionPlanner:
                 return Decision(False, RouteCode.ERROR_INVALID_STATE,
                                 "The route was cleared while it was being changed.")
             new = PlannedRoute(self.vehicle.pose, goal, waypoints)
-            reason = self.reroute_check(self.route, new, self.vehicle)
+            reason = (self.reroute_check(self.route, new, self.vehicle)
+                      if self.operation_mode() else None)
             self._enter(RouteState.SET, now)
             if reason is not None:
                 return Decision(False, RouteCode.ERROR_REROUTE_FAILED,

@@ -82,6 +82,7 @@ class RouteService:
         self._lock = threading.Lock()
         self._jobs: queue.Queue[_Job | None] = queue.Queue()
         self._busy = False
+        self._deadline: float | None = None
         self._seen: set[tuple[str, int]] = set()
         self._worker = threading.Thread(target=self._run, name="route-service", daemon=True)
 
@@ -147,6 +148,12 @@ class RouteService:
         self._jobs.put(None)
         self._worker.join(timeout=5.0)
 
+    def deadline(self) -> float | None:
+        """time.monotonic() when the running round's budget (S_thre / v_free from its trigger)
+        is spent: the vehicle is at the junction; None outside a round."""
+        with self._lock:
+            return self._deadline
+
     def wait_rounds(self, n: int, timeout: float) -> bool:
         with self.done:
             return self.done.wait_for(lambda: self.rounds >= n, timeout)
@@ -156,6 +163,9 @@ class RouteService:
         while (job := self._jobs.get()) is not None:
             with self._lock:
                 self._busy = True
+                waited = time.perf_counter() - job.t0  # t0 is the trigger (perf_counter)
+                self._deadline = (time.monotonic() - waited + self.budget_ms / 1e3
+                                  if math.isfinite(self.budget_ms) else None)
             try:
                 outcome, detail = {"request": self._do_request, "push": self._do_push,
                                    "deliver": self._do_deliver}[job.kind](job)
@@ -166,7 +176,7 @@ class RouteService:
                 outcome, detail = "failed", f"internal error: {err}"
             finally:
                 with self._lock:
-                    self._busy = False
+                    self._busy, self._deadline = False, None
             self._finish(job, outcome, detail)
             if outcome == "refused" and not job.keep_path:
                 self.request("reroute_failed")

@@ -1,5 +1,7 @@
 """Route delivery to Autoware Universe (fake AD API over zenoh, real cloud): set_route_points in
-UNSET, change_route_points in SET, and a refused reroute keeps the old route and is reported."""
+UNSET and engaged while the vehicle stands, change_route_points in SET, and a refused reroute
+(unsafe, or not in lane following until the S_thre deadline) keeps the old route and is
+reported."""
 
 from __future__ import annotations
 
@@ -22,6 +24,7 @@ from smdt.agents.cav.routing.service import RouteService, VehiclePose
 from smdt.config import AutowareZenoh, LinkConfig, ZenohConfig, s_thre, service_budget_s
 from smdt.drivers.autoware import messages as msgs
 from smdt.drivers.autoware.bridge import open_bridge
+from smdt.drivers.autoware.operation_mode import OperationMode, OperationModeClient
 from smdt.drivers.autoware.routing import RouteCode, RouteState, RoutingClient
 from smdt.fakes.autoware.universe import FakeAutowareUniverse
 from smdt.fakes.rigs.cav import CavRig
@@ -47,7 +50,10 @@ def world(tmp_path_factory, field_net):
     fake = FakeAutowareUniverse(fake_bridge)
     bridge = open_bridge(cfg, node_name="smdt_cav")
     routing = RoutingClient(bridge)
-    sink = UniverseRouteSink(bridge, routing, CAV)
+    modes = OperationModeClient(bridge)
+    holder: dict = {}
+    sink = UniverseRouteSink(bridge, routing, CAV, modes=modes, engage=True,
+                             deadline=lambda: holder["service"].deadline())  # noqa: PLW0108
     link = LinkConfig(name="wimax", kind="wimax", priority=1, http=rig.cloud_url)
     seq = itertools.count()
     dest = {"place": Place(edge="C2E", pos=30)}
@@ -57,10 +63,12 @@ def world(tmp_path_factory, field_net):
         next_seq=lambda _s: next(seq), net=field_net, s_thre_m=s_thre(V),
         budget_ms=service_budget_s(V) * 1e3, max_gap_m=3.0, memory=RouteMemory(None),
         metrics=CavMetrics(CAV))
+    holder["service"] = service
     service.start(None)
     yield {"fake": fake, "fake_bridge": fake_bridge, "sink": sink, "service": service,
-           "dest": dest, "routing": routing}
+           "dest": dest, "routing": routing, "modes": modes}
     service.stop()
+    modes.close()
     routing.close()
     bridge.close()
     fake.close()
@@ -69,10 +77,10 @@ def world(tmp_path_factory, field_net):
     rig.stop()
 
 
-def at(world, y: float) -> None:
+def at(world, y: float, speed: float = V) -> None:
     pose = msgs.MapPose(-1.6, y, 0.0, math.pi / 2)
-    world["fake"].publish_vehicle(pose, V)
-    world["service"].track(VehiclePose(pose.x, pose.y, pose.yaw, V))
+    world["fake"].publish_vehicle(pose, speed)
+    world["service"].track(VehiclePose(pose.x, pose.y, pose.yaw, speed))
 
 
 def rounds(service: RouteService, n: int, reason: str = "manual"):
@@ -93,12 +101,14 @@ def test_route_points_follow_the_waypoint_path():
 def test_set_then_refused_reroute_keeps_the_old_route_and_tells_the_cloud(world):
     service, fake, routing = world["service"], world["fake"], world["routing"]
     service.online = False
-    at(world, -36.0)
+    at(world, -36.0, speed=0.0)  # standing at the start: the set route can be engaged
     assert routing.wait_for(lambda s: s is RouteState.UNSET, 5) is RouteState.UNSET
     (first,) = rounds(service, 1)
     assert first.outcome == "applied", first.detail
     assert "set_route_points from UNSET" in first.detail
+    assert "; engaged" in first.detail
     assert routing.wait_for(lambda s: s is RouteState.SET, 5) is RouteState.SET
+    assert world["modes"].wait_for(lambda s: s.autonomous, 5).autonomous
     driven = service.current
     assert driven.links[:2] == ("O2A", "A2B")
     # the user changes the destination 20 m before A: the new route turns left at A, which the
@@ -115,6 +125,31 @@ def test_set_then_refused_reroute_keeps_the_old_route_and_tells_the_cloud(world)
     assert service.current is driven
     assert routing.state is RouteState.SET
     world["dest"]["place"] = Place(edge="C2E", pos=30)
+
+
+def test_not_in_lane_following_until_s_thre_is_a_failed_reroute(world):
+    """In autonomous mode the planner refuses changes while not in lane following: the CAV
+    retries until the round's S_thre budget is spent, then tells the cloud reroute_failed."""
+    service, fake = world["service"], world["fake"]
+    assert fake.modes.mode is OperationMode.AUTONOMOUS  # engaged by the test before
+    driven = service.current
+    world["dest"]["place"] = Place(edge="D2C", pos=30)
+    at(world, -34.0)  # refused before any safety check: not in lane following
+    fake.planner.reroute_available = False
+    before = len(fake.requests)
+    try:
+        refused, reported = rounds(service, 2)
+    finally:
+        fake.planner.reroute_available = True
+        world["dest"]["place"] = Place(edge="C2E", pos=30)
+    assert refused.outcome == "refused", refused.detail
+    assert "code 1 after" in refused.detail
+    assert "not in lane following" in refused.detail
+    tries = [d for s, d in fake.requests[before:] if s == msgs.CHANGE_ROUTE_POINTS]
+    assert len(tries) >= 2
+    assert all(d.code == RouteCode.ERROR_INVALID_STATE for d in tries)
+    assert reported.reason == "reroute_failed"
+    assert service.current is driven
 
 
 def test_mode_goes_to_autoware_diagnostics(world):
