@@ -8,6 +8,10 @@ attachment_helpers,rmw_publisher_data,rmw_client_data,rmw_service_data}.cpp:
 - GID: XXH3-128 of the token, low 64 bits then high 64 bits, little endian
 - attachment on every sample, query and reply: int64 sequence number, int64 source time (ns),
   a length byte (16) and the 16-byte GID of the publisher or client, all little endian
+- on Humble (rmw_zenoh_cpp 0.1.x, the humble branch's rmw_publisher_data.cpp,
+  rmw_subscription_data.cpp, rmw_service_data.cpp, rmw_client_data.cpp:
+  `type_hash_c_str = "TypeHashNotSupported"`) the hash part of keys and tokens is that constant;
+  everything else (keys, tokens, GIDs, attachments) is the same
 """
 
 from __future__ import annotations
@@ -24,7 +28,10 @@ GID_SIZE: Final = 16
 _ATTACHMENT: Final = struct.Struct("<qqB16s")
 ATTACHMENT_SIZE: Final = _ATTACHMENT.size  # 33
 
+HUMBLE_TYPE_HASH: Final = "TypeHashNotSupported"
+
 EntityKind = Literal["NN", "MP", "MS", "SS", "SC"]
+_KINDS: Final = ("NN", "MP", "MS", "SS", "SC")
 
 # rmw_zenoh's defaults (qos.cpp): a field equal to its default is left empty in the token.
 _BEST_EFFORT: Final = 2  # RMW_QOS_POLICY_RELIABILITY_BEST_EFFORT
@@ -92,6 +99,29 @@ def entity_token(*, domain_id: int, zid: str, node_id: int, entity_id: int, kind
              mangle(enclave), mangle(namespace or "/"), mangle(node),
              mangle(name), mangle(dds_type), mangle(type_hash), qos)
     return "/".join(parts)
+
+
+class EntityToken(NamedTuple):
+    """A publisher's, subscription's, server's or client's liveliness token, unmangled."""
+
+    domain_id: int
+    zid: str
+    kind: EntityKind
+    name: str  # fully qualified, with its leading '/'
+    dds_type: str
+    type_hash: str
+
+
+def parse_entity_token(key: str) -> EntityToken | None:
+    """The endpoint a token announces; None for node tokens and anything malformed."""
+    parts = key.split("/")
+    if len(parts) != 13 or parts[0] != ADMIN_SPACE or parts[5] not in _KINDS[1:]:
+        return None
+    if not parts[1].isdigit():
+        return None
+    kind: EntityKind = parts[5]  # type: ignore[assignment]
+    return EntityToken(int(parts[1]), parts[2], kind, parts[9].replace("%", "/"),
+                       parts[10].replace("%", "/"), parts[11])
 
 
 def gid_of(token: str) -> bytes:
