@@ -107,8 +107,11 @@ class OperationModeClient:
             log.warning("ignoring unknown operation mode %s", msg.mode)
             return
         with self._cond:
-            self._state = state
+            before, self._state = self._state, state
             self._cond.notify_all()
+        if (before.mode, before.autonomous) != (state.mode, state.autonomous):
+            log.info("Autoware operation mode %s -> %s%s", before.mode.name, state.mode.name,
+                     " (Autoware drives)" if state.autonomous else "")
 
     def wait_for(self, predicate: Callable[[ModeState], bool], timeout: float) -> ModeState:
         """The state once `predicate` holds for it, or the last state seen when time runs out."""

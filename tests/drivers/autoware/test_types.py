@@ -46,7 +46,7 @@ def test_known_message_hash_from_rmw_zenoh_docs() -> None:
 
 def test_service_types_are_registered_as_request_response_pairs() -> None:
     store = types.typestore()
-    for srv in (msgs.SET_ROUTE_POINTS_SRV, msgs.CLEAR_ROUTE_SRV):
+    for srv in (msgs.SET_ROUTE_POINTS_SRV, msgs.CLEAR_ROUTE_SRV, msgs.CHANGE_OPERATION_MODE_SRV):
         assert f"{srv}_Request" in store.fielddefs
         assert f"{srv}_Response" in store.fielddefs
         assert types.type_hash(srv).startswith("RIHS01_")
@@ -54,6 +54,21 @@ def test_service_types_are_registered_as_request_response_pairs() -> None:
         "autoware_adapi_v1_msgs::srv::dds_::SetRoutePoints_")
     assert types.dds_type_name(msgs.TRACKED_OBJECTS) == (
         "autoware_perception_msgs::msg::dds_::TrackedObjects_")
+
+
+def test_operation_mode_state_is_laid_out_as_the_real_message() -> None:
+    """OperationModeState.msg (autoware_adapi_msgs): Time, a uint8 mode, then six bools, so
+    19 bytes of little-endian CDR with the header; the mode byte right after the stamp."""
+    raw = types.serialize(msgs.operation_mode_state(2, 7.5, control=True, autonomous=True),
+                          msgs.OPERATION_MODE_STATE)
+    assert raw == bytes([0, 1, 0, 0, 7, 0, 0, 0]) + (500_000_000).to_bytes(4, "little") + bytes(
+        [2, 1, 0, 1, 1, 0, 0])
+    response = types.deserialize(types.serialize(msgs.change_operation_mode_response(
+        msgs.response_status(False, 1, "The mode change condition is not satisfied.")),
+        f"{msgs.CHANGE_OPERATION_MODE_SRV}_Response"), f"{msgs.CHANGE_OPERATION_MODE_SRV}_Response",
+        "test")
+    assert (response.ERROR_NOT_AVAILABLE, response.ERROR_IN_TRANSITION) == (1, 2)
+    assert response.status.code == 1
 
 
 def test_unknown_types_are_rejected() -> None:
