@@ -61,6 +61,7 @@ class Observer:
 @dataclass
 class RigOptions:
     flavour: str = "ai"
+    engage: bool = False  # Universe: autoware.engage
     probe_interval_s: float = 0.1
     probe_timeout_s: float = 0.3
     down_count: int = 3
@@ -99,6 +100,8 @@ def rig_deployment(o: RigOptions, p: dict[str, int],
         "namespace": "cav1"}}
     if o.flavour == "ai":
         autoware["waypoint_dir"] = str(workdir / "waypoints")
+    else:
+        autoware["engage"] = o.engage
     cav: dict[str, Any] = {
         "id": CAV, "token": TOKEN, "v_max_kmh": 20, "autoware": autoware, "links": links,
         "standalone": {"after_s": o.after_s, "queue_dir": str(workdir / "state"),

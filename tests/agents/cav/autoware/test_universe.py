@@ -191,3 +191,21 @@ def test_the_daemon_drives_autoware_universe(tmp_path):
     finally:
         codes = rig.stop()
     assert codes == {"cav": 0, "cloud": 0}
+
+
+def test_the_daemon_engages_a_route_set_while_standing(tmp_path):
+    """`autoware.engage: true`: the daemon sets the default route and, the vehicle standing,
+    engages it once Autoware says autonomous is available."""
+    rig = CavRig(tmp_path, RigOptions(flavour="universe", can=False, engage=True, start_s=0.0,
+                                      speed_mps=0.0))
+    try:
+        rig.start()
+        fake = rig.universe
+        assert rig.wait_log("cav", "set_route_points from UNSET", 15)
+        assert rig.wait_log("cav", "; engaged (", 15)  # not "not engaged"
+        assert fake.modes.mode is OperationMode.AUTONOMOUS
+        calls = [(s, d.success) for s, d in fake.requests if s == msgs.CHANGE_TO_AUTONOMOUS]
+        assert calls == [(msgs.CHANGE_TO_AUTONOMOUS, True)]
+    finally:
+        codes = rig.stop()
+    assert codes == {"cav": 0, "cloud": 0}
