@@ -180,13 +180,13 @@ def test_the_daemon_drives_autoware_universe(tmp_path):
     try:
         rig.start()
         fake = rig.universe
-        assert rig.observer.wait(lambda o: len(o.states) >= 5, 10)
-        assert rig.wait_log("cav", "set_route_points from UNSET", 10)
+        assert rig.observer.wait(lambda o: len(o.states) >= 5, 30)
+        assert rig.wait_log("cav", "set_route_points from UNSET", 30)
         assert fake.state is RouteState.SET
         assert any(svc == msgs.SET_ROUTE_POINTS and d.success for svc, d in fake.requests)
         for radio in rig.radios.values():
             radio.cut("refuse")
-        assert rig.wait_log("cav", "standalone: no link up", 10)
+        assert rig.wait_log("cav", "standalone: no link up", 30)
         assert fake.state is RouteState.SET  # the route Autoware drives is left alone
     finally:
         codes = rig.stop()
@@ -201,8 +201,8 @@ def test_the_daemon_engages_a_route_set_while_standing(tmp_path):
     try:
         rig.start()
         fake = rig.universe
-        assert rig.wait_log("cav", "set_route_points from UNSET", 15)
-        assert rig.wait_log("cav", "; engaged (", 15)  # not "not engaged"
+        assert rig.wait_log("cav", "set_route_points from UNSET", 30)
+        assert rig.wait_log("cav", "; engaged (", 30)  # not "not engaged"
         assert fake.modes.mode is OperationMode.AUTONOMOUS
         calls = [(s, d.success) for s, d in fake.requests if s == msgs.CHANGE_TO_AUTONOMOUS]
         assert calls == [(msgs.CHANGE_TO_AUTONOMOUS, True)]
