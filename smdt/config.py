@@ -7,8 +7,10 @@ problem is reported with its path (``cavs[1].links[0].priority: ...``) by `load_
 from __future__ import annotations
 
 import hashlib
+import ipaddress
 import math
 import re
+import zoneinfo
 from pathlib import Path
 from typing import Annotated, Any, Literal, TypeVar
 
@@ -193,12 +195,47 @@ class CloudConfig(Model):
     thresholds: Thresholds = Thresholds()
     metrics_port: Port | None = None  # a second, token-less /metrics: bind it to an operator
     metrics_host: str = "127.0.0.1"  # address only (the API's /metrics needs a read token)
+    # the route store's journal (routes.sqlite): versions continue across a restart; by default
+    # systemd's $STATE_DIRECTORY (the unit's StateDirectory=), else memory only
+    state_dir: RelPath | None = None
+    # arrivals a source may have waiting for the DT step; beyond it the oldest are shed
+    ingest_per_source: Annotated[int, Field(ge=1, le=1000)] = 4
+
+
+def _ipv4(value: str) -> str:
+    try:
+        return str(ipaddress.IPv4Address(value))
+    except ValueError:
+        raise ValueError(f"{value!r} is not an IPv4 address") from None
+
+
+IPv4 = Annotated[str, AfterValidator(_ipv4)]
+
+
+def _time_zone(value: str) -> str:
+    if value.upper() == "UTC" or value.lower() == "local":
+        return value
+    try:
+        zoneinfo.ZoneInfo(value)
+    except (zoneinfo.ZoneInfoNotFoundError, ValueError):
+        raise ValueError(f"unknown time zone {value!r}: use UTC, local or an IANA name") from None
+    return value
+
+
+TimeZone = Annotated[str, AfterValidator(_time_zone)]
 
 
 class LidarConfig(Model):
+    """`host`: the RSU's own address on the sensor network, which the receiver binds (the host
+    IP set in the unit, RoboSense default 192.168.1.102); `sensor_host`: the unit's address
+    (default 192.168.1.200): packets from any other sender are dropped and counted.
+    `calendar_tz`: the zone of the RS32's calendar timestamp (UTC, local = the host's, or an
+    IANA name); the RS80 sends seconds since the epoch and ignores it."""
+
     model: Literal["RS32", "RS80"]
     source: Literal["udp", "pcap"] = "udp"
-    host: str = "0.0.0.0"
+    host: IPv4 = "0.0.0.0"
+    sensor_host: IPv4 | None = None
     msop_port: Port = 6699
     difop_port: Port = 7788
     pcap: RelPath | None = None
@@ -206,6 +243,7 @@ class LidarConfig(Model):
     min_range_m: NonNeg = 0.4
     max_range_m: Positive = 200.0
     split_angle_deg: Annotated[float, Field(ge=0, lt=360)] = 0.0
+    calendar_tz: TimeZone = "UTC"
 
     @model_validator(mode="after")
     def _pcap_source_needs_file(self) -> Self:
@@ -223,6 +261,9 @@ class AutowareZenoh(Model):
     connect: list[Locator] = []
     namespace: str = ""  # zenoh-bridge-ros2dds namespace prefix
     domain_id: Annotated[int, Field(ge=0, le=232)] = 0
+    # rmw_zenoh only: the type-hash part of keys. humble = TypeHashNotSupported, jazzy = RIHS01
+    # (Iron and later); auto = learned per endpoint from the peers' liveliness tokens
+    ros_distro: Literal["auto", "humble", "jazzy"] = "auto"
 
 
 class PerceptionConfig(Model):
@@ -323,6 +364,9 @@ class AutowareConfig(Model):
     flavour: Literal["ai", "universe"]
     waypoint_dir: RelPath | None = None  # Autoware.AI: where waypoint_loader reads CSVs
     zenoh: AutowareZenoh = AutowareZenoh()
+    # Universe: after a route is set, change_to_autonomous once Autoware says it is available
+    engage: bool = False
+    engage_timeout_s: Annotated[float, Field(gt=0, le=60)] = 5.0
 
     @model_validator(mode="after")
     def _ai_needs_waypoint_dir(self) -> Self:

@@ -32,14 +32,17 @@ COUNTERS = ("frames_partial", "frames_skipped_rate", "frames_skipped_busy", "pro
 def source_settings(lidar: LidarConfig) -> tuple[str, dict[str, Any]]:
     """`open_source` name and options for the `lidar:` section of an RSU.
 
-    A capture (`source: pcap`) is replayed at the sensor's own pace, once.
+    A capture (`source: pcap`) is replayed at the sensor's own pace, once. With `sensor_host`,
+    only that sender's packets are taken (on the wire and in a capture).
     """
     options: dict[str, Any] = {
+        "sensor_host": lidar.sensor_host,
         "msop_port": lidar.msop_port,
         "difop_port": lidar.difop_port,
         "min_range": lidar.min_range_m,
         "max_range": lidar.max_range_m,
         "split_deg": lidar.split_angle_deg,
+        "calendar_tz": lidar.calendar_tz,
     }
     if lidar.angles_csv is not None:
         options["calibration"] = load_angle_csv(lidar.angles_csv, model_by_name(lidar.model))
@@ -73,6 +76,9 @@ class LidarPerception:
         self._counts: Counter[str] = Counter(dict.fromkeys(COUNTERS, 0))
         self._limiter = EveryMinute()
         kind, options = source_settings(rsu.lidar)
+        if kind == "udp" and rsu.lidar.sensor_host is None and source_kind is None:
+            log.warning("rsu %s: LiDAR packets are taken from any sender; set "
+                        "rsus[].lidar.sensor_host to the unit's address", rsu.id)
         if source_kind is not None:
             kind, options = source_kind, dict(source_options or {})
         self.source = open_source(kind, rsu.lidar.model, on_frame=self._on_frame, **options)
@@ -96,6 +102,9 @@ class LidarPerception:
     def ready(self) -> bool:
         """Receiving: calibrated (DIFOP seen, or an angle CSV) and packets coming in."""
         return self.source.stream.calibrated and self.source.counters["packets"] > 0
+
+    def temperature_c(self) -> float | None:
+        return self.source.temperature_c
 
     def failure(self) -> str | None:
         if not self.source.finished.is_set():
