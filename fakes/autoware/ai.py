@@ -1,15 +1,15 @@
 """Fake Autoware.AI waypoint_loader: loads waypoint files when asked over zenoh, reports the lane.
 
-Parses the three formats waypoint_loader reads: ver3 (a header of column names, by name),
-ver1 `x,y,z,velocity` and ver2 `x,y,z,yaw,velocity` (each with a first line that is skipped).
-It answers the load query of drivers.autoware.waypoint_loader once loaded, or with an error
-reply naming what was wrong; modes put on that module's mode key are recorded.
+Reads a file exactly as the real node does (drivers.autoware.waypoint_loader.read_lane, the
+steps of waypoint_loader_core.cpp: ver1/ver2/ver3 told by the first line, every line with the
+format's field count, blank lines refused, std::stod/stoi semantics). It answers the load
+query of drivers.autoware.waypoint_loader once loaded, or with an error reply naming what the
+real node would have done instead (refused the file and published an empty lane, or crashed);
+modes put on that module's mode key are recorded.
 """
 
 from __future__ import annotations
 
-import csv
-import io
 import threading
 import time
 from collections.abc import Callable
@@ -24,15 +24,14 @@ from smdt.drivers.autoware.bridge import SENSOR_QOS, AutowareBridge
 from smdt.drivers.autoware.waypoint_loader import (
     LOAD_KEY,
     MODE_KEY,
+    LoadedWaypoint,
+    LoaderRefusedError,
     LoadReport,
     decode_mode,
     prefixed,
+    read_lane,
 )
 from smdt.messages import Object
-from smdt.waypoints import REQUIRED
-
-VER1 = ("x", "y", "z", "velocity")
-VER2 = ("x", "y", "z", "yaw", "velocity")
 
 
 @dataclass(frozen=True)
@@ -41,34 +40,8 @@ class Lane:
 
     path: str
     format: str
-    points: list[dict[str, float]]
+    points: list[LoadedWaypoint]
     loaded_at: float
-
-
-def parse_waypoint_file(text: str) -> tuple[str, list[dict[str, float]]]:
-    """(format, points) the way waypoint_loader reads them; ValueError when unreadable."""
-    rows = [r for r in csv.reader(io.StringIO(text)) if r]
-    if len(rows) < 2:
-        raise ValueError("fewer than two lines")
-    first = rows[0][0].strip()
-    if not any(ch.isdigit() for ch in first):
-        names = [h.strip() for h in rows[0]]
-        for col in REQUIRED:
-            if col not in names:
-                raise ValueError(f"ver3 header without {col}")
-        fmt, body = "ver3", rows[1:]
-    else:
-        width = len(rows[1])
-        if width not in (len(VER1), len(VER2)):
-            raise ValueError(f"{width} columns: neither ver1 (4) nor ver2 (5)")
-        names = list(VER1 if width == len(VER1) else VER2)
-        fmt, body = ("ver1" if width == len(VER1) else "ver2"), rows[1:]
-    points = []
-    for i, row in enumerate(body, start=2):
-        if len(row) != len(names):
-            raise ValueError(f"line {i}: {len(row)} fields, expected {len(names)}")
-        points.append({n: float(v) for n, v in zip(names, row, strict=True)})
-    return fmt, points
 
 
 class FakeWaypointLoader:
@@ -87,8 +60,8 @@ class FakeWaypointLoader:
     def _on_load(self, query: zenoh.Query) -> None:
         path = query.payload.to_bytes().decode() if query.payload else ""
         try:
-            fmt, points = parse_waypoint_file(Path(path).read_text(encoding="utf-8"))
-        except (OSError, ValueError, UnicodeDecodeError) as err:
+            fmt, points = read_lane(Path(path).read_bytes().decode("utf-8", errors="replace"))
+        except (OSError, LoaderRefusedError) as err:  # unreadable: the real node refuses it too
             query.reply_err(f"cannot load {path!r}: {err}".encode())
             return
         if self.load_delay_s:
@@ -128,7 +101,7 @@ class FakeAutowareAi:
         lanes = self.loader.lanes
         if not lanes:
             return None
-        return np.array([(p["x"], p["y"]) for p in lanes[-1].points])
+        return np.array([(p.x, p.y) for p in lanes[-1].points])
 
     def publish_vehicle(self, pose: msgs.MapPose, speed: float, stamp: float | None = None) -> None:
         now = time.time() if stamp is None else stamp

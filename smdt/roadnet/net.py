@@ -62,6 +62,7 @@ class RoadNet:
     lane_length: np.ndarray  # (n_lanes,) float64 m (SUMO's length)
     lane_ptr: np.ndarray  # (n_lanes + 1,) int64 into lane_xy
     lane_xy: np.ndarray  # (n_points, 2) float64 m
+    lane_z: np.ndarray  # (n_points,) float64 m, the net's elevation (0 where it has none)
     _link_index: dict[str, int] = field(repr=False)
     _node_index: dict[str, int] = field(repr=False)
 
@@ -100,6 +101,10 @@ class RoadNet:
     def lane_shape(self, lane: int) -> np.ndarray:
         """(M, 2) shape of one lane-table row."""
         return self.lane_xy[self.lane_ptr[lane] : self.lane_ptr[lane + 1]]
+
+    def lane_shape_z(self, lane: int) -> np.ndarray:
+        """(M,) elevation of one lane-table row's shape points."""
+        return self.lane_z[self.lane_ptr[lane] : self.lane_ptr[lane + 1]]
 
     def link_shape(self, link: int) -> np.ndarray:
         """(M, 2) shape of a link's driving lane, from its start to its end."""
@@ -207,6 +212,8 @@ def build_roadnet(
         lane_length=np.asarray(lanes["length"], dtype=np.float64),
         lane_ptr=np.asarray(lanes["ptr"], dtype=np.int64),
         lane_xy=np.asarray(lanes["xy"], dtype=np.float64).reshape(-1, 2),
+        lane_z=np.asarray(lanes["z"] if "z" in lanes else np.zeros(len(lanes["xy"])),
+                          dtype=np.float64).reshape(-1),
         _link_index={str(e): i for i, e in enumerate(links["ids"])},
         _node_index={str(n): i for i, n in enumerate(node_ids)},
     )

@@ -67,17 +67,17 @@ def _allowed(lanes: list[Any], vclass: str | None) -> list[Any]:
     return [lane for lane in lanes if vclass is None or lane.allows(vclass)]
 
 
-def _via_chain(net: Any, via_id: str) -> tuple[list[str], float, float, list[tuple[float, float]]]:
+def _via_chain(net: Any, via_id: str) -> tuple[list[str], float, float, list[tuple[float, ...]]]:
     """Internal lanes from a connection's via lane to the next normal edge."""
     ids: list[str] = []
     length = time = 0.0
-    shape: list[tuple[float, float]] = []
+    shape: list[tuple[float, ...]] = []
     while via_id and via_id not in ids:
         lane = net.getLane(via_id)
         ids.append(via_id)
         length += lane.getLength()
         time += lane.getLength() / max(lane.getSpeed(), 0.1)
-        points = [(p[0], p[1]) for p in lane.getShape()]
+        points = [(p[0], p[1], p[2]) for p in lane.getShape3D()]
         shape.extend(points[1:] if shape and points and shape[-1] == points[0] else points)
         outgoing = lane.getOutgoing()
         via_id = outgoing[0].getViaLaneID() if outgoing else ""
@@ -111,22 +111,22 @@ class _LaneTable:
         self.link: list[int] = []
         self.conn: list[int] = []
         self.length: list[float] = []
-        self.shapes: list[list[tuple[float, float]]] = []
+        self.shapes: list[list[tuple[float, float, float]]] = []  # x, y, z (0: no elevation)
 
     def add(self, lane_id: str, link: int, conn: int, length: float, shape: list[Any]) -> int:
         self.ids.append(lane_id)
         self.link.append(link)
         self.conn.append(conn)
         self.length.append(length)
-        self.shapes.append([(p[0], p[1]) for p in shape])
+        self.shapes.append([(p[0], p[1], p[2] if len(p) > 2 else 0.0) for p in shape])
         return len(self.ids) - 1
 
     def columns(self) -> dict[str, Any]:
         """The table as `build_roadnet` takes it: shapes flattened, with row pointers."""
         ptr = np.concatenate(([0], np.cumsum([len(s) for s in self.shapes]))).astype(np.int64)
-        flat = np.array([p for s in self.shapes for p in s], dtype=np.float64).reshape(-1, 2)
+        flat = np.array([p for s in self.shapes for p in s], dtype=np.float64).reshape(-1, 3)
         return {"ids": self.ids, "link": self.link, "conn": self.conn, "length": self.length,
-                "ptr": ptr, "xy": flat}
+                "ptr": ptr, "xy": flat[:, :2], "z": flat[:, 2]}
 
 
 def _drivable_edges(file: str, net: Any, vclass: str | None) -> list[Any]:
@@ -151,7 +151,7 @@ def _edge_lanes(
     lane_count: list[int] = []
     for i, edge in enumerate(edges):
         lanes = _allowed(edge.getLanes(), vclass)
-        rows = [table.add(ln.getID(), i, -1, ln.getLength(), ln.getShape()) for ln in lanes]
+        rows = [table.add(ln.getID(), i, -1, ln.getLength(), ln.getShape3D()) for ln in lanes]
         drive_lane.append(rows[0])
         native_speed.append(max(ln.getSpeed() for ln in lanes))
         lane_count.append(len(lanes))

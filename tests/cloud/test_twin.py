@@ -11,7 +11,7 @@ from smdt.cloud.service import CloudService
 from smdt.cloud.twin import DigitalTwin, PlaceError
 from smdt.config import Deployment
 from smdt.messages import CavState, Label, Object, ObjectList, Place, RouteRequest
-from smdt.waypoints import WaypointError, parse_waypoints, turn_flag
+from smdt.waypoints import HEADER, WaypointError, parse_waypoints, steering_flag
 
 DEST = Place(edge="C2E", pos=30)
 ROUTE_1 = ["O2A", "A2B", "B2C", "C2E"]
@@ -94,21 +94,25 @@ def test_new_trip_from_a_cav_state_and_bad_places(dt: DigitalTwin) -> None:
 def test_waypoint_file_follows_the_lanes(dt: DigitalTwin) -> None:
     r = dt.request_route("cav-1", 0.0, x=-1.6, y=-15, yaw=np.pi / 2, destination=DEST)
     csv = r.csv()
-    assert csv.startswith(b"x,y,z,yaw,velocity,change_flag\n")
+    assert csv.startswith(HEADER.encode() + b"\n")
+    assert b"\n\n" not in csv
     assert hashlib.sha256(csv).hexdigest() == r.sha256()
-    rows = parse_waypoints(csv).rows
+    wp = parse_waypoints(csv)
+    rows = wp.rows
     steps = np.hypot(*np.diff(rows[:, :2], axis=0).T)
     assert steps.max() <= 1.0 + 1e-3  # cloud.waypoint_spacing_m
     assert np.ptp(rows[:, :2], axis=0).min() > 50  # goes round the square's corner
     assert rows[0, 3] == pytest.approx(np.pi / 2, abs=0.01)  # northwards on O2A
     assert rows[:, 4].max() == pytest.approx(20.0)  # km/h, speed limit = v_max
-    # left turn at B then right turn at C (left-hand traffic); 0 elsewhere
-    flags = rows[:, 5].astype(int)
+    # turn intent in steering_flag: straight at A, left (STR_LEFT 1) at B, right (STR_RIGHT 2)
+    # at C, 0 between junctions; no lane change on the route, so change_flag is 0 throughout
+    flags = wp.columns["steering_flag"].astype(int)
     changes = [int(f) for i, f in enumerate(flags) if i == 0 or f != flags[i - 1]]
-    assert changes == [0, 2, 0, 1, 0]
+    assert changes == [0, 3, 0, 1, 0, 2, 0]
+    assert not rows[:, 5].any()
     assert rows[-1, 1] > 100  # ends on C2E
-    assert turn_flag("t", lefthand=True) == 1
-    assert turn_flag("T", lefthand=False) == 2
+    assert steering_flag("t", lefthand=True) == 2  # a turnaround turns towards the kerb-free side
+    assert steering_flag("T", lefthand=False) == 1
     with pytest.raises(WaypointError, match="header"):
         parse_waypoints(b"1,2,3\n")
     with pytest.raises(WaypointError, match="row 3"):

@@ -4,12 +4,13 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
 import pytest
 
 from smdt.agents.cav.autoware.ai import AiWaypointSink, ZenohLoaderTrigger
 from smdt.agents.cav.autoware.atomic_file import install_atomically
 from smdt.agents.cav.autoware.sink import DeliveryError
-from smdt.fakes.autoware.ai import FakeWaypointLoader, parse_waypoint_file
+from smdt.fakes.autoware.ai import FakeWaypointLoader
 from smdt.waypoints import WaypointError, parse_waypoints, sha256_hex
 
 HEADER = "x,y,z,yaw,velocity,change_flag,steering_flag,accel_flag,stop_flag,event_flag"
@@ -94,17 +95,6 @@ def test_a_failed_install_keeps_the_old_file(tmp_path, monkeypatch):
     assert [p.name for p in tmp_path.iterdir()] == ["smdt_route.csv"]
 
 
-@pytest.mark.parametrize(("text", "fmt", "first"), [
-    ("0,0,0\n1.0,2.0,0.0,10\n2.0,2.0,0.0,10\n", "ver1", {"x": 1.0, "velocity": 10.0}),
-    ("0,0,0,0\n1.0,2.0,0.0,0.5,10\n2.0,2.0,0.0,0.5,10\n", "ver2", {"yaw": 0.5}),
-    (ver3(3).decode(), "ver3", {"x": 0.0, "change_flag": 0.0}),
-])
-def test_fake_loader_reads_the_three_formats(text, fmt, first):
-    got_fmt, points = parse_waypoint_file(text)
-    assert got_fmt == fmt
-    assert first.items() <= points[0].items()
-
-
 def test_ai_sink_installs_and_the_loader_loads_it(zenoh_pair, tmp_path):
     autoware, agent = zenoh_pair
     loader = FakeWaypointLoader(autoware, "vehicle")
@@ -132,3 +122,60 @@ def test_loader_refusal_keeps_the_previous_route(zenoh_pair, tmp_path):
         sink.deliver("route-2", 1, ver3(10, x0=100.0))
     assert sink.current.read_bytes() == ver3(10)
     assert not (tmp_path / "route-2_v1.csv").exists()
+
+
+@pytest.mark.parametrize(("mutate", "match"), [
+    (lambda t: "\n".join([*t.split("\n")[:2], "", *t.split("\n")[2:]]), "row 3: blank line"),
+    (lambda t: t + "\n", "blank line"),
+    (lambda t: t.replace("\n", "\r\n"), "carriage return"),
+    (lambda t: "\n" + t, "row 1: first line has no fields"),
+    (lambda t: t.replace("x,y,z", "x,,y,z", 1), "empty column name"),
+    (lambda t: t.replace("3.000,5.000", "3.000,,5.000", 1), "row 5: 11 fields"),
+    (lambda t: t.replace(",0,0,0,0,0\n", ",0,7,0,0,0\n", 1), "steering_flag must be"),
+    (lambda t: t.replace(",0,0,0,0,0\n", ",0,0,1.5,0,0\n", 1), "column 'accel_flag': flags"),
+])
+def test_files_the_real_loader_would_misread_are_refused(mutate, match):
+    with pytest.raises(WaypointError, match=match):
+        parse_waypoints(mutate(ver3().decode()).encode(), "route.csv")
+
+
+def test_fields_split_as_the_loader_splits_them():
+    text = " x , y ,z,yaw,velocity,change_flag\n1, 2,3,0,10,0\n2 ,2,3,0,10,0\n"
+    wp = parse_waypoints(text.encode())
+    assert list(wp.columns["x"]) == [1.0, 2.0]
+    assert wp.columns["z"][0] == 3.0
+
+
+def _elevated_net(tmp_path):
+    """A two-edge net whose nodes carry elevation (netconvert keeps z in the lane shapes)."""
+    from smdt.roadnet.sumo import load_roadnet
+    from smdt.sumo_home import run_sumo_program
+
+    (tmp_path / "n.nod.xml").write_text(
+        '<nodes><node id="a" x="0" y="0" z="0"/><node id="b" x="100" y="0" z="10"/>'
+        '<node id="c" x="100" y="100" z="10"/></nodes>')
+    (tmp_path / "n.edg.xml").write_text(
+        '<edges><edge id="ab" from="a" to="b" numLanes="1" speed="10"/>'
+        '<edge id="bc" from="b" to="c" numLanes="1" speed="10"/></edges>')
+    run_sumo_program("netconvert", ["-n", "n.nod.xml", "-e", "n.edg.xml", "-o", "n.net.xml",
+                                    "--no-turnarounds"], cwd=tmp_path)
+    return load_roadnet(str(tmp_path / "n.net.xml"))
+
+
+def test_written_files_carry_elevation_turn_intent_and_no_lane_change(tmp_path):
+    from smdt.waypoints import STR_LEFT, build_waypoints
+
+    net = _elevated_net(tmp_path)
+    links = np.array([net.link("ab"), net.link("bc")])
+    wp = build_waypoints(net, links, start_offset=0.0, end_offset=float(net.link_length[1]),
+                         spacing_m=1.0, v_max_kmh=30.0)
+    back = parse_waypoints(wp.csv(), "elevated.csv")
+    z, x = back.columns["z"], back.columns["x"]
+    assert z.max() == pytest.approx(10.0, abs=0.05)
+    half = np.flatnonzero(np.isclose(x, 50.0, atol=0.6))[0]  # half way up the ramp a -> b
+    assert z[half] == pytest.approx(5.0, abs=0.3)
+    steer = back.columns["steering_flag"].astype(int)
+    assert set(steer.tolist()) == {0, STR_LEFT}  # left turn at b, nothing elsewhere
+    assert not back.columns["change_flag"].any()
+    assert b"\n\n" not in wp.csv()
+    assert wp.csv().endswith(b"\n")
