@@ -203,9 +203,30 @@ class CanConfig(Model):
     bitrate: Annotated[int, Field(ge=10_000, le=8_000_000)] = 500_000
 
 
+RosName = Annotated[str, Field(pattern=r"^/[A-Za-z][A-Za-z0-9_]*(/[A-Za-z][A-Za-z0-9_]*)*$")]
+
+
+class Ros1Config(Model):
+    """Autoware.AI's ROS 1 graph (`loader: ros1`), reached through the adapter process that
+    runs with the Python that has rospy (drivers/autoware/ros1/adapter.py says why)."""
+
+    master_uri: Url = "http://localhost:11311"  # ROS_MASTER_URI
+    ros_ip: str = ""  # ROS_IP: this computer's address on the ROS network ("" : rospy's default)
+    ros_hostname: str = ""  # ROS_HOSTNAME, instead of ros_ip
+    python: str = "/usr/bin/python3"
+    node_name: RosName | None = None  # default /smdt_<cav id>
+    lane_topic: RosName = "/based/lane_waypoints_raw"
+    mode_topic: RosName = "/smdt/mode"  # std_msgs/String JSON {"mode", "reason"}, latched
+    log_dir: RelPath | None = None  # ROS_HOME / ROS_LOG_DIR of the adapter
+
+
 class AutowareConfig(Model):
     flavour: Literal["ai", "universe"]
     waypoint_dir: RelPath | None = None  # Autoware.AI: where waypoint_loader reads CSVs
+    # Autoware.AI delivery: ros1 publishes the file's LaneArray latched on lane_topic, as the
+    # real waypoint_loader does; zenoh is SMDT's load query, answered only by the fake loader
+    loader: Literal["zenoh", "ros1"] = "zenoh"
+    ros1: Ros1Config = Ros1Config()
     zenoh: AutowareZenoh = AutowareZenoh()
 
     @model_validator(mode="after")

@@ -1,14 +1,24 @@
 """Fixtures the test folders share: the repository's deploy/ files, the field network and
-deployment loaded once per run, loopback zenoh sessions, rmw_zenoh's key format, a polling wait.
+deployment loaded once per run, loopback zenoh sessions, rmw_zenoh's key format, a polling wait,
+a real ROS 1 master with rospy listeners (Debian's ros-core / python3-rospy).
 
 Loopback ports come from smdt.fakes.rigs.ports, which the rigs, demo and benches use too.
 """
 
 from __future__ import annotations
 
+import json
+import os
+import queue
+import shutil
+import subprocess
+import threading
 import time
+import xmlrpc.client
 from collections.abc import Callable, Iterator
+from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 import pytest
 import zenoh
@@ -96,3 +106,97 @@ def rmw_key() -> Callable[..., str]:
     """`rmw_key(topic, typename, hash_part=None)`: rmw_zenoh's data key (domain 0) as the facts
     (facts/autoware.md) spell it, written out here rather than taken from the bridge."""
     return _rmw_key
+
+
+ROS1_PYTHON = "/usr/bin/python3"  # Debian's python3-rospy is for the system Python
+ROS1_LISTENER = ROOT / "tests" / "drivers" / "autoware" / "ros1" / "listener.py"
+ROS1_MSG_DIR = ROOT / "drivers" / "autoware" / "ros1"
+
+
+def _need_ros1() -> str:
+    """rosmaster's path, or skip (fail in CI: .ci/run installs ros-core and python3-rospy)."""
+    tool = shutil.which("rosmaster")
+    ok = tool is not None and subprocess.run(
+        [ROS1_PYTHON, "-c", "import rospy, genpy"], capture_output=True, check=False
+    ).returncode == 0
+    if not ok:
+        if os.environ.get("CI"):
+            pytest.fail("no ROS 1 in CI: .ci/run must install ros-core and python3-rospy")
+        pytest.skip("no ROS 1 master here: apt-get install ros-core python3-rospy")
+    assert tool is not None
+    return tool
+
+
+@dataclass
+class Ros1Master:
+    uri: str
+    home: Path
+
+    def env(self) -> dict[str, str]:
+        return {**os.environ, "ROS_MASTER_URI": self.uri, "ROS_IP": "127.0.0.1",
+                "ROS_HOME": str(self.home), "ROS_LOG_DIR": str(self.home)}
+
+
+@pytest.fixture
+def rosmaster(tmp_path: Path) -> Iterator[Ros1Master]:
+    """A real ROS 1 master (rosmaster --core) on a free loopback port, up when yielded."""
+    tool = _need_ros1()
+    port = free_port()
+    master = Ros1Master(f"http://127.0.0.1:{port}", tmp_path / "ros")
+    master.home.mkdir()
+    proc = subprocess.Popen([tool, "--core", "-p", str(port)], env=master.env(),
+                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+
+    def answers() -> bool:
+        try:
+            return xmlrpc.client.ServerProxy(master.uri).getPid("/test")[0] == 1
+        except OSError:
+            return False
+
+    try:
+        assert _wait_until(answers, 30.0), f"rosmaster did not come up on {master.uri}"
+        yield master
+    finally:
+        proc.terminate()
+        proc.wait(timeout=30)
+
+
+class Ros1Listener:
+    """A rospy subscriber of autoware_msgs/LaneArray in its own process (see listener.py)."""
+
+    def __init__(self, master: Ros1Master, topic: str) -> None:
+        self.proc = subprocess.Popen(
+            [ROS1_PYTHON, str(ROS1_LISTENER), "--msg-dir", str(ROS1_MSG_DIR), "--topic", topic],
+            env=master.env(), stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True)
+        self.lines: queue.Queue[str] = queue.Queue()
+        assert self.proc.stdout is not None
+        threading.Thread(target=lambda: [self.lines.put(x) for x in self.proc.stdout],
+                         daemon=True).start()
+        self.hello = self.next(60.0)
+
+    def next(self, timeout: float = 30.0) -> dict[str, Any]:
+        """The next line the listener printed (a received LaneArray after the hello)."""
+        return dict(json.loads(self.lines.get(timeout=timeout)))
+
+    def close(self) -> None:
+        assert self.proc.stdin is not None
+        self.proc.stdin.close()
+        try:
+            self.proc.wait(timeout=30)
+        except subprocess.TimeoutExpired:
+            self.proc.kill()
+            self.proc.wait()
+
+
+@pytest.fixture
+def ros1_listener(rosmaster: Ros1Master) -> Iterator[Callable[[str], Ros1Listener]]:
+    """`ros1_listener(topic)`: starts a rospy LaneArray subscriber on the fixture's master."""
+    started: list[Ros1Listener] = []
+
+    def start(topic: str = "/based/lane_waypoints_raw") -> Ros1Listener:
+        started.append(Ros1Listener(rosmaster, topic))
+        return started[-1]
+
+    yield start
+    for listener in started:
+        listener.close()

@@ -18,7 +18,8 @@ from pathlib import Path
 import zenoh
 
 from smdt import keys
-from smdt.agents.cav.autoware.ai import AiWaypointSink, ZenohLoaderTrigger
+from smdt.agents.cav.autoware.ai import AiWaypointSink, LoaderTrigger, ZenohLoaderTrigger
+from smdt.agents.cav.autoware.lane_publisher import Ros1LaneTrigger
 from smdt.agents.cav.autoware.listen import AutowareInputs
 from smdt.agents.cav.autoware.local_commands import subscribe_destination
 from smdt.agents.cav.autoware.sink import RouteSink
@@ -37,6 +38,12 @@ from smdt.agents.cav.uplink.uplink import Uplink
 from smdt.config import Deployment, ZenohConfig, s_thre, service_budget_s
 from smdt.drivers.autoware.backends.zenoh_common import DEFAULT_ROUTER
 from smdt.drivers.autoware.bridge import AutowareBridge, open_bridge, resolve_mapping
+from smdt.drivers.autoware.ros1.client import (
+    Ros1Adapter,
+    Ros1Error,
+    Ros1Settings,
+    ros1_node_name,
+)
 from smdt.drivers.autoware.routing import RoutingClient
 from smdt.drivers.can.vehicle import CanVehicle
 from smdt.errors import MessageError, SmdtError
@@ -156,17 +163,34 @@ class CavNode:
             self._closers.push("Autoware routing client", self.routing.close)
             self.sink = UniverseRouteSink(self.bridge, self.routing, cav.id)
         else:
-            if self.autoware_session is None:
-                raise ValueError("Autoware.AI's loader trigger needs a zenoh mapping, not rclpy")
             assert cav.autoware.waypoint_dir is not None
-            self.sink = AiWaypointSink(Path(cav.autoware.waypoint_dir),
-                                       ZenohLoaderTrigger(self.autoware_session, aw.namespace))
+            self.sink = AiWaypointSink(Path(cav.autoware.waypoint_dir), self._ai_trigger())
         self.inputs = AutowareInputs(self.bridge, lambda objs, t: self.objects.put((objs, t)))
         self._closers.push("Autoware inputs", self.inputs.close)
         if self.autoware_session is not None:
             command_sub = subscribe_destination(self.autoware_session, aw.namespace,
                                                 self.destinations.put)
             self._closers.push("destination commands", command_sub.undeclare)
+
+    def _ai_trigger(self) -> LoaderTrigger:
+        """Autoware.AI's loading path: the LaneArray on ROS 1, or the zenoh load query."""
+        cav = self.cav
+        if cav.autoware.loader == "ros1":
+            r = cav.autoware.ros1
+            adapter = Ros1Adapter(Ros1Settings(
+                master_uri=r.master_uri, node_name=r.node_name or ros1_node_name(cav.id),
+                python=r.python, ros_ip=r.ros_ip, ros_hostname=r.ros_hostname,
+                log_dir=r.log_dir))
+            self._closers.push("ROS 1 adapter", adapter.close)
+            try:  # early, so that the first route does not wait for rospy to start
+                adapter.start()
+            except Ros1Error as err:  # retried at each delivery
+                log.warning("ROS 1 adapter not up yet: %s", err)
+            return Ros1LaneTrigger(adapter, lane_topic=r.lane_topic, mode_topic=r.mode_topic)
+        if self.autoware_session is None:
+            raise ValueError("Autoware.AI's zenoh loader trigger needs a zenoh mapping, not "
+                             "rclpy (or autoware.loader: ros1)")
+        return ZenohLoaderTrigger(self.autoware_session, cav.autoware.zenoh.namespace)
 
     def _open_links(self) -> None:
         """Per radio: a zenoh session (dialling in the background), and the probers."""

@@ -1,0 +1,63 @@
+"""Route delivery to a real Autoware.AI: the waypoint file's autoware_msgs/LaneArray, published
+latched on /based/lane_waypoints_raw as the real waypoint_loader publishes it at start.
+
+The real node reads its `multi_lane_csv` once and then only spins (waypoint_loader_core.cpp),
+so nothing on a car answers SMDT's zenoh load query; the chain behind it (lane_rule, lane_select)
+takes whatever LaneArray is latched on that topic. The file is read exactly as the loader reads
+it (drivers.autoware.waypoint_loader.read_lane: a file it would refuse is refused here) and the
+lane goes out through the ROS 1 adapter process (drivers.autoware.ros1.client). The mode goes out
+as std_msgs/String JSON, latched, on the configured mode topic.
+"""
+
+from __future__ import annotations
+
+import logging
+from pathlib import Path
+
+from smdt.agents.cav.autoware.sink import DeliveryError
+from smdt.drivers.autoware.ros1.client import Ros1Adapter, Ros1Error
+from smdt.drivers.autoware.ros1.lane import LANE_ARRAY, LANE_TOPIC, STRING, lane_array, string
+from smdt.drivers.autoware.waypoint_loader import (
+    LoaderRefusedError,
+    LoadReport,
+    encode_mode,
+    read_lane,
+)
+
+log = logging.getLogger(__name__)
+
+
+class Ros1LaneTrigger:
+    """The LoaderTrigger of a real Autoware.AI: publishes the file's lane instead of asking."""
+
+    def __init__(self, adapter: Ros1Adapter, *, lane_topic: str = LANE_TOPIC,
+                 mode_topic: str = "/smdt/mode") -> None:
+        self.adapter = adapter
+        self.lane_topic = lane_topic
+        self.mode_topic = mode_topic
+
+    def load(self, path: Path, timeout_s: float) -> LoadReport:
+        try:
+            fmt, points = read_lane(path.read_bytes().decode("utf-8"))
+        except (OSError, UnicodeDecodeError, LoaderRefusedError) as err:
+            raise DeliveryError(f"{path}: {err}", "loader") from err
+        if not points:
+            raise DeliveryError(f"{path}: no waypoints", "loader")
+        try:
+            subscribers = self.adapter.publish(self.lane_topic, LANE_ARRAY, lane_array([points]),
+                                               latch=True, timeout_s=timeout_s)
+        except Ros1Error as err:
+            raise DeliveryError(str(err), "loader") from err
+        log.info("lane of %d points latched on %s (subscribers: %s)", len(points),
+                 self.lane_topic, ", ".join(subscribers) or "none yet")
+        return LoadReport(path=str(path), points=len(points), format=fmt)
+
+    def mode(self, mode: str, reason: str) -> None:
+        try:
+            self.adapter.publish(self.mode_topic, STRING,
+                                 string(encode_mode(mode, reason).decode()), latch=True)
+        except Ros1Error as err:  # the operator's view only: the route path is unaffected
+            log.warning("mode %s not published on %s: %s", mode, self.mode_topic, err)
+
+    def close(self) -> None:
+        self.adapter.close()
