@@ -59,6 +59,11 @@ def _problems(data: dict, mutate, base: Path) -> list[tuple[str, str]]:
         (lambda d: d["cavs"][0]["links"][1].update(name="wimax"), "cavs[0]"),
         (lambda d: d["cavs"][0].update(links=[]), "cavs[0].links"),
         (lambda d: d["cavs"][0]["autoware"].pop("waypoint_dir"), "cavs[0].autoware"),
+        (lambda d: d["cavs"][0]["autoware"].update(loader="ros2"), "cavs[0].autoware.loader"),
+        (lambda d: d["cavs"][0]["autoware"].update(ros1={"lane_topic": "based/raw"}),
+         "cavs[0].autoware.ros1.lane_topic"),
+        (lambda d: d["cavs"][0]["autoware"].update(ros1={"master_uri": "localhost:11311"}),
+         "cavs[0].autoware.ros1.master_uri"),
         (lambda d: d["cavs"][1].update(default_route="route-9"), "cavs[1].default_route"),
         (lambda d: d["rsus"][1].update(id="rsu-1"), "rsus"),
         (lambda d: d["routes"][1].update(default=True), "routes"),
@@ -155,3 +160,11 @@ def test_validate_cli_checks_routes_against_the_network(field_data: dict, deploy
     assert "routes[0].edges: no connection from 'A2B' to 'C2E'" in done.stdout
     assert "routes[1].edges: no edge(s) NOPE" in done.stdout
     assert "poc.destination.pos:" in done.stdout
+
+
+def test_autoware_ai_over_ros1_is_chosen_by_config(field_data: dict, deploy_dir: Path) -> None:
+    field_data["cavs"][0]["autoware"].update(loader="ros1", ros1={
+        "master_uri": "http://192.168.1.10:11311", "ros_ip": "192.168.1.20"})
+    aw = parse_deployment(field_data, "field.yaml", deploy_dir).cavs[0].autoware
+    assert (aw.loader, aw.ros1.master_uri, aw.ros1.lane_topic) == (
+        "ros1", "http://192.168.1.10:11311", "/based/lane_waypoints_raw")
