@@ -162,11 +162,13 @@ def rosmaster(tmp_path: Path) -> Iterator[Ros1Master]:
 
 
 class Ros1Listener:
-    """A rospy subscriber of autoware_msgs/LaneArray in its own process (see listener.py)."""
+    """A rospy subscriber of autoware_msgs/LaneArray (or std_msgs/String) in its own process
+    (see listener.py)."""
 
-    def __init__(self, master: Ros1Master, topic: str) -> None:
+    def __init__(self, master: Ros1Master, topic: str, string: bool = False) -> None:
         self.proc = subprocess.Popen(
-            [ROS1_PYTHON, str(ROS1_LISTENER), "--msg-dir", str(ROS1_MSG_DIR), "--topic", topic],
+            [ROS1_PYTHON, str(ROS1_LISTENER), "--msg-dir", str(ROS1_MSG_DIR), "--topic", topic,
+             *(["--string"] if string else [])],
             env=master.env(), stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True)
         self.lines: queue.Queue[str] = queue.Queue()
         assert self.proc.stdout is not None
@@ -189,12 +191,13 @@ class Ros1Listener:
 
 
 @pytest.fixture
-def ros1_listener(rosmaster: Ros1Master) -> Iterator[Callable[[str], Ros1Listener]]:
-    """`ros1_listener(topic)`: starts a rospy LaneArray subscriber on the fixture's master."""
+def ros1_listener(rosmaster: Ros1Master) -> Iterator[Callable[..., Ros1Listener]]:
+    """`ros1_listener(topic, string=False)`: starts a rospy subscriber (LaneArray, or
+    std_msgs/String) on the fixture's master."""
     started: list[Ros1Listener] = []
 
-    def start(topic: str = "/based/lane_waypoints_raw") -> Ros1Listener:
-        started.append(Ros1Listener(rosmaster, topic))
+    def start(topic: str = "/based/lane_waypoints_raw", string: bool = False) -> Ros1Listener:
+        started.append(Ros1Listener(rosmaster, topic, string))
         return started[-1]
 
     yield start

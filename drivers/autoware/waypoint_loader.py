@@ -17,10 +17,10 @@ naming what was wrong. `<ns>/autoware_ai/smdt/mode` carries JSON {"mode", "reaso
 (autonomous/standalone) for the operator's view on the vehicle.
 
 The load query is SMDT's own trigger, not the real node's interface: Autoware.AI's loader
-(autowarefoundation/autoware_ai_planning, `waypoint_maker/nodes/waypoint_loader/
-waypoint_loader_core.cpp`) reads the files of its `~multi_lane_csv` parameter once at start and
-publishes a latched `autoware_msgs/LaneArray` on `/based/lane_waypoints_raw`; nothing asks it
-to reload (see ../shared/facts/autoware.md; the field-conformance issue replaces this trigger).
+reads the files of its `~multi_lane_csv` parameter once at start and publishes a latched
+`autoware_msgs/LaneArray` on `/based/lane_waypoints_raw`; nothing asks it to reload. Only the
+fake loader answers the query; a real car takes the route as that LaneArray
+(`autoware.loader: ros1`, agents/cav/autoware/lane_publisher.py).
 """
 
 from __future__ import annotations

@@ -112,6 +112,19 @@ def test_ai_sink_installs_and_the_loader_loads_it(zenoh_pair, tmp_path):
     loader.close()
 
 
+def test_the_fake_loader_refuses_what_the_real_one_refuses(zenoh_pair, tmp_path):
+    autoware, agent = zenoh_pair
+    loader = FakeWaypointLoader(autoware)
+    sink = AiWaypointSink(tmp_path, ZenohLoaderTrigger(agent), load_timeout_s=2.0)
+    sink.deliver("route-1", 1, ver3(10))
+    blank = ver3(10).replace(b"\n", b"\n\n", 1)  # the real loader: "lane data is something wrong"
+    with pytest.raises(DeliveryError, match="refuses the file: line 2 has 0 fields"):
+        sink.deliver("route-2", 1, blank)
+    assert sink.current.read_bytes() == ver3(10)
+    assert len(loader.lanes) == 1
+    loader.close()
+
+
 def test_loader_refusal_keeps_the_previous_route(zenoh_pair, tmp_path):
     autoware, agent = zenoh_pair
     loader = FakeWaypointLoader(autoware)

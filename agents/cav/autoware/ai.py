@@ -1,9 +1,10 @@
 """Route delivery to Autoware.AI: install the waypoint file where waypoint_loader reads it, reload.
 
 Files: `<waypoint_dir>/<route_id>_v<version>.csv` (kept, the newest few) and `smdt_route.csv`,
-the path the loader's `multi_lane_csv` names; both are replaced atomically. The reload is the
-zenoh load query of drivers.autoware.waypoint_loader; its round trip is T_exe's loading part.
-The mode (autonomous/standalone) goes out on that module's mode key.
+the path the loader's `multi_lane_csv` names; both are replaced atomically. The load is the
+trigger's: on a real car `lane_publisher.Ros1LaneTrigger` (the file's LaneArray latched on
+ROS 1), with the fakes the zenoh load query of drivers.autoware.waypoint_loader; its round trip
+is T_exe's loading part. The mode (autonomous/standalone) goes out through the trigger too.
 """
 
 from __future__ import annotations

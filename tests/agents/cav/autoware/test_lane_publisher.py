@@ -4,6 +4,8 @@ gets waypoints equal to the file's."""
 
 from __future__ import annotations
 
+import json
+
 import numpy as np
 import pytest
 
@@ -72,3 +74,10 @@ def test_a_file_the_real_loader_refuses_is_not_published_and_the_old_one_stays(
     sink.deliver("route-3", 1, short)
     # the next lane on the wire is route-3's: the refused one never went out
     assert len(listener.next()["lanes"][0]["waypoints"]) == len(parse_waypoints(short))
+
+
+def test_the_mode_is_latched_for_the_operator(sink, ros1_listener):
+    sink.tell_mode("standalone", "no radio link")
+    listener = ros1_listener("/smdt/mode", string=True)  # later than the message: latched
+    assert json.loads(listener.next()["data"]) == {"mode": "standalone",
+                                                    "reason": "no radio link"}

@@ -1,4 +1,5 @@
-"""A rospy subscriber of autoware_msgs/LaneArray for the tests, run with the system Python.
+"""A rospy subscriber of autoware_msgs/LaneArray (or std_msgs/String) for the tests, run with
+the system Python.
 
 Its message class is built the ROS 1 way, independently of the daemon's rosbags code: genpy
 from the repository's autoware_msgs .msg files and the installed geometry_msgs/std_msgs
@@ -19,6 +20,7 @@ from pathlib import Path
 import genpy.dynamic
 import rospy
 from geometry_msgs.msg import PoseStamped, TwistStamped
+from std_msgs.msg import String
 
 SEP = "=" * 80 + "\n"
 NAMES = ("Lane", "Waypoint", "WaypointState", "DTLane")
@@ -36,6 +38,8 @@ def lane_array_class(msg_dir: Path) -> type:
 
 
 def plain(msg) -> dict:
+    if isinstance(msg, String):
+        return {"data": msg.data}
     return {"id": msg.id, "lanes": [{
         "frame_id": lane.header.frame_id,
         "waypoints": [{
@@ -51,10 +55,11 @@ def main() -> int:
     ap = argparse.ArgumentParser()
     ap.add_argument("--msg-dir", required=True)
     ap.add_argument("--topic", default="/based/lane_waypoints_raw")
+    ap.add_argument("--string", action="store_true", help="std_msgs/String, not LaneArray")
     args = ap.parse_args()
     out = os.fdopen(os.dup(sys.stdout.fileno()), "w", buffering=1)
     os.dup2(sys.stderr.fileno(), sys.stdout.fileno())
-    cls = lane_array_class(Path(args.msg_dir))
+    cls = String if args.string else lane_array_class(Path(args.msg_dir))
     lock = threading.Lock()
 
     def on_msg(msg) -> None:
