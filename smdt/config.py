@@ -210,6 +210,10 @@ class Ros1Config(Model):
     """Autoware.AI's ROS 1 graph (`loader: ros1`), reached through the adapter process that
     runs with the Python that has rospy (drivers/autoware/ros1/adapter.py says why)."""
 
+    # publish: the file's LaneArray latched on lane_topic; restart: set the loader's
+    # multi_lane_csv and have it respawn (its launch file needs respawn="true")
+    delivery: Literal["publish", "restart"] = "publish"
+    loader_node: RosName = "/waypoint_loader"
     master_uri: Url = "http://localhost:11311"  # ROS_MASTER_URI
     ros_ip: str = ""  # ROS_IP: this computer's address on the ROS network ("" : rospy's default)
     ros_hostname: str = ""  # ROS_HOSTNAME, instead of ros_ip

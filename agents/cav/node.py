@@ -19,7 +19,7 @@ import zenoh
 
 from smdt import keys
 from smdt.agents.cav.autoware.ai import AiWaypointSink, LoaderTrigger, ZenohLoaderTrigger
-from smdt.agents.cav.autoware.lane_publisher import Ros1LaneTrigger
+from smdt.agents.cav.autoware.lane_publisher import Ros1LaneTrigger, Ros1RestartTrigger
 from smdt.agents.cav.autoware.listen import AutowareInputs
 from smdt.agents.cav.autoware.local_commands import subscribe_destination
 from smdt.agents.cav.autoware.sink import RouteSink
@@ -44,6 +44,7 @@ from smdt.drivers.autoware.ros1.client import (
     Ros1Settings,
     ros1_node_name,
 )
+from smdt.drivers.autoware.ros1.master import Ros1Master
 from smdt.drivers.autoware.routing import RoutingClient
 from smdt.drivers.can.vehicle import CanVehicle
 from smdt.errors import MessageError, SmdtError
@@ -186,7 +187,12 @@ class CavNode:
                 adapter.start()
             except Ros1Error as err:  # retried at each delivery
                 log.warning("ROS 1 adapter not up yet: %s", err)
-            return Ros1LaneTrigger(adapter, lane_topic=r.lane_topic, mode_topic=r.mode_topic)
+            publish = Ros1LaneTrigger(adapter, lane_topic=r.lane_topic, mode_topic=r.mode_topic)
+            if r.delivery == "publish":
+                return publish
+            return Ros1RestartTrigger(Ros1Master(r.master_uri, adapter.settings.node_name),
+                                      loader_node=r.loader_node, lane_topic=r.lane_topic,
+                                      mode=publish)
         if self.autoware_session is None:
             raise ValueError("Autoware.AI's zenoh loader trigger needs a zenoh mapping, not "
                              "rclpy (or autoware.loader: ros1)")

@@ -64,6 +64,8 @@ def _problems(data: dict, mutate, base: Path) -> list[tuple[str, str]]:
          "cavs[0].autoware.ros1.lane_topic"),
         (lambda d: d["cavs"][0]["autoware"].update(ros1={"master_uri": "localhost:11311"}),
          "cavs[0].autoware.ros1.master_uri"),
+        (lambda d: d["cavs"][0]["autoware"].update(ros1={"delivery": "reload"}),
+         "cavs[0].autoware.ros1.delivery"),
         (lambda d: d["cavs"][1].update(default_route="route-9"), "cavs[1].default_route"),
         (lambda d: d["rsus"][1].update(id="rsu-1"), "rsus"),
         (lambda d: d["routes"][1].update(default=True), "routes"),
@@ -166,5 +168,5 @@ def test_autoware_ai_over_ros1_is_chosen_by_config(field_data: dict, deploy_dir:
     field_data["cavs"][0]["autoware"].update(loader="ros1", ros1={
         "master_uri": "http://192.168.1.10:11311", "ros_ip": "192.168.1.20"})
     aw = parse_deployment(field_data, "field.yaml", deploy_dir).cavs[0].autoware
-    assert (aw.loader, aw.ros1.master_uri, aw.ros1.lane_topic) == (
-        "ros1", "http://192.168.1.10:11311", "/based/lane_waypoints_raw")
+    assert (aw.loader, aw.ros1.master_uri, aw.ros1.lane_topic, aw.ros1.delivery) == (
+        "ros1", "http://192.168.1.10:11311", "/based/lane_waypoints_raw", "publish")

@@ -91,6 +91,8 @@ class AiWaypointSink:
         except DeliveryError:
             if previous is not None:
                 install_atomically(previous, self.current)
+            else:  # nothing was installed before: nothing stays installed
+                self.current.unlink(missing_ok=True)
             versioned.unlink(missing_ok=True)
             raise
         t2 = time.perf_counter()

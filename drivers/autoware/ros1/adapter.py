@@ -17,7 +17,8 @@ Then each request on stdin gets one answer line:
      topic's publisher; or {"ok": false, "error": "..."} and nothing was published
 The message class is generated from the given definition (genpy.dynamic, as rosbag does) and
 must have the given md5sum; the bytes must deserialize into it. rospy's own output goes to
-stderr: stdout carries only the protocol.
+stderr: stdout carries only the protocol. The process ends when stdin closes or when ROS asks
+the node to shut down.
 """
 
 from __future__ import annotations
@@ -106,6 +107,9 @@ def main() -> int:
                               f"{rosgraph.get_master_uri()} does not answer"}) + "\n")
         return 1
     rospy.init_node(args.name.lstrip("/"), disable_signals=True)
+    # asked to shut down (rosnode kill, another node with this name): leave, so the daemon
+    # sees it and starts a new adapter, as roslaunch would respawn a node
+    rospy.on_shutdown(lambda: os._exit(0))
     adapter = Adapter(rospy.get_name())
     out.write(json.dumps({"ok": True, "node": adapter.name,
                           "master": rosgraph.get_master_uri()}) + "\n")

@@ -44,7 +44,7 @@ class Ros1Settings:
     ros_ip: str = ""
     ros_hostname: str = ""
     log_dir: Path | None = None
-    start_timeout_s: float = 20.0
+    start_timeout_s: float = 60.0  # bounds a hang only: rospy imports in about a second
 
 
 class Ros1Adapter:
@@ -164,6 +164,17 @@ class Ros1Adapter:
             if self._proc is None or self._proc.poll() is not None:
                 self._stop()
                 self._start()
+
+    def wait_exit(self, timeout_s: float | None = None) -> int | None:
+        """Block until the adapter process ends (asked to shut down by ROS, or died); its exit
+        code, None when it is not running or still runs after `timeout_s`."""
+        proc = self._proc
+        if proc is None:
+            return None
+        try:
+            return proc.wait(timeout=timeout_s)
+        except subprocess.TimeoutExpired:
+            return None
 
     def close(self) -> None:
         with self._lock:

@@ -10,12 +10,15 @@ import numpy as np
 import pytest
 
 from smdt.agents.cav.autoware.ai import AiWaypointSink
-from smdt.agents.cav.autoware.lane_publisher import Ros1LaneTrigger
+from smdt.agents.cav.autoware.lane_publisher import Ros1LaneTrigger, Ros1RestartTrigger
 from smdt.agents.cav.autoware.sink import DeliveryError
 from smdt.drivers.autoware.ros1.client import Ros1Adapter, Ros1Settings
+from smdt.drivers.autoware.ros1.master import Ros1Master
+from smdt.fakes.autoware.ros1_loader import FakeRos1WaypointLoader
 from smdt.waypoints import build_waypoints, parse_waypoints
 
 ROUTE_1 = ("O2A", "A2B", "B2C", "C2E")  # straight at A, left at B, right at C
+ROUTE_2 = ("O2A", "A2D", "D2C", "C2E")
 
 
 def _route(net, edges, end=None):
@@ -52,7 +55,7 @@ def test_the_route_reaches_autoware_ai_as_its_loader_would_publish_it(field_net,
     assert _as_file(lane["waypoints"]) == pytest.approx(want, abs=1e-9)
     assert set(want[:, 6].tolist()) == {0, 1, 2, 3}  # the turns are on the wire
     # a route change: the new lane replaces the old, and a node started later gets it (latched)
-    wp2 = _route(field_net, ("O2A", "A2D", "D2C", "C2E"))
+    wp2 = _route(field_net, ROUTE_2)
     sink.deliver("route-1", 2, wp2.csv(), parse_waypoints(wp2.csv(), "route-1"))
     assert len(lane_rule.next()["lanes"][0]["waypoints"]) == len(wp2)
     late = ros1_listener()
@@ -81,3 +84,34 @@ def test_the_mode_is_latched_for_the_operator(sink, ros1_listener):
     listener = ros1_listener("/smdt/mode", string=True)  # later than the message: latched
     assert json.loads(listener.next()["data"]) == {"mode": "standalone",
                                                     "reason": "no radio link"}
+
+
+def test_restart_delivery_relaunches_the_loader_on_the_new_file(field_net, rosmaster,
+                                                                 ros1_listener, tmp_path):
+    first = tmp_path / "first.csv"
+    first.write_bytes(_route(field_net, ROUTE_1, end=30.0).csv())
+    master = Ros1Master(rosmaster.uri, "/smdt_cav_1")
+    master.set_param("/waypoint_loader/multi_lane_csv", str(first))
+    loader = FakeRos1WaypointLoader(rosmaster.uri, rosmaster.home).start()
+    lane_rule = ros1_listener()
+    try:
+        assert len(lane_rule.next(60.0)["lanes"][0]["waypoints"]) == len(
+            parse_waypoints(first.read_bytes()))
+        sink = AiWaypointSink(tmp_path / "wp", Ros1RestartTrigger(master), load_timeout_s=60.0)
+        data = _route(field_net, ROUTE_2).csv()
+        sink.deliver("route-2", 1, data, parse_waypoints(data))
+        got = lane_rule.next(60.0)["lanes"][0]["waypoints"]  # from the respawned loader
+        assert np.array([(w["x"], w["y"]) for w in got]) == pytest.approx(
+            parse_waypoints(data).xy, abs=1e-9)
+        assert [s.path for s in loader.starts] == [str(first), str(sink.current)]
+    finally:
+        loader.close()
+
+
+def test_restart_without_a_respawning_loader_fails_and_keeps_the_old_file(field_net, rosmaster,
+                                                                           tmp_path):
+    sink = AiWaypointSink(tmp_path / "wp", Ros1RestartTrigger(
+        Ros1Master(rosmaster.uri, "/smdt_cav_1")), load_timeout_s=1.0)
+    with pytest.raises(DeliveryError, match="did not come back"):
+        sink.deliver("route-1", 1, _route(field_net, ROUTE_1).csv())
+    assert not sink.current.exists()
