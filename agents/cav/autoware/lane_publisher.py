@@ -21,6 +21,7 @@ from smdt.drivers.autoware.ros1.client import Ros1Adapter, Ros1Error
 from smdt.drivers.autoware.ros1.lane import LANE_ARRAY, LANE_TOPIC, STRING, lane_array, string
 from smdt.drivers.autoware.ros1.master import Ros1Master
 from smdt.drivers.autoware.waypoint_loader import (
+    LoadedWaypoint,
     LoaderRefusedError,
     LoadReport,
     encode_mode,
@@ -28,6 +29,18 @@ from smdt.drivers.autoware.waypoint_loader import (
 )
 
 log = logging.getLogger(__name__)
+
+
+def read_as_the_loader(path: Path) -> tuple[str, list[LoadedWaypoint]]:
+    """The file's format and waypoints as waypoint_loader reads them; DeliveryError when the
+    loader would refuse it, crash on it, or find no point in it."""
+    try:
+        fmt, points = read_lane(path.read_bytes().decode("utf-8"))
+    except (OSError, UnicodeDecodeError, LoaderRefusedError) as err:
+        raise DeliveryError(f"{path}: {err}", "loader") from err
+    if not points:
+        raise DeliveryError(f"{path}: no waypoints", "loader")
+    return fmt, points
 
 
 class Ros1LaneTrigger:
@@ -40,12 +53,7 @@ class Ros1LaneTrigger:
         self.mode_topic = mode_topic
 
     def load(self, path: Path, timeout_s: float) -> LoadReport:
-        try:
-            fmt, points = read_lane(path.read_bytes().decode("utf-8"))
-        except (OSError, UnicodeDecodeError, LoaderRefusedError) as err:
-            raise DeliveryError(f"{path}: {err}", "loader") from err
-        if not points:
-            raise DeliveryError(f"{path}: no waypoints", "loader")
+        fmt, points = read_as_the_loader(path)
         try:
             subscribers = self.adapter.publish(self.lane_topic, LANE_ARRAY, lane_array([points]),
                                                latch=True, timeout_s=timeout_s)
@@ -83,10 +91,7 @@ class Ros1RestartTrigger:
         self._mode = mode
 
     def load(self, path: Path, timeout_s: float) -> LoadReport:
-        try:
-            fmt, points = read_lane(path.read_bytes().decode("utf-8"))
-        except (OSError, UnicodeDecodeError, LoaderRefusedError) as err:
-            raise DeliveryError(f"{path}: {err}", "loader") from err
+        fmt, points = read_as_the_loader(path)
         deadline = time.monotonic() + timeout_s
         try:
             self.master.set_param(f"{self.loader_node}/multi_lane_csv", str(path))

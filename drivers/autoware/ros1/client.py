@@ -107,7 +107,7 @@ class Ros1Adapter:
                             ) from None
         if line is None:
             code = self._proc.wait() if self._proc else None
-            self._proc = None
+            self._stop()
             raise Ros1Error(f"the ROS 1 adapter exited (code {code}) during {what}; is rospy "
                             f"installed for {self.settings.python}?")
         try:
