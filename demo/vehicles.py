@@ -66,7 +66,7 @@ class CavStack:
             if given is None or given is self._given:
                 return None
             self._given = given
-            return np.array([(p["x"], p["y"], p["yaw"]) for p in lanes[-1].points])
+            return np.array([(p.x, p.y, p.yaw) for p in lanes[-1].points])
         assert self.universe is not None
         route = self.universe.planner.route
         if route is None or route is self._given:
