@@ -18,11 +18,8 @@ def waypoints_in(frame: DeviceFrame, wp: Waypoints) -> Waypoints:
     rows = wp.rows.copy()
     rows[:, REQUIRED.index("x")], rows[:, REQUIRED.index("y")] = xy[:, 0], xy[:, 1]
     rows[:, REQUIRED.index("z")], rows[:, REQUIRED.index("yaw")] = z, yaw
-    out = Waypoints.from_rows(rows)
-    for name, column in c.items():  # optional columns the file had
-        if name not in REQUIRED:
-            out.columns[name] = np.asarray(column)
-    return out
+    return Waypoints.from_rows(rows, **{name: np.asarray(column) for name, column in c.items()
+                                        if name not in REQUIRED})  # steering_flag and the rest
 
 
 class FramedSink:
