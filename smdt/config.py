@@ -360,9 +360,34 @@ class CanConfig(Model):
     frames: dict[str, CanFrameIntegrity] = {}
 
 
+RosName = Annotated[str, Field(pattern=r"^/[A-Za-z][A-Za-z0-9_]*(/[A-Za-z][A-Za-z0-9_]*)*$")]
+
+
+class Ros1Config(Model):
+    """Autoware.AI's ROS 1 graph (`loader: ros1`), reached through the adapter process that
+    runs with the Python that has rospy (drivers/autoware/ros1/adapter.py says why)."""
+
+    # publish: the file's LaneArray latched on lane_topic; restart: set the loader's
+    # multi_lane_csv and have it respawn (its launch file needs respawn="true")
+    delivery: Literal["publish", "restart"] = "publish"
+    loader_node: RosName = "/waypoint_loader"
+    master_uri: Url = "http://localhost:11311"  # ROS_MASTER_URI
+    ros_ip: str = ""  # ROS_IP: this computer's address on the ROS network ("" : rospy's default)
+    ros_hostname: str = ""  # ROS_HOSTNAME, instead of ros_ip
+    python: str = "/usr/bin/python3"
+    node_name: RosName | None = None  # default /smdt_<cav id>
+    lane_topic: RosName = "/based/lane_waypoints_raw"
+    mode_topic: RosName = "/smdt/mode"  # std_msgs/String JSON {"mode", "reason"}, latched
+    log_dir: RelPath | None = None  # ROS_HOME / ROS_LOG_DIR of the adapter
+
+
 class AutowareConfig(Model):
     flavour: Literal["ai", "universe"]
     waypoint_dir: RelPath | None = None  # Autoware.AI: where waypoint_loader reads CSVs
+    # Autoware.AI delivery: ros1 publishes the file's LaneArray latched on lane_topic, as the
+    # real waypoint_loader does; zenoh is SMDT's load query, answered only by the fake loader
+    loader: Literal["zenoh", "ros1"] = "zenoh"
+    ros1: Ros1Config = Ros1Config()
     zenoh: AutowareZenoh = AutowareZenoh()
     # Universe: after a route is set, change_to_autonomous once Autoware says it is available
     engage: bool = False
