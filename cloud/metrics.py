@@ -44,6 +44,12 @@ class IngestCollector(Collector):
                                         labels=labels),
             "restarts": CounterMetricFamily("smdt_ingest_restarts", "sender restarts",
                                             labels=labels),
+            "future": CounterMetricFamily("smdt_ingest_future_stamps",
+                                          "stamps too far ahead of the cloud's clock, dropped",
+                                          labels=labels),
+            "jumps": CounterMetricFamily("smdt_ingest_seq_jumps",
+                                         "seqs far ahead of the stream (a new epoch)",
+                                         labels=labels),
         }
         missing = GaugeMetricFamily("smdt_ingest_missing", "seqs not (yet) received", labels=labels)
         pdr = GaugeMetricFamily("smdt_ingest_pdr", "packet delivery ratio", labels=labels)
@@ -84,6 +90,11 @@ class CloudMetrics:
                               registry=self.registry)
         self.http_errors = Counter("smdt_http_client_errors", "4xx answers", ["endpoint", "code"],
                                    registry=self.registry)
+        # one bounded counter for every arrival the deployment does not allow, whatever id it
+        # claims: a label per invented id would let a flood grow /metrics without bound
+        self.foreign = Counter("smdt_ingest_foreign", "arrivals dropped because their device is "
+                               "not in the deployment or the key is not the sender's",
+                               ["reason"], registry=self.registry)
         self.rsu_reported = Gauge("smdt_rsu_reported_compute_seconds",
                                   "T_RSU an RSU reports in its health", ["rsu"],
                                   registry=self.registry)

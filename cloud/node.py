@@ -4,6 +4,12 @@ The constructor opens the zenoh session (subscribers to every device stream, the
 `open()` starts the HTTP API (uvicorn in a thread); `step()` drains what zenoh callbacks queued
 into the engine, steps it, pushes changed routes on cav/<id>/route and publishes the snapshot
 and event changes; `close()` stops HTTP, then zenoh.
+
+Only the deployment's devices reach the engine: an arrival on the key of an id the deployment
+does not list, or whose `src` is not the key's device, is dropped in the zenoh callback and
+counted in one bounded counter (`smdt_ingest_foreign{reason}`), so no invented id gets a stream,
+a metric label, a DT object or a user (TLS and access control at the router are the first
+line; this is the second).
 """
 
 from __future__ import annotations
@@ -53,6 +59,8 @@ class CloudNode:
         self.dep = service.dep
         self.inbox: queue.SimpleQueue[Arrival] = queue.SimpleQueue()
         self.limiter = EveryMinute()
+        self.devices = {"rsu": frozenset(r.id for r in self.dep.rsus),
+                        "cav": frozenset(c.id for c in self.dep.cavs)}
         self._pubs: dict[str, Publisher[Any]] = {}
         self._subs: list[zenoh.Subscriber] = []
         self._closers = Closers("cloud")
@@ -106,21 +114,34 @@ class CloudNode:
             pub.close()
 
     # ---- zenoh ---------------------------------------------------------------------------
+    def _configured(self, role: str, key: str) -> str | None:
+        """The key's device when the deployment lists it in `role`; else counted, None."""
+        parsed = keys.parse_device_key(key)
+        if parsed is None or parsed.device not in self.devices[role]:
+            self._foreign("unknown_device", key)
+            return None
+        return parsed.device
+
+    def _foreign(self, reason: str, key: str) -> None:
+        self.service.metrics.foreign.labels(reason).inc()
+        if self.limiter.allow(f"foreign/{reason}"):  # one line a minute, whatever the flood
+            log.warning("dropped an arrival on %s: %s (counted in smdt_ingest_foreign)",
+                        key[:160], reason.replace("_", " "))
+
     def _on(self, role: str, topic: str) -> tuple[Any, Any]:
         def on_message(key: str, msg: Any) -> None:
-            parsed = keys.parse_device_key(key)
-            device = parsed.device if parsed else "?"
-            if parsed and msg.src != parsed.device:
-                err = MessageError(type(msg).__name__, "src",
-                                   f"{msg.src!r} does not match the key's device {device!r}")
-                self.inbox.put(Arrival(role, topic, device, time.time(), error=err))
+            device = self._configured(role, key)
+            if device is None:
+                return
+            if msg.src != device:  # another device (or an invented one) on this device's key
+                self._foreign("src_not_key", key)
                 return
             self.inbox.put(Arrival(role, topic, device, time.time(), msg))
 
         def on_bad(key: str, _data: bytes, err: MessageError) -> None:
-            parsed = keys.parse_device_key(key)
-            self.inbox.put(Arrival(role, topic, parsed.device if parsed else "?", time.time(),
-                                   error=err))
+            device = self._configured(role, key)
+            if device is not None:
+                self.inbox.put(Arrival(role, topic, device, time.time(), error=err))
 
         return on_message, on_bad
 

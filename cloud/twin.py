@@ -84,7 +84,7 @@ class DigitalTwin:
                                 src=config.src)
         self.nav = Navigator(net, self.graph, self.v_free, config.waypoint_spacing_m,
                              config.a_comfy)
-        self.ingest = IngestStats()
+        self.ingest = IngestStats(config.max_stamp_ahead_s)
         self._sources: list[str] = []
         self._source_index: dict[str, int] = {}
         self._pending: list[Reports] = []

@@ -30,6 +30,7 @@ class EngineConfig:
     match_max_dist_m: float = 5.0  # objects farther from every lane are off the network
     event_hold_s: float = 0.0  # keep an event this long while its place is unobserved
     src: str = "cloud"  # sender id of what the cloud publishes
+    max_stamp_ahead_s: float | None = None  # drop stamps this far ahead of now; None: no check
 
     @staticmethod
     def from_deployment(dep: Deployment) -> EngineConfig:
@@ -42,4 +43,5 @@ class EngineConfig:
             rsus=tuple(RsuSite(r.id, r.pose.x, r.pose.y, r.range_m) for r in dep.rsus),
             cav_sensing={c.id: c.sensing_range_m for c in dep.cavs},
             cav_v_max={c.id: c.v_max_mps for c in dep.cavs},
+            max_stamp_ahead_s=dep.cloud.max_stamp_ahead_s,
         )

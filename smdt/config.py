@@ -137,6 +137,8 @@ class CloudConfig(Model):
     a_comfy_mps2: Positive = A_COMFY
     thresholds: Thresholds = Thresholds()
     metrics_port: Port | None = None
+    # uplink stamps further ahead of the cloud's clock are dropped (sender clocks are NTP-synced)
+    max_stamp_ahead_s: Annotated[float, Field(gt=0, le=3600)] = 5.0
 
 
 class LidarConfig(Model):

@@ -6,6 +6,12 @@ by one per message on it. A seq already seen is a duplicate (a CAV flushing its 
 may resend) and is dropped; a seq that skips ahead opens a gap whose seqs count as missing until
 they arrive late. A seq below everything seen, not a hole, but with a newer stamp than any seen,
 is a sender restart: the stream starts over (counted in `restarts`).
+
+One bad message must not silence a stream: a stamp more than `max_ahead_s` ahead of the
+cloud's clock is rejected before it touches the stream (`future`), and a seq that jumps more
+than `HOLE_WINDOW` ahead is a new epoch (`jumps`), not thousands of missing seqs; when the
+sender's previous numbering continues after such a jump, the jump was not its stream and the
+state from before it is restored (so a poisoned `seq` 2^63-1 costs one message, not the stream).
 """
 
 from __future__ import annotations
@@ -28,10 +34,14 @@ class StreamStats:
     missing: int = 0  # seqs never received (so far)
     late: int = 0  # seqs received after their gap was counted
     restarts: int = 0
+    future: int = 0  # stamps too far ahead of the cloud's clock, rejected
+    jumps: int = 0  # seqs more than HOLE_WINDOW ahead: a new epoch, not missing messages
     max_seq: int = -1
     max_stamp: float = 0.0
     last_rx: float | None = None
     holes: set[int] = field(default_factory=set)
+    # (max_seq, max_stamp, holes) before the last jump, until the stream proves which is real
+    before_jump: tuple[int, float, set[int]] | None = None
 
     @property
     def pdr(self) -> float:
@@ -46,8 +56,9 @@ class StreamStats:
 class IngestStats:
     """All streams the cloud has heard from, keyed by (topic, source)."""
 
-    def __init__(self) -> None:
+    def __init__(self, max_ahead_s: float | None = None) -> None:
         self.streams: dict[tuple[str, str], StreamStats] = {}
+        self.max_ahead_s = max_ahead_s  # None: stamps are not checked against the clock
 
     def stream(self, topic: str, source: str) -> StreamStats:
         key = (topic, source)
@@ -57,10 +68,23 @@ class IngestStats:
         return stats
 
     def accept(self, topic: str, source: str, seq: int, stamp: float, now: float) -> bool:
-        """Count one valid message; False when it is a duplicate and must be dropped."""
+        """Count one valid message; False when it is a duplicate or stamped too far ahead of
+        `now` and must be dropped."""
         s = self.stream(topic, source)
+        if self.max_ahead_s is not None and stamp > now + self.max_ahead_s:
+            s.future += 1
+            return False
+        if (s.before_jump is not None and seq <= s.max_seq
+                and s.before_jump[0] < seq <= s.before_jump[0] + HOLE_WINDOW):
+            # the numbering from before the jump goes on: that is the sender's stream
+            s.max_seq, s.max_stamp, s.holes = s.before_jump
+            s.before_jump = None
         if seq > s.max_seq:
-            if s.max_seq >= 0 and seq > s.max_seq + 1:
+            if s.max_seq >= 0 and seq > s.max_seq + HOLE_WINDOW:
+                s.jumps += 1
+                s.before_jump = (s.max_seq, s.max_stamp, s.holes)
+                s.holes = set()
+            elif s.max_seq >= 0 and seq > s.max_seq + 1:
                 s.gaps += 1
                 s.missing += seq - s.max_seq - 1
                 s.holes.update(range(max(s.max_seq + 1, seq - HOLE_WINDOW), seq))
@@ -73,7 +97,7 @@ class IngestStats:
             s.late += 1
         elif stamp > s.max_stamp:
             s.restarts += 1
-            s.max_seq, s.holes = seq, set()
+            s.max_seq, s.holes, s.before_jump = seq, set(), None
         else:
             s.duplicates += 1
             return False

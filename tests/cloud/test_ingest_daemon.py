@@ -54,11 +54,63 @@ def test_each_stream_counts_good_bad_and_duplicate(node: CloudNode, role: str, t
         assert 'smdt_rsu_reported_compute_seconds{rsu="rsu-1"} 0.106' in text
 
 
-def test_a_message_whose_src_is_not_its_key_is_rejected(node: CloudNode) -> None:
+def _foreign(node: CloudNode, reason: str) -> float:
+    value = node.service.metrics.registry.get_sample_value("smdt_ingest_foreign_total",
+                                                            {"reason": reason})
+    return value or 0.0
+
+
+def test_a_message_whose_src_is_not_its_key_is_dropped_and_counted(node: CloudNode) -> None:
     on_message, _ = node._on("rsu", "objects")
     on_message("smdt/tokyotech/rsu/rsu-2/objects", ObjectList(src="rsu-1", seq=0, stamp=1.0))
-    arrival = node.inbox.get_nowait()
-    assert arrival.error is not None
-    assert arrival.error.field == "src"
-    node._apply(arrival)
-    assert node.service.engine.ingest.stream("rsu/objects", "rsu-2").bad == 1
+    assert node.inbox.empty()
+    assert _foreign(node, "src_not_key") == 1
+    assert node.service.engine.ingest.streams == {}
+
+
+@pytest.mark.parametrize(("role", "topic", "key", "msg"), [
+    ("rsu", "objects", "smdt/tokyotech/rsu/rsu-9/objects", ObjectList(src="rsu-9", seq=0,
+                                                                        stamp=9.9)),
+    ("cav", "state", "smdt/tokyotech/cav/ghost/state", CavState(src="ghost", seq=0, stamp=9.9,
+                                                                 x=0.0, y=0.0)),
+    # an RSU's id on a CAV key is no CAV of the deployment
+    ("cav", "objects", "smdt/tokyotech/cav/rsu-1/objects", ObjectList(src="rsu-1", seq=0,
+                                                                        stamp=9.9)),
+])
+def test_a_device_the_deployment_does_not_list_never_reaches_the_engine(
+        node: CloudNode, role: str, topic: str, key: str, msg: object) -> None:
+    on_message, on_bad = node._on(role, topic)
+    on_message(key, msg)
+    on_bad(key, b"junk", MessageError("ObjectList", "", "not msgpack"))
+    assert node.inbox.empty()
+    assert _foreign(node, "unknown_device") == 2
+    assert node.service.engine.ingest.streams == {}
+
+
+def test_an_invented_id_flood_leaves_one_bounded_counter(node: CloudNode) -> None:
+    from prometheus_client import generate_latest
+
+    on_message, on_bad = node._on("cav", "state")
+    before = len(generate_latest(node.service.metrics.registry))
+    for i in range(2000):
+        on_message(f"smdt/tokyotech/cav/ghost-{i}/state",
+                   CavState(src=f"ghost-{i}", seq=0, stamp=9.9, x=0.0, y=0.0))
+        on_bad(f"smdt/tokyotech/cav/ghost-{i}/objects", b"", MessageError("X", "", "bad"))
+    assert node.inbox.empty()
+    assert _foreign(node, "unknown_device") == 4000
+    text = generate_latest(node.service.metrics.registry)
+    assert b"ghost" not in text
+    assert len(text) - before < 500  # the counter's own lines, nothing per id
+    node.step(0.0)
+    assert node.service.engine.nav.store.users == {}
+
+
+def test_a_stamp_far_ahead_of_the_cloud_clock_is_dropped(node: CloudNode) -> None:
+    ahead = node.dep.cloud.max_stamp_ahead_s
+    msg = ObjectList(src="rsu-1", seq=0, stamp=10.0 + ahead + 1.0)
+    node._apply(Arrival("rsu", "objects", "rsu-1", 10.0, msg))
+    s = node.service.engine.ingest.stream("rsu/objects", "rsu-1")
+    assert (s.messages, s.future) == (0, 1)
+    node._apply(Arrival("rsu", "objects", "rsu-1", 10.0,
+                        ObjectList(src="rsu-1", seq=0, stamp=9.9)))
+    assert s.messages == 1
