@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import hmac
 import itertools
+import logging
 import threading
 import time
 from collections.abc import Callable
@@ -17,7 +18,26 @@ from smdt.cloud.navigation.route_store import RouteVersion
 from smdt.cloud.snapshot import build_snapshot
 from smdt.cloud.twin import DigitalTwin
 from smdt.config import Deployment
+from smdt.errors import ConfigError
 from smdt.messages import Event, RouteReply, RouteRequest, Snapshot
+from smdt.route_signature import RouteSigner
+
+log = logging.getLogger("smdt.cloud")
+
+
+def route_signer(dep: Deployment) -> RouteSigner | None:
+    """The cloud's route signer from the deployment (None, with a warning, when it has none:
+    CAVs then take no pushed route). The key must be the half of `route_public_key`."""
+    cloud = dep.cloud
+    if cloud.route_signing_key is None:
+        log.warning("cloud.route_signing_key is not set: routes go out unsigned and CAVs "
+                    "install no pushed route")
+        return None
+    signer = RouteSigner.from_file(cloud.route_signing_key)
+    if signer.public_text != cloud.route_public_key:
+        raise ConfigError(str(cloud.route_signing_key), [(
+            "cloud.route_public_key", "is not the public half of cloud.route_signing_key")])
+    return signer
 
 
 class CloudService:
@@ -34,6 +54,7 @@ class CloudService:
         self._seq = itertools.count(1)
         self.ready = False
         self.src = self.engine.config.src
+        self.signer = route_signer(dep)
 
     def cav_for_token(self, token: str) -> str | None:
         """The CAV a bearer token belongs to (constant-time compare against every token)."""
@@ -53,7 +74,7 @@ class CloudService:
                 str(net.node_ids[n]) for n in net.link_to[route.links]]
         url = (f"{self.base_url}/v1/routes/{route.route_id}/waypoints.csv?version={route.version}"
                if ok else "")
-        return RouteReply(
+        reply = RouteReply(
             src=self.src, seq=next(self._seq), stamp=now, cav_id=cav_id or route.user_id,
             status=route.status, reason=route.reason,  # type: ignore[arg-type]
             route_id=route.route_id if ok else "", version=route.version if ok else 0,
@@ -62,6 +83,7 @@ class CloudService:
             avoided_events=route.avoided, waypoints_url=url,
             sha256=route.sha256() if ok else "", planner_ms=route.planner_ms,
         )
+        return self.signer.sign(reply) if self.signer is not None else reply
 
     def request_route(self, cav_id: str, req: RouteRequest) -> RouteReply:
         """Serve a CAV's route request (raises engine.PlaceError for unusable places)."""

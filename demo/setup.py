@@ -15,6 +15,7 @@ from typing import Any
 import yaml
 
 from smdt.fakes.rigs.ports import free_port
+from smdt.route_signature import key_file
 
 ROOT = Path(__file__).resolve().parents[1]
 FIELD = ROOT / "deploy" / "field.yaml"
@@ -48,6 +49,9 @@ def demo_deployment(field_yaml: Path, run: Path, ports: Ports, *,
     dep["transport"] = {"cloud": {"mode": "router", "listen": [f"tcp/127.0.0.1:{ports.zenoh}"]},
                         "edge": {"mode": "client", "connect": [f"tcp/127.0.0.1:{ports.zenoh}"]}}
     dep["cloud"]["http"] = {"host": "127.0.0.1", "port": ports.http}
+    signing_key = run / "route_signing.pem"  # the run's own route key: pushes are signed
+    dep["cloud"].update(route_signing_key=str(signing_key),
+                        route_public_key=key_file(signing_key))
     for rsu in dep["rsus"]:
         msop, difop = ports.lidar.setdefault(rsu["id"], (free_port(), free_port()))
         rsu["lidar"].update(host="127.0.0.1", msop_port=msop, difop_port=difop)

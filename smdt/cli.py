@@ -19,6 +19,8 @@ COMMANDS: dict[str, tuple[str, str]] = {
     "cloud": ("smdt.cloud.daemon", "run the cloud DT engine and navigation service"),
     "rsu": ("smdt.agents.rsu.daemon", "run an RSU edge daemon (or `rsu replay BAG`)"),
     "cav": ("smdt.agents.cav.daemon", "run a CAV edge daemon"),
+    "route-key": ("smdt.route_signature",
+                  "make the cloud's route signing key; prints cloud.route_public_key"),
     "route": ("smdt.cloud.routing.cli", "print the fastest route between two edges of a network"),
     "lidar": ("smdt.drivers.robosense.cli",
               "decode RoboSense captures (`lidar decode`, `lidar info`)"),

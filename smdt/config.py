@@ -24,6 +24,7 @@ from pydantic import (
 )
 
 from smdt.errors import ConfigError
+from smdt.route_signature import parse_public_key
 
 A_COMFY = 3.048  # m/s², ITE comfortable deceleration (10 ft/s²), paper eq. (5)
 
@@ -35,6 +36,11 @@ def _resolve(value: Path, info: ValidationInfo) -> Path:
     return value
 
 
+def _ed25519_public(value: str) -> str:
+    parse_public_key(value, "an Ed25519 public key")
+    return value
+
+
 def _long_enough(value: SecretStr) -> SecretStr:
     if len(value.get_secret_value()) < 16:
         raise ValueError("a bearer token needs at least 16 characters")
@@ -42,7 +48,9 @@ def _long_enough(value: SecretStr) -> SecretStr:
 
 
 RelPath = Annotated[Path, AfterValidator(_resolve)]
-DeviceId = Annotated[str, Field(min_length=1, max_length=64, pattern=r"^[A-Za-z0-9_.\-]+$")]
+# ids become key expressions and file names: no '/', and no leading '.' (never '.' or '..')
+DeviceId = Annotated[str, Field(min_length=1, max_length=64,
+                                pattern=r"^[A-Za-z0-9_\-][A-Za-z0-9_.\-]*$")]
 NetId = Annotated[str, Field(min_length=1, max_length=128, pattern=r"^[^\s/]+$")]
 # zenoh locators, e.g. tcp/127.0.0.1:7447, udp/[::1]:7447, unixsock-stream//tmp/z.sock
 Locator = Annotated[str, Field(pattern=r"^[a-z][a-z0-9\-]*/.+$")]
@@ -139,6 +147,17 @@ class CloudConfig(Model):
     metrics_port: Port | None = None
     # uplink stamps further ahead of the cloud's clock are dropped (sender clocks are NTP-synced)
     max_stamp_ahead_s: Annotated[float, Field(gt=0, le=3600)] = 5.0
+    # Ed25519: the cloud signs every RouteReply with the private key (PKCS#8 PEM file, 0600,
+    # on the cloud only); every CAV verifies with the public key (raw 32 bytes, base64) and
+    # installs no route it cannot verify (`smdt route-key FILE` makes a pair)
+    route_signing_key: RelPath | None = None
+    route_public_key: Annotated[str, AfterValidator(_ed25519_public)] | None = None
+
+    @model_validator(mode="after")
+    def _signing_needs_public_key(self) -> Self:
+        if self.route_signing_key is not None and self.route_public_key is None:
+            raise ValueError("route_public_key: needed with route_signing_key (the CAVs' half)")
+        return self
 
 
 class LidarConfig(Model):

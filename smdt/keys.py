@@ -5,14 +5,15 @@ from __future__ import annotations
 import re
 from typing import Final, NamedTuple
 
-_ID = re.compile(r"^[A-Za-z0-9_.\-]{1,64}$")
+_ID = re.compile(r"^[A-Za-z0-9_\-][A-Za-z0-9_.\-]{0,63}$")  # no leading '.': never '..'
 ROOT: Final = "smdt"
 RIG_ROOT: Final = "fake"
 
 
 def _check(kind: str, value: str) -> str:
     if not _ID.match(value):
-        raise ValueError(f"{kind} {value!r} cannot be used in a key expression (A-Z a-z 0-9 _ . -)")
+        raise ValueError(f"{kind} {value!r} cannot be used in a key expression "
+                         "(A-Z a-z 0-9 _ . -, not starting with '.')")
     return value
 
 

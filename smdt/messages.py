@@ -36,8 +36,13 @@ Rate = Annotated[float, msgspec.Meta(ge=0.0, le=1e9)]
 Seq = Annotated[int, msgspec.Meta(ge=0, le=2**63 - 1)]
 Count = Annotated[int, msgspec.Meta(ge=0, le=2**63 - 1)]
 Version = Annotated[int, msgspec.Meta(ge=1, le=SCHEMA_VERSION)]
-# Sender/device ids end up inside key expressions: no '/', '*', '$', '?', '#'.
-DeviceId = Annotated[str, msgspec.Meta(min_length=1, max_length=64, pattern=r"^[A-Za-z0-9_.\-]+$")]
+# Sender/device ids end up inside key expressions and file names: no '/', '*', '$', '?', '#',
+# and no leading '.' (so never '.', '..' or a hidden file).
+ID_PATTERN: Final = r"^[A-Za-z0-9_\-][A-Za-z0-9_.\-]{0,63}$"
+DeviceId = Annotated[str, msgspec.Meta(min_length=1, max_length=64, pattern=ID_PATTERN)]
+# a route id (or none): it becomes part of a waypoint file's name on the CAV
+RouteId = Annotated[str, msgspec.Meta(max_length=64,
+                                      pattern=r"^([A-Za-z0-9_\-][A-Za-z0-9_.\-]*)?$")]
 # SUMO edge/junction ids may start with '-' and contain '#'.
 NetId = Annotated[str, msgspec.Meta(min_length=1, max_length=128, pattern=r"^[^\s/]+$")]
 ShortText = Annotated[str, msgspec.Meta(max_length=256)]
@@ -139,7 +144,7 @@ class CavState(Header, kw_only=True):
     destination: Place | None = None
     mode: Mode = Mode.AUTONOMOUS
     active_link: Annotated[str, msgspec.Meta(max_length=32)] = ""
-    route_id: Annotated[str, msgspec.Meta(max_length=64)] = ""
+    route_id: RouteId = ""
     route_version: Count = 0
     localization_ms: Millis = 0.0  # T_local of the pose this state carries
 
@@ -152,7 +157,7 @@ class RouteRequest(Header, kw_only=True):
     yaw: Angle = 0.0
     speed: NonNegSpeed = 0.0
     destination: Place
-    current_route_id: Annotated[str, msgspec.Meta(max_length=64)] = ""
+    current_route_id: RouteId = ""
     reason: Literal["s_thre", "initial", "resync", "reroute_failed", "manual"] = "s_thre"
 
 
@@ -162,7 +167,7 @@ class RouteReply(Header, kw_only=True):
     cav_id: DeviceId
     status: Literal["ok", "degraded", "unreachable"] = "ok"  # degraded: crosses an event
     reason: ShortText = ""
-    route_id: Annotated[str, msgspec.Meta(max_length=64)] = ""
+    route_id: RouteId = ""
     version: Count = 0
     links: Annotated[list[NetId], msgspec.Meta(max_length=MAX_ROUTE_LINKS)] = []
     nodes: Annotated[list[NetId], msgspec.Meta(max_length=MAX_ROUTE_LINKS + 1)] = []
@@ -172,6 +177,9 @@ class RouteReply(Header, kw_only=True):
     waypoints_url: Annotated[str, msgspec.Meta(max_length=512)] = ""
     sha256: Digest = ""
     planner_ms: Millis = 0.0
+    # Ed25519 over smdt.route_signature.signed_bytes (everything above), hex; a CAV installs
+    # no route whose signature it cannot verify with the cloud's public key
+    signature: Annotated[str, msgspec.Meta(pattern=r"^([0-9a-f]{128})?$")] = ""
 
 
 class Event(Header, kw_only=True):

@@ -44,10 +44,19 @@ from smdt.lifecycle import Closers
 from smdt.logs import EveryMinute
 from smdt.messages import CavState, Mode, Object, ObjectList, Place, encode
 from smdt.roadnet.sumo import load_roadnet
+from smdt.route_signature import RouteVerifier, parse_public_key
 from smdt.transport import open_session
 
 log = logging.getLogger("smdt.cav")
 STATE_RATE_HZ = 10.0
+
+
+def route_verifier(dep: Deployment) -> RouteVerifier | None:
+    """The check of the cloud's route signatures; None (no push is taken) without a key."""
+    if dep.cloud.route_public_key is None:
+        log.warning("cloud.route_public_key is not set: pushed routes are refused")
+        return None
+    return RouteVerifier(parse_public_key(dep.cloud.route_public_key))
 
 
 def max_gap_m(dep: Deployment) -> float:
@@ -108,7 +117,7 @@ class CavNode:
                 active_link=self._active_link, destination=self._destination,
                 next_seq=self.queue.next_seq, net=self.net, s_thre_m=s_thre(v),
                 budget_ms=service_budget_s(v) * 1e3, max_gap_m=gap, memory=self.memory,
-                metrics=self.metrics)
+                metrics=self.metrics, verifier=route_verifier(dep))
             self._open_links()
         except BaseException:
             self._closers.close()

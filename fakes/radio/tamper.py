@@ -2,9 +2,11 @@
 
 Set `TamperModes` at runtime to make route requests fail (5xx, timeout, garbage), lie about
 the waypoint file's sha256, or spoil the file itself (5xx, timeout, corrupt values, a gap in
-the path, garbage). A spoiled file comes with a reply whose sha256 matches it (a cloud that
-signs what it got wrong), so the CAV's own checks of the file are what must catch it. Used to
-check that the CAV keeps its last good route and says why.
+the path, garbage). A spoiled file comes with a reply whose sha256 matches it, re-signed with
+the cloud's route key when the tamperer is given it (a cloud that signs what it got wrong), so
+the CAV's own checks of the file are what must catch it; "forge" changes the reply without
+the key (an attacker in the path), which the CAV's signature check must catch. Used to check
+that the CAV keeps its last good route and says why.
 """
 
 from __future__ import annotations
@@ -22,9 +24,12 @@ import requests
 import uvicorn
 from fastapi import FastAPI, Request, Response
 
+from smdt.messages import RouteReply, decode_json, encode_json
+from smdt.route_signature import RouteSigner
+
 SPOILERS = ("corrupt", "gap", "garbage")
 
-RouteMode = Literal["pass", "5xx", "timeout", "garbage", "bad_sha"]
+RouteMode = Literal["pass", "5xx", "timeout", "garbage", "bad_sha", "forge"]
 CsvMode = Literal["pass", "5xx", "timeout", "corrupt", "gap", "garbage"]
 
 
@@ -48,7 +53,7 @@ def spoil_csv(data: bytes, mode: CsvMode) -> bytes:
     return ("\n".join(lines) + "\n").encode()
 
 
-def tamper_app(upstream: str, modes: TamperModes) -> FastAPI:
+def tamper_app(upstream: str, modes: TamperModes, signer: RouteSigner | None = None) -> FastAPI:
     app = FastAPI(title="cloud tamper")
     http = requests.Session()
     spoiled: dict[str, bytes] = {}  # waypoints path -> the spoiled file served for it
@@ -77,9 +82,10 @@ def tamper_app(upstream: str, modes: TamperModes) -> FastAPI:
             return Response(b'{"route_id": 7', 200, media_type="application/json")
         r = await asyncio.to_thread(forward, request, body)
         content = r.content
-        if r.status_code == 200 and (modes.route == "bad_sha" or modes.csv in SPOILERS):
+        if r.status_code == 200 and (modes.route in ("bad_sha", "forge")
+                                     or modes.csv in SPOILERS):
             reply = json.loads(content)
-            if modes.route == "bad_sha":
+            if modes.route in ("bad_sha", "forge"):
                 reply["sha256"] = "0" * 64
             else:
                 url = urlsplit(reply["waypoints_url"])
@@ -91,6 +97,8 @@ def tamper_app(upstream: str, modes: TamperModes) -> FastAPI:
                 spoiled[url.path] = bad
                 reply["sha256"] = hashlib.sha256(bad).hexdigest()
             content = json.dumps(reply).encode()
+            if signer is not None and modes.route != "forge":
+                content = encode_json(signer.sign(decode_json(content, RouteReply)))
         return Response(content, r.status_code, media_type="application/json")
 
     @app.get("/v1/routes/{route_id}/waypoints.csv")
@@ -110,10 +118,12 @@ def tamper_app(upstream: str, modes: TamperModes) -> FastAPI:
 class TamperServer:
     """Runs the tamper app with uvicorn on a thread; `url` is its base."""
 
-    def __init__(self, upstream: str, port: int, modes: TamperModes | None = None) -> None:
+    def __init__(self, upstream: str, port: int, modes: TamperModes | None = None, *,
+                 signer: RouteSigner | None = None) -> None:
         self.modes = modes or TamperModes()
         self.url = f"http://127.0.0.1:{port}"
-        self.server = uvicorn.Server(uvicorn.Config(tamper_app(upstream, self.modes),
+        app = tamper_app(upstream, self.modes, signer)
+        self.server = uvicorn.Server(uvicorn.Config(app,
                                                     host="127.0.0.1", port=port,
                                                     log_level="warning", lifespan="off"))
         self._thread = threading.Thread(target=self.server.run, name="tamper", daemon=True)

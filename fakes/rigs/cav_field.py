@@ -11,6 +11,7 @@ from pathlib import Path
 from typing import Any
 
 from smdt.messages import CavState, ObjectList
+from smdt.route_signature import key_file
 
 ROOT = Path(__file__).resolve().parents[2]
 NET = ROOT / "deploy" / "field.net.xml"
@@ -89,6 +90,7 @@ def rig_deployment(o: RigOptions, p: dict[str, int],
                    link_address: Callable[[str], tuple[str, str]],
                    workdir: Path) -> dict[str, Any]:
     """The deployment YAML (as a dict) of a rig with ports `p` and files under `workdir`."""
+    signing_key = workdir / "route_signing.pem"
     links = [{"name": name, "kind": kind, "priority": i + 1,
               "http": link_address(name)[0], "zenoh": link_address(name)[1],
               "probe_interval_s": o.probe_interval_s, "probe_timeout_s": o.probe_timeout_s,
@@ -112,6 +114,7 @@ def rig_deployment(o: RigOptions, p: dict[str, int],
             "transport": {"cloud": {"mode": "router",
                                     "listen": [f"tcp/{o.cloud_host}:{p['zenoh']}"]}},
             "cloud": {"http": {"host": o.cloud_host, "port": p["http"]}, "dt_rate_hz": 10,
-                      "thresholds": o.thresholds},
+                      "thresholds": o.thresholds, "route_signing_key": str(signing_key),
+                      "route_public_key": key_file(signing_key)},
             "cavs": [cav], "routes": ROUTES}
 

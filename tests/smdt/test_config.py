@@ -66,6 +66,12 @@ def _problems(data: dict, mutate, base: Path) -> list[tuple[str, str]]:
         (lambda d: d["transport"]["edge"].update(connect=["7447"]), "transport.edge.connect[0]"),
         (lambda d: d["cloud"]["http"].update(port=70000), "cloud.http.port"),
         (lambda d: d.pop("site"), "site"),
+        (lambda d: d["rsus"][0].update(id=".."), "rsus[0].id"),
+        (lambda d: d["routes"][0].update(id="../../escaped"), "routes[0].id"),
+        (lambda d: d["cloud"].update(max_stamp_ahead_s=0), "cloud.max_stamp_ahead_s"),
+        (lambda d: d["cloud"].update(route_public_key="not base64!"), "cloud.route_public_key"),
+        (lambda d: d["cloud"].update(route_public_key="AAAA"), "cloud.route_public_key"),
+        (lambda d: d["cloud"].update(route_signing_key="k.pem"), "cloud.route_public_key"),
     ],
 )
 def test_bad_value_is_reported_with_its_path(field_data: dict, deploy_dir: Path, mutate,

@@ -12,7 +12,8 @@ from hypothesis import strategies as st
 from smdt import messages as m
 from smdt.errors import MessageError
 
-ids = st.from_regex(r"\A[A-Za-z0-9_.\-]{1,64}\Z", fullmatch=True)
+ids = st.from_regex(r"\A[A-Za-z0-9_\-][A-Za-z0-9_.\-]{0,63}\Z", fullmatch=True)
+route_ids = st.just("") | ids  # a route id becomes a file name on the CAV
 net_ids = st.from_regex(r"\A-?[A-Za-z0-9_#:.]{1,40}\Z", fullmatch=True)
 coords = st.floats(-1e7, 1e7, allow_nan=False)
 stamps = st.floats(0, 1e10, allow_nan=False)
@@ -50,7 +51,7 @@ MESSAGES = {
         m.CavState, **header(), x=coords, y=coords, yaw=st.floats(-3.2, 3.2),
         speed=st.floats(0, 100), destination=st.none() | places,
         mode=st.sampled_from(m.Mode), active_link=st.text(max_size=32),
-        route_id=st.text(max_size=64), route_version=st.integers(0, 1000),
+        route_id=route_ids, route_version=st.integers(0, 1000),
     ),
     m.RouteRequest: st.builds(
         m.RouteRequest, **header(), x=coords, y=coords, destination=places,

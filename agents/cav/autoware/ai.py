@@ -1,13 +1,15 @@
 """Route delivery to Autoware.AI: install the waypoint file where waypoint_loader reads it, reload.
 
 Files: `<waypoint_dir>/<route_id>_v<version>.csv` (kept, the newest few) and `smdt_route.csv`,
-the path the loader's `multi_lane_csv` names; both are replaced atomically. The reload is the
+the path the loader's `multi_lane_csv` names; both are replaced atomically. The route id must
+be a plain name and the file's resolved path must stay inside `waypoint_dir`. The reload is the
 zenoh load query of drivers.autoware.waypoint_loader; its round trip is T_exe's loading part.
 The mode (autonomous/standalone) goes out on that module's mode key.
 """
 
 from __future__ import annotations
 
+import re
 import time
 from pathlib import Path
 from typing import Protocol
@@ -23,9 +25,11 @@ from smdt.drivers.autoware.waypoint_loader import (
     encode_mode,
     prefixed,
 )
+from smdt.messages import ID_PATTERN
 from smdt.waypoints import Waypoints
 
 CURRENT = "smdt_route.csv"
+_ROUTE_ID = re.compile(ID_PATTERN)
 
 
 class LoaderTrigger(Protocol):
@@ -76,12 +80,25 @@ class AiWaypointSink:
     def current(self) -> Path:
         return self.directory / CURRENT
 
+    def versioned_path(self, route_id: str, version: int) -> Path:
+        """`<waypoint_dir>/<route_id>_v<version>.csv`; a DeliveryError when the id is not a
+        plain name or the path would leave the waypoint folder."""
+        if not _ROUTE_ID.match(route_id):
+            raise DeliveryError(f"route id {route_id[:80]!r} is not a plain name "
+                                "(A-Z a-z 0-9 _ . -, not starting with '.')", "route_id")
+        folder = self.directory.resolve()
+        target = (folder / f"{route_id}_v{int(version)}.csv").resolve()
+        if target.parent != folder:
+            raise DeliveryError(f"route id {route_id!r} leaves the waypoint folder", "route_id")
+        return target
+
     def deliver(self, route_id: str, version: int, data: bytes,
                 wp: Waypoints | None = None) -> Delivery:
         """Install and load; on a loader failure the previous file is put back, then it raises."""
         t0 = time.perf_counter()
+        target = self.versioned_path(route_id, version)
         previous = self.current.read_bytes() if self.current.is_file() else None
-        versioned = install_atomically(data, self.directory / f"{route_id}_v{version}.csv")
+        versioned = install_atomically(data, target)
         install_atomically(data, self.current)
         prune(self.directory, "*_v*.csv", self.keep, {versioned})
         t1 = time.perf_counter()

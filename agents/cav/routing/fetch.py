@@ -49,6 +49,9 @@ def fetch(client: CloudClient | None, reply: RouteReply, max_gap_m: float,
     """(file, waypoints, download ms, check ms) of the reply's waypoint file."""
     if client is None:
         raise RoundOver("failed", "no link up for the download")
+    if not reply.sha256:  # the file is only as trustworthy as the digest the reply names
+        count("sha256")
+        raise RoundOver("failed", f"{reply.route_id} v{reply.version}: the reply has no sha256")
     try:
         data, download_ms = client.waypoints(reply.waypoints_url)
     except CloudRequestError as err:

@@ -7,6 +7,11 @@ uplink, and a push that arrives while a round is running waits its turn (deferre
 judged when it is taken. Whatever goes wrong (timeouts, 5xx, bad bytes, wrong sha256, a loader
 that does not answer, Autoware refusing a reroute) keeps the route being driven and leaves the
 reason in `last_refusal`, the log and the metrics.
+
+Only the cloud steers the vehicle: a pushed route is taken only when its Ed25519 signature
+verifies with the cloud's public key (`verifier`; without one no push is taken), and with a
+verifier an HTTP reply must verify too (smdt.route_signature). A refused push is counted
+(`smdt_cav_bad_input{kind="push_signature"}`) and never reaches the worker.
 """
 
 from __future__ import annotations
@@ -28,8 +33,10 @@ from smdt.agents.cav.routing.fetch import RoundOver, ask, fetch
 from smdt.agents.cav.routing.geometry import Progress
 from smdt.agents.cav.routing.timing import ServiceTiming
 from smdt.agents.cav.routing.trigger import RequestTrigger, judge
+from smdt.logs import EveryMinute
 from smdt.messages import Place, RouteReply, RouteRequest
 from smdt.roadnet.net import RoadNet
+from smdt.route_signature import RouteVerifier
 
 log = logging.getLogger(__name__)
 OFF_ROUTE_M = 10.0
@@ -61,13 +68,15 @@ class RouteService:
                  active_link: Callable[[], str | None],
                  destination: Callable[[], Place | None], next_seq: Callable[[str], int],
                  net: RoadNet | None, s_thre_m: float, budget_ms: float, max_gap_m: float,
-                 memory: RouteMemory, metrics: CavMetrics,
+                 memory: RouteMemory, metrics: CavMetrics, verifier: RouteVerifier | None,
                  clock: Callable[[], float] = time.time) -> None:
         self.cav_id, self.sink, self.clients = cav_id, sink, clients
         self.active_link, self.destination, self.next_seq = active_link, destination, next_seq
         self.net, self.s_thre_m, self.budget_ms = net, s_thre_m, budget_ms
         self.max_gap_m = max_gap_m
         self.memory, self.metrics, self.clock = memory, metrics, clock
+        self.verifier = verifier
+        self._refused_log = EveryMinute()
         self.online = False  # the daemon clears it in standalone: no requests then
         self.current: DrivenRoute | None = None
         self.progress: Progress | None = None
@@ -128,8 +137,16 @@ class RouteService:
         self._submit(_Job("request", t, keep_path=reason == "reroute_failed"))
 
     def on_push(self, link: str, reply: RouteReply) -> None:
-        """A route the cloud pushed (zenoh thread); repeats from other links are dropped."""
+        """A route the cloud pushed (zenoh thread); repeats from other links are dropped, and
+        so is (counted) every push whose signature is not the cloud's."""
         key = (reply.route_id, reply.version)
+        why = self.verifier.verify(reply) if self.verifier else "no cloud.route_public_key"
+        if why:
+            self._count("push_signature")
+            if self._refused_log.allow(why):
+                log.warning("route push %s v%d on %s refused: %s", reply.route_id[:64],
+                            reply.version, link, why)
+            return
         with self._lock:
             if reply.cav_id != self.cav_id or key in self._seen:
                 return
@@ -208,6 +225,10 @@ class RouteService:
                 current_route_id=cur.route_id if cur and cur.source != "default" else "")
 
         client, reply, t.request_ms = ask(self._client, build, self._count)
+        why = self.verifier.verify(reply) if self.verifier else ""
+        if why:
+            self._count("route_signature")
+            raise RoundOver("failed", f"the reply is not the cloud's: {why}")
         t.link, t.local_ms, t.cloud_ms = client.link, pose.local_ms, reply.planner_ms
         return self._take(job, reply, 0.0)
 

@@ -17,6 +17,7 @@ from smdt.agents.cav.autoware.universe import (
 )
 from smdt.agents.cav.links.cloud_client import CloudClient
 from smdt.agents.cav.metrics import CavMetrics
+from smdt.agents.cav.node import route_verifier
 from smdt.agents.cav.routing.confirmed import RouteMemory
 from smdt.agents.cav.routing.service import RouteService, VehiclePose
 from smdt.config import AutowareZenoh, LinkConfig, ZenohConfig, s_thre, service_budget_s
@@ -56,7 +57,7 @@ def world(tmp_path_factory, field_net):
         active_link=lambda: "wimax", destination=lambda: dest["place"],
         next_seq=lambda _s: next(seq), net=field_net, s_thre_m=s_thre(V),
         budget_ms=service_budget_s(V) * 1e3, max_gap_m=3.0, memory=RouteMemory(None),
-        metrics=CavMetrics(CAV))
+        metrics=CavMetrics(CAV), verifier=route_verifier(rig.dep))
     service.start(None)
     yield {"fake": fake, "fake_bridge": fake_bridge, "sink": sink, "service": service,
            "dest": dest, "routing": routing}

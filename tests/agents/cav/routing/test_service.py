@@ -12,6 +12,7 @@ import requests
 from smdt.agents.cav.autoware.ai import AiWaypointSink, ZenohLoaderTrigger
 from smdt.agents.cav.links.cloud_client import CloudClient
 from smdt.agents.cav.metrics import CavMetrics
+from smdt.agents.cav.node import route_verifier
 from smdt.agents.cav.routing.confirmed import RouteMemory
 from smdt.agents.cav.routing.service import RouteService, VehiclePose
 from smdt.config import LinkConfig, ZenohConfig, s_thre, service_budget_s
@@ -21,6 +22,7 @@ from smdt.fakes.rigs.cav import CavRig
 from smdt.fakes.rigs.cav_field import CAV, TOKEN, RigOptions
 from smdt.fakes.rigs.ports import free_port
 from smdt.messages import Place, RouteReply, decode_json
+from smdt.route_signature import RouteSigner
 from smdt.transport import open_session
 
 pytestmark = pytest.mark.timeout(90)
@@ -32,7 +34,8 @@ V = 20 / 3.6
 def world(tmp_path_factory, field_net):
     tmp = tmp_path_factory.mktemp("svc")
     rig = CavRig(tmp, RigOptions(can=False)).start_cloud()
-    tamper = TamperServer(rig.cloud_url, free_port()).start()
+    signer = RouteSigner.from_file(rig.dep.cloud.route_signing_key)
+    tamper = TamperServer(rig.cloud_url, free_port(), signer=signer).start()
     port = free_port()
     autoware = open_session(ZenohConfig(mode="peer", listen=[f"tcp/127.0.0.1:{port}"]))
     agent = open_session(ZenohConfig(mode="peer", connect=[f"tcp/127.0.0.1:{port}"]))
@@ -46,7 +49,8 @@ def world(tmp_path_factory, field_net):
         cav_id=CAV, sink=sink, clients={"wimax": client}, active_link=lambda: "wimax",
         destination=lambda: Place(edge="C2E", pos=30), next_seq=lambda _s: next(seq),
         net=field_net, s_thre_m=s_thre(V), budget_ms=service_budget_s(V) * 1e3,
-        max_gap_m=3.0, memory=RouteMemory(tmp / "state"), metrics=metrics)
+        max_gap_m=3.0, memory=RouteMemory(tmp / "state"), metrics=metrics,
+        verifier=route_verifier(rig.dep))
     service.start(None)
     yield {"rig": rig, "tamper": tamper, "loader": loader, "sink": sink, "service": service,
            "metrics": metrics, "client": client}
@@ -96,6 +100,7 @@ BAD = [
     ("timeout", "pass", "no answer within 0.5 s", "route_timeout"),
     ("garbage", "pass", "route reply", "route_body"),
     ("bad_sha", "pass", "sha256 mismatch", "sha256"),
+    ("forge", "pass", "not the cloud's: bad signature", "route_signature"),
     ("pass", "5xx", "HTTP 500", "download_http"),
     ("pass", "timeout", "no answer within 0.5 s", "download_timeout"),
     ("pass", "corrupt", "column 'y': not finite", "waypoints"),
@@ -165,3 +170,47 @@ def test_a_push_applies_only_before_s_thre_of_the_junction_where_it_diverges(wor
     assert service.timings[-1].outcome == "applied", service.timings[-1].detail
     assert service.current.links[1] == "A2D"
     assert client.link == "wimax"
+
+
+def test_a_push_the_cloud_did_not_sign_is_refused_and_counted(world, tmp_path):
+    import msgspec
+    from cryptography.hazmat.primitives.asymmetric.ed25519 import Ed25519PrivateKey
+
+    service, sink = world["service"], world["sink"]
+    body = {"src": CAV, "seq": 1, "stamp": 1.0, "x": -1.6, "y": -40.0, "yaw": math.pi / 2,
+            "speed": V, "destination": {"edge": "D2C", "pos": 30}}
+    r = requests.post(f"{world['rig'].cloud_url}/v1/cavs/{CAV}/route", json=body,
+                      headers={"Authorization": f"Bearer {TOKEN}"}, timeout=5)
+    real = decode_json(r.content, RouteReply)
+    assert real.signature  # the cloud signs what it answers
+    replace = msgspec.structs.replace
+    forged = [
+        replace(real, signature="", version=real.version + 10),  # unsigned
+        replace(real, links=["O2A", "A2B"], version=real.version + 11),  # altered after signing
+        RouteSigner(Ed25519PrivateKey.generate()).sign(  # signed, by someone else
+            replace(real, version=real.version + 12)),
+    ]
+    n, before = service.rounds, counter(world["metrics"], "push_signature")
+    current = service.current
+    sink.directory.mkdir(parents=True, exist_ok=True)
+    files = sorted(p.name for p in sink.directory.iterdir())
+    for reply in forged:
+        service.on_push("wimax", reply)
+    assert counter(world["metrics"], "push_signature") == before + 3
+    assert service.rounds == n  # refused on arrival: no round was even queued
+    assert service.current is current
+    assert sorted(p.name for p in sink.directory.iterdir()) == files
+
+
+@pytest.mark.parametrize("route_id", ["../../escaped", "..", ".", "a/b", ".hidden", ""])
+def test_the_ai_sink_installs_nothing_outside_its_folder(world, route_id):
+    from smdt.agents.cav.autoware.sink import DeliveryError
+
+    sink = world["sink"]
+    sink.directory.mkdir(parents=True, exist_ok=True)
+    files = sorted(p.name for p in sink.directory.iterdir())
+    with pytest.raises(DeliveryError, match="route id") as err:
+        sink.deliver(route_id, 1, b"x,y,z,yaw,velocity,change_flag\n0,0,0,0,0,0\n")
+    assert err.value.code == "route_id"
+    assert sorted(p.name for p in sink.directory.iterdir()) == files
+    assert not (sink.directory.parent.parent / "escaped_v1.csv").exists()
