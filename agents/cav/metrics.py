@@ -32,6 +32,8 @@ class CavMetrics:
                                           registry=r)
         self.resync_s = Gauge("smdt_cav_last_resync_seconds",
                               "link back -> queue flushed and route fetched", registry=r)
+        self.queue_corrupt = Counter("smdt_cav_queue_corrupt", "damaged queue files moved "
+                                     "aside (a fresh queue started)", registry=r)
         self.queue_len = Gauge("smdt_cav_queue_length", "messages waiting on disk", registry=r)
         self.queue_dropped = Gauge("smdt_cav_queue_dropped", "dropped from the full queue "
                                    "(oldest first), since the queue file was made", registry=r)

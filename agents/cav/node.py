@@ -99,6 +99,7 @@ class CavNode:
             self.queue = DiskQueue(state_dir / "outbox.sqlite" if state_dir else None,
                                    cav.standalone.queue_max)
             self._closers.push("disk queue", self.queue.close)
+            self.metrics.queue_corrupt.inc(self.queue.recovered)
             self.memory = RouteMemory(state_dir)
             self.net = load_roadnet(dep.network.net)
             gap = max_gap_m(dep)

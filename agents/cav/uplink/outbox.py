@@ -4,10 +4,16 @@ It also keeps each stream's `seq`, so that a restarted daemon continues its coun
 of starting again at 0 (the cloud would take the new messages for duplicates until their seq
 caught up): reserved in blocks while running, the exact next value written on `close()`; after
 a crash the counters skip to the next block (the cloud sees a gap, never a repeat).
+
+A damaged queue file (not a database, or failing SQLite's `quick_check`) must not keep the
+daemon from starting: it is moved aside (`<name>.corrupt-<n>`, with its -wal/-shm, for a
+post-mortem), counted in `recovered`, and a fresh queue starts; the seqs then start again at 0,
+which the cloud recognises as a sender restart.
 """
 
 from __future__ import annotations
 
+import itertools
 import logging
 import sqlite3
 import threading
@@ -47,20 +53,53 @@ class DiskQueue:
     def __init__(self, path: Path | None, max_items: int) -> None:
         self.path = path
         self.max_items = max_items
+        self.recovered = 0  # damaged queue files moved aside when this queue was opened
         self._lock = threading.Lock()
         try:
             if path is not None:
                 path.parent.mkdir(parents=True, exist_ok=True)
-            self._db = sqlite3.connect(str(path) if path else ":memory:",
-                                       check_same_thread=False, isolation_level=None)
-            self._db.execute("PRAGMA journal_mode=WAL")
-            self._db.execute("PRAGMA synchronous=NORMAL")
-            self._db.executescript(_SCHEMA)
-            self._count = int(self._db.execute("SELECT COUNT(*) FROM queue").fetchone()[0])
+            try:
+                self._open()
+            except sqlite3.DatabaseError as err:
+                if path is None:
+                    raise
+                aside = self._move_aside(path)
+                log.error("standalone queue %s is damaged (%s): moved to %s, a fresh queue "
+                          "starts (its messages are lost)", path, err, aside.name)
+                self.recovered += 1
+                self._open()
         except (OSError, sqlite3.Error) as err:
             raise OutboxError(f"standalone queue {path}: {err}") from err
         self._seq_next: dict[str, int] = {}
         self._seq_limit: dict[str, int] = {}
+
+    def _open(self) -> None:
+        self._db = sqlite3.connect(str(self.path) if self.path else ":memory:",
+                                   check_same_thread=False, isolation_level=None)
+        try:
+            self._db.execute("PRAGMA journal_mode=WAL")
+            self._db.execute("PRAGMA synchronous=NORMAL")
+            self._db.executescript(_SCHEMA)
+            check = self._db.execute("PRAGMA quick_check").fetchall()
+            if check != [("ok",)]:
+                raise sqlite3.DatabaseError(f"quick_check: {check[0][0]}")
+            self._count = int(self._db.execute("SELECT COUNT(*) FROM queue").fetchone()[0])
+        except BaseException:
+            self._db.close()
+            raise
+
+    @staticmethod
+    def _move_aside(path: Path) -> Path:
+        for n in itertools.count(1):
+            aside = path.with_name(f"{path.name}.corrupt-{n}")
+            if not aside.exists():
+                break
+        path.replace(aside)
+        for suffix in ("-wal", "-shm"):
+            side = path.with_name(path.name + suffix)
+            if side.exists():
+                side.replace(aside.with_name(aside.name + suffix))
+        return aside
 
     def _meta(self, name: str) -> int:
         row = self._db.execute("SELECT value FROM meta WHERE name = ?", (name,)).fetchone()
