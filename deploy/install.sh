@@ -127,6 +127,18 @@ for file in "$src"/systemd/*.service; do
     place "$file" "$units/$(basename "$file")" 0644
 done
 
+# 4b. An edge unit's IP allow-list from the deployment (`smdt ip-allow`), where it fits.
+if [ "$role" != cloud ] && [ "$skip_venv" -eq 0 ] && [ "$dry" -eq 0 ]; then
+    allow=$(mktemp)
+    if "$venv/bin/smdt" ip-allow --config "$etc/deployment.yaml" "$role" "$id" >"$allow"; then
+        [ -d "$units/$unit.d" ] || run install -d -m 0755 "$units/$unit.d"
+        place "$allow" "$units/$unit.d/ip-allow.conf" 0644
+    fi
+    rm -f "$allow"
+elif [ "$role" != cloud ]; then
+    echo "would write: $units/$unit.d/ip-allow.conf (smdt ip-allow), where it fits"
+fi
+
 # 5. Enable and start the role's unit.
 if [ "$start" -eq 1 ]; then
     run systemctl daemon-reload

@@ -21,6 +21,7 @@ COMMANDS: dict[str, tuple[str, str]] = {
     "cav": ("smdt.agents.cav.daemon", "run a CAV edge daemon"),
     "route-key": ("smdt.route_signature",
                   "make the cloud's route signing key; prints cloud.route_public_key"),
+    "ip-allow": ("smdt.ip_allow", "print an edge unit's IPAddressAllow drop-in from a deployment"),
     "route": ("smdt.cloud.routing.cli", "print the fastest route between two edges of a network"),
     "lidar": ("smdt.drivers.robosense.cli",
               "decode RoboSense captures (`lidar decode`, `lidar info`)"),

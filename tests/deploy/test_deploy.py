@@ -40,14 +40,55 @@ def test_unit_has_the_field_directives(name: str) -> None:
     assert "--config /etc/smdt/deployment.yaml" in d["ExecStart"]
     if "@" in name:
         assert d["ExecStart"].endswith("--id %i")
+    assert d["UMask"] == "0077"
+    assert d["MemoryMax"].endswith("G")
+    assert int(d["TasksMax"]) > 0
+    assert d["ProtectProc"] == "invisible"
+    assert d["ProcSubset"] == "pid"
+    assert d["SystemCallFilter"] == "~@privileged @resources"  # after @system-service
 
 
-def test_systemd_analyze_verify(tmp_path: Path) -> None:
+def _tool() -> str:
     tool = shutil.which("systemd-analyze")
     if tool is None:
         if os.environ.get("CI"):
             pytest.fail("systemd-analyze missing in CI: .ci/run must install Debian's systemd")
         pytest.skip("systemd-analyze is not installed on this machine")
+    return tool
+
+
+# what `systemd-analyze security` listed as open before issue 13; none may be open now
+CLOSED = ("SystemCallFilter=~@resources", "SystemCallFilter=~@privileged", "ProtectProc=",
+          "ProcSubset=", "UMask=", "RemoveIPC=", "PrivateMounts=")
+
+
+@pytest.mark.parametrize("name", UNIT_FILES)
+def test_systemd_analyze_security_lists_none_of_the_closed_items(tmp_path: Path,
+                                                                 name: str) -> None:
+    tool = _tool()
+    venv = Path(sys.executable).parent.parent
+    target = tmp_path / name.replace("@.", "@dev-1.")
+    text = (UNITS / name).read_text().replace("/opt/smdt/venv", str(venv))
+    if "cav" in name:  # with the drop-in install.sh writes from the field deployment
+        drop = subprocess.run([sys.executable, "-m", "smdt.cli", "ip-allow", "--config",
+                               str(ROOT / "deploy" / "field.yaml"), "cav", "cav-1"],
+                              capture_output=True, text=True, check=True).stdout
+        text = text.replace("\n[Install]", "".join(
+            line + "\n" for line in drop.splitlines() if line.startswith("IPAddress")
+        ) + "\n[Install]")
+    target.write_text(text)
+    done = subprocess.run([tool, "security", "--offline=yes", str(target)],
+                          capture_output=True, text=True, check=False)
+    assert "Overall exposure level" in done.stdout, done.stdout + done.stderr
+    still_open = [line.split()[1] for line in done.stdout.splitlines()
+                  if line.startswith("✗")]
+    assert not [item for item in still_open if item.startswith(CLOSED)], still_open
+    if "cav" in name:  # systemd-analyze still charges 0.1 for any allow-list; it has one
+        assert "defines IP address allow list" in done.stdout
+
+
+def test_systemd_analyze_verify(tmp_path: Path) -> None:
+    tool = _tool()
     # The units name the installed venv; point them at this test's venv so the binary exists.
     venv = Path(sys.executable).parent.parent
     checked = []

@@ -9,6 +9,7 @@ The mode (autonomous/standalone) goes out on that module's mode key.
 
 from __future__ import annotations
 
+import contextlib
 import re
 import time
 from pathlib import Path
@@ -92,11 +93,20 @@ class AiWaypointSink:
             raise DeliveryError(f"route id {route_id!r} leaves the waypoint folder", "route_id")
         return target
 
+    def _readable_folder(self) -> None:
+        """waypoint_loader runs as Autoware's user: under the unit's UMask=0077 the folder
+        would be ours alone, so it is made traversable (the files are 0644, nothing more)."""
+        self.directory.mkdir(parents=True, exist_ok=True)
+        if self.directory.stat().st_mode & 0o055 != 0o055:
+            with contextlib.suppress(PermissionError):  # a folder someone else set up
+                self.directory.chmod(0o755)
+
     def deliver(self, route_id: str, version: int, data: bytes,
                 wp: Waypoints | None = None) -> Delivery:
         """Install and load; on a loader failure the previous file is put back, then it raises."""
         t0 = time.perf_counter()
         target = self.versioned_path(route_id, version)
+        self._readable_folder()
         previous = self.current.read_bytes() if self.current.is_file() else None
         versioned = install_atomically(data, target)
         install_atomically(data, self.current)

@@ -7,6 +7,7 @@ import threading
 import time
 from collections.abc import Iterator
 from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
+from typing import ClassVar
 
 import pytest
 
@@ -18,13 +19,13 @@ LIMIT = 256 * 1024
 
 
 class Hostile(BaseHTTPRequestHandler):
-    sent: dict[str, int] = {}
-    done = threading.Event()
+    sent: ClassVar[dict[str, int]] = {}
+    done: ClassVar[threading.Event] = threading.Event()
 
     def log_message(self, *_args: object) -> None:  # quiet
         pass
 
-    def do_GET(self) -> None:  # noqa: N802 (http.server's name)
+    def do_GET(self) -> None:
         self.send_response(200)
         self.send_header("Content-Type", "text/csv")
         if self.path.startswith("/huge"):  # says so up front
