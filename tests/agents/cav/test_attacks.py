@@ -1,0 +1,98 @@
+"""Attacks on a real `smdt cav` (with a real `smdt cloud`) over loopback: forged route pushes
+from a session that is not the cloud (one with route_id "../../escaped", one unsigned, one
+signed with another key) and a corrupted outbox. Each is refused or survived, counted, and
+leaves the routes and the disk as they were."""
+
+from __future__ import annotations
+
+import time
+from pathlib import Path
+
+import pytest
+import requests
+import zenoh
+from cryptography.hazmat.primitives.asymmetric.ed25519 import Ed25519PrivateKey
+
+from smdt import keys
+from smdt.config import ZenohConfig
+from smdt.fakes.rigs.cav import CavRig
+from smdt.fakes.rigs.cav_field import CAV, SITE, RigOptions
+from smdt.messages import RouteReply, encode
+from smdt.route_signature import RouteSigner
+from smdt.transport import open_session
+
+pytestmark = pytest.mark.timeout(180)
+
+
+@pytest.fixture(scope="module")
+def rig(tmp_path_factory):
+    r = CavRig(tmp_path_factory.mktemp("attack"), RigOptions(can=False, start_s=0.0,
+                                                             speed_mps=1.0)).start()
+    yield r
+    r.stop()
+
+
+def _csv_files(root: Path) -> set[Path]:
+    return set(root.rglob("*.csv"))
+
+
+def _count(rig: CavRig, kind: str) -> float:
+    return rig.metrics().get(f"smdt_cav_bad_input_total{{kind={kind}}}", 0.0)
+
+
+def test_forged_route_pushes_are_refused_counted_and_write_nothing(rig: CavRig) -> None:
+    assert rig.observer.wait(lambda o: len(o.states) >= 5 and o.states[-1].route_id != "", 30)
+    root = rig.dir.parent
+    before = _csv_files(root)
+    attacker = open_session(ZenohConfig(mode="client",
+                                        connect=[f"tcp/127.0.0.1:{rig.ports['zenoh']}"]))
+    try:
+        forged = RouteReply(src="cloud", seq=1, stamp=time.time(), cav_id=CAV,
+                            route_id="cav-1-99", version=9, links=["O2A", "A2D", "D2C", "C2E"],
+                            waypoints_url=f"{rig.cloud_url}/v1/routes/route-2/waypoints.csv",
+                            sha256="ab" * 32)
+        escaped = RouteReply(src="cloud", seq=2, stamp=time.time(), cav_id=CAV,
+                             route_id="../../escaped", version=1, links=["O2A"],
+                             waypoints_url="http://127.0.0.1:1/x.csv", sha256="cd" * 32)
+        other_key = RouteSigner(Ed25519PrivateKey.generate())
+        key = keys.cav_route(SITE, CAV)
+        for reply in (escaped, forged, other_key.sign(forged)):
+            attacker.put(key, encode(reply), congestion_control=zenoh.CongestionControl.BLOCK)
+        deadline = time.monotonic() + 20
+        while time.monotonic() < deadline and not (
+                _count(rig, "push") >= 1 and _count(rig, "push_signature") >= 2):
+            time.sleep(0.1)
+        assert _count(rig, "push") >= 1, rig.metrics()  # "../../escaped" does not even decode
+        assert _count(rig, "push_signature") >= 2  # unsigned, and signed by someone else
+    finally:
+        attacker.close()
+    # the cloud's own rounds may install its routes meanwhile; nothing else appears anywhere
+    waypoints = rig.dir / "waypoints"
+    for new in _csv_files(root) - before:
+        assert new.parent == waypoints, new
+        assert not new.name.startswith("cav-1-99"), new
+    assert not list(root.rglob("escaped*"))
+    assert not list(root.parent.glob("escaped*"))
+    assert "cav-1-99" not in {a.route_id for a in rig.observer.states}
+    assert not rig.log_lines("cav", "cav-1-99 v9 (")  # no route round ever applied it
+
+
+def test_a_corrupted_outbox_is_moved_aside_and_the_cav_starts(rig: CavRig) -> None:
+    assert rig.stop_cav() == 0
+    outbox = rig.dir / "state" / "outbox.sqlite"
+    assert outbox.is_file()
+    for side in ("-wal", "-shm"):
+        outbox.with_name(outbox.name + side).unlink(missing_ok=True)
+    outbox.write_bytes(b"\x00garbage, not SQLite" * 512)
+    stopped = time.time()
+    rig.start_cav()  # returns once the daemon says ready: it did start
+    assert rig.metrics()["smdt_cav_queue_corrupt_total"] == 1.0
+    assert (rig.dir / "state" / "outbox.sqlite.corrupt-1").is_file()
+    # the fresh queue starts its seqs at 0: the cloud takes it for a restart, not duplicates
+    assert rig.observer.wait(lambda o: o.states[-1].stamp > stopped + 1.0, 20)
+    text = requests.get(f"{rig.cloud_url}/metrics", timeout=5).text
+    restarts = [line for line in text.splitlines()
+                if line.startswith("smdt_ingest_restarts_total")
+                and 'source="cav-1"' in line and 'topic="cav/state"' in line]
+    assert restarts
+    assert float(restarts[0].split()[-1]) >= 1
