@@ -11,7 +11,9 @@ reason in `last_refusal`, the log and the metrics.
 Only the cloud steers the vehicle: a pushed route is taken only when its Ed25519 signature
 verifies with the cloud's public key (`verifier`; without one no push is taken), and with a
 verifier an HTTP reply must verify too (smdt.route_signature). A refused push is counted
-(`smdt_cav_bad_input{kind="push_signature"}`) and never reaches the worker.
+(`smdt_cav_bad_input{kind="push_signature"}`) and never reaches the worker; so is a signed
+push replayed later (older than PUSH_MAX_AGE_S, or an older version of the route driven:
+`kind="push_stale"`).
 """
 
 from __future__ import annotations
@@ -40,6 +42,7 @@ from smdt.route_signature import RouteVerifier
 
 log = logging.getLogger(__name__)
 OFF_ROUTE_M = 10.0
+PUSH_MAX_AGE_S = 60.0  # a signed push older than this (a replay, or a queue that held it) is void
 
 
 @dataclass(frozen=True)
@@ -141,8 +144,14 @@ class RouteService:
         so is (counted) every push whose signature is not the cloud's."""
         key = (reply.route_id, reply.version)
         why = self.verifier.verify(reply) if self.verifier else "no cloud.route_public_key"
+        kind = "push_signature"
+        cur = self.current
+        if not why and reply.stamp < self.clock() - PUSH_MAX_AGE_S:
+            why, kind = f"stamped {self.clock() - reply.stamp:.0f} s ago", "push_stale"
+        elif not why and cur and cur.route_id == reply.route_id and reply.version < cur.version:
+            why, kind = f"v{reply.version} is older than the v{cur.version} driven", "push_stale"
         if why:
-            self._count("push_signature")
+            self._count(kind)
             if self._refused_log.allow(why):
                 log.warning("route push %s v%d on %s refused: %s", reply.route_id[:64],
                             reply.version, link, why)

@@ -214,3 +214,30 @@ def test_the_ai_sink_installs_nothing_outside_its_folder(world, route_id):
     assert err.value.code == "route_id"
     assert sorted(p.name for p in sink.directory.iterdir()) == files
     assert not (sink.directory.parent.parent / "escaped_v1.csv").exists()
+
+
+def test_a_replayed_signed_push_is_refused_as_stale(world):
+    import msgspec
+
+    service = world["service"]
+    signer = RouteSigner.from_file(world["rig"].dep.cloud.route_signing_key)
+    service.online = False
+    if service.current is None or service.current.source != "cloud":
+        drive_to(service, -36.0)
+        assert one_round(service).outcome == "applied"
+    cur = service.current
+    assert cur.version >= 1  # the cloud's versions start at 1
+    body = {"src": CAV, "seq": 1, "stamp": 1.0, "x": -1.6, "y": -40.0, "yaw": math.pi / 2,
+            "speed": V, "destination": {"edge": "D2C", "pos": 30}}
+    r = requests.post(f"{world['rig'].cloud_url}/v1/cavs/{CAV}/route", json=body,
+                      headers={"Authorization": f"Bearer {TOKEN}"}, timeout=5)
+    real = decode_json(r.content, RouteReply)
+    old = signer.sign(msgspec.structs.replace(real, stamp=real.stamp - 3600, signature=""))
+    older = signer.sign(msgspec.structs.replace(real, route_id=cur.route_id,
+                                                version=cur.version - 1, signature=""))
+    n, before = service.rounds, counter(world["metrics"], "push_stale")
+    service.on_push("wimax", old)
+    service.on_push("wimax", older)
+    assert counter(world["metrics"], "push_stale") == before + 2
+    assert service.rounds == n
+    assert service.current is cur
