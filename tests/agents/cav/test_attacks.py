@@ -77,6 +77,25 @@ def test_forged_route_pushes_are_refused_counted_and_write_nothing(rig: CavRig) 
     assert not rig.log_lines("cav", "cav-1-99 v9 (")  # no route round ever applied it
 
 
+def test_the_same_push_signed_with_the_clouds_key_passes_the_gate(rig: CavRig) -> None:
+    """The control: what stopped the forgeries above was the signature, nothing else."""
+    cloud = RouteSigner.from_file(rig.dep.cloud.route_signing_key)
+    reply = cloud.sign(RouteReply(src="cloud", seq=3, stamp=time.time(), cav_id=CAV,
+                                  route_id="cav-1-98", version=1, links=["O2A", "A2D"],
+                                  waypoints_url=f"{rig.cloud_url}/v1/routes/x/waypoints.csv",
+                                  sha256="ef" * 32))
+    session = open_session(ZenohConfig(mode="client",
+                                       connect=[f"tcp/127.0.0.1:{rig.ports['zenoh']}"]))
+    try:
+        session.put(keys.cav_route(SITE, CAV), encode(reply),
+                    congestion_control=zenoh.CongestionControl.BLOCK)
+        # a round took it up (and then refused its file, whose sha256 is made up)
+        assert rig.wait_log("cav", "cav-1-98", 20)
+        assert not any("refused" in line["msg"] for line in rig.log_lines("cav", "cav-1-98"))
+    finally:
+        session.close()
+
+
 def test_a_corrupted_outbox_is_moved_aside_and_the_cav_starts(rig: CavRig) -> None:
     assert rig.stop_cav() == 0
     outbox = rig.dir / "state" / "outbox.sqlite"
