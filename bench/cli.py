@@ -14,6 +14,8 @@ BENCHES: dict[str, tuple[str, str]] = {
     "lidar": ("smdt.bench.lidar", "RoboSense decode throughput and detection time per frame"),
     "detect": ("smdt.bench.detect_chain",
                "detector recall and error by range band through fake RS80 packets, vs baseline"),
+    "guard": ("smdt.bench.guard", "invented devices' cost with the cloud's ingest guard vs "
+              "without; route signing vs encoding"),
     "links": ("smdt.bench.links", "link switch, standalone, resync and T_svc with injected delay"),
     "sim": ("smdt.bench.sim", "a paper-scale SUMO run with the DT in the loop beside SUMO alone"),
 }
