@@ -40,7 +40,8 @@ def _count(rig: CavRig, kind: str) -> float:
     return rig.metrics().get(f"smdt_cav_bad_input_total{{kind={kind}}}", 0.0)
 
 
-def test_forged_route_pushes_are_refused_counted_and_write_nothing(rig: CavRig) -> None:
+def test_forged_route_pushes_are_refused_counted_and_write_nothing(rig: CavRig,
+                                                                  wait_until) -> None:
     assert rig.observer.wait(lambda o: len(o.states) >= 5 and o.states[-1].route_id != "", 30)
     root = rig.dir.parent
     before = _csv_files(root)
@@ -58,18 +59,14 @@ def test_forged_route_pushes_are_refused_counted_and_write_nothing(rig: CavRig) 
         key = keys.cav_route(SITE, CAV)
         for reply in (escaped, forged, other_key.sign(forged)):
             attacker.put(key, encode(reply), congestion_control=zenoh.CongestionControl.BLOCK)
-        deadline = time.monotonic() + 20
-        while time.monotonic() < deadline and not (
-                _count(rig, "push") >= 1 and _count(rig, "push_signature") >= 2):
-            time.sleep(0.1)
+        wait_until(lambda: _count(rig, "push") >= 1 and _count(rig, "push_signature") >= 2, 20)
         assert _count(rig, "push") >= 1, rig.metrics()  # "../../escaped" does not even decode
         assert _count(rig, "push_signature") >= 2  # unsigned, and signed by someone else
     finally:
         attacker.close()
     # the cloud's own rounds may install its routes meanwhile; nothing else appears anywhere
-    waypoints = rig.dir / "waypoints"
-    for new in _csv_files(root) - before:
-        assert new.parent == waypoints, new
+    for new in _csv_files(root) - before:  # the cloud's routes, and the one the CAV remembers
+        assert new.parent == rig.dir / "waypoints" or new == rig.dir / "state" / "route.csv", new
         assert not new.name.startswith("cav-1-99"), new
     assert not list(root.rglob("escaped*"))
     assert not list(root.parent.glob("escaped*"))
@@ -86,17 +83,23 @@ def test_the_same_push_signed_with_the_clouds_key_passes_the_gate(rig: CavRig) -
                                   sha256="ef" * 32))
     session = open_session(ZenohConfig(mode="client",
                                        connect=[f"tcp/127.0.0.1:{rig.ports['zenoh']}"]))
+    refused = _count(rig, "push_signature") + _count(rig, "push_stale")
     try:
+        sent = time.time()
         session.put(keys.cav_route(SITE, CAV), encode(reply),
                     congestion_control=zenoh.CongestionControl.BLOCK)
-        # a round took it up (and then refused its file, whose sha256 is made up)
-        assert rig.wait_log("cav", "cav-1-98", 20)
-        assert not any("refused" in line["msg"] for line in rig.log_lines("cav", "cav-1-98"))
+
+        def judged() -> bool:  # a push round ran on it (and refused its made-up file)
+            return any(line["ts"] >= sent for line in rig.log_lines("cav", "route push "))
+
+        with rig.lines_changed:
+            assert rig.lines_changed.wait_for(judged, 20)
+        assert _count(rig, "push_signature") + _count(rig, "push_stale") == refused
     finally:
         session.close()
 
 
-def test_a_corrupted_outbox_is_moved_aside_and_the_cav_starts(rig: CavRig) -> None:
+def test_a_corrupted_outbox_is_moved_aside_and_the_cav_starts(rig: CavRig, wait_until) -> None:
     assert rig.stop_cav() == 0
     outbox = rig.dir / "state" / "outbox.sqlite"
     assert outbox.is_file()
@@ -109,9 +112,12 @@ def test_a_corrupted_outbox_is_moved_aside_and_the_cav_starts(rig: CavRig) -> No
     assert (rig.dir / "state" / "outbox.sqlite.corrupt-1").is_file()
     # the fresh queue starts its seqs at 0: the cloud takes it for a restart, not duplicates
     assert rig.observer.wait(lambda o: o.states[-1].stamp > stopped + 1.0, 20)
-    text = requests.get(f"{rig.cloud_url}/metrics", timeout=5).text
-    restarts = [line for line in text.splitlines()
-                if line.startswith("smdt_ingest_restarts_total")
-                and 'source="cav-1"' in line and 'topic="cav/state"' in line]
-    assert restarts
-    assert float(restarts[0].split()[-1]) >= 1
+
+    def restarts() -> float:  # the cloud steps at 10 Hz: it may hear the state a step later
+        text = requests.get(f"{rig.cloud_url}/metrics", timeout=5).text
+        found = [line for line in text.splitlines()
+                 if line.startswith("smdt_ingest_restarts_total")
+                 and 'source="cav-1"' in line and 'topic="cav/state"' in line]
+        return float(found[0].split()[-1]) if found else 0.0
+
+    assert wait_until(lambda: restarts() >= 1, 20)
