@@ -32,6 +32,7 @@ class EngineConfig:
     event_hold_s: float = 0.0  # keep an event this long while its place is unobserved
     src: str = "cloud"  # sender id of what the cloud publishes
     state_dir: Path | None = None  # the route store's journal lives here (None: memory only)
+    max_stamp_ahead_s: float | None = None  # drop stamps this far ahead of now; None: no check
 
     @staticmethod
     def from_deployment(dep: Deployment, state_dir: Path | None = None) -> EngineConfig:
@@ -45,4 +46,5 @@ class EngineConfig:
             cav_sensing={c.id: c.sensing_range_m for c in dep.cavs},
             cav_v_max={c.id: c.v_max_mps for c in dep.cavs},
             state_dir=state_dir or dep.cloud.state_dir,
+            max_stamp_ahead_s=dep.cloud.max_stamp_ahead_s,
         )
