@@ -1,11 +1,14 @@
 """What zenoh delivered and the engine has not taken yet: bounded per source, newest kept.
 
 The zenoh callbacks put arrivals here; each DT step drains them. When the engine falls behind
-(a city's worth of RSUs on one core), a source's oldest pending lists are shed first: the DT
-wants every source's newest view, not a backlog of old ones, so it never falls behind for good
-and memory stays bounded (at most `per_source` arrivals for each of at most `max_sources`
-sources). Shed arrivals are counted per stream; arrivals of a source beyond `max_sources` are
-counted as `overflow` (an id flood cannot grow the queue).
+(a city's worth of RSUs on one core), a source's oldest pending object lists are shed first:
+the DT wants every source's newest view, not a backlog of old ones, so it never falls behind
+for good and memory stays bounded (at most `per_source` lists for each of at most
+`max_sources` sources). A CAV's states and an RSU's health are not shed that way: a CAV that
+comes back from standalone flushes its whole offline queue at once, and none of it may be lost;
+they are bounded by `backlog` per source instead (the CAV outbox's own size). Shed arrivals
+are counted per stream; arrivals of a source beyond `max_sources` are counted as `overflow`
+(an id flood cannot grow the queue).
 """
 
 from __future__ import annotations
@@ -16,6 +19,9 @@ from typing import Generic, Protocol, TypeVar
 
 
 class Keyed(Protocol):
+    """An arrival: its sender's role, the topic (`objects` lists are the sheddable ones) and
+    device."""
+
     role: str
     topic: str
     device: str
@@ -27,10 +33,12 @@ A = TypeVar("A", bound=Keyed)
 class IngestQueue(Generic[A]):
     """Thread-safe: `put` from the transport's threads, `drain` from the DT loop."""
 
-    def __init__(self, per_source: int = 4, max_sources: int = 10_000) -> None:
-        if per_source < 1 or max_sources < 1:
-            raise ValueError("per_source and max_sources must be at least 1")
+    def __init__(self, per_source: int = 4, max_sources: int = 10_000,
+                 backlog: int = 10_000) -> None:
+        if per_source < 1 or max_sources < 1 or backlog < 1:
+            raise ValueError("per_source, max_sources and backlog must be at least 1")
         self.per_source = per_source
+        self.backlog = backlog
         self.max_sources = max_sources
         self.shed: Counter[str] = Counter()  # by stream ("rsu/objects"), and "overflow"
         self._pending: OrderedDict[tuple[str, str, str], deque[A]] = OrderedDict()
@@ -46,7 +54,8 @@ class IngestQueue(Generic[A]):
                     self.shed["overflow"] += 1
                     return
                 waiting = self._pending[key] = deque()
-            if len(waiting) >= self.per_source:
+            bound = self.per_source if arrival.topic == "objects" else self.backlog
+            if len(waiting) >= bound:
                 waiting.popleft()
                 self.shed[f"{arrival.role}/{arrival.topic}"] += 1
                 self._count -= 1
@@ -59,6 +68,9 @@ class IngestQueue(Generic[A]):
             pending, self._pending = self._pending, OrderedDict()
             self._count = 0
         return [a for waiting in pending.values() for a in waiting]
+
+    def empty(self) -> bool:
+        return len(self) == 0
 
     def __len__(self) -> int:
         with self._lock:

@@ -33,6 +33,18 @@ def test_a_source_keeps_its_newest_and_the_rest_is_shed_and_counted() -> None:
     assert q.drain() == []
 
 
+def test_a_cavs_flushed_offline_states_are_all_kept() -> None:
+    q: IngestQueue[Arr] = IngestQueue(per_source=3, backlog=5000)
+    for seq in range(2000):  # back from standalone: the outbox arrives at once
+        q.put(Arr("cav", "state", "cav-1", seq))
+    assert [a.seq for a in q.drain()] == list(range(2000))
+    assert q.shed == {}
+    for seq in range(6000):
+        q.put(Arr("cav", "state", "cav-1", seq))
+    assert len(q) == 5000  # still bounded
+    assert q.shed == {"cav/state": 1000}
+
+
 def test_invented_sources_cannot_grow_it() -> None:
     q: IngestQueue[Arr] = IngestQueue(per_source=2, max_sources=100)
     for i in range(10_000):
@@ -78,3 +90,4 @@ def test_puts_from_many_threads_lose_nothing_but_what_is_shed() -> None:
 def test_bounds_are_checked() -> None:
     with pytest.raises(ValueError, match="at least 1"):
         IngestQueue(per_source=0)
+    assert IngestQueue().empty()

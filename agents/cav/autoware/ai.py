@@ -1,7 +1,8 @@
 """Route delivery to Autoware.AI: install the waypoint file where waypoint_loader reads it, reload.
 
 Files: `<waypoint_dir>/<route_id>_v<version>.csv` (kept, the newest few) and `smdt_route.csv`,
-the path the loader's `multi_lane_csv` names; both are replaced atomically. The load is the
+the path the loader's `multi_lane_csv` names; both are replaced atomically. The route id must
+be a plain name and the file's resolved path must stay inside `waypoint_dir`. The load is the
 trigger's: on a real car `lane_publisher.Ros1LaneTrigger` (the file's LaneArray latched on
 ROS 1), with the fakes the zenoh load query of drivers.autoware.waypoint_loader; its round trip
 is T_exe's loading part. The mode (autonomous/standalone) goes out through the trigger too.
@@ -9,6 +10,8 @@ is T_exe's loading part. The mode (autonomous/standalone) goes out through the t
 
 from __future__ import annotations
 
+import contextlib
+import re
 import time
 from pathlib import Path
 from typing import Protocol
@@ -24,9 +27,11 @@ from smdt.drivers.autoware.waypoint_loader import (
     encode_mode,
     prefixed,
 )
+from smdt.messages import ID_PATTERN
 from smdt.waypoints import Waypoints
 
 CURRENT = "smdt_route.csv"
+_ROUTE_ID = re.compile(ID_PATTERN)
 
 
 class LoaderTrigger(Protocol):
@@ -77,12 +82,34 @@ class AiWaypointSink:
     def current(self) -> Path:
         return self.directory / CURRENT
 
+    def versioned_path(self, route_id: str, version: int) -> Path:
+        """`<waypoint_dir>/<route_id>_v<version>.csv`; a DeliveryError when the id is not a
+        plain name or the path would leave the waypoint folder."""
+        if not _ROUTE_ID.match(route_id):
+            raise DeliveryError(f"route id {route_id[:80]!r} is not a plain name "
+                                "(A-Z a-z 0-9 _ . -, not starting with '.')", "route_id")
+        folder = self.directory.resolve()
+        target = (folder / f"{route_id}_v{int(version)}.csv").resolve()
+        if target.parent != folder:
+            raise DeliveryError(f"route id {route_id!r} leaves the waypoint folder", "route_id")
+        return target
+
+    def _readable_folder(self) -> None:
+        """waypoint_loader runs as Autoware's user: under the unit's UMask=0077 the folder
+        would be ours alone, so it is made traversable (the files are 0644, nothing more)."""
+        self.directory.mkdir(parents=True, exist_ok=True)
+        if self.directory.stat().st_mode & 0o055 != 0o055:
+            with contextlib.suppress(PermissionError):  # a folder someone else set up
+                self.directory.chmod(0o755)
+
     def deliver(self, route_id: str, version: int, data: bytes,
                 wp: Waypoints | None = None) -> Delivery:
         """Install and load; on a loader failure the previous file is put back, then it raises."""
         t0 = time.perf_counter()
+        target = self.versioned_path(route_id, version)
+        self._readable_folder()
         previous = self.current.read_bytes() if self.current.is_file() else None
-        versioned = install_atomically(data, self.directory / f"{route_id}_v{version}.csv")
+        versioned = install_atomically(data, target)
         install_atomically(data, self.current)
         prune(self.directory, "*_v*.csv", self.keep, {versioned})
         t1 = time.perf_counter()
