@@ -28,7 +28,7 @@ ROOT = Path(__file__).resolve().parents[2]
 SITE = "tokyotech"
 GHOSTS = 2000
 pytestmark = pytest.mark.timeout(120)
-AUTH = {"Authorization": "Bearer demo-token-cav-1-robocar"}
+AUTH = {"Authorization": "Bearer demo-read-token-operator"}  # cloud.http.readers: DT views
 
 
 @pytest.fixture
@@ -38,6 +38,8 @@ def cloud(tmp_path: Path):
     data["network"]["net"] = str(ROOT / "deploy" / "field.net.xml")
     data["transport"]["cloud"]["listen"] = [f"tcp/127.0.0.1:{zport}"]
     data["cloud"]["http"]["port"] = hport
+    data["cloud"]["http"]["rate_per_client_hz"] = 100_000  # the test polls the DT in a loop
+    data["cloud"]["http"]["rate_burst"] = 100_000
     for cav in data["cavs"]:
         cav["can"]["dbc"] = str(ROOT / "deploy" / "field_vehicle.dbc")
     path = tmp_path / "field.yaml"
@@ -122,7 +124,7 @@ def test_spoofed_devices_ghosts_and_a_poisoned_seq_leave_the_dt_unchanged(cloud,
         expected_unknown = 2 + GHOSTS
 
         def metrics() -> str:
-            return requests.get(f"{http}/metrics", timeout=5).text
+            return requests.get(f"{http}/metrics", headers=AUTH, timeout=5).text
 
         assert wait_until(lambda: _sample(metrics(), "smdt_ingest_foreign_total",
                                           reason="unknown_device") >= expected_unknown, 30)
