@@ -38,6 +38,9 @@ def cloud(tmp_path: Path):
     data["network"]["net"] = str(ROOT / "deploy" / "field.net.xml")
     data["transport"]["cloud"]["listen"] = [f"tcp/127.0.0.1:{zport}"]
     data["cloud"]["http"]["port"] = hport
+    # the attacks burst rsu-2's stream faster than the DT steps: keep every list (this is the
+    # seq guard's test; shedding has its own, tests/cloud/test_ingest_queue.py)
+    data["cloud"]["ingest_per_source"] = 100
     for cav in data["cavs"]:
         cav["can"]["dbc"] = str(ROOT / "deploy" / "field_vehicle.dbc")
     path = tmp_path / "field.yaml"
