@@ -4,7 +4,8 @@ Bodies are decoded with msgspec (`decode_json`), so a bad body gets a 422 naming
 the OpenAPI document carries the msgspec JSON schemas of the bodies. Every /v1 endpoint needs a
 CAV's bearer token (401 without or unknown); a route request for another CAV, or another CAV's
 waypoint file, is 403. Beyond DESIGN.md's table, `GET /v1/latency?since=T` gives the Table VII
-terms (max / min / mean ms, count) over the samples since T, e.g. over one test drive.
+terms (max / min / mean ms, count) over the samples since T, e.g. over one test drive; and the
+operators' live view under /view (cloud/view/server.py, read tokens of cloud.http.readers).
 """
 
 from __future__ import annotations
@@ -21,6 +22,7 @@ from prometheus_client import CONTENT_TYPE_LATEST, generate_latest
 
 from smdt.cloud.service import CloudService
 from smdt.cloud.twin import PlaceError
+from smdt.cloud.view.server import mount
 from smdt.errors import MessageError
 from smdt.messages import Event, RouteReply, RouteRequest, Snapshot, decode_json
 
@@ -50,6 +52,7 @@ def create_app(service: CloudService) -> FastAPI:
     _errors(app, service)
     _operations(app, service)
     _v1(app, service)
+    mount(app, service.view, service.readers)
 
     def openapi() -> dict[str, Any]:
         if app.openapi_schema is None:

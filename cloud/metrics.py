@@ -74,6 +74,7 @@ class CloudMetrics:
         self.latency_min = Gauge("smdt_latency_min_seconds", "smallest value of a term", ["term"],
                                  registry=self.registry)
         self._extremes: dict[str, tuple[float, float]] = {}
+        self._running: dict[str, tuple[float, float, int]] = {}  # last, sum, count
         self.clock = clock
         self._recent: dict[str, deque[tuple[float, float]]] = {
             term: deque(maxlen=RECENT_SAMPLES) for term in TERMS}
@@ -95,11 +96,19 @@ class CloudMetrics:
         lo, hi = self._extremes.get(term, (seconds, seconds))
         lo, hi = min(lo, seconds), max(hi, seconds)
         self._extremes[term] = (lo, hi)
+        _, total, n = self._running.get(term, (0.0, 0.0, 0))
+        self._running[term] = (seconds, total + seconds, n + 1)
         self.latency_min.labels(term).set(lo)
         self.latency_max.labels(term).set(hi)
         recent = self._recent.get(term)
         if recent is not None:
             recent.append((self.clock(), seconds))
+
+    def table(self) -> dict[str, tuple[float, float, float, int]]:
+        """Table VII as the live view shows it: (last, max, mean) ms and count of each term
+        since the cloud started."""
+        return {term: (last * 1e3, self._extremes[term][1] * 1e3, total / n * 1e3, n)
+                for term, (last, total, n) in list(self._running.items())}
 
     def window(self, since: float) -> dict[str, dict[str, float]]:
         """max / min / mean (ms) and count of each term's samples observed at or after `since`

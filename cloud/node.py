@@ -21,6 +21,7 @@ import zenoh
 from smdt import keys
 from smdt.cloud.api import create_app
 from smdt.cloud.service import CloudService
+from smdt.cloud.view.stream import frame_message
 from smdt.errors import MessageError, TransportError
 from smdt.lifecycle import Closers
 from smdt.logs import EveryMinute
@@ -157,6 +158,7 @@ class CloudNode:
         elif isinstance(msg, Health) and engine.ingest.accept(stream, msg.src, msg.seq,
                                                               msg.stamp, a.received):
             metrics.rsu_reported.labels(msg.src).set(msg.t_rsu_ms / 1e3)
+            engine.rsu_health[msg.src] = (msg, a.received)
 
     def step(self, _monotonic: float) -> None:
         service = self.service
@@ -169,7 +171,11 @@ class CloudNode:
                     break
             result = service.engine.step(now)
             replies = [service.reply(r, now) for r in result.replanned]
-            snapshot = encode(service.snapshot())
+            snap = service.snapshot()
+            view = service.view_source.inputs(snap, now) if service.view.watched else None
+            snapshot = encode(snap)
+        if view is not None:
+            service.view.publish(frame_message(service.view_source.layout, view, now))
         service.metrics.observe("cloud_monitoring", result.monitoring_ms / 1e3)
         if result.replanned:
             service.metrics.observe("cloud_planning", result.planning_ms / 1e3)

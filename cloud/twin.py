@@ -27,7 +27,7 @@ from smdt.cloud.routing.graph import LinkGraph
 from smdt.cloud.twin_config import EngineConfig
 from smdt.config import Deployment
 from smdt.errors import SmdtError
-from smdt.messages import CavState, Event, Label, Object, ObjectList, Place
+from smdt.messages import CavState, Event, Health, Label, Object, ObjectList, Place
 from smdt.roadnet.net import RoadNet
 from smdt.roadnet.sumo import load_roadnet
 
@@ -92,6 +92,8 @@ class DigitalTwin:
         self._rsu_seen: dict[str, float] = {}
         self._cav_seen: dict[str, tuple[float, float, float]] = {}  # objects: (x, y, time)
         self._cav_pose: dict[str, tuple[float, float]] = {}
+        self.cav_states: dict[str, tuple[CavState, float]] = {}  # last state, when received
+        self.rsu_health: dict[str, tuple[Health, float]] = {}  # last health, when received
         self._driven: dict[str, tuple[str, int]] = {}  # route id and version each CAV drives
         # user id -> (x, y, yaw, speed, link, offset, time) of its last reported position
         self._poses: dict[str, tuple[float, float, float, float, int | None, float | None,
@@ -109,6 +111,11 @@ class DigitalTwin:
         return DigitalTwin(net, EngineConfig.from_deployment(dep))
 
     # ---- feeding -------------------------------------------------------------------------
+    @property
+    def rsu_seen(self) -> dict[str, float]:
+        """When each RSU's objects last arrived."""
+        return self._rsu_seen
+
     @property
     def source_names(self) -> list[str]:
         return self._sources
@@ -177,6 +184,7 @@ class DigitalTwin:
         self._add(src, now, np.array([[msg.x, msg.y, msg.yaw, vx, vy, *CAV_SIZE]]),
                   np.array([int(Label.CAR)]), own=src)
         self._cav_pose[msg.src] = (msg.x, msg.y)
+        self.cav_states[msg.src] = (msg, now)
         if msg.route_id:
             self._driven[msg.src] = (msg.route_id, msg.route_version)
         self.update_user(msg.src, now, x=msg.x, y=msg.y, yaw=msg.yaw, speed=msg.speed)

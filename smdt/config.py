@@ -110,6 +110,8 @@ class HttpConfig(Model):
     host: str = "127.0.0.1"
     port: Port = 8080
     public_url: Url | None = None  # base of waypoints_url; defaults to http://host:port
+    # operator read tokens: the live view (/view) and its stream accept these (read-only)
+    readers: list[Annotated[SecretStr, AfterValidator(_long_enough)]] = []
 
 
 class Thresholds(Model):

@@ -1,0 +1,1 @@
+"""The operators' live view of the DT: stream messages, serving shell, page assets."""
