@@ -116,7 +116,7 @@ def _denied(why: str) -> JSONResponse:
 
 PAGE = """<!doctype html>
 <html lang="en"><head><meta charset="utf-8"><title>SMDT live view</title>
-<meta name="viewport" content="width=device-width, initial-scale=1">
+<meta name="viewport" content="width=device-width, initial-scale=1"><link rel="icon" href="data:,">
 <link rel="stylesheet" href="/view/static/view.css"></head>
 <body><canvas id="map"></canvas>
 <aside id="panel"><h1>SMDT <span id="site"></span> <span id="status">connecting</span></h1>

@@ -88,7 +88,7 @@
 
   // ---- drawing ---------------------------------------------------------------------------
   function ratioColour(r) {
-    if (r >= 1e5) return "#000000";  // blocked
+    if (r >= 1e5) return "#6a1b9a";  // blocked
     if (r < 1.25) return "#43a047";
     if (r < 2) return "#c0ca33";
     if (r < 4) return "#fb8c00";
@@ -120,7 +120,8 @@
     const buckets = new Map(), seen = new Uint8Array(linkPaths.length);
     if (f) {
       f.links.i.forEach((i, k) => {
-        if (!f.links.observed[k]) return;
+        // a blocked link (an event) is drawn as such even where no sensor sees it
+        if (!f.links.observed[k] && f.links.ratio[k] < 1e5) return;
         seen[i] = 1;
         const c = ratioColour(f.links.ratio[k]);
         if (!buckets.has(c)) buckets.set(c, []);
