@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import secrets
 import shutil
 import sys
 import tempfile
@@ -24,6 +25,7 @@ from smdt.demo.cases import CASES
 from smdt.demo.report import summary, text_tables, write_report
 from smdt.demo.run import RunOptions, run_case
 from smdt.errors import ConfigError
+from smdt.fakes.rigs.ports import free_port
 
 
 def _delay(text: str | None) -> tuple[float, float] | None:
@@ -39,6 +41,10 @@ def _delay(text: str | None) -> tuple[float, float] | None:
     return pair
 
 
+def view_url(port: int, token: str) -> str:
+    return f"http://127.0.0.1:{port}/view?token={token}"
+
+
 def _parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="smdt demo", description=__doc__.splitlines()[0])
     p.add_argument("--case", type=int, choices=sorted(CASES), action="append",
@@ -51,6 +57,9 @@ def _parser() -> argparse.ArgumentParser:
                         "'0' for none)")
     p.add_argument("--lidar-rpm", type=int, choices=(600, 1200), default=600,
                    help="RS80 spin (DIFOP rpm); 600 = 10 Hz frames")
+    p.add_argument("--view", action="store_true",
+                   help="serve the cloud's live view on one port through both cases and print "
+                        "its URL (the page reconnects to each case's cloud)")
     p.add_argument("--rsu-rate-hz", type=float, default=5.0,
                    help="frames an RSU detects per second (the others are skipped, counted)")
     return p
@@ -59,8 +68,10 @@ def _parser() -> argparse.ArgumentParser:
 def main(argv: list[str]) -> int:
     args = _parser().parse_args(argv)
     delay = _delay(args.v2c_delay_ms)
+    view_port, view_token = (free_port(), secrets.token_urlsafe(24)) if args.view else (None, "")
     options = RunOptions(lidar_rpm=args.lidar_rpm, rsu_rate_hz=args.rsu_rate_hz,
-                         v2c_delay_ms=None if delay == (0.0, 0.0) else delay)
+                         v2c_delay_ms=None if delay == (0.0, 0.0) else delay,
+                         view_port=view_port, view_token=view_token)
     out = (args.out or Path("demo-report")).resolve()
     out.mkdir(parents=True, exist_ok=True)
     runs = Path(tempfile.mkdtemp(prefix="smdt-demo-run-")) if not args.keep else out / "runs"
@@ -68,6 +79,9 @@ def main(argv: list[str]) -> int:
     def progress(line: str) -> None:
         print(line, file=sys.stderr, flush=True)
 
+    if view_port:
+        # the operator asked for this URL: its token is a fresh one for this run only
+        progress(f"live view: {view_url(view_port, view_token)}")
     t0 = time.monotonic()
     results: list[dict[str, Any]] = []
     try:

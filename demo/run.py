@@ -34,13 +34,16 @@ class RunOptions:
     lidar_rpm: int = 600
     rsu_rate_hz: float = 5.0
     v2c_delay_ms: tuple[float, float] | None = None
+    view_port: int | None = None  # `--view`: every case's cloud serves /view on this port
+    view_token: str = ""
 
 
 class CaseRun:
     def __init__(self, spec: CaseSpec, run: Path, options: RunOptions, progress: Progress) -> None:
         self.spec, self.run, self.o, self.say = spec, run, options, progress
-        self.ports = Ports()
-        self.config = write_run(run, self.ports, rsu_rate_hz=options.rsu_rate_hz)
+        self.ports = Ports(http=options.view_port) if options.view_port else Ports()
+        self.config = write_run(run, self.ports, rsu_rate_hz=options.rsu_rate_hz,
+                                readers=[options.view_token] if options.view_port else [])
         self.dep = load_deployment(self.config)
         self._sockets = tempfile.TemporaryDirectory(prefix="smdt-demo-")  # short unix paths
         self.sup = Supervisor(run / "logs", Path(self._sockets.name))

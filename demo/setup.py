@@ -8,6 +8,7 @@ metrics port; each RSU its own LiDAR ports and the demo's detection rate.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -40,14 +41,17 @@ def can_group(port: int) -> str:
 
 
 def demo_deployment(field_yaml: Path, run: Path, ports: Ports, *,
-                    rsu_rate_hz: float) -> dict[str, Any]:
-    """The field deployment (as a dict) moved onto `ports` and into `run`."""
+                    rsu_rate_hz: float, readers: Sequence[str] = ()) -> dict[str, Any]:
+    """The field deployment (as a dict) moved onto `ports` and into `run`; `readers` are the
+    live view's operator tokens (`smdt demo --view`)."""
     src = field_yaml.parent
     dep = yaml.safe_load(field_yaml.read_text(encoding="utf-8"))
     dep["network"]["net"] = str((src / dep["network"]["net"]).resolve())
     dep["transport"] = {"cloud": {"mode": "router", "listen": [f"tcp/127.0.0.1:{ports.zenoh}"]},
                         "edge": {"mode": "client", "connect": [f"tcp/127.0.0.1:{ports.zenoh}"]}}
     dep["cloud"]["http"] = {"host": "127.0.0.1", "port": ports.http}
+    if readers:
+        dep["cloud"]["http"]["readers"] = list(readers)
     for rsu in dep["rsus"]:
         msop, difop = ports.lidar.setdefault(rsu["id"], (free_port(), free_port()))
         rsu["lidar"].update(host="127.0.0.1", msop_port=msop, difop_port=difop)
@@ -75,10 +79,10 @@ def demo_deployment(field_yaml: Path, run: Path, ports: Ports, *,
 
 
 def write_run(run: Path, ports: Ports, *, rsu_rate_hz: float,
-              field_yaml: Path = FIELD) -> Path:
+              field_yaml: Path = FIELD, readers: Sequence[str] = ()) -> Path:
     """Write the run's deployment (run/field.yaml) and make its folders; returns the path."""
     run.mkdir(parents=True, exist_ok=True)
-    dep = demo_deployment(field_yaml, run, ports, rsu_rate_hz=rsu_rate_hz)
+    dep = demo_deployment(field_yaml, run, ports, rsu_rate_hz=rsu_rate_hz, readers=readers)
     for cav in dep["cavs"]:
         (run / cav["id"]).mkdir(exist_ok=True)
     path = run / "field.yaml"

@@ -86,3 +86,26 @@ def test_table_vii_from_the_clouds_metrics_and_the_cavs_rounds() -> None:
     assert report["t_svc_eq8_ms"] == pytest.approx(5 + 20 + 10 + 80)
     assert report["pass"]
     assert "route-1" in text_tables(report)
+
+
+def test_view_option_gives_every_case_one_view_port_and_token(tmp_path: Path) -> None:
+    from fastapi.testclient import TestClient
+
+    from smdt.cloud.api import create_app
+    from smdt.cloud.service import CloudService
+    from smdt.demo.cli import view_url
+    from smdt.fakes.rigs.ports import free_port
+
+    port, token = free_port(), "view-token-of-this-demo-run"
+    deps = [load_deployment(write_run(tmp_path / f"case-{n}", Ports(http=port),
+                                      rsu_rate_hz=5.0, readers=[token])) for n in (1, 2)]
+    assert [d.cloud.http.port for d in deps] == [port, port]  # the page reconnects to case 2
+    assert all([r.get_secret_value() for r in d.cloud.http.readers] == [token] for d in deps)
+    client = TestClient(create_app(CloudService(deps[1])))
+    url = view_url(port, token)
+    assert url.startswith(f"http://127.0.0.1:{port}/view?token=")
+    assert client.get(url.partition(str(port))[2]).status_code == 200
+    assert client.get("/view?token=not-the-token-of-this-run").status_code == 401
+    # without --view the demo's cloud has no reader and its view is off
+    plain = load_deployment(write_run(tmp_path / "plain", Ports(), rsu_rate_hz=5.0))
+    assert plain.cloud.http.readers == []
