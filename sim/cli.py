@@ -3,11 +3,14 @@
 from __future__ import annotations
 
 import argparse
+import secrets
 import sys
 from pathlib import Path
 from typing import Any
 
+from smdt.errors import ConfigError
 from smdt.sim.config import load_sim_config, users_for_share
+from smdt.sim.view import ViewSpec
 
 BASELINE_KEYS = ("groups", "sim_s", "wall_s", "teleports", "unfinished", "navigation")
 
@@ -29,6 +32,12 @@ def _parser() -> argparse.ArgumentParser:
     run.add_argument("--with-baselines", action="store_true",
                      help="also run both baselines in the same setup (own processes)")
     run.add_argument("--out", required=True, type=Path)
+    run.add_argument("--view", action="store_true",
+                     help="serve the live view of the run's engine (SUMO's ground truth faded "
+                          "beneath) and pace the run to --view-speed; prints the URL")
+    run.add_argument("--view-port", type=int, default=8090, help="the view's port (8090)")
+    run.add_argument("--view-speed", type=float, default=1.0,
+                     help="simulated seconds per wall second while the view is on")
     sw = sub.add_parser("sweep", help="Fig. 10's two sweeps over seeds, in parallel processes")
     sw.add_argument("--config", required=True, type=Path)
     sw.add_argument("--out", required=True, type=Path)
@@ -64,7 +73,16 @@ def _run(args: argparse.Namespace) -> int:
             if other != mode:
                 body = run_isolated(RunSpec(cfg, mode=other), args.out / "baselines" / other)
                 baselines[other] = {k: body[k] for k in BASELINE_KEYS}
-    body = run_to(RunSpec(cfg, mode=mode), args.out, extra={"baselines": baselines})
+    view = None
+    if args.view:
+        if mode != "dt":
+            raise ConfigError("--view", [("", "the view shows the DT engine: not with --baseline")])
+        if not 0 < args.view_speed <= 1e6 or not 0 < args.view_port < 65536:
+            raise ConfigError("--view", [("", "--view-speed in (0, 1e6], --view-port 1..65535")])
+        view = ViewSpec(args.view_port, secrets.token_urlsafe(24), speed=args.view_speed)
+        # the operator asked for this URL: its token is a fresh one for this run only
+        print(f"live view: {view.url}", file=sys.stderr, flush=True)
+    body = run_to(RunSpec(cfg, mode=mode, view=view), args.out, extra={"baselines": baselines})
     _print_groups(f"{mode} ({body['sensing']}), seed {cfg.seed}, {cfg.cav_users} CAV users, "
                   f"{body['events']} events", body)
     for name, b in baselines.items():

@@ -9,7 +9,7 @@ and pedestrian exactly, and observes every link (the ablation).
 from __future__ import annotations
 
 import math
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -23,6 +23,9 @@ from smdt.sim.demand import Flow
 from smdt.sim.events import WorldEvent
 from smdt.sim.fleet import Fleet, wrap
 from smdt.sim.sensing import Sensors, Truth, busiest_nodes
+
+if TYPE_CHECKING:
+    from smdt.sim.view import SimView
 
 TRUTH_SOURCE = "truth"
 MATCH_AFTER_S = 60.0  # an engine event up to this long after a world event ended is its echo
@@ -68,6 +71,7 @@ class DtLoop:
         self.planning_ms: list[float] = []
         self.opened: list[Event] = []
         self.cleared: dict[str, float] = {}
+        self.view: SimView | None = None  # `smdt sim run --view`
 
     def truth(self, t: float, veh: Vehicles) -> Truth:
         """Every vehicle (rows as in `veh`) and every pedestrian of an active gathering."""
@@ -111,6 +115,8 @@ class DtLoop:
         self.planning_ms.append(res.planning_ms)
         self.opened += res.opened
         self.cleared.update({e.event_id: t for e in res.cleared})
+        if self.view is not None:
+            self.view.step(t, veh, users, truth.xy)
         if res.replanned:
             row_of = {vid: i for i, vid in enumerate(veh.ids)}
             self.fleet.apply(res.replanned, t, veh, row_of)

@@ -30,6 +30,7 @@ from smdt.sim.demand import Trip, make_demand, route_flow
 from smdt.sim.events import WorldEvent, incidents, make_events
 from smdt.sim.loop import DtLoop, engine_config, rsu_nodes
 from smdt.sim.metrics import Encounters, VehicleRecord, groups, timing
+from smdt.sim.view import SimView, ViewSpec
 
 
 @dataclass(frozen=True)
@@ -41,6 +42,7 @@ class RunSpec:
     mode: Mode = "dt"
     trips: tuple[Trip, ...] | None = None
     events: tuple[WorldEvent, ...] | None = None
+    view: ViewSpec | None = None  # serve the live view of the engine, paced (sim/view.py)
 
 
 def rerouting_args(config: SimConfig, trips: list[Trip]) -> list[str]:
@@ -98,7 +100,14 @@ def simulate(spec: RunSpec, work: Path) -> dict[str, Any]:
         world.schedule(incidents(scene.events, cfg.events.gathering.walking_pace_mps))
         loop = None if scene.dt is None else DtLoop(scene.dt, world, cfg, scene.events,
                                                     scene.nodes)
-        sim_s = drive(world, scene.trips, cfg, loop, encounters)
+        if loop is not None and spec.view is not None:
+            loop.view = SimView(spec.view, loop.dt, loop.rsu_ids, loop.rsu_xy,
+                                cfg.sensing.rsu_range_m)
+        try:
+            sim_s = drive(world, scene.trips, cfg, loop, encounters)
+        finally:
+            if loop is not None and loop.view is not None:
+                loop.view.close()
     wall_s = time.perf_counter() - wall0
     records = vehicle_records(scene.trips, read_tripinfo(tripinfo), encounters.per_vehicle(),
                               sim_s)
