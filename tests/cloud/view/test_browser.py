@@ -143,13 +143,13 @@ def test_the_view_in_chromium(cloud: dict[str, Any], tmp_path: Path, field_net) 
         page.on("pageerror", lambda e: console.append((time.monotonic(), "error", str(e))))
         field = Field(cloud["zenoh"])
         try:
-            _run(page, cloud, field, field_net, tmp_path, console)
+            _run(page, cloud=cloud, field=field, net=field_net, out=tmp_path, console=console)
         finally:
             field.close()
             browser.close()
 
 
-def _run(page: Any, cloud: dict[str, Any], field: Field, net: Any, out: Path,
+def _run(page: Any, *, cloud: dict[str, Any], field: Field, net: Any, out: Path,
          console: list[tuple[float, str, str]]) -> None:
     page.goto(f"{cloud['http']}/view?token={READER}")
     frames = "n => window.__smdt.frames >= n"
@@ -157,7 +157,8 @@ def _run(page: Any, cloud: dict[str, Any], field: Field, net: Any, out: Path,
     # an empty DT is an empty map, not an error
     page.wait_for_function(frames, arg=2, timeout=30_000)
     s = state(page)
-    assert s["net"] and s["connected"]
+    assert s["net"]
+    assert s["connected"]
     assert (s["links"], s["objects"], s["events"], s["routes"]) == (net.n_links, 0, [], {})
     page.screenshot(path=out / "1-empty.png")
 
