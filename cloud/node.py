@@ -1,7 +1,8 @@
 """`CloudNode`: the cloud's zenoh side and HTTP server around one `CloudService`.
 
 The constructor opens the zenoh session (subscribers to every device stream, the DT publishers);
-`open()` starts the HTTP API (uvicorn in a thread); `step()` drains what zenoh callbacks queued
+`open()` starts the HTTP API (uvicorn in a thread; the live view at /view) and, when
+configured, the Foxglove WebSocket server; `step()` drains what zenoh callbacks queued
 into the engine, steps it, pushes changed routes on cav/<id>/route and publishes the snapshot
 and event changes; `close()` stops HTTP, then zenoh.
 """
@@ -57,6 +58,7 @@ class CloudNode:
         self._pubs: dict[str, Publisher[Any]] = {}
         self._subs: list[zenoh.Subscriber] = []
         self._closers = Closers("cloud")
+        self.foxglove: Any = None  # view.foxglove.FoxgloveLive when cloud.foxglove.enabled
         self.session = open_session(self.dep.transport.cloud)
         self._closers.push("zenoh session", self.session.close)
         try:
@@ -86,6 +88,8 @@ class CloudNode:
             server.should_exit = True
             thread.join(timeout=5.0)
 
+        if self.dep.cloud.foxglove.enabled:
+            self._open_foxglove()
         thread.start()
         self._closers.push("HTTP server", stop_http)
         deadline = time.monotonic() + HTTP_START_S
@@ -93,6 +97,15 @@ class CloudNode:
             if not thread.is_alive() or time.monotonic() > deadline:
                 raise TransportError(f"HTTP server did not start on {http.host}:{http.port}")
             time.sleep(0.01)
+
+    def _open_foxglove(self) -> None:
+        from smdt.cloud.view.foxglove import FoxgloveLive  # noqa: PLC0415  (opt-in: the SDK
+        # loads only when the deployment asks for it)
+
+        config = self.dep.cloud.foxglove
+        self.foxglove = FoxgloveLive(config, f"smdt {self.dep.site}")
+        self._closers.push("Foxglove server", self.foxglove.close)
+        log.info("Foxglove WebSocket server on %s:%d", config.host, self.foxglove.port)
 
     def close(self) -> None:
         """Stop HTTP, then undeclare the subscribers and publishers and close the session."""
@@ -172,10 +185,15 @@ class CloudNode:
             result = service.engine.step(now)
             replies = [service.reply(r, now) for r in result.replanned]
             snap = service.snapshot()
-            view = service.view_source.inputs(snap, now) if service.view.watched else None
+            watched = service.view.watched or self.foxglove is not None
+            view = service.view_source.inputs(snap, now) if watched else None
             snapshot = encode(snap)
         if view is not None:
-            service.view.publish(frame_message(service.view_source.layout, view, now))
+            frame = frame_message(service.view_source.layout, view, now)
+            if service.view.watched:
+                service.view.publish(frame)
+            if self.foxglove is not None:
+                self.foxglove.publish(service.view_source.layout.message, frame)
         service.metrics.observe("cloud_monitoring", result.monitoring_ms / 1e3)
         if result.replanned:
             service.metrics.observe("cloud_planning", result.planning_ms / 1e3)

@@ -132,8 +132,31 @@ class Thresholds(Model):
     cav_sensing_range_m: Positive = 50.0
 
 
+class FoxgloveConfig(Model):
+    """Opt-in Foxglove WebSocket server (foxglove-sdk): the DT as a Foxglove live source.
+    The protocol has no client authentication, so the server binds to loopback unless TLS is
+    configured (then reach it through the operator's network only)."""
+
+    enabled: bool = False
+    host: str = "127.0.0.1"
+    port: Port = 8765
+    tls_cert: RelPath | None = None  # PEM; both or neither
+    tls_key: RelPath | None = None
+
+    @model_validator(mode="after")
+    def _loopback_or_tls(self) -> Self:
+        if (self.tls_cert is None) != (self.tls_key is None):
+            raise ValueError("tls_cert and tls_key go together")
+        if self.tls_cert is None and self.host not in ("127.0.0.1", "::1", "localhost"):
+            raise ValueError(f"host {self.host!r} is not loopback: the Foxglove protocol has no "
+                             "client authentication, so set tls_cert and tls_key to serve it "
+                             "beyond this machine")
+        return self
+
+
 class CloudConfig(Model):
     http: HttpConfig = HttpConfig()
+    foxglove: FoxgloveConfig = FoxgloveConfig()
     dt_rate_hz: Annotated[float, Field(gt=0, le=100)] = 10.0
     waypoint_spacing_m: Annotated[float, Field(gt=0, le=50)] = 1.0
     a_comfy_mps2: Positive = A_COMFY
