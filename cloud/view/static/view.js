@@ -19,6 +19,7 @@
     drawn: { objects: 0, ids: [], sx: [], sy: [], events: [], routes: {}, links: 0 },
     drawMs: 0, view: { cx: 0, cy: 0, scale: 1 },
     toScreen: (x, y) => toScreen(x, y),
+    redraw: () => { draw(); return state.drawMs; },  // `smdt bench view` times this
   };
   window.__smdt = state;
 
@@ -167,40 +168,43 @@
   }
 
   function drawObjects(o, drawn) {
+    // in screen space, one path per class: a box turned to the heading when it is big enough
+    // to see, else a 3 px square; people as squares (no arcs: thousands stay cheap)
     const v = state.view, n = o.id.length, paths = new Map();
-    const minPx = 3 / v.scale;
+    const k0 = v.scale, ox = canvas.width / 2 - v.cx * k0, oy = canvas.height / 2 + v.cy * k0;
+    const big = 2.25 * k0 >= 4;
+    const ids = new Array(n), sxs = new Array(n), sys = new Array(n);
+    ctx.setTransform(1, 0, 0, 1, 0, 0);
     for (let k = 0; k < n; k++) {
-      const lab = o.label[k], x = o.x[k], y = o.y[k];
+      const lab = o.label[k], sx = o.x[k] * k0 + ox, sy = oy - o.y[k] * k0;
+      ids[k] = o.id[k]; sxs[k] = sx; sys[k] = sy;
       let p = paths.get(lab);
       if (!p) { p = new Path2D(); paths.set(lab, p); }
+      if (!big) { p.rect(sx - 1.5, sy - 1.5, 3, 3); continue; }
       if (lab === PEDESTRIAN || lab === BICYCLE) {
-        const r = Math.max(0.5, minPx);
-        p.moveTo(x + r, y); p.arc(x, y, r, 0, 2 * Math.PI);
-      } else {
-        const hl = Math.max(2.25, minPx), hw = Math.max(0.9, minPx);
-        const c = Math.cos(o.yaw[k]), s = Math.sin(o.yaw[k]);
-        p.moveTo(x + c * hl - s * hw, y + s * hl + c * hw);
-        p.lineTo(x - c * hl - s * hw, y - s * hl + c * hw);
-        p.lineTo(x - c * hl + s * hw, y - s * hl - c * hw);
-        p.lineTo(x + c * hl + s * hw, y + s * hl - c * hw);
-        p.closePath();
+        const r = Math.max(0.4 * k0, 2);
+        p.rect(sx - r, sy - r, 2 * r, 2 * r);
+        continue;
       }
-      const [sx, sy] = toScreen(x, y);
-      drawn.ids.push(o.id[k]); drawn.sx.push(sx); drawn.sy.push(sy);
+      const hl = 2.25 * k0, hw = 0.9 * k0, c = Math.cos(o.yaw[k]), s = -Math.sin(o.yaw[k]);
+      p.moveTo(sx + c * hl - s * hw, sy + s * hl + c * hw);
+      p.lineTo(sx - c * hl - s * hw, sy - s * hl + c * hw);
+      p.lineTo(sx - c * hl + s * hw, sy - s * hl - c * hw);
+      p.lineTo(sx + c * hl + s * hw, sy + s * hl - c * hw);
+      p.closePath();
     }
     for (const [lab, p] of paths) { ctx.fillStyle = CLASS_COLOURS[lab] || "#9e9e9e"; ctx.fill(p); }
-    drawn.objects = n;
+    drawn.ids = ids; drawn.sx = sxs; drawn.sy = sys; drawn.objects = n;
     // ids and speeds only when there is room to read them
     if (v.scale > 4 && n <= 400) {
-      ctx.setTransform(1, 0, 0, 1, 0, 0);
       ctx.font = "11px sans-serif"; ctx.fillStyle = "#212121";
       for (let k = 0; k < n; k++) {
-        const sx = drawn.sx[k], sy = drawn.sy[k];
+        const sx = sxs[k], sy = sys[k];
         if (sx < 0 || sy < 0 || sx > canvas.width || sy > canvas.height) continue;
         ctx.fillText(`#${o.id[k]} ${(o.speed[k] * 3.6).toFixed(0)} km/h`, sx + 6, sy - 6);
       }
-      worldTransform();
     }
+    worldTransform();
   }
 
   function drawCavs(cavs) {
