@@ -16,7 +16,7 @@ from smdt.cloud.metrics import CloudMetrics
 from smdt.cloud.navigation.route_store import RouteVersion
 from smdt.cloud.snapshot import build_snapshot
 from smdt.cloud.twin import DigitalTwin
-from smdt.cloud.view.server import ViewHub
+from smdt.cloud.view.server import ViewHub, operator_readers
 from smdt.cloud.view.source import ViewSource, rsus_of
 from smdt.config import Deployment
 from smdt.messages import Event, RouteReply, RouteRequest, Snapshot
@@ -39,7 +39,7 @@ class CloudService:
         self.view_source = ViewSource(self.engine, dep.site, rsus_of(dep), self.metrics)
         self.view = ViewHub()
         self.view.set_net(self.view_source.layout.message)
-        self.readers = [t.get_secret_value() for t in http.readers]
+        self.readers = operator_readers(http)
 
     def cav_for_token(self, token: str) -> str | None:
         """The CAV a bearer token belongs to (constant-time compare against every token)."""

@@ -22,6 +22,7 @@ from fastapi import FastAPI, Request
 from fastapi.responses import JSONResponse, Response, StreamingResponse
 
 from smdt.cloud.view.stream import sse
+from smdt.config import HttpConfig
 
 ASSETS = {"view.js": "text/javascript", "view.css": "text/css"}
 KEEPALIVE_S = 5.0  # an SSE comment when no frame came, so a dead connection is noticed
@@ -85,6 +86,12 @@ def _offer(queue: asyncio.Queue[bytes], data: bytes) -> None:
     if queue.full():  # the page is behind: it gets the newest frame, not a backlog
         queue.get_nowait()
     queue.put_nowait(data)
+
+
+def operator_readers(http: HttpConfig) -> list[str]:
+    """The operator read tokens the view accepts: `cloud.http.readers`. The one place that
+    knows where reader tokens live in the config (adapt it if they move)."""
+    return [t.get_secret_value() for t in getattr(http, "readers", [])]
 
 
 def reader_check(readers: Sequence[str]) -> Callable[[Request], str | None]:
