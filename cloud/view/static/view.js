@@ -151,12 +151,16 @@
         drawn.routes[c.id] = c.route.slice();
       }
       // SUMO's ground truth (simulation), faded
-      if (f.truth) {
-        ctx.fillStyle = "rgba(120, 120, 120, 0.25)";
-        const r = Math.max(1.2, 2 / v.scale);
+      if (f.truth) {  // 7 px faded squares: where nothing of the DT sits on one, it misses
+        ctx.setTransform(1, 0, 0, 1, 0, 0);
+        ctx.fillStyle = "rgba(90, 90, 90, 0.3)";
+        const p = new Path2D();
         for (let k = 0; k < f.truth.x.length; k++) {
-          ctx.fillRect(f.truth.x[k] - r, f.truth.y[k] - r, 2 * r, 2 * r);
+          const [sx, sy] = toScreen(f.truth.x[k], f.truth.y[k]);
+          p.rect(sx - 3.5, sy - 3.5, 7, 7);
         }
+        ctx.fill(p);
+        worldTransform();
       }
       drawObjects(f.objects, drawn);
       drawCavs(f.cavs);
