@@ -178,6 +178,23 @@ def _run(page: Any, *, cloud: dict[str, Any], field: Field, net: Any, out: Path,
     assert all(0 <= x <= 1280 and 0 <= y <= 800 for x, y in drawn)
     page.screenshot(path=out / "2-objects.png")
 
+    # zoom (wheel) and pan (drag) move what is drawn; a double-click fits the network again
+    scale = page.evaluate("() => window.__smdt.view.scale")
+    page.mouse.move(400, 400)
+    page.mouse.wheel(0, -400)
+    page.wait_for_function("s => window.__smdt.view.scale > s * 1.5", arg=scale, timeout=10_000)
+    page.mouse.down()
+    page.mouse.move(500, 450, steps=5)
+    page.mouse.up()
+    page.wait_for_function("n => window.__smdt.frames > n", arg=state(page)["frames"] + 1,
+                           timeout=10_000)
+    moved = state(page)
+    assert sorted(zip(moved["sx"], moved["sy"], strict=True)) != sorted(
+        zip(s["sx"], s["sy"], strict=True))
+    page.mouse.dblclick(400, 400)
+    page.wait_for_function("s => Math.abs(window.__smdt.view.scale - s) < 1e-9", arg=scale,
+                           timeout=10_000)
+
     # a CAV gets its route (the default, over B); stopped cars on A2B open an accident, the
     # CAV is re-planned over D and the page draws the new route
     index = {str(lid): i for i, lid in enumerate(net.link_ids.tolist())}
