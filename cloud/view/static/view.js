@@ -11,7 +11,8 @@
   const PEDESTRIAN = 7, BICYCLE = 6;
   const HEALTH = { ok: "#43a047", degraded: "#fb8c00", down: "#e53935", silent: "#e53935",
     unknown: "#9e9e9e" };
-  const STALE_MS = 12000;  // no event (frames or keep-alives) this long: reconnect
+  const STALE_MS = 12000;
+  const CHUNK = 100;  // objects per path when drawing  // no event (frames or keep-alives) this long: reconnect
 
   // what the page shows, for people and for tests (window.__smdt)
   const state = {
@@ -102,11 +103,13 @@
   }
   function strokeLinks(indices, colour, px, dash) {
     if (!indices.length) return;
-    const path = new Path2D();
-    for (const i of indices) if (linkPaths[i]) path.addPath(linkPaths[i]);
     ctx.strokeStyle = colour; ctx.lineWidth = px / state.view.scale;
     ctx.setLineDash(dash ? dash.map((d) => d / state.view.scale) : []);
-    ctx.stroke(path);
+    for (let j = 0; j < indices.length; j += CHUNK) {
+      const path = new Path2D();
+      for (const i of indices.slice(j, j + CHUNK)) if (linkPaths[i]) path.addPath(linkPaths[i]);
+      ctx.stroke(path);
+    }
   }
 
   function draw() {
@@ -154,12 +157,14 @@
       if (f.truth) {  // 7 px faded squares: where nothing of the DT sits on one, it misses
         ctx.setTransform(1, 0, 0, 1, 0, 0);
         ctx.fillStyle = "rgba(90, 90, 90, 0.3)";
-        const p = new Path2D();
-        for (let k = 0; k < f.truth.x.length; k++) {
-          const [sx, sy] = toScreen(f.truth.x[k], f.truth.y[k]);
-          p.rect(sx - 3.5, sy - 3.5, 7, 7);
+        for (let j = 0; j < f.truth.x.length; j += CHUNK) {
+          const p = new Path2D();
+          for (let k = j; k < Math.min(j + CHUNK, f.truth.x.length); k++) {
+            const [sx, sy] = toScreen(f.truth.x[k], f.truth.y[k]);
+            p.rect(sx - 3.5, sy - 3.5, 7, 7);
+          }
+          ctx.fill(p);
         }
-        ctx.fill(p);
         worldTransform();
       }
       drawObjects(f.objects, drawn);
@@ -182,8 +187,13 @@
     for (let k = 0; k < n; k++) {
       const lab = o.label[k], sx = o.x[k] * k0 + ox, sy = oy - o.y[k] * k0;
       ids[k] = o.id[k]; sxs[k] = sx; sys[k] = sy;
-      let p = paths.get(lab);
-      if (!p) { p = new Path2D(); paths.set(lab, p); }
+      // paths of at most CHUNK objects: one path of thousands rasterizes ~8 times slower
+      let list = paths.get(lab);
+      if (!list) { list = [[new Path2D(), 0]]; paths.set(lab, list); }
+      let last = list[list.length - 1];
+      if (last[1] >= CHUNK) { last = [new Path2D(), 0]; list.push(last); }
+      last[1] += 1;
+      const p = last[0];
       if (!big) { p.rect(sx - 1.5, sy - 1.5, 3, 3); continue; }
       if (lab === PEDESTRIAN || lab === BICYCLE) {
         const r = Math.max(0.4 * k0, 2);
@@ -197,7 +207,10 @@
       p.lineTo(sx + c * hl + s * hw, sy + s * hl - c * hw);
       p.closePath();
     }
-    for (const [lab, p] of paths) { ctx.fillStyle = CLASS_COLOURS[lab] || "#9e9e9e"; ctx.fill(p); }
+    for (const [lab, list] of paths) {
+      ctx.fillStyle = CLASS_COLOURS[lab] || "#9e9e9e";
+      for (const [p] of list) ctx.fill(p);
+    }
     drawn.ids = ids; drawn.sx = sxs; drawn.sy = sys; drawn.objects = n;
     // ids and speeds only when there is room to read them
     if (v.scale > 4 && n <= 400) {
