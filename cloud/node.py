@@ -97,6 +97,11 @@ class CloudNode:
             if not thread.is_alive() or time.monotonic() > deadline:
                 raise TransportError(f"HTTP server did not start on {http.host}:{http.port}")
             time.sleep(0.01)
+        if self.service.readers:
+            log.info("live view at %s/view (an operator read token is required)",
+                     self.service.base_url)
+        else:
+            log.info("live view off: no operator read token in cloud.http.readers")
 
     def _open_foxglove(self) -> None:
         from smdt.cloud.view.foxglove import FoxgloveLive  # noqa: PLC0415  (opt-in: the SDK
