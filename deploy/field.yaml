@@ -35,21 +35,25 @@ cloud:
     floor_speed_mps: 0.5
     cav_sensing_range_m: 40
 
+# Each RSU is its own Jetson wired to its own RS80 on the unit's factory network: the unit
+# (192.168.1.200) sends MSOP to port 6699 and DIFOP to 7788 of the host address set in its web
+# page (192.168.1.102, the Jetson's LiDAR-side interface). The receiver binds that address and
+# takes packets only from the unit; `smdt demo` moves both onto loopback.
 rsus:
   - id: rsu-1
     pose: {x: 6.0, y: -6.0, z: 4.5, yaw_deg: 135}
     range_m: 40
-    lidar: {model: RS80, source: udp, host: 127.0.0.1, msop_port: 6699, difop_port: 7788}
+    lidar: {model: RS80, source: udp, host: 192.168.1.102, sensor_host: 192.168.1.200}
     perception: {source: builtin}
   - id: rsu-2
     pose: {x: -82.0, y: 82.0, z: 4.5, yaw_deg: -45}
     range_m: 40
-    lidar: {model: RS80, source: udp, host: 127.0.0.1, msop_port: 6701, difop_port: 7790}
+    lidar: {model: RS80, source: udp, host: 192.168.1.102, sensor_host: 192.168.1.200}
     perception: {source: builtin}
   - id: rsu-3
     pose: {x: -82.0, y: -10.0, z: 4.5, yaw_deg: 45}
     range_m: 40
-    lidar: {model: RS80, source: udp, host: 127.0.0.1, msop_port: 6703, difop_port: 7792}
+    lidar: {model: RS80, source: udp, host: 192.168.1.102, sensor_host: 192.168.1.200}
     perception: {source: builtin}
 
 cavs:
@@ -61,7 +65,18 @@ cavs:
     autoware:
       flavour: ai
       waypoint_dir: /var/lib/smdt/cav-1/waypoints
-    can: {interface: socketcan, channel: can0, dbc: field_vehicle.dbc}
+    # The field DBC as it is: SMDT's default signal names, each frame's 4-bit rolling counter
+    # checked (a repeated one is a stale frame). A vendor DBC adds `signals:` (see README).
+    can: &field_can
+      interface: socketcan
+      channel: can0
+      bitrate: 500000
+      dbc: field_vehicle.dbc
+      frames:
+        VEHICLE_SPEED: {counter: counter}
+        GEAR_STATE: {counter: counter}
+        AUTONOMY_STATE: {counter: counter}
+        SMDT_MODE_CMD: {counter: counter}
     # Probes every 0.1 s with a 0.3 s timeout: a dead radio is called down within
     # 0.3 + 2 x 0.1 s and traffic is on the next one in <= 1 s (`smdt bench links`).
     links:
@@ -79,7 +94,7 @@ cavs:
     lidar_model: RS32
     autoware:
       flavour: universe
-    can: {interface: socketcan, channel: can0, dbc: field_vehicle.dbc}
+    can: *field_can
     links:
       - {name: wimax, kind: wimax, priority: 1, http: "http://127.0.0.1:18091", zenoh: "tcp/127.0.0.1:17491", probe_interval_s: 0.1, probe_timeout_s: 0.3}
       - {name: wifi, kind: wifi, priority: 2, http: "http://127.0.0.1:18092", zenoh: "tcp/127.0.0.1:17492", probe_interval_s: 0.1, probe_timeout_s: 0.3}

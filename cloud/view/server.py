@@ -76,7 +76,7 @@ class ViewHub:
             while True:
                 try:
                     yield await asyncio.wait_for(queue.get(), KEEPALIVE_S)
-                except TimeoutError:
+                except asyncio.TimeoutError:  # not the builtin TimeoutError before 3.11
                     yield b": keepalive\n\n"
         finally:
             self._drop(queue)

@@ -14,7 +14,7 @@ from typing import Any
 
 import pytest
 
-pytest.importorskip("foxglove", reason="pip install 'smdt[foxglove]'")
+pytest.importorskip("foxglove", reason="pip install 'smdt[cloud]'")
 descriptor_pb2 = pytest.importorskip("google.protobuf.descriptor_pb2",
                                      reason="pip install protobuf")
 from google.protobuf import descriptor_pool, message_factory  # noqa: E402
@@ -80,10 +80,12 @@ def test_scene_update_has_an_entity_per_object_link_cav_route_and_event(
     (event,) = snap.events
     assert f"event/{event.event_id}" in ids
     assert len(update.deletions) == 1  # everything of the last update goes first
-    car = next(e for e in update.entities if e.id.startswith("object/") and e.cubes[0].pose
-               .position.y == -20.0)
-    assert car.frame_id == "map"
-    assert car.cubes[0].pose.position.x == pytest.approx(-1.6)
+    by_id = {e.id: e for e in update.entities}
+    for o in snap.objects:  # each cube stands where the DT has the object
+        cube = by_id[f"object/{o.dt_id}"]
+        assert cube.frame_id == "map"
+        assert cube.cubes[0].pose.position.x == pytest.approx(o.x, abs=0.01)
+        assert cube.cubes[0].pose.position.y == pytest.approx(o.y, abs=0.01)
 
 
 def test_a_foxglove_server_beyond_loopback_needs_tls() -> None:
