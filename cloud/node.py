@@ -1,7 +1,8 @@
 """`CloudNode`: the cloud's zenoh side and HTTP server around one `CloudService`.
 
 The constructor opens the zenoh session (subscribers to every device stream, the DT publishers);
-`open()` starts the HTTP API (uvicorn in a thread); `step()` drains what zenoh callbacks queued
+`open()` starts the HTTP API (uvicorn in a thread; the live view at /view) and, when
+configured, the Foxglove WebSocket server; `step()` drains what zenoh callbacks queued
 (cloud.ingest_queue: bounded per source, oldest shed first) into the engine, steps it, pushes
 changed routes on cav/<id>/route and publishes the snapshot and event changes; `close()` stops
 HTTP, then zenoh.
@@ -28,6 +29,7 @@ from smdt import keys
 from smdt.cloud.api import create_app
 from smdt.cloud.ingest_queue import IngestQueue
 from smdt.cloud.service import CloudService
+from smdt.cloud.view.stream import frame_message
 from smdt.errors import MessageError, TransportError
 from smdt.lifecycle import Closers
 from smdt.logs import EveryMinute
@@ -67,6 +69,7 @@ class CloudNode:
         self._pubs: dict[str, Publisher[Any]] = {}
         self._subs: list[zenoh.Subscriber] = []
         self._closers = Closers("cloud")
+        self.foxglove: Any = None  # view.foxglove.FoxgloveLive when cloud.foxglove.enabled
         self.session = open_session(self.dep.transport.cloud)
         self._closers.push("zenoh session", self.session.close)
         try:
@@ -96,6 +99,8 @@ class CloudNode:
             server.should_exit = True
             thread.join(timeout=5.0)
 
+        if self.dep.cloud.foxglove.enabled:
+            self._open_foxglove()
         thread.start()
         self._closers.push("HTTP server", stop_http)
         deadline = time.monotonic() + HTTP_START_S
@@ -103,6 +108,20 @@ class CloudNode:
             if not thread.is_alive() or time.monotonic() > deadline:
                 raise TransportError(f"HTTP server did not start on {http.host}:{http.port}")
             time.sleep(0.01)
+        if self.service.readers:
+            log.info("live view at %s/view (an operator read token is required)",
+                     self.service.base_url)
+        else:
+            log.info("live view off: no operator read token in cloud.http.readers")
+
+    def _open_foxglove(self) -> None:
+        from smdt.cloud.view.foxglove import FoxgloveLive  # noqa: PLC0415  (opt-in: the SDK
+        # loads only when the deployment asks for it)
+
+        config = self.dep.cloud.foxglove
+        self.foxglove = FoxgloveLive(config, f"smdt {self.dep.site}")
+        self._closers.push("Foxglove server", self.foxglove.close)
+        log.info("Foxglove WebSocket server on %s:%d", config.host, self.foxglove.port)
 
     def close(self) -> None:
         """Stop HTTP, then undeclare the subscribers and publishers and close the session."""
@@ -182,6 +201,7 @@ class CloudNode:
         elif isinstance(msg, Health) and engine.ingest.accept(stream, msg.src, msg.seq,
                                                               msg.stamp, a.received):
             metrics.rsu_reported.labels(msg.src).set(msg.t_rsu_ms / 1e3)
+            engine.rsu_health[msg.src] = (msg, a.received)
 
     def step(self, _monotonic: float) -> None:
         service = self.service
@@ -191,11 +211,20 @@ class CloudNode:
                 self._apply(arrival)
             result = service.engine.step(now)
             replies = [service.reply(r, now) for r in result.replanned]
-            snapshot = encode(service.snapshot())
+            snap = service.snapshot()
+            watched = service.view.watched or self.foxglove is not None
+            view = service.view_source.inputs(snap, now) if watched else None
+            snapshot = encode(snap)
         for stream, n in list(self.inbox.shed.items()):
             if n > self._shed_seen.get(stream, 0):
                 service.metrics.shed.labels(stream).inc(n - self._shed_seen.get(stream, 0))
                 self._shed_seen[stream] = n
+        if view is not None:
+            frame = frame_message(service.view_source.layout, view, now)
+            if service.view.watched:
+                service.view.publish(frame)
+            if self.foxglove is not None:
+                self.foxglove.publish(service.view_source.layout.message, frame)
         service.metrics.observe("cloud_monitoring", result.monitoring_ms / 1e3)
         if result.replanned:
             service.metrics.observe("cloud_planning", result.planning_ms / 1e3)

@@ -8,6 +8,7 @@ metrics port; each RSU its own LiDAR ports and the demo's detection rate.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -41,8 +42,9 @@ def can_group(port: int) -> str:
 
 
 def demo_deployment(field_yaml: Path, run: Path, ports: Ports, *,
-                    rsu_rate_hz: float) -> dict[str, Any]:
-    """The field deployment (as a dict) moved onto `ports` and into `run`."""
+                    rsu_rate_hz: float, readers: Sequence[str] = ()) -> dict[str, Any]:
+    """The field deployment (as a dict) moved onto `ports` and into `run`; `readers` are the
+    live view's operator tokens (`smdt demo --view`)."""
     src = field_yaml.parent
     dep = yaml.safe_load(field_yaml.read_text(encoding="utf-8"))
     dep["network"]["net"] = str((src / dep["network"]["net"]).resolve())
@@ -52,6 +54,8 @@ def demo_deployment(field_yaml: Path, run: Path, ports: Ports, *,
     signing_key = run / "route_signing.pem"  # the run's own route key: pushes are signed
     dep["cloud"].update(route_signing_key=str(signing_key),
                         route_public_key=key_file(signing_key))
+    if readers:
+        dep["cloud"]["http"]["readers"] = list(readers)
     for rsu in dep["rsus"]:
         msop, difop = ports.lidar.setdefault(rsu["id"], (free_port(), free_port()))
         # the fake units send from loopback: bind it and take packets only from it
@@ -83,10 +87,10 @@ def demo_deployment(field_yaml: Path, run: Path, ports: Ports, *,
 
 
 def write_run(run: Path, ports: Ports, *, rsu_rate_hz: float,
-              field_yaml: Path = FIELD) -> Path:
+              field_yaml: Path = FIELD, readers: Sequence[str] = ()) -> Path:
     """Write the run's deployment (run/field.yaml) and make its folders; returns the path."""
     run.mkdir(parents=True, exist_ok=True)
-    dep = demo_deployment(field_yaml, run, ports, rsu_rate_hz=rsu_rate_hz)
+    dep = demo_deployment(field_yaml, run, ports, rsu_rate_hz=rsu_rate_hz, readers=readers)
     for cav in dep["cavs"]:
         (run / cav["id"]).mkdir(exist_ok=True)
     path = run / "field.yaml"
