@@ -46,7 +46,8 @@ def demo_deployment(field_yaml: Path, run: Path, ports: Ports, *,
     dep = yaml.safe_load(field_yaml.read_text(encoding="utf-8"))
     dep["network"]["net"] = str((src / dep["network"]["net"]).resolve())
     dep["transport"] = {"cloud": {"mode": "router", "listen": [f"tcp/127.0.0.1:{ports.zenoh}"]},
-                        "edge": {"mode": "client", "connect": [f"tcp/127.0.0.1:{ports.zenoh}"]}}
+                        "edge": {"mode": "client", "connect": [f"tcp/127.0.0.1:{ports.zenoh}"]},
+                        "insecure": True}
     dep["cloud"]["http"] = {"host": "127.0.0.1", "port": ports.http}
     for rsu in dep["rsus"]:
         msop, difop = ports.lidar.setdefault(rsu["id"], (free_port(), free_port()))

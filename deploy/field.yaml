@@ -12,9 +12,13 @@ network:
   jam_density_per_lane: 0.1333
   speed_limit_kmh: 20
 
+# Plain TCP/HTTP on loopback: this file is the lab copy of the field (tests, demo). On the field,
+# replace `insecure: true` with `tls: {ca: pki/ca.crt, dir: pki}` (`smdt pki init|issue`), use
+# tls/ endpoints and https:// links; `smdt acl --config` prints the router's access control.
 transport:
   cloud: {mode: router, listen: ["tcp/127.0.0.1:7447"]}
   edge: {mode: client, connect: ["tcp/127.0.0.1:7447"]}
+  insecure: true
 
 cloud:
   http: {host: 127.0.0.1, port: 8080}

@@ -25,6 +25,8 @@ COMMANDS: dict[str, tuple[str, str]] = {
     "sim": ("smdt.sim.cli", "large-scale SUMO evaluation (`sim run`, `sim sweep`)"),
     "demo": ("smdt.demo.cli", "run the field proof-of-concept demo on this machine"),
     "bench": ("smdt.bench.cli", "benchmarks that print a figure beside its baseline"),
+    "pki": ("smdt.security.pki_cli", "make the field's CA and device certificates (init|issue)"),
+    "acl": ("smdt.security.acl_cli", "print the cloud router's zenoh config with access control"),
 }
 
 

@@ -91,11 +91,22 @@ class ZenohConfig(Model):
         return self
 
 
+class TlsConfig(Model):
+    """Mutual TLS of the field's links (smdt.security): `ca` verifies every peer, `dir` holds
+    this box's `<device id>.crt` and `.key` (the cloud's are `cloud.crt`, `cloud.key`)."""
+
+    ca: RelPath
+    dir: RelPath
+
+
 class TransportConfig(Model):
-    """zenoh for the cloud (usually the router) and the default for edge devices."""
+    """zenoh for the cloud (usually the router) and the default for edge devices. The field's
+    links are TLS with access control unless `insecure: true` (plain TCP/HTTP, a lab only)."""
 
     cloud: ZenohConfig = ZenohConfig(mode="router", listen=["tcp/127.0.0.1:7447"])
     edge: ZenohConfig = ZenohConfig(mode="client", connect=["tcp/127.0.0.1:7447"])
+    tls: TlsConfig | None = None
+    insecure: bool = False
 
 
 class NetworkConfig(Model):
@@ -110,6 +121,9 @@ class HttpConfig(Model):
     host: str = "127.0.0.1"
     port: Port = 8080
     public_url: Url | None = None  # base of waypoints_url; defaults to http://host:port
+    # HTTPS certificate and key; with transport.tls they default to its dir's cloud.crt/.key
+    cert: RelPath | None = None
+    key: RelPath | None = None
 
 
 class Thresholds(Model):
@@ -301,6 +315,7 @@ class Deployment(Model):
         defaults = [r.id for r in self.routes if r.default]
         if len(defaults) > 1:
             raise ValueError(f"routes: only one route may be the default, got {defaults}")
+        _check_security(self)
         route_ids = {r.id for r in self.routes}
         for i, cav in enumerate(self.cavs):
             if cav.default_route is not None and cav.default_route not in route_ids:
@@ -323,9 +338,57 @@ class Deployment(Model):
         return next((r for r in self.routes if r.default), self.routes[0] if self.routes else None)
 
 
+def _check_security(dep: Deployment) -> None:
+    """Secure by default: TLS on every field link unless `transport.insecure: true`."""
+    tls, http = dep.transport.tls, dep.cloud.http
+    if tls is None and not dep.transport.insecure:
+        raise ValueError("transport.tls: the field's links need TLS ({ca, dir}; see "
+                         "`smdt pki`); plain TCP/HTTP only with transport.insecure: true (a lab)")
+    if tls is not None and dep.transport.insecure:
+        raise ValueError("transport.insecure: cannot be true while transport.tls is set")
+    if (http.cert is None) != (http.key is None):
+        raise ValueError("cloud.http.cert: cert and key go together")
+    if tls is None:
+        return
+    both = sorted({r.id for r in dep.rsus} & {c.id for c in dep.cavs})
+    if both or "cloud" in {r.id for r in dep.rsus} | {c.id for c in dep.cavs}:
+        raise ValueError("cavs: a certificate names one device: RSU and CAV ids must differ "
+                         f"and none may be 'cloud' (got {', '.join(both) or 'cloud'})")
+    for where, ep in _endpoints(dep):
+        if not ep.startswith("tls/"):
+            raise ValueError(f"{where}: {ep!r} is not TLS: with transport.tls every zenoh "
+                             "endpoint is tls/HOST:PORT")
+    urls = [(f"cavs[{i}].links[{j}].http", link.http)
+            for i, cav in enumerate(dep.cavs) for j, link in enumerate(cav.links)]
+    if http.public_url is not None:
+        urls.append(("cloud.http.public_url", http.public_url))
+    for where, url in urls:
+        if not url.startswith("https://"):
+            raise ValueError(f"{where}: {url!r} is not HTTPS: with transport.tls the cloud "
+                             "serves HTTPS only")
+
+
+def _endpoints(dep: Deployment) -> list[tuple[str, str]]:
+    """Every zenoh endpoint of the field's links, with its path in the deployment."""
+    endpoints = [(f"transport.{side}.{kind}", ep)
+                 for side in ("cloud", "edge")
+                 for kind in ("connect", "listen")
+                 for ep in getattr(getattr(dep.transport, side), kind)]
+    for i, rsu in enumerate(dep.rsus):
+        if rsu.zenoh is not None:
+            endpoints += [(f"rsus[{i}].zenoh.{kind}", ep) for kind in ("connect", "listen")
+                          for ep in getattr(rsu.zenoh, kind)]
+    for i, cav in enumerate(dep.cavs):
+        endpoints += [(f"cavs[{i}].links[{j}].zenoh", link.zenoh)
+                      for j, link in enumerate(cav.links) if link.zenoh is not None]
+    return endpoints
+
+
 def missing_files(dep: Deployment) -> list[tuple[str, str]]:
     """Files the deployment names that do not exist here, as (path, message)."""
     wanted: list[tuple[str, Path | None]] = [("network.net", dep.network.net)]
+    if dep.transport.tls is not None:
+        wanted.append(("transport.tls.ca", dep.transport.tls.ca))
     for i, rsu in enumerate(dep.rsus):
         wanted += [(f"rsus[{i}].lidar.pcap", rsu.lidar.pcap),
                    (f"rsus[{i}].lidar.angles_csv", rsu.lidar.angles_csv)]

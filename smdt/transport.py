@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import json
 import logging
-from collections.abc import Callable
-from typing import Generic
+from collections.abc import Callable, Mapping
+from typing import Any, Generic
 
 import zenoh
 
@@ -19,8 +19,10 @@ OnMessage = Callable[[str, M], None]
 OnBadMessage = Callable[[str, bytes, MessageError], None]
 
 
-def zenoh_config(cfg: ZenohConfig) -> zenoh.Config:
-    """A zenoh.Config with explicit endpoints; multicast scouting only when configured."""
+def zenoh_config(cfg: ZenohConfig, extra: Mapping[str, Any] | None = None) -> zenoh.Config:
+    """A zenoh.Config with explicit endpoints; multicast scouting only when configured.
+
+    `extra` maps config paths to values (TLS and access control: smdt.security.tls)."""
     conf = zenoh.Config()
     conf.insert_json5("mode", json.dumps(cfg.mode))
     conf.insert_json5("scouting/multicast/enabled", json.dumps(cfg.multicast_scouting))
@@ -28,13 +30,15 @@ def zenoh_config(cfg: ZenohConfig) -> zenoh.Config:
         conf.insert_json5("connect/endpoints", json.dumps(list(cfg.connect)))
     if cfg.listen:
         conf.insert_json5("listen/endpoints", json.dumps(list(cfg.listen)))
+    for path, value in (extra or {}).items():
+        conf.insert_json5(path, json.dumps(value))
     return conf
 
 
-def open_session(cfg: ZenohConfig) -> zenoh.Session:
+def open_session(cfg: ZenohConfig, extra: Mapping[str, Any] | None = None) -> zenoh.Session:
     """Open a zenoh session as configured; a failure is a TransportError naming the endpoints."""
     try:
-        return zenoh.open(zenoh_config(cfg))
+        return zenoh.open(zenoh_config(cfg, extra))
     except zenoh.ZError as err:
         where = ", ".join([*cfg.listen, *cfg.connect]) or "no endpoints"
         raise TransportError(f"cannot open zenoh {cfg.mode} session ({where}): {err}") from err

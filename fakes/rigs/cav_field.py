@@ -110,7 +110,8 @@ def rig_deployment(o: RigOptions, p: dict[str, int],
                       "dbc": str(DBC)}
     return {"site": SITE, "network": {"net": str(NET), "speed_limit_kmh": 20},
             "transport": {"cloud": {"mode": "router",
-                                    "listen": [f"tcp/{o.cloud_host}:{p['zenoh']}"]}},
+                                    "listen": [f"tcp/{o.cloud_host}:{p['zenoh']}"]},
+                          "insecure": True},
             "cloud": {"http": {"host": o.cloud_host, "port": p["http"]}, "dt_rate_hz": 10,
                       "thresholds": o.thresholds},
             "cavs": [cav], "routes": ROUTES}

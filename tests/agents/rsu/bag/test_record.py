@@ -244,7 +244,8 @@ def test_replay_command_detects_as_a_configured_rsu(recorded: dict[str, Any], ro
     config.write_text(yaml.safe_dump({
         "site": "othersite",
         "network": {"net": str(deploy_dir / "field.net.xml")},
-        "transport": {"edge": {"mode": "client", "connect": [f"tcp/127.0.0.1:{port}"]}},
+        "transport": {"edge": {"mode": "client", "connect": [f"tcp/127.0.0.1:{port}"]},
+                      "insecure": True},
         "rsus": [{"id": "rsu-9b", "pose": RSU.pose.model_dump(), "lidar": {"model": "RS80"}}],
     }))
     received = replay_into(router, "smdt/othersite/rsu/rsu-9b/objects", REVOLUTIONS,
