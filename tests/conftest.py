@@ -1,23 +1,27 @@
 """Fixtures the test folders share: the repository's deploy/ files, the field network and
-deployment loaded once per run, loopback zenoh sessions, rmw_zenoh's key format, a polling wait.
+deployment loaded once per run, loopback zenoh sessions, rmw_zenoh's key format, a polling wait,
+and the field made secure (a CA and a certificate per device in a tmp folder).
 
 Loopback ports come from smdt.fakes.rigs.ports, which the rigs, demo and benches use too.
 """
 
 from __future__ import annotations
 
+import datetime as dt
 import time
 from collections.abc import Callable, Iterator
 from pathlib import Path
 
 import pytest
+import yaml
 import zenoh
 
-from smdt.config import Deployment, ZenohConfig, load_deployment
+from smdt.config import Deployment, ZenohConfig, load_deployment, parse_deployment
 from smdt.drivers.autoware import types
 from smdt.fakes.rigs.ports import free_port
 from smdt.roadnet.net import RoadNet
 from smdt.roadnet.sumo import load_roadnet
+from smdt.security import pki
 from smdt.transport import open_session
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -48,6 +52,31 @@ def field_net() -> RoadNet:
 def field_deployment() -> Deployment:
     """deploy/field.yaml, loaded once (the model is frozen)."""
     return load_deployment(DEPLOY / "field.yaml")
+
+
+def make_secure_field(folder: Path, zenoh_port: int) -> Deployment:
+    """deploy/field.yaml with TLS on: a CA and every device's certificate (the cloud's for
+    127.0.0.1 and localhost) in `folder`, the router on tls/127.0.0.1:`zenoh_port`, HTTPS links."""
+    now = dt.datetime.now(dt.UTC)
+    data = yaml.safe_load((DEPLOY / "field.yaml").read_text(encoding="utf-8"))
+    pki.init_folder(folder, now)
+    pki.issue_into(folder, pki.CLOUD_ID, ["127.0.0.1", "localhost"], now)
+    endpoint = f"tls/127.0.0.1:{zenoh_port}"
+    data["transport"] = {"cloud": {"mode": "router", "listen": [endpoint]},
+                         "edge": {"mode": "client", "connect": [endpoint]},
+                         "tls": {"ca": str(folder / pki.CA_CERT), "dir": str(folder)}}
+    for device in [*data["rsus"], *data["cavs"]]:
+        pki.issue_into(folder, device["id"], ["127.0.0.1"], now)
+        for link in device.get("links", []):
+            link["http"] = link["http"].replace("http://", "https://", 1)
+            link["zenoh"] = link["zenoh"].replace("tcp/", "tls/", 1)
+    return parse_deployment(data, "field.yaml (secure)", DEPLOY)
+
+
+@pytest.fixture
+def secure_field(tmp_path: Path) -> Callable[[int], Deployment]:
+    """`secure_field(zenoh_port)`: make_secure_field with its PKI under tmp_path/pki."""
+    return lambda port: make_secure_field(tmp_path / "pki", port)
 
 
 def _wait_until(pred: Callable[[], object], timeout: float = 5.0) -> bool:
