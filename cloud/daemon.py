@@ -14,10 +14,12 @@ from smdt.cloud.service import CloudService
 from smdt.config import load_deployment
 from smdt.lifecycle import Lifecycle, start_metrics
 from smdt.logs import add_log_arguments, setup_logging_from
+from smdt.security.tls import warn_if_insecure
 
 
 def run(config_path: str) -> int:
     dep = load_deployment(config_path)
+    warn_if_insecure(dep, "cloud")
     service = CloudService(dep)
     lifecycle = Lifecycle("cloud")
     lifecycle.install_signal_handlers()

@@ -25,6 +25,7 @@ from smdt.errors import MessageError, TransportError
 from smdt.lifecycle import Closers
 from smdt.logs import EveryMinute
 from smdt.messages import CavState, Health, ObjectList, encode
+from smdt.security.tls import cloud_settings, uvicorn_ssl
 from smdt.transport import Publisher, open_session, subscribe
 
 log = logging.getLogger("smdt.cloud")
@@ -56,7 +57,7 @@ class CloudNode:
         self._pubs: dict[str, Publisher[Any]] = {}
         self._subs: list[zenoh.Subscriber] = []
         self._closers = Closers("cloud")
-        self.session = open_session(self.dep.transport.cloud)
+        self.session = open_session(self.dep.transport.cloud, cloud_settings(self.dep))
         self._closers.push("zenoh session", self.session.close)
         try:
             self._closers.push("publishers", self._close_publishers)
@@ -77,7 +78,8 @@ class CloudNode:
         """Start the HTTP API; returns once it listens (TransportError if it does not)."""
         http = self.dep.cloud.http
         config = uvicorn.Config(create_app(self.service), host=http.host, port=http.port,
-                                log_config=None, access_log=False, lifespan="off")
+                                log_config=None, access_log=False, lifespan="off",
+                                **uvicorn_ssl(self.dep))
         server = uvicorn.Server(config)
         thread = threading.Thread(target=server.run, name="http", daemon=True)
 

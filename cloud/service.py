@@ -30,7 +30,8 @@ class CloudService:
         self.metrics = CloudMetrics(self.engine.ingest, clock)
         self._tokens = [(c.token.get_secret_value().encode(), c.id) for c in dep.cavs]
         http = dep.cloud.http
-        self.base_url = (http.public_url or f"http://{http.host}:{http.port}").rstrip("/")
+        scheme = "https" if dep.transport.tls is not None or http.cert is not None else "http"
+        self.base_url = (http.public_url or f"{scheme}://{http.host}:{http.port}").rstrip("/")
         self._seq = itertools.count(1)
         self.ready = False
         self.src = self.engine.config.src

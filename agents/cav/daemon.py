@@ -18,6 +18,7 @@ from smdt.errors import ConfigError
 from smdt.lifecycle import Lifecycle, start_metrics
 from smdt.logs import add_log_arguments, setup_logging_from
 from smdt.messages import Place
+from smdt.security.tls import warn_if_insecure
 
 log = logging.getLogger("smdt.cav")
 
@@ -41,6 +42,7 @@ def parse_place(text: str) -> Place:
 
 def run(config: str, cav_id: str, destination: Place | None = None) -> int:
     dep = load_deployment(config)
+    warn_if_insecure(dep, f"cav {cav_id}")
     lifecycle = Lifecycle(f"cav {cav_id}")
     lifecycle.install_signal_handlers()
     node = CavNode(dep, cav_id, destination)

@@ -9,6 +9,7 @@ anything slow (HTTP, Autoware services) runs on the route worker or on zenoh's t
 from __future__ import annotations
 
 import dataclasses
+import functools
 import logging
 import queue
 import time
@@ -25,7 +26,7 @@ from smdt.agents.cav.autoware.sink import RouteSink
 from smdt.agents.cav.autoware.universe import UniverseRouteSink
 from smdt.agents.cav.links.cloud_client import CloudClient
 from smdt.agents.cav.links.policy import choose
-from smdt.agents.cav.links.probe import Prober, ProbeResult
+from smdt.agents.cav.links.probe import Prober, ProbeResult, http_probe
 from smdt.agents.cav.links.quality import LinkStatus, LinkThresholds, LinkTracker
 from smdt.agents.cav.links.standalone import StandaloneTracker
 from smdt.agents.cav.links.zenoh_sessions import ZenohLink
@@ -44,6 +45,7 @@ from smdt.lifecycle import Closers
 from smdt.logs import EveryMinute
 from smdt.messages import CavState, Mode, Object, ObjectList, Place, encode
 from smdt.roadnet.sumo import load_roadnet
+from smdt.security.tls import device_settings, http_verify
 from smdt.transport import open_session
 
 log = logging.getLogger("smdt.cav")
@@ -71,6 +73,9 @@ class CavNode:
                  clock: Callable[[], float] = time.time) -> None:
         cav = self.cav = dep.cav(cav_id)
         self.site, self.clock = dep.site, clock
+        # the CAV's own certificate for its zenoh links, the field's CA for HTTPS
+        self._tls = device_settings(dep, cav.id)
+        self._verify = http_verify(dep)
         self.metrics = CavMetrics(cav.id)
         self.destination: Place | None = destination or (
             Place(edge=cav.destination.edge, pos=cav.destination.pos) if cav.destination else None)
@@ -97,7 +102,8 @@ class CavNode:
             token = cav.token.get_secret_value()
             self.clients: dict[str, CloudClient] = {}
             for link in cav.links:
-                client = self.clients[link.name] = CloudClient(link, cav.id, token)
+                client = self.clients[link.name] = CloudClient(link, cav.id, token,
+                                                               verify=self._verify)
                 self._closers.push(f"HTTP client {link.name}", client.close)
             self._open_autoware()
             v = cav.v_max_mps
@@ -178,9 +184,11 @@ class CavNode:
                     link.name, link.zenoh, keys.cav_route(self.site, cav.id),
                     on_route=self.route.on_push, on_bad=self._bad_push,
                     uplink_keys=(keys.cav_state(self.site, cav.id),
-                                 keys.cav_objects(self.site, cav.id))).start()
+                                 keys.cav_objects(self.site, cav.id)),
+                    extra=self._tls).start()
                 self._closers.push(f"link {link.name}", ep.close)
-        self.prober = Prober(list(cav.links), self.probe_results)
+        self.prober = Prober(list(cav.links), self.probe_results,
+                             probe=functools.partial(http_probe, verify=self._verify))
 
     def _active_link(self) -> str | None:
         return self.uplink.active

@@ -27,6 +27,7 @@ from smdt.config import ZenohConfig, load_deployment  # noqa: E402
 from smdt.errors import ConfigError  # noqa: E402
 from smdt.lifecycle import Lifecycle, start_metrics  # noqa: E402
 from smdt.logs import add_log_arguments, setup_logging_from  # noqa: E402
+from smdt.security.tls import device_settings, warn_if_insecure  # noqa: E402
 from smdt.transport import open_session  # noqa: E402
 
 log = logging.getLogger("smdt.rsu")
@@ -37,7 +38,9 @@ DEFAULT_ROUTER = "tcp/127.0.0.1:7447"
 def run(config: str, rsu_id: str) -> int:
     lifecycle = Lifecycle(f"rsu {rsu_id}")
     lifecycle.install_signal_handlers()
-    node = RsuNode(load_deployment(config), rsu_id)
+    dep = load_deployment(config)
+    warn_if_insecure(dep, f"rsu {rsu_id}")
+    node = RsuNode(dep, rsu_id)
     try:
         start_metrics(node.rsu.metrics_port, node.metrics.registry)
         node.open()
@@ -62,15 +65,20 @@ def replay(args: argparse.Namespace) -> int:
         if rsu_id is None:
             raise ConfigError(args.config, [("", "the bag names no RSU: give --id")])
         rsu, site, zcfg = dep.rsu(rsu_id), dep.site, dep.rsu(rsu_id).zenoh or dep.transport.edge
+        warn_if_insecure(dep, f"rsu {rsu_id} replay")
+        extra = device_settings(dep, rsu_id)
     else:
         rsu, site = info.rsu_config(), info.site
         if site is None:
             raise ConfigError(str(info.path), [("", "the bag names no site: give --config")])
         zcfg = ZenohConfig(mode="client", connect=[args.connect or DEFAULT_ROUTER])
+        extra = {}
+        log.warning("rsu replay without --config: plain zenoh to %s, no TLS (a lab only)",
+                    zcfg.connect[0])
     source = BagReplay(info, rsu, use_points=not args.objects)
     lifecycle = Lifecycle(f"rsu {rsu.id} replay")
     lifecycle.install_signal_handlers()
-    session = open_session(zcfg)
+    session = open_session(zcfg, extra)
     uplink = Uplink(session, site, rsu.id)
     try:
         # zenoh drops what no subscriber hears: give the cloud a moment to match us

@@ -24,6 +24,7 @@ from smdt.agents.rsu.uplink import Uplink
 from smdt.config import Deployment, RsuConfig
 from smdt.lifecycle import Closers
 from smdt.logs import EveryMinute
+from smdt.security.tls import device_settings
 from smdt.transport import open_session
 
 log = logging.getLogger("smdt.rsu")
@@ -48,7 +49,8 @@ class RsuNode:
         self.site = dep.site
         self.rsu = dep.rsu(rsu_id)
         self._closers = Closers(f"rsu {rsu_id}")  # perception is closed first, by close()
-        self.session = open_session(self.rsu.zenoh or dep.transport.edge)
+        self.session = open_session(self.rsu.zenoh or dep.transport.edge,
+                                    device_settings(dep, rsu_id))
         self._closers.push("zenoh session", self.session.close)
         self.recorder: BagRecorder | None = None
         opened: Perception | None = None

@@ -44,13 +44,15 @@ class CloudClient:
 
     def __init__(self, link: LinkConfig, cav_id: str, token: str, *,
                  request_timeout_s: float = REQUEST_TIMEOUT_S,
-                 download_timeout_s: float = DOWNLOAD_TIMEOUT_S) -> None:
+                 download_timeout_s: float = DOWNLOAD_TIMEOUT_S,
+                 verify: str | bool = True) -> None:
         self.link = link.name
         self.base = link.http.rstrip("/")
         self.cav_id = cav_id
         self.request_timeout_s = request_timeout_s
         self.download_timeout_s = download_timeout_s
         self._http = requests.Session()
+        self._http.verify = verify  # the field's CA file with TLS (smdt.security.tls)
         self._http.headers.update({"Authorization": f"Bearer {token}"})
 
     def _get_or_post(self, what: str, method: str, url: str, timeout: float,

@@ -31,11 +31,13 @@ class ProbeResult:
     error: str = ""
 
 
-def http_probe(url: str, timeout_s: float) -> tuple[float | None, str]:
-    """One GET; (RTT in ms or None, why it failed)."""
+def http_probe(url: str, timeout_s: float, *, verify: str | bool = True,
+               ) -> tuple[float | None, str]:
+    """One GET; (RTT in ms or None, why it failed). `verify`: the CA file for https."""
     t0 = time.perf_counter()
     try:
-        resp = requests.get(url, timeout=(timeout_s, timeout_s), headers={"Connection": "close"})
+        resp = requests.get(url, timeout=(timeout_s, timeout_s), headers={"Connection": "close"},
+                            verify=verify)
     except requests.RequestException as err:
         return None, type(err).__name__
     rtt = (time.perf_counter() - t0) * 1e3

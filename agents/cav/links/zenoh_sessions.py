@@ -16,7 +16,8 @@ from __future__ import annotations
 import json
 import logging
 import threading
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
+from typing import Any
 
 import zenoh
 
@@ -32,8 +33,9 @@ OnRoute = Callable[[str, RouteReply], None]
 OnBad = Callable[[str, bytes, MessageError], None]
 
 
-def link_zenoh_config(locator: str) -> zenoh.Config:
-    conf = zenoh_config(ZenohConfig(mode="client", connect=[locator]))
+def link_zenoh_config(locator: str, extra: Mapping[str, Any] | None = None) -> zenoh.Config:
+    """A client session through one radio; `extra`: the CAV's TLS (smdt.security.tls)."""
+    conf = zenoh_config(ZenohConfig(mode="client", connect=[locator]), extra)
     conf.insert_json5("connect/timeout_ms", json.dumps({"client": 1000}))
     conf.insert_json5("connect/retry", json.dumps(
         {"period_init_ms": 100, "period_max_ms": 500, "period_increase_factor": 1.5}))
@@ -46,8 +48,10 @@ class ZenohLink:
     """The uplink endpoint of one link (see uplink.LinkEndpoint)."""
 
     def __init__(self, name: str, locator: str, route_key: str, *, on_route: OnRoute,
-                 on_bad: OnBad | None = None, uplink_keys: tuple[str, ...] = ()) -> None:
+                 on_bad: OnBad | None = None, uplink_keys: tuple[str, ...] = (),
+                 extra: Mapping[str, Any] | None = None) -> None:
         self.name = name
+        self.extra = dict(extra or {})
         self.uplink_keys = uplink_keys
         self.locator = locator
         self.route_key = route_key
@@ -72,7 +76,7 @@ class ZenohLink:
         attempts = 0
         while not self._stop.is_set():
             try:
-                session = zenoh.open(link_zenoh_config(self.locator))
+                session = zenoh.open(link_zenoh_config(self.locator, self.extra))
             except zenoh.ZError as err:
                 attempts += 1
                 if attempts == 1 or attempts % 50 == 0:

@@ -1,0 +1,82 @@
+"""The cloud node on a secure deployment: its router demands device certificates and applies
+the generated access control; its HTTP API is HTTPS that clients verify with the field's CA."""
+
+from __future__ import annotations
+
+import queue
+import time
+from collections.abc import Callable, Iterator
+
+import pytest
+import requests
+
+from smdt import keys
+from smdt.agents.cav.links.probe import http_probe
+from smdt.cloud.node import Arrival, CloudNode
+from smdt.cloud.service import CloudService
+from smdt.config import Deployment, ZenohConfig
+from smdt.fakes.rigs.ports import free_port
+from smdt.messages import ObjectList, encode
+from smdt.security.tls import device_settings, http_verify
+from smdt.transport import open_session
+
+TIMEOUT = 20.0
+
+
+@pytest.fixture
+def secure_node(secure_field: Callable[[int], Deployment]) -> Iterator[CloudNode]:
+    dep = secure_field(free_port())
+    http = dep.cloud.http.model_copy(update={"port": free_port()})
+    dep = dep.model_copy(update={"cloud": dep.cloud.model_copy(update={"http": http})})
+    node = CloudNode(CloudService(dep))
+    try:
+        node.open()
+        node.service.ready = True
+        yield node
+    finally:
+        node.close()
+
+
+def test_http_is_tls_verified_with_the_field_ca(secure_node: CloudNode) -> None:
+    http = secure_node.dep.cloud.http
+    assert secure_node.service.base_url == f"https://127.0.0.1:{http.port}"
+    url = f"https://127.0.0.1:{http.port}/healthz"
+    verify = http_verify(secure_node.dep)
+    assert requests.get(url, verify=verify, timeout=TIMEOUT).status_code == 200
+    rtt, why = http_probe(url, TIMEOUT, verify=verify)
+    assert rtt is not None, why
+    with pytest.raises(requests.exceptions.SSLError):
+        requests.get(url, timeout=TIMEOUT)  # the system's roots do not know the field's CA
+    with pytest.raises(requests.exceptions.ConnectionError):
+        requests.get(f"http://127.0.0.1:{http.port}/healthz", timeout=TIMEOUT)
+
+
+def arrivals(node: CloudNode, until: Callable[[Arrival], bool]) -> list[Arrival]:
+    got: list[Arrival] = []
+    deadline = time.monotonic() + TIMEOUT
+    while time.monotonic() < deadline:
+        try:
+            got.append(node.inbox.get(timeout=0.1))
+        except queue.Empty:
+            continue
+        if until(got[-1]):
+            return got
+    raise AssertionError(f"no expected arrival within {TIMEOUT} s: {got}")
+
+
+def test_a_spoofed_rsu_never_reaches_the_cloud(secure_node: CloudNode, wait_until) -> None:
+    dep = secure_node.dep
+    rsu2 = open_session(ZenohConfig(mode="client", connect=list(dep.transport.edge.connect)),
+                        device_settings(dep, "rsu-2"))
+    try:
+        spoof = rsu2.declare_publisher(keys.rsu_objects(dep.site, "rsu-1"), express=True)
+        own = rsu2.declare_publisher(keys.rsu_objects(dep.site, "rsu-2"), express=True)
+        assert wait_until(lambda: own.matching_status.matching, TIMEOUT)
+        assert wait_until(lambda: spoof.matching_status.matching, TIMEOUT)
+        now = time.time()
+        spoof.put(encode(ObjectList(src="rsu-1", seq=0, stamp=now)))
+        own.put(encode(ObjectList(src="rsu-2", seq=0, stamp=now)))
+        got = arrivals(secure_node, lambda a: a.device == "rsu-2")
+        assert [a.device for a in got] == ["rsu-2"]
+    finally:
+        rsu2.close()
