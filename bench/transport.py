@@ -1,23 +1,35 @@
 """`smdt bench transport`: one-way latency of a 20-object ObjectList through SMDT's pub/sub
 (encode, zenoh put, decode and validate on the subscriber) beside a raw zenoh `put` of the same
-bytes, in the same run, between two zenoh sessions on loopback TCP.
+bytes, in the same run, between two zenoh sessions on loopback TCP; then what TLS costs: an RSU
+client publishing to the cloud's router over mutual TLS with the generated access control,
+beside the same pair over plain TCP, blocks alternating in one run (certificates from a CA made
+for the run in a temporary folder).
 """
 
 from __future__ import annotations
 
 import argparse
+import datetime as dt
 import json
 import sys
+import tempfile
 import threading
 import time
 from collections.abc import Callable, Sequence
+from pathlib import Path
 
 import numpy as np
+import zenoh
 
-from smdt.config import ZenohConfig
+from smdt import keys
+from smdt.config import Deployment, ZenohConfig, parse_deployment
 from smdt.fakes.rigs.ports import free_port
 from smdt.messages import Label, Object, ObjectList, encode
+from smdt.security import pki
+from smdt.security.tls import cloud_settings, device_settings
 from smdt.transport import Publisher, open_session, subscribe
+
+SITE = "bench"
 
 # The paper's wired I2C link (Table VII), for context in the printout.
 PAPER_I2C_MEAN_MS = 1.37
@@ -107,14 +119,89 @@ def measure(n: int, block: int = 50, warmup: int = 200) -> dict[str, float]:
     return result
 
 
+def _bench_deployment(folder: Path, plain_port: int, tls_port: int) -> tuple[Deployment,
+                                                                            Deployment]:
+    """A one-RSU site, plain and TLS (a CA and the cloud's and rsu-1's certificates)."""
+    now = dt.datetime.now(dt.UTC)
+    pki.init_folder(folder, now)
+    pki.issue_into(folder, pki.CLOUD_ID, ["127.0.0.1"], now)
+    pki.issue_into(folder, "rsu-1", [], now)
+
+    def dep(proto: str, port: int, security: dict[str, object]) -> Deployment:
+        ep = f"{proto}/127.0.0.1:{port}"
+        return parse_deployment({
+            "site": SITE, "network": {"net": str(folder / "unused.net.xml")},
+            "transport": {"cloud": {"mode": "router", "listen": [ep]},
+                          "edge": {"mode": "client", "connect": [ep]}, **security},
+            "rsus": [{"id": "rsu-1", "pose": {"x": 0, "y": 0}, "lidar": {"model": "RS80"}}]})
+
+    tls = {"tls": {"ca": str(folder / pki.CA_CERT), "dir": str(folder)}}
+    return dep("tcp", plain_port, {"insecure": True}), dep("tls", tls_port, tls)
+
+
+class _Pair:
+    """The cloud's router and an RSU client of one deployment, smdt pub/sub between them."""
+
+    def __init__(self, dep: Deployment) -> None:
+        self.router = open_session(dep.transport.cloud, cloud_settings(dep))
+        self.client = open_session(dep.transport.edge, device_settings(dep, "rsu-1"))
+        self.probe = _Probe()
+        key = keys.rsu_objects(SITE, "rsu-1")
+        self.sub: zenoh.Subscriber = subscribe(self.router, keys.all_of(SITE, "rsu", "objects"),
+                                               ObjectList, lambda _k, _m: self.probe.mark())
+        self.pub: Publisher[ObjectList] = Publisher(self.client, key)
+
+    def close(self) -> None:
+        self.sub.undeclare()
+        self.pub.close()
+        self.client.close()
+        self.router.close()
+
+
+def measure_tls(n: int, block: int = 50, warmup: int = 200) -> dict[str, float]:
+    """p50/p99 of RSU -> cloud router over plain TCP and over mTLS + ACL, in one run."""
+    with tempfile.TemporaryDirectory(prefix="smdt-bench-pki-") as tmp:
+        plain_dep, tls_dep = _bench_deployment(Path(tmp), free_port(), free_port())
+        pairs = {"plain": _Pair(plain_dep)}
+        try:
+            pairs["tls"] = _Pair(tls_dep)
+            deadline = time.monotonic() + 10
+            while not all(p.pub.has_subscribers() for p in pairs.values()):
+                if time.monotonic() > deadline:
+                    raise RuntimeError("the routers' subscribers did not match within 10 s")
+                time.sleep(0.01)
+            msgs = [sample_list(i) for i in range(block)]
+            ms: dict[str, list[float]] = {name: [] for name in pairs}
+            done = -warmup
+            while done < n:
+                for name, pair in pairs.items():  # alternate blocks: same machine conditions
+                    got = [pair.probe.one(lambda m=m, p=pair: p.pub.put(m)) for m in msgs]
+                    if done >= 0:
+                        ms[name] += got
+                done += block
+        finally:
+            for pair in pairs.values():
+                pair.close()
+    out: dict[str, float] = {"messages": n}
+    for name, values in ms.items():
+        arr = np.array(values[:n])
+        out[f"{name}_p50_ms"] = float(np.percentile(arr, 50))
+        out[f"{name}_p99_ms"] = float(np.percentile(arr, 99))
+        out[f"{name}_mean_ms"] = float(arr.mean())
+    out["tls_cost_p50_ms"] = out["tls_p50_ms"] - out["plain_p50_ms"]
+    out["tls_cost_p99_ms"] = out["tls_p99_ms"] - out["plain_p99_ms"]
+    return out
+
+
 def main(argv: Sequence[str]) -> int:
     parser = argparse.ArgumentParser(prog="smdt bench transport", description=__doc__)
     parser.add_argument("--messages", type=int, default=2000, help="messages per path")
     parser.add_argument("--json", action="store_true", help="print the result as JSON")
     args = parser.parse_args(argv)
     result = measure(args.messages)
+    tls = measure_tls(args.messages)
     if args.json:
-        print(json.dumps(result, indent=2))
+        print(json.dumps({**result, "tls": tls}, indent=2))
         return 0
     print(f"ObjectList of 20 objects ({result['payload_bytes']} bytes), "
           f"{args.messages} messages per path, loopback TCP, one in flight")
@@ -125,6 +212,13 @@ def main(argv: Sequence[str]) -> int:
     print(f"ratio smdt/raw: p50 {result['ratio_p50']:.2f}x, p99 {result['ratio_p99']:.2f}x "
           f"(goal: p99 within 2x); paper's wired I2C: mean {PAPER_I2C_MEAN_MS} ms, "
           f"max {PAPER_I2C_MAX_MS} ms")
+    print(f"\nRSU client -> cloud router (access control on with TLS), {args.messages} messages "
+          "per path, blocks alternating")
+    print(f"{'path':<28}{'p50 ms':>9}{'p99 ms':>9}{'mean ms':>9}")
+    for name, key in (("plain TCP (insecure)", "plain"), ("mutual TLS + ACL", "tls")):
+        print(f"{name:<28}{tls[f'{key}_p50_ms']:>9.3f}{tls[f'{key}_p99_ms']:>9.3f}"
+              f"{tls[f'{key}_mean_ms']:>9.3f}")
+    print(f"TLS costs p50 {tls['tls_cost_p50_ms']:+.3f} ms, p99 {tls['tls_cost_p99_ms']:+.3f} ms")
     return 0
 
 
