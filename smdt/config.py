@@ -354,6 +354,7 @@ def _check_security(dep: Deployment) -> None:
     if both or "cloud" in {r.id for r in dep.rsus} | {c.id for c in dep.cavs}:
         raise ValueError("cavs: a certificate names one device: RSU and CAV ids must differ "
                          f"and none may be 'cloud' (got {', '.join(both) or 'cloud'})")
+    _check_autoware_sessions(dep)
     for where, ep in _endpoints(dep):
         if not ep.startswith("tls/"):
             raise ValueError(f"{where}: {ep!r} is not TLS: with transport.tls every zenoh "
@@ -366,6 +367,16 @@ def _check_security(dep: Deployment) -> None:
         if not url.startswith("https://"):
             raise ValueError(f"{where}: {url!r} is not HTTPS: with transport.tls the cloud "
                              "serves HTTPS only")
+
+
+def _check_autoware_sessions(dep: Deployment) -> None:
+    """With TLS the router admits only SMDT keys: an RSU's Autoware graph needs its own session."""
+    for i, rsu in enumerate(dep.rsus):
+        aw = rsu.perception.autoware
+        if rsu.perception.source == "autoware" and aw.mapping != "rclpy" and not aw.connect:
+            raise ValueError(f"rsus[{i}].perception.autoware.connect: with transport.tls the "
+                             "Autoware graph cannot share the field session (the router's "
+                             "access control admits only SMDT keys): name its local endpoint")
 
 
 def _endpoints(dep: Deployment) -> list[tuple[str, str]]:

@@ -35,7 +35,8 @@ def deployment(tmp: Path) -> tuple[Path, dict[str, int]]:
     dep = {
         "site": "wd", "network": {"net": str(NET)},
         "transport": {"cloud": {"mode": "router", "listen": [f"tcp/127.0.0.1:{p['zenoh']}"]},
-                      "edge": {"mode": "client", "connect": [f"tcp/127.0.0.1:{p['zenoh']}"]}},
+                      "edge": {"mode": "client", "connect": [f"tcp/127.0.0.1:{p['zenoh']}"]},
+                      "insecure": True},
         "cloud": {"http": {"host": "127.0.0.1", "port": p["http"]}},
         "rsus": [{"id": "rsu-3", "pose": RSU_POSE, "lidar": {
             "model": "RS80", "host": "127.0.0.1", "msop_port": p["msop"],

@@ -59,6 +59,11 @@ def test_with_tls_every_link_must_be_tls(secure_field: Callable[[int], Deploymen
     data = copy.deepcopy(secure)
     data["cavs"][0]["id"] = "rsu-1"
     assert "RSU and CAV ids must differ" in problems(data, deploy_dir)[0][1]
+    data = copy.deepcopy(secure)
+    data["rsus"][2]["perception"] = {"source": "autoware", "autoware": {"mapping": "rmw_zenoh"}}
+    assert problems(data, deploy_dir)[0][0] == "rsus[2].perception.autoware.connect"
+    data["rsus"][2]["perception"]["autoware"]["connect"] = ["tcp/127.0.0.1:7448"]
+    parse_deployment(data, "field.yaml", deploy_dir)
 
 
 def test_a_box_without_its_certificate_is_told_which_file(secure_field, tmp_path) -> None:
