@@ -53,6 +53,8 @@ def _parser() -> argparse.ArgumentParser:
                    help="RS80 spin (DIFOP rpm); 600 = 10 Hz frames")
     p.add_argument("--rsu-rate-hz", type=float, default=5.0,
                    help="frames an RSU detects per second (the others are skipped, counted)")
+    p.add_argument("--tls", action="store_true",
+                   help="mutual TLS + access control on every field link (a CA in the run)")
     return p
 
 
@@ -60,7 +62,7 @@ def main(argv: list[str]) -> int:
     args = _parser().parse_args(argv)
     delay = _delay(args.v2c_delay_ms)
     options = RunOptions(lidar_rpm=args.lidar_rpm, rsu_rate_hz=args.rsu_rate_hz,
-                         v2c_delay_ms=None if delay == (0.0, 0.0) else delay)
+                         v2c_delay_ms=None if delay == (0.0, 0.0) else delay, tls=args.tls)
     out = (args.out or Path("demo-report")).resolve()
     out.mkdir(parents=True, exist_ok=True)
     runs = Path(tempfile.mkdtemp(prefix="smdt-demo-run-")) if not args.keep else out / "runs"

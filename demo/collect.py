@@ -14,6 +14,8 @@ import msgspec
 import requests
 from prometheus_client.parser import text_string_to_metric_families
 
+from smdt.security.tls import http_verify
+
 if TYPE_CHECKING:
     from smdt.demo.run import CaseRun
 
@@ -91,14 +93,16 @@ def loaded_after(loads: list[dict[str, Any]], asked: dict[str, Any] | None) -> l
 
 def collect(run: CaseRun) -> dict[str, Any]:
     spec, dep = run.spec, run.dep
-    base = f"http://127.0.0.1:{run.ports.http}"
+    base = f"{'https' if dep.transport.tls else 'http'}://127.0.0.1:{run.ports.http}"
+    verify = http_verify(dep)
     ego = dep.cav(spec.ego)
     auth = {"Authorization": f"Bearer {ego.token.get_secret_value()}"}
-    metrics = requests.get(f"{base}/metrics", timeout=HTTP_S).text
-    events = requests.get(f"{base}/v1/events", headers=auth, timeout=HTTP_S).json()
+    metrics = requests.get(f"{base}/metrics", timeout=HTTP_S, verify=verify).text
+    events = requests.get(f"{base}/v1/events", headers=auth, timeout=HTTP_S,
+                          verify=verify).json()
     # Table VII over the drive itself (from "begin"), not over the processes' start-up
     window = requests.get(f"{base}/v1/latency", params={"since": run.begun_at}, headers=auth,
-                          timeout=HTTP_S).json()
+                          timeout=HTTP_S, verify=verify).json()
     seen = [*events.get("active", []), *events.get("cleared", [])]
     event = next((e for e in seen if e["kind"] == spec.expected_kind
                   and e["element"] == spec.expected_element), None)

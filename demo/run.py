@@ -23,6 +23,8 @@ from smdt.demo.collect import collect
 from smdt.demo.processes import DemoError, Supervisor
 from smdt.demo.setup import Ports, write_run
 from smdt.messages import Event, Health
+from smdt.security.pki import CLOUD_ID
+from smdt.security.tls import device_settings
 from smdt.transport import open_session, subscribe
 
 Progress = Callable[[str], None]
@@ -34,13 +36,15 @@ class RunOptions:
     lidar_rpm: int = 600
     rsu_rate_hz: float = 5.0
     v2c_delay_ms: tuple[float, float] | None = None
+    tls: bool = False
 
 
 class CaseRun:
     def __init__(self, spec: CaseSpec, run: Path, options: RunOptions, progress: Progress) -> None:
         self.spec, self.run, self.o, self.say = spec, run, options, progress
         self.ports = Ports()
-        self.config = write_run(run, self.ports, rsu_rate_hz=options.rsu_rate_hz)
+        self.config = write_run(run, self.ports, rsu_rate_hz=options.rsu_rate_hz,
+                                tls=options.tls)
         self.dep = load_deployment(self.config)
         self._sockets = tempfile.TemporaryDirectory(prefix="smdt-demo-")  # short unix paths
         self.sup = Supervisor(run / "logs", Path(self._sockets.name))
@@ -132,8 +136,9 @@ class CaseRun:
         self.say(f"{self._stamp()} {len(lidars)} LiDARs, {', '.join(edges)} ready")
 
     def _observe(self) -> None:
-        self.session = open_session(ZenohConfig(mode="client", connect=[
-            f"tcp/127.0.0.1:{self.ports.zenoh}"]))
+        # The harness watches as the cloud would (its certificate reads the whole site).
+        self.session = open_session(ZenohConfig(mode="client", connect=list(
+            self.dep.transport.edge.connect)), device_settings(self.dep, CLOUD_ID))
         site = self.dep.site
         self._subs: list[zenoh.Subscriber] = [
             subscribe(self.session, keys.dt_events(site), Event, self._on_event),

@@ -3,11 +3,16 @@ every file inside the run directory, so a demo runs beside anything else on the 
 
 Each CAV gets its own radios (a proxy port per link), its own Autoware zenoh endpoint and
 namespace (the two vehicles' Autoware topics never meet), its own CAN multicast group and
-metrics port; each RSU its own LiDAR ports and the demo's detection rate.
+metrics port; each RSU its own LiDAR ports and the demo's detection rate. With `tls` the
+field's links are TLS with access control, as on the field: the run makes its own CA and a
+certificate per device in RUN/pki (smdt.security.pki); the radios proxy the TLS bytes
+unchanged. Without it the run says `insecure: true` (the default until the CAV's probes, one
+fresh connection each, fit a TLS handshake in their timeout behind the demo's radio delays).
 """
 
 from __future__ import annotations
 
+import datetime as dt
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -15,6 +20,7 @@ from typing import Any
 import yaml
 
 from smdt.fakes.rigs.ports import free_port
+from smdt.security import pki
 
 ROOT = Path(__file__).resolve().parents[1]
 FIELD = ROOT / "deploy" / "field.yaml"
@@ -39,15 +45,33 @@ def can_group(port: int) -> str:
     return f"239.74.{port >> 8 & 0xFF}.{port & 0xFF}"
 
 
+def make_pki(folder: Path, devices: list[str]) -> dict[str, str]:
+    """A CA and every device's certificate in `folder` (kept if already there, so a rerun of
+    the same run folder keeps its certificates); the deployment's `transport.tls`."""
+    now = dt.datetime.now(dt.UTC)
+    if not (folder / pki.CA_CERT).is_file():
+        pki.init_folder(folder, now)
+    for device in [pki.CLOUD_ID, *devices]:
+        if not (folder / f"{device}.crt").is_file():
+            pki.issue_into(folder, device, ["127.0.0.1", "localhost"], now)
+    return {"ca": str(folder / pki.CA_CERT), "dir": str(folder)}
+
+
 def demo_deployment(field_yaml: Path, run: Path, ports: Ports, *,
-                    rsu_rate_hz: float) -> dict[str, Any]:
+                    rsu_rate_hz: float, tls: bool = False) -> dict[str, Any]:
     """The field deployment (as a dict) moved onto `ports` and into `run`."""
     src = field_yaml.parent
     dep = yaml.safe_load(field_yaml.read_text(encoding="utf-8"))
     dep["network"]["net"] = str((src / dep["network"]["net"]).resolve())
-    dep["transport"] = {"cloud": {"mode": "router", "listen": [f"tcp/127.0.0.1:{ports.zenoh}"]},
-                        "edge": {"mode": "client", "connect": [f"tcp/127.0.0.1:{ports.zenoh}"]},
-                        "insecure": True}
+    proto, http_scheme = ("tls", "https") if tls else ("tcp", "http")
+    router = f"{proto}/127.0.0.1:{ports.zenoh}"
+    dep["transport"] = {"cloud": {"mode": "router", "listen": [router]},
+                        "edge": {"mode": "client", "connect": [router]}}
+    if tls:
+        dep["transport"]["tls"] = make_pki(run / "pki", [r["id"] for r in dep["rsus"]] +
+                                           [c["id"] for c in dep["cavs"]])
+    else:
+        dep["transport"]["insecure"] = True
     dep["cloud"]["http"] = {"host": "127.0.0.1", "port": ports.http}
     for rsu in dep["rsus"]:
         msop, difop = ports.lidar.setdefault(rsu["id"], (free_port(), free_port()))
@@ -70,16 +94,17 @@ def demo_deployment(field_yaml: Path, run: Path, ports: Ports, *,
         links = ports.links.setdefault(cid, {})
         for link in cav["links"]:
             http, zen = links.setdefault(link["name"], (free_port(), free_port()))
-            link["http"], link["zenoh"] = f"http://127.0.0.1:{http}", f"tcp/127.0.0.1:{zen}"
+            link["http"] = f"{http_scheme}://127.0.0.1:{http}"
+            link["zenoh"] = f"{proto}/127.0.0.1:{zen}"
         ports.radio_control.setdefault(cid, free_port())
     return dep
 
 
 def write_run(run: Path, ports: Ports, *, rsu_rate_hz: float,
-              field_yaml: Path = FIELD) -> Path:
+              field_yaml: Path = FIELD, tls: bool = False) -> Path:
     """Write the run's deployment (run/field.yaml) and make its folders; returns the path."""
     run.mkdir(parents=True, exist_ok=True)
-    dep = demo_deployment(field_yaml, run, ports, rsu_rate_hz=rsu_rate_hz)
+    dep = demo_deployment(field_yaml, run, ports, rsu_rate_hz=rsu_rate_hz, tls=tls)
     for cav in dep["cavs"]:
         (run / cav["id"]).mkdir(exist_ok=True)
     path = run / "field.yaml"

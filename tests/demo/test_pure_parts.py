@@ -86,3 +86,17 @@ def test_table_vii_from_the_clouds_metrics_and_the_cavs_rounds() -> None:
     assert report["t_svc_eq8_ms"] == pytest.approx(5 + 20 + 10 + 80)
     assert report["pass"]
     assert "route-1" in text_tables(report)
+
+
+def test_the_tls_run_makes_its_own_ca_and_a_certificate_per_device(tmp_path: Path) -> None:
+    from smdt.security.pki import CLOUD_ID, common_name
+    from smdt.security.tls import device_settings
+
+    dep = load_deployment(write_run(tmp_path, Ports(), rsu_rate_hz=5.0, tls=True))
+    assert dep.transport.tls is not None
+    assert not dep.transport.insecure
+    assert dep.transport.tls.dir == tmp_path / "pki"
+    for device in [CLOUD_ID, *(r.id for r in dep.rsus), *(c.id for c in dep.cavs)]:
+        cert = device_settings(dep, device)["transport/link/tls/connect_certificate"]
+        assert common_name(Path(cert).read_bytes()) == device
+    assert all(link.http.startswith("https://") for c in dep.cavs for link in c.links)
