@@ -106,3 +106,13 @@ def test_acl_cli_prints_the_router_config(secure_field, tmp_path: Path,
     assert out["access_control"]["enabled"] is True
     assert {s["id"] for s in out["access_control"]["subjects"]} == {
         "rsu-1", "rsu-2", "rsu-3", "cav-1", "cav-2", "cloud"}
+
+
+def test_validate_names_a_missing_ca(secure_field, tmp_path: Path,
+                                     capsys: pytest.CaptureFixture[str]) -> None:
+    config = tmp_path / "secure.yaml"
+    config.write_text(yaml.safe_dump(secure_data(secure_field(7447))), encoding="utf-8")
+    assert smdt(["validate", str(config)]) == 0
+    (tmp_path / "pki" / "ca.crt").unlink()
+    assert smdt(["validate", str(config)]) == 1
+    assert "transport.tls.ca: no such file" in capsys.readouterr().out
