@@ -75,7 +75,9 @@ def demo_deployment(field_yaml: Path, run: Path, ports: Ports, *,
     dep["cloud"]["http"] = {"host": "127.0.0.1", "port": ports.http}
     for rsu in dep["rsus"]:
         msop, difop = ports.lidar.setdefault(rsu["id"], (free_port(), free_port()))
-        rsu["lidar"].update(host="127.0.0.1", msop_port=msop, difop_port=difop)
+        # the fake units send from loopback: bind it and take packets only from it
+        rsu["lidar"].update(host="127.0.0.1", sensor_host="127.0.0.1", msop_port=msop,
+                            difop_port=difop)
         rsu["rate_hz"] = rsu_rate_hz
     for cav in dep["cavs"]:
         cid = cav["id"]
@@ -88,14 +90,16 @@ def demo_deployment(field_yaml: Path, run: Path, ports: Ports, *,
             cav["autoware"]["waypoint_dir"] = str(state / "waypoints")
         metrics = ports.metrics.setdefault(cid, free_port())
         cav["metrics_port"] = metrics
-        cav["can"] = {"interface": "udp_multicast", "channel": can_group(metrics),
-                      "dbc": str((src / cav["can"]["dbc"]).resolve())}
+        cav["can"] = {**cav["can"], "interface": "udp_multicast", "channel": can_group(metrics),
+                      "dbc": str((src / cav["can"]["dbc"]).resolve())}  # signals, counters kept
         cav["standalone"]["queue_dir"] = str(state / "queue")
         links = ports.links.setdefault(cid, {})
         for link in cav["links"]:
             http, zen = links.setdefault(link["name"], (free_port(), free_port()))
             link["http"] = f"{http_scheme}://127.0.0.1:{http}"
             link["zenoh"] = f"{proto}/127.0.0.1:{zen}"
+            for real in ("interface", "source"):  # the field's radios; here loopback proxies
+                link.pop(real, None)
         ports.radio_control.setdefault(cid, free_port())
     return dep
 

@@ -66,8 +66,11 @@ VEHICLE_LABELS: Final = frozenset(
 )
 
 
-class Mode(enum.StrEnum):
-    """Driving mode a CAV reports."""
+class Mode(str, enum.Enum):
+    """Driving mode a CAV reports (a str enum spelled for Python 3.10: no enum.StrEnum)."""
+
+    def __str__(self) -> str:
+        return str(self.value)
 
     AUTONOMOUS = "autonomous"
     STANDALONE = "standalone"  # no radio link: keeps its last confirmed route
@@ -199,6 +202,8 @@ class Health(Header, kw_only=True):
     counters: Annotated[dict[Annotated[str, msgspec.Meta(max_length=64)], Count],
                         msgspec.Meta(max_length=64)] = {}
     t_rsu_ms: Millis = 0.0
+    # the sensor's own temperature (RoboSense: from its packets), None where it reports none
+    temperature_c: Annotated[float, msgspec.Meta(ge=-256.0, le=256.0)] | None = None
 
 
 class LinkState(Struct, kw_only=True):

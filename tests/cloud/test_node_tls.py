@@ -43,7 +43,9 @@ def test_http_is_tls_verified_with_the_field_ca(secure_node: CloudNode) -> None:
     url = f"https://127.0.0.1:{http.port}/healthz"
     verify = http_verify(secure_node.dep)
     assert requests.get(url, verify=verify, timeout=TIMEOUT).status_code == 200
-    rtt, why = http_probe(url, TIMEOUT, verify=verify)
+    session = requests.Session()
+    session.verify = verify
+    rtt, why = http_probe(url, TIMEOUT, session)
     assert rtt is not None, why
     with pytest.raises(requests.exceptions.SSLError):
         requests.get(url, timeout=TIMEOUT)  # the system's roots do not know the field's CA
