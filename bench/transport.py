@@ -122,7 +122,7 @@ def measure(n: int, block: int = 50, warmup: int = 200) -> dict[str, float]:
 def _bench_deployment(folder: Path, plain_port: int, tls_port: int) -> tuple[Deployment,
                                                                             Deployment]:
     """A one-RSU site, plain and TLS (a CA and the cloud's and rsu-1's certificates)."""
-    now = dt.datetime.now(dt.UTC)
+    now = dt.datetime.now(dt.timezone.utc)
     pki.init_folder(folder, now)
     pki.issue_into(folder, pki.CLOUD_ID, ["127.0.0.1"], now)
     pki.issue_into(folder, "rsu-1", [], now)

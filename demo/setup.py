@@ -48,7 +48,7 @@ def can_group(port: int) -> str:
 def make_pki(folder: Path, devices: list[str]) -> dict[str, str]:
     """A CA and every device's certificate in `folder` (kept if already there, so a rerun of
     the same run folder keeps its certificates); the deployment's `transport.tls`."""
-    now = dt.datetime.now(dt.UTC)
+    now = dt.datetime.now(dt.timezone.utc)
     if not (folder / pki.CA_CERT).is_file():
         pki.init_folder(folder, now)
     for device in [pki.CLOUD_ID, *devices]:

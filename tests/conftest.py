@@ -57,7 +57,7 @@ def field_deployment() -> Deployment:
 def make_secure_field(folder: Path, zenoh_port: int) -> Deployment:
     """deploy/field.yaml with TLS on: a CA and every device's certificate (the cloud's for
     127.0.0.1 and localhost) in `folder`, the router on tls/127.0.0.1:`zenoh_port`, HTTPS links."""
-    now = dt.datetime.now(dt.UTC)
+    now = dt.datetime.now(dt.timezone.utc)
     data = yaml.safe_load((DEPLOY / "field.yaml").read_text(encoding="utf-8"))
     pki.init_folder(folder, now)
     pki.issue_into(folder, pki.CLOUD_ID, ["127.0.0.1", "localhost"], now)

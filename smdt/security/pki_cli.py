@@ -24,7 +24,7 @@ def main(argv: Sequence[str]) -> int:
                        help="a DNS name or IP address the device is reached at (repeatable; "
                             "the cloud's must name every host devices dial)")
     args = parser.parse_args(argv)
-    now = dt.datetime.now(dt.UTC)
+    now = dt.datetime.now(dt.timezone.utc)
     if args.cmd == "init":
         cert = pki.init_folder(args.dir, now, name=args.name, force=args.force)
         print(f"CA certificate {cert} (its key {args.dir / pki.CA_KEY} stays with the operator)")

@@ -108,7 +108,7 @@ def test_without_a_certificate_of_the_field_ca_nobody_connects(field, tmp_path: 
     with pytest.raises(TransportError):
         open_session(plain).close()
     # A certificate named rsu-1 from another CA.
-    now = dt.datetime.now(dt.UTC)
+    now = dt.datetime.now(dt.timezone.utc)
     rogue = tmp_path / "rogue"
     pki.init_folder(rogue, now)
     pki.issue_into(rogue, "rsu-1", ["127.0.0.1"], now)

@@ -13,7 +13,7 @@ from cryptography import x509
 from smdt.cli import main as smdt
 from smdt.security import pki
 
-NOW = dt.datetime(2026, 1, 1, tzinfo=dt.UTC)
+NOW = dt.datetime(2026, 1, 1, tzinfo=dt.timezone.utc)
 
 
 def test_device_certificate_is_signed_by_the_ca_and_names_the_device(tmp_path: Path) -> None:
