@@ -3,7 +3,6 @@ the generated access control; its HTTP API is HTTPS that clients verify with the
 
 from __future__ import annotations
 
-import queue
 import time
 from collections.abc import Callable, Iterator
 
@@ -43,9 +42,7 @@ def test_http_is_tls_verified_with_the_field_ca(secure_node: CloudNode) -> None:
     url = f"https://127.0.0.1:{http.port}/healthz"
     verify = http_verify(secure_node.dep)
     assert requests.get(url, verify=verify, timeout=TIMEOUT).status_code == 200
-    session = requests.Session()
-    session.verify = verify
-    rtt, why = http_probe(url, TIMEOUT, session)
+    rtt, why = http_probe(url, TIMEOUT, requests.Session(), verify=verify)
     assert rtt is not None, why
     with pytest.raises(requests.exceptions.SSLError):
         requests.get(url, timeout=TIMEOUT)  # the system's roots do not know the field's CA
@@ -57,12 +54,10 @@ def arrivals(node: CloudNode, until: Callable[[Arrival], bool]) -> list[Arrival]
     got: list[Arrival] = []
     deadline = time.monotonic() + TIMEOUT
     while time.monotonic() < deadline:
-        try:
-            got.append(node.inbox.get(timeout=0.1))
-        except queue.Empty:
-            continue
-        if until(got[-1]):
+        got += node.inbox.drain()
+        if any(until(a) for a in got):
             return got
+        time.sleep(0.05)
     raise AssertionError(f"no expected arrival within {TIMEOUT} s: {got}")
 
 

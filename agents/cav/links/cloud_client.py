@@ -53,13 +53,16 @@ class CloudClient:
         self.request_timeout_s = request_timeout_s
         self.download_timeout_s = download_timeout_s
         self._http = http_session(link)  # leaves by the link's own interface
-        self._http.verify = verify  # the field's CA file with TLS (smdt.security.tls)
+        # the field's CA file with TLS (smdt.security.tls), passed on every request: requests
+        # lets REQUESTS_CA_BUNDLE / CURL_CA_BUNDLE override a session's own `verify`
+        self._verify = verify
         self._http.headers.update({"Authorization": f"Bearer {token}"})
 
     def _get_or_post(self, what: str, method: str, url: str, timeout: float,
                      body: bytes | None = None) -> requests.Response:
         try:
-            resp = self._http.request(method, url, data=body, timeout=timeout, headers={
+            resp = self._http.request(method, url, data=body, timeout=timeout,
+                                      verify=self._verify, headers={
                 "Content-Type": "application/json"} if body is not None else None)
         except requests.Timeout as err:
             raise CloudRequestError("timeout", what, f"no answer within {timeout:g} s via "

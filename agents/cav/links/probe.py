@@ -33,13 +33,16 @@ class ProbeResult:
     error: str = ""
 
 
-def http_probe(url: str, timeout_s: float,
-               session: requests.Session | None = None) -> tuple[float | None, str]:
-    """One GET (through SESSION: the link's interface); (RTT in ms or None, why it failed)."""
+def http_probe(url: str, timeout_s: float, session: requests.Session | None = None, *,
+               verify: str | bool = True) -> tuple[float | None, str]:
+    """One GET (through SESSION: the link's interface); (RTT in ms or None, why it failed).
+    `verify`: the field's CA file for https (per request: requests lets REQUESTS_CA_BUNDLE
+    override a session's own)."""
     t0 = time.perf_counter()
     get = session.get if session is not None else requests.get
     try:
-        resp = get(url, timeout=(timeout_s, timeout_s), headers={"Connection": "close"})
+        resp = get(url, timeout=(timeout_s, timeout_s), headers={"Connection": "close"},
+                   verify=verify)
     except requests.RequestException as err:
         return None, type(err).__name__
     rtt = (time.perf_counter() - t0) * 1e3
@@ -62,8 +65,7 @@ class Prober:
         # by default each link probes through its own interface (links.interface)
         self._sessions = ({} if probe is not None
                           else {link.name: http_session(link) for link in links})
-        for session in self._sessions.values():
-            session.verify = verify  # the field's CA file with TLS (smdt.security.tls)
+        self.verify = verify  # the field's CA file with TLS (smdt.security.tls)
         self.probe = probe
         self.clock = clock
         self._stop = threading.Event()
@@ -96,7 +98,7 @@ class Prober:
         if self.probe is not None:
             rtt, error = self.probe(url, timeout_s)
         else:
-            rtt, error = http_probe(url, timeout_s, self._sessions[name])
+            rtt, error = http_probe(url, timeout_s, self._sessions[name], verify=self.verify)
         self.results.put(ProbeResult(name, sent_at, rtt, error))
 
     def stop(self) -> None:
