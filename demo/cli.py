@@ -62,6 +62,8 @@ def _parser() -> argparse.ArgumentParser:
                         "its URL (the page reconnects to each case's cloud)")
     p.add_argument("--rsu-rate-hz", type=float, default=5.0,
                    help="frames an RSU detects per second (the others are skipped, counted)")
+    p.add_argument("--tls", action="store_true",
+                   help="mutual TLS + access control on every field link (a CA in the run)")
     return p
 
 
@@ -71,7 +73,7 @@ def main(argv: list[str]) -> int:
     view_port, view_token = (free_port(), secrets.token_urlsafe(24)) if args.view else (None, "")
     options = RunOptions(lidar_rpm=args.lidar_rpm, rsu_rate_hz=args.rsu_rate_hz,
                          v2c_delay_ms=None if delay == (0.0, 0.0) else delay,
-                         view_port=view_port, view_token=view_token)
+                         view_port=view_port, view_token=view_token, tls=args.tls)
     out = (args.out or Path("demo-report")).resolve()
     out.mkdir(parents=True, exist_ok=True)
     runs = Path(tempfile.mkdtemp(prefix="smdt-demo-run-")) if not args.keep else out / "runs"

@@ -23,6 +23,8 @@ from smdt.demo.collect import collect
 from smdt.demo.processes import DemoError, Supervisor
 from smdt.demo.setup import Ports, write_run
 from smdt.messages import Event, Health
+from smdt.security.pki import CLOUD_ID
+from smdt.security.tls import device_settings
 from smdt.transport import open_session, subscribe
 
 Progress = Callable[[str], None]
@@ -36,6 +38,7 @@ class RunOptions:
     v2c_delay_ms: tuple[float, float] | None = None
     view_port: int | None = None  # `--view`: every case's cloud serves /view on this port
     view_token: str = ""
+    tls: bool = False
 
 
 class CaseRun:
@@ -43,7 +46,8 @@ class CaseRun:
         self.spec, self.run, self.o, self.say = spec, run, options, progress
         self.ports = Ports(http=options.view_port) if options.view_port else Ports()
         self.config = write_run(run, self.ports, rsu_rate_hz=options.rsu_rate_hz,
-                                readers=[options.view_token] if options.view_port else [])
+                                readers=[options.view_token] if options.view_port else [],
+                                tls=options.tls)
         self.dep = load_deployment(self.config)
         self._sockets = tempfile.TemporaryDirectory(prefix="smdt-demo-")  # short unix paths
         self.sup = Supervisor(run / "logs", Path(self._sockets.name))
@@ -135,8 +139,9 @@ class CaseRun:
         self.say(f"{self._stamp()} {len(lidars)} LiDARs, {', '.join(edges)} ready")
 
     def _observe(self) -> None:
-        self.session = open_session(ZenohConfig(mode="client", connect=[
-            f"tcp/127.0.0.1:{self.ports.zenoh}"]))
+        # The harness watches as the cloud would (its certificate reads the whole site).
+        self.session = open_session(ZenohConfig(mode="client", connect=list(
+            self.dep.transport.edge.connect)), device_settings(self.dep, CLOUD_ID))
         site = self.dep.site
         self._subs: list[zenoh.Subscriber] = [
             subscribe(self.session, keys.dt_events(site), Event, self._on_event),
