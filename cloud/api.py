@@ -9,7 +9,8 @@ that does not exist, so a probe learns no route ids. `/metrics` and the DT views
 but 2xx carries `{"detail": {"field", "message"}}` and the OpenAPI document says so, status by
 status. Beyond DESIGN.md's table, `GET /v1/latency?since=T` gives the Table VII terms (max / min /
 mean ms, count) over the samples since T, e.g. over one test drive. What guards the endpoints
-(rate limit, streamed body limit, failed-authentication record) is in `http_guard`.
+(rate limit, streamed body limit, failed-authentication record) is in `http_guard`;
+the operators' live view is under /view (cloud/view/server.py, the same read tokens).
 """
 
 from __future__ import annotations
@@ -30,6 +31,7 @@ from smdt.cloud.http_guard import BodyTooLargeError, RateLimiter, read_body, ret
 from smdt.cloud.openapi import document
 from smdt.cloud.service import CloudService
 from smdt.cloud.twin import PlaceError
+from smdt.cloud.view.server import mount
 from smdt.errors import MessageError
 from smdt.messages import Event, RouteReply, RouteRequest, Snapshot, decode_json
 
@@ -58,6 +60,7 @@ def create_app(service: CloudService) -> FastAPI:
     _errors(app, service)
     _operations(app, service)
     _v1(app, service)
+    mount(app, service.view, service.readers)
     http = service.dep.cloud.http
     app.add_middleware(RateLimit, service=service,
                        limiter=RateLimiter(http.rate_per_client_hz, http.rate_burst),

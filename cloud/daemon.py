@@ -18,12 +18,14 @@ from smdt.cloud.twin import DigitalTwin
 from smdt.config import load_deployment
 from smdt.lifecycle import Lifecycle, start_metrics
 from smdt.logs import add_log_arguments, setup_logging_from
+from smdt.security.tls import warn_if_insecure
 
 log = logging.getLogger("smdt.cloud")
 
 
 def run(config_path: str) -> int:
     dep = load_deployment(config_path)
+    warn_if_insecure(dep, "cloud")
     # the route journal: the config's folder, else the unit's StateDirectory= (systemd sets
     # $STATE_DIRECTORY), else memory only (route versions restart at a restart)
     state = dep.cloud.state_dir or (Path(os.environ["STATE_DIRECTORY"].split(":")[0])

@@ -19,6 +19,8 @@ from smdt.cloud.metrics import CloudMetrics
 from smdt.cloud.navigation.route_store import RouteVersion
 from smdt.cloud.snapshot import build_snapshot
 from smdt.cloud.twin import DigitalTwin
+from smdt.cloud.view.server import ViewHub, operator_readers
+from smdt.cloud.view.source import ViewSource, rsus_of
 from smdt.config import Deployment
 from smdt.errors import ConfigError
 from smdt.messages import Event, RouteReply, RouteRequest, Snapshot
@@ -55,11 +57,16 @@ class CloudService:
         self._cavs = [(bytes.fromhex(c.token_digest()), c.id) for c in dep.cavs]
         self._readers = [bytes.fromhex(r.token_digest()) for r in dep.cloud.http.readers]
         http = dep.cloud.http
-        self.base_url = (http.public_url or f"http://{http.host}:{http.port}").rstrip("/")
+        scheme = "https" if dep.transport.tls is not None or http.cert is not None else "http"
+        self.base_url = (http.public_url or f"{scheme}://{http.host}:{http.port}").rstrip("/")
         self._seq = itertools.count(1)
         self.ready = False
         self.src = self.engine.config.src
         self.signer = route_signer(dep)
+        self.view_source = ViewSource(self.engine, dep.site, rsus_of(dep), self.metrics)
+        self.view = ViewHub()
+        self.view.set_net(self.view_source.layout.message)
+        self.readers = operator_readers(http)
 
     def cav_for_token(self, token: str) -> str | None:
         """The CAV a bearer token belongs to: its sha256 against every CAV's, each compare of

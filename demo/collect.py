@@ -16,6 +16,7 @@ from prometheus_client.parser import text_string_to_metric_families
 
 from smdt.config import Deployment
 from smdt.errors import ConfigError
+from smdt.security.tls import http_verify
 
 if TYPE_CHECKING:
     from smdt.demo.run import CaseRun
@@ -101,21 +102,22 @@ def reader_token(dep: Deployment) -> str:
     return token.get_secret_value()
 
 
-def _get(url: str, auth: dict[str, str], **params: float) -> requests.Response:
+def _get(url: str, auth: dict[str, str], verify: str | bool, **params: float) -> requests.Response:
     """A GET of the cloud's API that must succeed (an HTTPError names the status otherwise)."""
-    resp = requests.get(url, params=params, headers=auth, timeout=HTTP_S)
+    resp = requests.get(url, params=params, headers=auth, timeout=HTTP_S, verify=verify)
     resp.raise_for_status()
     return resp
 
 
 def collect(run: CaseRun) -> dict[str, Any]:
     spec, dep = run.spec, run.dep
-    base = f"http://127.0.0.1:{run.ports.http}"
+    base = f"{'https' if dep.transport.tls else 'http'}://127.0.0.1:{run.ports.http}"
+    verify = http_verify(dep)
     auth = {"Authorization": f"Bearer {reader_token(dep)}"}
-    metrics = _get(f"{base}/metrics", auth).text
-    events = _get(f"{base}/v1/events", auth).json()
+    metrics = _get(f"{base}/metrics", auth, verify).text
+    events = _get(f"{base}/v1/events", auth, verify).json()
     # Table VII over the drive itself (from "begin"), not over the processes' start-up
-    window = _get(f"{base}/v1/latency", auth, since=run.begun_at).json()
+    window = _get(f"{base}/v1/latency", auth, verify, since=run.begun_at).json()
     seen = [*events.get("active", []), *events.get("cleared", [])]
     event = next((e for e in seen if e["kind"] == spec.expected_kind
                   and e["element"] == spec.expected_element), None)

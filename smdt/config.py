@@ -129,11 +129,22 @@ class ZenohConfig(Model):
         return self
 
 
+class TlsConfig(Model):
+    """Mutual TLS of the field's links (smdt.security): `ca` verifies every peer, `dir` holds
+    this box's `<device id>.crt` and `.key` (the cloud's are `cloud.crt`, `cloud.key`)."""
+
+    ca: RelPath
+    dir: RelPath
+
+
 class TransportConfig(Model):
-    """zenoh for the cloud (usually the router) and the default for edge devices."""
+    """zenoh for the cloud (usually the router) and the default for edge devices. The field's
+    links are TLS with access control unless `insecure: true` (plain TCP/HTTP, a lab only)."""
 
     cloud: ZenohConfig = ZenohConfig(mode="router", listen=["tcp/127.0.0.1:7447"])
     edge: ZenohConfig = ZenohConfig(mode="client", connect=["tcp/127.0.0.1:7447"])
+    tls: TlsConfig | None = None
+    insecure: bool = False
 
 
 class NetworkConfig(Model):
@@ -175,6 +186,9 @@ class HttpConfig(Model):
     # GET /healthz has its own bucket: each radio of each CAV probes it every 0.1-0.2 s
     health_rate_per_client_hz: Annotated[float, Field(gt=0, le=100_000)] = 200.0
     readers: list[ReaderConfig] = []  # operator read tokens for /metrics and the DT views
+    # HTTPS certificate and key; with transport.tls they default to its dir's cloud.crt/.key
+    cert: RelPath | None = None
+    key: RelPath | None = None
 
 
 class Thresholds(Model):
@@ -195,8 +209,31 @@ class Thresholds(Model):
     cav_sensing_range_m: Positive = 50.0
 
 
+class FoxgloveConfig(Model):
+    """Opt-in Foxglove WebSocket server (foxglove-sdk): the DT as a Foxglove live source.
+    The protocol has no client authentication, so the server binds to loopback unless TLS is
+    configured (then reach it through the operator's network only)."""
+
+    enabled: bool = False
+    host: str = "127.0.0.1"
+    port: Port = 8765
+    tls_cert: RelPath | None = None  # PEM; both or neither
+    tls_key: RelPath | None = None
+
+    @model_validator(mode="after")
+    def _loopback_or_tls(self) -> Self:
+        if (self.tls_cert is None) != (self.tls_key is None):
+            raise ValueError("tls_cert and tls_key go together")
+        if self.tls_cert is None and self.host not in ("127.0.0.1", "::1", "localhost"):
+            raise ValueError(f"host {self.host!r} is not loopback: the Foxglove protocol has no "
+                             "client authentication, so set tls_cert and tls_key to serve it "
+                             "beyond this machine")
+        return self
+
+
 class CloudConfig(Model):
     http: HttpConfig = HttpConfig()
+    foxglove: FoxgloveConfig = FoxgloveConfig()
     dt_rate_hz: Annotated[float, Field(gt=0, le=100)] = 10.0
     waypoint_spacing_m: Annotated[float, Field(gt=0, le=50)] = 1.0
     a_comfy_mps2: Positive = A_COMFY
@@ -529,6 +566,7 @@ class Deployment(Model):
         defaults = [r.id for r in self.routes if r.default]
         if len(defaults) > 1:
             raise ValueError(f"routes: only one route may be the default, got {defaults}")
+        _check_security(self)
         route_ids = {r.id for r in self.routes}
         for i, cav in enumerate(self.cavs):
             if cav.default_route is not None and cav.default_route not in route_ids:
@@ -551,9 +589,68 @@ class Deployment(Model):
         return next((r for r in self.routes if r.default), self.routes[0] if self.routes else None)
 
 
+def _check_security(dep: Deployment) -> None:
+    """Secure by default: TLS on every field link unless `transport.insecure: true`."""
+    tls, http = dep.transport.tls, dep.cloud.http
+    if tls is None and not dep.transport.insecure:
+        raise ValueError("transport.tls: the field's links need TLS ({ca, dir}; see "
+                         "`smdt pki`); plain TCP/HTTP only with transport.insecure: true (a lab)")
+    if tls is not None and dep.transport.insecure:
+        raise ValueError("transport.insecure: cannot be true while transport.tls is set")
+    if (http.cert is None) != (http.key is None):
+        raise ValueError("cloud.http.cert: cert and key go together")
+    if tls is None:
+        return
+    both = sorted({r.id for r in dep.rsus} & {c.id for c in dep.cavs})
+    if both or "cloud" in {r.id for r in dep.rsus} | {c.id for c in dep.cavs}:
+        raise ValueError("cavs: a certificate names one device: RSU and CAV ids must differ "
+                         f"and none may be 'cloud' (got {', '.join(both) or 'cloud'})")
+    _check_autoware_sessions(dep)
+    for where, ep in _endpoints(dep):
+        if not ep.startswith("tls/"):
+            raise ValueError(f"{where}: {ep!r} is not TLS: with transport.tls every zenoh "
+                             "endpoint is tls/HOST:PORT")
+    urls = [(f"cavs[{i}].links[{j}].http", link.http)
+            for i, cav in enumerate(dep.cavs) for j, link in enumerate(cav.links)]
+    if http.public_url is not None:
+        urls.append(("cloud.http.public_url", http.public_url))
+    for where, url in urls:
+        if not url.startswith("https://"):
+            raise ValueError(f"{where}: {url!r} is not HTTPS: with transport.tls the cloud "
+                             "serves HTTPS only")
+
+
+def _check_autoware_sessions(dep: Deployment) -> None:
+    """With TLS the router admits only SMDT keys: an RSU's Autoware graph needs its own session."""
+    for i, rsu in enumerate(dep.rsus):
+        aw = rsu.perception.autoware
+        if rsu.perception.source == "autoware" and aw.mapping != "rclpy" and not aw.connect:
+            raise ValueError(f"rsus[{i}].perception.autoware.connect: with transport.tls the "
+                             "Autoware graph cannot share the field session (the router's "
+                             "access control admits only SMDT keys): name its local endpoint")
+
+
+def _endpoints(dep: Deployment) -> list[tuple[str, str]]:
+    """Every zenoh endpoint of the field's links, with its path in the deployment."""
+    endpoints = [(f"transport.{side}.{kind}", ep)
+                 for side in ("cloud", "edge")
+                 for kind in ("connect", "listen")
+                 for ep in getattr(getattr(dep.transport, side), kind)]
+    for i, rsu in enumerate(dep.rsus):
+        if rsu.zenoh is not None:
+            endpoints += [(f"rsus[{i}].zenoh.{kind}", ep) for kind in ("connect", "listen")
+                          for ep in getattr(rsu.zenoh, kind)]
+    for i, cav in enumerate(dep.cavs):
+        endpoints += [(f"cavs[{i}].links[{j}].zenoh", link.zenoh)
+                      for j, link in enumerate(cav.links) if link.zenoh is not None]
+    return endpoints
+
+
 def missing_files(dep: Deployment) -> list[tuple[str, str]]:
     """Files the deployment names that do not exist here, as (path, message)."""
     wanted: list[tuple[str, Path | None]] = [("network.net", dep.network.net)]
+    if dep.transport.tls is not None:
+        wanted.append(("transport.tls.ca", dep.transport.tls.ca))
     for i, rsu in enumerate(dep.rsus):
         wanted += [(f"rsus[{i}].lidar.pcap", rsu.lidar.pcap),
                    (f"rsus[{i}].lidar.angles_csv", rsu.lidar.angles_csv)]

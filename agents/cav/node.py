@@ -59,6 +59,7 @@ from smdt.logs import EveryMinute
 from smdt.messages import CavState, Mode, Object, ObjectList, Place, encode
 from smdt.roadnet.sumo import load_roadnet
 from smdt.route_signature import RouteVerifier, parse_public_key
+from smdt.security.tls import device_settings, http_verify
 from smdt.transport import open_session
 
 log = logging.getLogger("smdt.cav")
@@ -94,6 +95,9 @@ class CavNode:
                  clock: Callable[[], float] = time.time) -> None:
         cav = self.cav = dep.cav(cav_id)
         self.site, self.clock = dep.site, clock
+        # the CAV's own certificate for its zenoh links, the field's CA for HTTPS
+        self._tls = device_settings(dep, cav.id)
+        self._verify = http_verify(dep)
         self.metrics = CavMetrics(cav.id)
         self.destination: Place | None = destination or (
             Place(edge=cav.destination.edge, pos=cav.destination.pos) if cav.destination else None)
@@ -123,7 +127,8 @@ class CavNode:
             token = cav_token(cav)  # its own only: credential, $SMDT_TOKEN or a 0600 file
             self.clients: dict[str, CloudClient] = {}
             for link in cav.links:
-                client = self.clients[link.name] = CloudClient(link, cav.id, token)
+                client = self.clients[link.name] = CloudClient(link, cav.id, token,
+                                                               verify=self._verify)
                 self._closers.push(f"HTTP client {link.name}", client.close)
             self._open_autoware()
             v = cav.v_max_mps
@@ -233,9 +238,10 @@ class CavNode:
                     link.name, zenoh_endpoint(link), keys.cav_route(self.site, cav.id),
                     on_route=self.route.on_push, on_bad=self._bad_push,
                     uplink_keys=(keys.cav_state(self.site, cav.id),
-                                 keys.cav_objects(self.site, cav.id))).start()
+                                 keys.cav_objects(self.site, cav.id)),
+                    extra=self._tls).start()
                 self._closers.push(f"link {link.name}", ep.close)
-        self.prober = Prober(list(cav.links), self.probe_results)
+        self.prober = Prober(list(cav.links), self.probe_results, verify=self._verify)
 
     def _active_link(self) -> str | None:
         return self.uplink.active

@@ -40,6 +40,9 @@ def cloud(tmp_path: Path):
     data["cloud"]["http"]["port"] = hport
     data["cloud"]["http"]["rate_per_client_hz"] = 100_000  # the test polls the DT in a loop
     data["cloud"]["http"]["rate_burst"] = 100_000
+    # the attacks burst rsu-2's stream faster than the DT steps: keep every list (this is the
+    # seq guard's test; shedding has its own, tests/cloud/test_ingest_queue.py)
+    data["cloud"]["ingest_per_source"] = 100
     for cav in data["cavs"]:
         cav["can"]["dbc"] = str(ROOT / "deploy" / "field_vehicle.dbc")
     path = tmp_path / "field.yaml"

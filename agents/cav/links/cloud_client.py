@@ -56,13 +56,17 @@ class CloudClient:
 
     def __init__(self, link: LinkConfig, cav_id: str, token: str, *,
                  request_timeout_s: float = REQUEST_TIMEOUT_S,
-                 download_timeout_s: float = DOWNLOAD_TIMEOUT_S) -> None:
+                 download_timeout_s: float = DOWNLOAD_TIMEOUT_S,
+                 verify: str | bool = True) -> None:
         self.link = link.name
         self.base = link.http.rstrip("/")
         self.cav_id = cav_id
         self.request_timeout_s = request_timeout_s
         self.download_timeout_s = download_timeout_s
         self._http = http_session(link)  # leaves by the link's own interface
+        # the field's CA file with TLS (smdt.security.tls), passed on every request: requests
+        # lets REQUESTS_CA_BUNDLE / CURL_CA_BUNDLE override a session's own `verify`
+        self._verify = verify
         self._http.headers.update({"Authorization": f"Bearer {token}"})
 
     def _get_or_post(self, what: str, method: str, url: str, timeout: float, *, limit: int,
@@ -71,6 +75,7 @@ class CloudClient:
         deadline = time.monotonic() + timeout
         try:
             with self._http.request(method, url, data=body, timeout=timeout, stream=True,
+                                    verify=self._verify,
                                     headers={"Content-Type": "application/json"}
                                     if body is not None else None) as resp:
                 if resp.status_code >= 300:
