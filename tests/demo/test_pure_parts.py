@@ -112,15 +112,16 @@ def test_view_option_gives_every_case_one_view_port_and_token(tmp_path: Path) ->
     deps = [load_deployment(write_run(tmp_path / f"case-{n}", Ports(http=port),
                                       rsu_rate_hz=5.0, readers=[token])) for n in (1, 2)]
     assert [d.cloud.http.port for d in deps] == [port, port]  # the page reconnects to case 2
-    assert all([r.get_secret_value() for r in d.cloud.http.readers] == [token] for d in deps)
+    assert all([r.token.get_secret_value() for r in d.cloud.http.readers
+                if r.name.startswith("view")] == [token] for d in deps)
     client = TestClient(create_app(CloudService(deps[1])))
     url = view_url(port, token)
     assert url.startswith(f"http://127.0.0.1:{port}/view?token=")
     assert client.get(url.partition(str(port))[2]).status_code == 200
     assert client.get("/view?token=not-the-token-of-this-run").status_code == 401
-    # without --view the demo's cloud has no reader and its view is off
+    # without --view the demo's cloud has only the field's operator (demo collect reads with it)
     plain = load_deployment(write_run(tmp_path / "plain", Ports(), rsu_rate_hz=5.0))
-    assert plain.cloud.http.readers == []
+    assert [r.name for r in plain.cloud.http.readers] == ["operator"]
 
 
 def test_the_tls_run_makes_its_own_ca_and_a_certificate_per_device(tmp_path: Path) -> None:
