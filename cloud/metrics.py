@@ -93,6 +93,10 @@ class CloudMetrics:
                               registry=self.registry)
         self.http_errors = Counter("smdt_http_client_errors", "4xx answers", ["endpoint", "code"],
                                    registry=self.registry)
+        self.auth_failures = Counter("smdt_http_auth_failures", "failed authentications",
+                                     ["reason"], registry=self.registry)
+        for reason in ("missing", "unknown", "forbidden"):
+            self.auth_failures.labels(reason)
         self.shed = Counter("smdt_ingest_shed", "arrivals shed by the ingest queue (the oldest "
                             "of a source, when the DT falls behind)", ["stream"],
                             registry=self.registry)

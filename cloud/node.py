@@ -93,6 +93,7 @@ class CloudNode:
         http = self.dep.cloud.http
         config = uvicorn.Config(create_app(self.service), host=http.host, port=http.port,
                                 log_config=None, access_log=False, lifespan="off",
+                                limit_concurrency=http.max_concurrency,
                                 **uvicorn_ssl(self.dep))
         server = uvicorn.Server(config)
         thread = threading.Thread(target=server.run, name="http", daemon=True)

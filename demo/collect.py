@@ -14,6 +14,8 @@ import msgspec
 import requests
 from prometheus_client.parser import text_string_to_metric_families
 
+from smdt.config import Deployment
+from smdt.errors import ConfigError
 from smdt.security.tls import http_verify
 
 if TYPE_CHECKING:
@@ -91,18 +93,31 @@ def loaded_after(loads: list[dict[str, Any]], asked: dict[str, Any] | None) -> l
     return list(held[-1]["edges"]) if held else []
 
 
+def reader_token(dep: Deployment) -> str:
+    """The demo's operator read token (inline in deploy/field.yaml: a lab's deployment)."""
+    token = next((r.token for r in dep.cloud.http.readers if r.token is not None), None)
+    if token is None:
+        raise ConfigError("deployment", [("cloud.http.readers", "the demo needs an inline "
+                                          "reader token to read the cloud's metrics")])
+    return token.get_secret_value()
+
+
+def _get(url: str, auth: dict[str, str], verify: str | bool, **params: float) -> requests.Response:
+    """A GET of the cloud's API that must succeed (an HTTPError names the status otherwise)."""
+    resp = requests.get(url, params=params, headers=auth, timeout=HTTP_S, verify=verify)
+    resp.raise_for_status()
+    return resp
+
+
 def collect(run: CaseRun) -> dict[str, Any]:
     spec, dep = run.spec, run.dep
     base = f"{'https' if dep.transport.tls else 'http'}://127.0.0.1:{run.ports.http}"
     verify = http_verify(dep)
-    ego = dep.cav(spec.ego)
-    auth = {"Authorization": f"Bearer {ego.token.get_secret_value()}"}
-    metrics = requests.get(f"{base}/metrics", timeout=HTTP_S, verify=verify).text
-    events = requests.get(f"{base}/v1/events", headers=auth, timeout=HTTP_S,
-                          verify=verify).json()
+    auth = {"Authorization": f"Bearer {reader_token(dep)}"}
+    metrics = _get(f"{base}/metrics", auth, verify).text
+    events = _get(f"{base}/v1/events", auth, verify).json()
     # Table VII over the drive itself (from "begin"), not over the processes' start-up
-    window = requests.get(f"{base}/v1/latency", params={"since": run.begun_at}, headers=auth,
-                          timeout=HTTP_S, verify=verify).json()
+    window = _get(f"{base}/v1/latency", auth, verify, since=run.begun_at).json()
     seen = [*events.get("active", []), *events.get("cleared", [])]
     event = next((e for e in seen if e["kind"] == spec.expected_kind
                   and e["element"] == spec.expected_element), None)

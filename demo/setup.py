@@ -76,12 +76,14 @@ def demo_deployment(field_yaml: Path, run: Path, ports: Ports, *,
                                            [c["id"] for c in dep["cavs"]])
     else:
         dep["transport"]["insecure"] = True
-    dep["cloud"]["http"] = {"host": "127.0.0.1", "port": ports.http}
+    dep["cloud"]["http"] = {**dep["cloud"].get("http", {}), "host": "127.0.0.1",
+                            "port": ports.http}
     signing_key = run / "route_signing.pem"  # the run's own route key: pushes are signed
     dep["cloud"].update(route_signing_key=str(signing_key),
                         route_public_key=key_file(signing_key))
-    if readers:
-        dep["cloud"]["http"]["readers"] = list(readers)
+    if readers:  # the live view's tokens, beside the field's operator (demo collect reads)
+        dep["cloud"]["http"]["readers"] = [*dep["cloud"]["http"].get("readers", []), *(
+            {"name": f"view-{i}", "token": token} for i, token in enumerate(readers))]
     for rsu in dep["rsus"]:
         msop, difop = ports.lidar.setdefault(rsu["id"], (free_port(), free_port()))
         # the fake units send from loopback: bind it and take packets only from it

@@ -13,6 +13,7 @@ The page is read-only: nothing here changes the DT.
 from __future__ import annotations
 
 import asyncio
+import hashlib
 import hmac
 import threading
 from collections.abc import AsyncIterator, Callable, Sequence
@@ -89,15 +90,16 @@ def _offer(queue: asyncio.Queue[bytes], data: bytes) -> None:
 
 
 def operator_readers(http: HttpConfig) -> list[str]:
-    """The operator read tokens the view accepts: `cloud.http.readers`. The one place that
-    knows where reader tokens live in the config (adapt it if they move)."""
-    return [t.get_secret_value() for t in getattr(http, "readers", [])]
+    """The sha256 digests (hex) of the operator read tokens the view accepts:
+    `cloud.http.readers`. The one place that knows where reader tokens live in the config."""
+    return [r.token_digest() for r in http.readers]
 
 
 def reader_check(readers: Sequence[str]) -> Callable[[Request], str | None]:
     """The hook that says whether a request carries an operator read token; it returns why
-    not (None when it does). Tokens are compared in constant time."""
-    secrets = [r.encode() for r in readers]
+    not (None when it does). `readers` are sha256 digests (hex): the given token's digest is
+    compared with each, 32 bytes against 32 in constant time."""
+    secrets = [bytes.fromhex(r) for r in readers]
 
     def check(request: Request) -> str | None:
         if not secrets:
@@ -107,9 +109,10 @@ def reader_check(readers: Sequence[str]) -> Callable[[Request], str | None]:
         given = given or request.query_params.get("token", "")
         if not given:
             return "an operator read token is required (Authorization: Bearer, or ?token=)"
+        digest = hashlib.sha256(given.encode()).digest()
         ok = False
         for secret in secrets:
-            ok |= hmac.compare_digest(secret, given.encode())
+            ok |= hmac.compare_digest(secret, digest)
         return None if ok else "unknown token"
 
     return check

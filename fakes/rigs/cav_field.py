@@ -22,6 +22,7 @@ FIELD_DBC_COUNTERS = {frame: {"counter": "counter"} for frame in (
 SITE = "rig"
 CAV = "cav-1"
 TOKEN = "rig-token-cav-1-0123456789"
+READER = "rig-read-token-operator-0123"  # an operator's token for the cloud's /metrics
 LINKS = (("wimax", "wimax"), ("wifi", "wifi"), ("mmwave", "mmwave"))
 ROUTES = [{"id": "route-1", "edges": ["O2A", "A2B", "B2C", "C2E"], "default": True},
           {"id": "route-2", "edges": ["O2A", "A2D", "D2C", "C2E"]}]
@@ -127,7 +128,8 @@ def rig_deployment(o: RigOptions, p: dict[str, int],
             "transport": {"cloud": {"mode": "router",
                                     "listen": [f"tcp/{o.cloud_host}:{p['zenoh']}"]},
                           "insecure": True},
-            "cloud": {"http": {"host": o.cloud_host, "port": p["http"]}, "dt_rate_hz": 10,
+            "cloud": {"http": {"host": o.cloud_host, "port": p["http"],
+                               "readers": [{"name": "rig", "token": READER}]}, "dt_rate_hz": 10,
                       "thresholds": o.thresholds, "route_signing_key": str(signing_key),
                       "route_public_key": key_file(signing_key)},
             "cavs": [cav], "routes": ROUTES}

@@ -83,7 +83,7 @@ def cloud(tmp_path: Path) -> Iterator[dict[str, Any]]:
     zport, hport = free_port(), free_port()
     data["network"]["net"] = str(ROOT / "deploy" / "field.net.xml")
     data["transport"]["cloud"]["listen"] = [f"tcp/127.0.0.1:{zport}"]
-    data["cloud"]["http"].update(port=hport, readers=[READER])
+    data["cloud"]["http"].update(port=hport, readers=[{"name": "browser", "token": READER}])
     data["cloud"]["thresholds"].update(accident_persist_s=1.0, event_open_s=0.5)
     for cav in data["cavs"]:
         cav["can"]["dbc"] = str(ROOT / "deploy" / "field_vehicle.dbc")

@@ -11,7 +11,7 @@ import requests
 
 from smdt.cloud.node import CloudNode
 from smdt.cloud.service import CloudService
-from smdt.config import Deployment, TransportConfig, ZenohConfig
+from smdt.config import Deployment, ReaderConfig, TransportConfig, ZenohConfig
 from smdt.fakes.rigs.ports import free_port
 from smdt.messages import Label, Object, ObjectList
 
@@ -20,7 +20,8 @@ pytestmark = pytest.mark.timeout(60)
 
 
 def _node(dep: Deployment, readers: list[str]) -> CloudNode:
-    http = dep.cloud.http.model_copy(update={"port": free_port(), "readers": readers})
+    http = dep.cloud.http.model_copy(update={"port": free_port(), "readers": [
+        ReaderConfig(name=f"view-{i}", token=token) for i, token in enumerate(readers)]})
     dep = dep.model_copy(update={
         "transport": TransportConfig(cloud=ZenohConfig(mode="peer")),
         "cloud": dep.cloud.model_copy(update={"http": http})})
