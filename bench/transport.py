@@ -15,7 +15,7 @@ from collections.abc import Callable, Sequence
 import numpy as np
 
 from smdt.config import ZenohConfig
-from smdt.fakes.rigs.ports import free_port
+from smdt.fakes.rigs.ports import listening_session
 from smdt.messages import Label, Object, ObjectList, encode
 from smdt.transport import Publisher, open_session, subscribe
 
@@ -55,9 +55,8 @@ class _Probe:
 
 
 def measure(n: int, block: int = 50, warmup: int = 200) -> dict[str, float]:
-    port = free_port()
-    a = open_session(ZenohConfig(mode="peer", listen=[f"tcp/127.0.0.1:{port}"]))
-    b = open_session(ZenohConfig(mode="peer", connect=[f"tcp/127.0.0.1:{port}"]))
+    a, locator = listening_session("peer")
+    b = open_session(ZenohConfig(mode="peer", connect=[locator]))
     try:
         smdt_probe, raw_probe = _Probe(), _Probe()
         subs = [

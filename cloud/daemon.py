@@ -25,10 +25,17 @@ def run(config_path: str) -> int:
     try:
         node = CloudNode(service)
         node.open()
-        start_metrics(dep.cloud.metrics_port, service.metrics.registry, dep.cloud.http.host)
+        metrics = start_metrics(dep.cloud.metrics_port, service.metrics.registry,
+                                dep.cloud.http.host)
+        locators = node.zenoh_locators()
+        bound: dict[str, int | str] = {"http": node.http_port}
+        bound.update({f"zenoh{i or ''}": loc for i, loc in enumerate(locators)})
+        if metrics is not None:
+            bound["metrics"] = metrics
+        lifecycle.bound(bound)
         service.ready = True
-        lifecycle.ready(f"site {dep.site}: zenoh {dep.transport.cloud.listen}, "
-                        f"http {dep.cloud.http.host}:{dep.cloud.http.port}")
+        lifecycle.ready(f"site {dep.site}: zenoh {locators}, "
+                        f"http {dep.cloud.http.host}:{node.http_port}")
         lifecycle.run(node.step, 1.0 / dep.cloud.dt_rate_hz)
     finally:
         service.ready = False

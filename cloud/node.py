@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import logging
 import queue
+import socket
 import threading
 import time
 from dataclasses import dataclass
@@ -25,7 +26,13 @@ from smdt.errors import MessageError, TransportError
 from smdt.lifecycle import Closers
 from smdt.logs import EveryMinute
 from smdt.messages import CavState, Health, ObjectList, encode
-from smdt.transport import Publisher, open_session, subscribe
+from smdt.transport import (
+    Publisher,
+    asks_kernel_port,
+    listen_locators,
+    open_session,
+    subscribe,
+)
 
 log = logging.getLogger("smdt.cloud")
 STREAMS: tuple[tuple[str, str, type[Any]], ...] = (
@@ -74,12 +81,27 @@ class CloudNode:
             raise
 
     def open(self) -> None:
-        """Start the HTTP API; returns once it listens (TransportError if it does not)."""
+        """Start the HTTP API; returns once it listens (TransportError if it does not). The
+        socket is bound here, so `http_port` is the port served (port 0: the kernel's pick)."""
         http = self.dep.cloud.http
-        config = uvicorn.Config(create_app(self.service), host=http.host, port=http.port,
-                                log_config=None, access_log=False, lifespan="off")
+        family = socket.AF_INET6 if ":" in http.host else socket.AF_INET
+        sock = socket.socket(family, socket.SOCK_STREAM)
+        try:
+            sock.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
+            sock.bind((http.host, http.port))
+            sock.listen(2048)
+        except OSError as err:
+            sock.close()
+            raise TransportError(f"cannot bind HTTP {http.host}:{http.port}: {err}") from err
+        self._closers.push("HTTP socket", sock.close)
+        self.http_port = int(sock.getsockname()[1])
+        if http.public_url is None:
+            self.service.base_url = f"http://{http.host}:{self.http_port}"
+        config = uvicorn.Config(create_app(self.service), log_config=None, access_log=False,
+                                lifespan="off")
         server = uvicorn.Server(config)
-        thread = threading.Thread(target=server.run, name="http", daemon=True)
+        thread = threading.Thread(target=server.run, kwargs={"sockets": [sock]}, name="http",
+                                  daemon=True)
 
         def stop_http() -> None:
             server.should_exit = True
@@ -90,8 +112,15 @@ class CloudNode:
         deadline = time.monotonic() + HTTP_START_S
         while not server.started:
             if not thread.is_alive() or time.monotonic() > deadline:
-                raise TransportError(f"HTTP server did not start on {http.host}:{http.port}")
+                raise TransportError(f"HTTP server did not start on {http.host}:{self.http_port}")
             time.sleep(0.01)
+
+    def zenoh_locators(self) -> list[str]:
+        """The locators the cloud's router listens on, as bound."""
+        cfg = self.dep.transport.cloud
+        if not any(asks_kernel_port(loc) for loc in cfg.listen):
+            return list(cfg.listen)
+        return listen_locators(self.session, cfg.mode)
 
     def close(self) -> None:
         """Stop HTTP, then undeclare the subscribers and publishers and close the session."""

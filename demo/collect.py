@@ -105,7 +105,8 @@ def collect(run: CaseRun) -> dict[str, Any]:
     rounds = {c.id: timings(run.run / "logs" / f"{c.id}.log") for c in dep.cavs}
     can_frames = {}
     for c in dep.cavs:
-        text = requests.get(f"http://127.0.0.1:{c.metrics_port}/metrics", timeout=HTTP_S).text
+        port = run.ports.metrics[c.id]  # as the CAV reported it (configured as 0)
+        text = requests.get(f"http://127.0.0.1:{port}/metrics", timeout=HTTP_S).text
         can_frames[c.id] = metric_value(text, "smdt_cav_can_frames")
     asked = next((t for t in rounds[spec.ego] if t["reason"] in REQUEST_REASONS
                   and t["junction"] == "A" and t["outcome"] in ("applied", "same")), None)

@@ -64,11 +64,12 @@ class Supervisor:
         self._socks: list[socket.socket] = []
 
     def spawn(self, name: str, argv: list[str], *, on_line: Callable[[str], None] | None = None,
-              notify: bool = True, nice: int = 0) -> Child:
+              notify: bool = True, nice: int = 0, env: dict[str, str] | None = None) -> Child:
         """Start `python -m argv...`; with `on_line`, stdout also goes line by line to it (and
-        stdin is a pipe the caller may write to); `nice` lowers its scheduling priority."""
+        stdin is a pipe the caller may write to); `nice` lowers its scheduling priority; `env`
+        adds to the environment (e.g. RUNTIME_DIRECTORY)."""
         env = {**os.environ, "PYTHONUNBUFFERED": "1", "OPENBLAS_NUM_THREADS": "1",
-               "OMP_NUM_THREADS": "1"}
+               "OMP_NUM_THREADS": "1", **(env or {})}
         env.pop("NOTIFY_SOCKET", None)
         sock = None
         if notify:

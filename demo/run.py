@@ -17,11 +17,13 @@ import requests
 import zenoh
 
 from smdt import keys
+from smdt.bound_ports import port_of
 from smdt.config import ZenohConfig, load_deployment
 from smdt.demo.cases import CaseSpec
 from smdt.demo.collect import collect
 from smdt.demo.processes import DemoError, Supervisor
 from smdt.demo.setup import Ports, write_run
+from smdt.fakes.rigs.ports import runtime_env, wait_ports
 from smdt.messages import Event, Health
 from smdt.transport import open_session, subscribe
 
@@ -80,20 +82,39 @@ class CaseRun:
         self.say(f"{self._stamp()} cloud: event {event.event_id} {event.state} "
                  f"(evidence {', '.join(event.evidence) or 'none'})")
 
-    def _radios(self) -> None:
-        deadline = time.monotonic() + READY_S
+    def _spawn(self, name: str, argv: list[str], **kw: Any) -> Path:
+        """Start a part with its own runtime folder (where it reports its ports)."""
+        folder = self.run / "runtime" / name
+        self.sup.spawn(name, argv, env=runtime_env(folder), **kw)
+        return folder
+
+    def _ports_of(self, name: str, folder: Path, need: tuple[str, ...] = ()
+                  ) -> dict[str, int | str]:
+        child = self.sup.children[name]
+        try:
+            return wait_ports(folder, child.proc, timeout=READY_S, need=need, log=child.log)
+        except RuntimeError as err:
+            raise DemoError(f"{name} did not report its ports: {err}") from err
+
+    def _write(self) -> None:
+        """The deployment again, with every port reported so far (before a process dials it)."""
+        write_run(self.run, self.ports, rsu_rate_hz=self.o.rsu_rate_hz)
+        self.dep = load_deployment(self.config)
+
+    def _radios(self, folders: dict[str, Path]) -> None:
         for cav in self.dep.cavs:
+            name = f"radios-{cav.id}"
+            bound = self._ports_of(name, folders[cav.id], ("control",))
+            self.ports.radio_control[cav.id] = int(bound["control"])
+            self.ports.links[cav.id] = {
+                link.name: (int(bound[f"{link.name}.http"]), int(bound[f"{link.name}.zenoh"]))
+                for link in cav.links}
             url = f"http://127.0.0.1:{self.ports.radio_control[cav.id]}/radios"
-            while True:
-                child = self.sup.children[f"radios-{cav.id}"]
-                try:
-                    if requests.get(url, timeout=1).ok:
-                        break
-                except requests.RequestException:
-                    pass
-                if child.proc.poll() is not None or time.monotonic() > deadline:
-                    raise DemoError(f"the radios of {cav.id} did not come up:\n{child.tail()}")
-                time.sleep(0.1)
+            try:
+                requests.get(url, timeout=5).raise_for_status()
+            except requests.RequestException as err:
+                raise DemoError(f"the radios of {cav.id} do not answer on {url}: {err}\n"
+                                f"{self.sup.children[name].tail()}") from err
             if self.o.v2c_delay_ms is not None:
                 for link in cav.links:
                     requests.post(f"{url}/{link.name}", timeout=2,
@@ -101,34 +122,49 @@ class CaseRun:
 
     def start(self) -> None:
         cfg, n = str(self.config), str(self.spec.number)
-        self.sup.spawn("cloud", ["smdt.cli", "cloud", "--config", cfg])
+        cloud = self._spawn("cloud", ["smdt.cli", "cloud", "--config", cfg])
         self.sup.wait_ready(["cloud"], READY_S)
+        bound = self._ports_of("cloud", cloud, ("zenoh", "http"))
+        self.ports.zenoh, self.ports.http = port_of(str(bound["zenoh"])), int(bound["http"])
+        self._write()
         self.say(f"{self._stamp()} cloud ready")
         self._observe()
-        for cav in self.dep.cavs:
-            self.sup.spawn(f"radios-{cav.id}", [
-                "smdt.fakes.radio.cav_radios", "--config", cfg, "--id", cav.id,
-                "--control", f"127.0.0.1:{self.ports.radio_control[cav.id]}"], notify=False)
-        world = f"tcp/127.0.0.1:{self.ports.world}"
-        self.sup.spawn("world", ["smdt.demo.world", "--config", cfg, "--case", n,
-                                 "--out", str(self.run / "world.json"), "--listen", world],
-                       on_line=self._on_world)
-        self._radios()
+        radios = {cav.id: self._spawn(f"radios-{cav.id}", [
+            "smdt.fakes.radio.cav_radios", "--config", cfg, "--id", cav.id,
+            "--control", "127.0.0.1:0"], notify=False) for cav in self.dep.cavs}
+        world = self._spawn("world", ["smdt.demo.world", "--config", cfg, "--case", n,
+                                      "--out", str(self.run / "world.json"),
+                                      "--listen", "tcp/127.0.0.1:0"], on_line=self._on_world)
+        self._radios(radios)
         self.sup.wait_ready(["world"], READY_S)
+        bound = self._ports_of("world", world, ("world",))
+        self.ports.world = port_of(str(bound["world"]))
+        for cav in self.dep.cavs:
+            self.ports.autoware[cav.id] = port_of(str(bound[f"autoware.{cav.id}"]))
+        self._write()
         self.say(f"{self._stamp()} radios and SUMO world ready")
         lidars = [f"lidar-{r.id}" for r in self.dep.rsus]
         edges = [r.id for r in self.dep.rsus] + [c.id for c in self.dep.cavs]
+        rsus = {rsu.id: self._spawn(rsu.id, ["smdt.cli", "rsu", "--config", cfg, "--id", rsu.id])
+                for rsu in self.dep.rsus}
+        for cav in self.dep.cavs:
+            self._spawn(cav.id, ["smdt.cli", "cav", "--config", cfg, "--id", cav.id])
+        for rsu_id, folder in rsus.items():  # an RSU binds its LiDAR ports, then waits for data
+            bound = self._ports_of(rsu_id, folder, ("msop", "difop"))
+            self.ports.lidar[rsu_id] = (int(bound["msop"]), int(bound["difop"]))
+        self._write()
+        world_at = f"tcp/127.0.0.1:{self.ports.world}"
         for rsu in self.dep.rsus:  # an RSU is READY once its LiDAR's packets come in
             # a fake LiDAR stands in for a sensor with its own processor: on this host it yields
             # the cores to the daemons under test (it drops revolutions when it lags, never sends
             # stale ones)
             self.sup.spawn(f"lidar-{rsu.id}", [
-                "smdt.demo.lidars", "--config", cfg, "--id", rsu.id, "--world", world,
+                "smdt.demo.lidars", "--config", cfg, "--id", rsu.id, "--world", world_at,
                 "--rpm", str(self.o.lidar_rpm)], nice=10)
-            self.sup.spawn(rsu.id, ["smdt.cli", "rsu", "--config", cfg, "--id", rsu.id])
-        for cav in self.dep.cavs:
-            self.sup.spawn(cav.id, ["smdt.cli", "cav", "--config", cfg, "--id", cav.id])
         self.sup.wait_ready(lidars + edges, READY_S)
+        for cav in self.dep.cavs:
+            bound = self._ports_of(cav.id, self.run / "runtime" / cav.id, ("metrics",))
+            self.ports.metrics[cav.id] = int(bound["metrics"])
         self.say(f"{self._stamp()} {len(lidars)} LiDARs, {', '.join(edges)} ready")
 
     def _observe(self) -> None:

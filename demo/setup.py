@@ -1,20 +1,23 @@
-"""The demo's copy of the field deployment: deploy/field.yaml with free loopback ports and
-every file inside the run directory, so a demo runs beside anything else on the machine.
+"""The demo's copy of the field deployment: deploy/field.yaml on loopback ports and with every
+file inside the run directory, so a demo runs beside anything else on the machine.
 
-Each CAV gets its own radios (a proxy port per link), its own Autoware zenoh endpoint and
-namespace (the two vehicles' Autoware topics never meet), its own CAN multicast group and
-metrics port; each RSU its own LiDAR ports and the demo's detection rate.
+Every port starts at 0: the process that listens binds it and reports what it got (ports.json
+in its runtime folder, smdt.bound_ports); the run fills `Ports` in from those reports and writes
+the deployment again before it starts a process that dials them. Each CAV gets its own radios
+(a proxy per link), its own Autoware zenoh endpoint and namespace (the two vehicles' Autoware
+topics never meet), its own CAN multicast group and metrics port; each RSU its own LiDAR ports
+and the demo's detection rate.
 """
 
 from __future__ import annotations
 
+import os
+import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
 import yaml
-
-from smdt.fakes.rigs.ports import free_port
 
 ROOT = Path(__file__).resolve().parents[1]
 FIELD = ROOT / "deploy" / "field.yaml"
@@ -22,11 +25,11 @@ FIELD = ROOT / "deploy" / "field.yaml"
 
 @dataclass
 class Ports:
-    """Every loopback port of one run."""
+    """Every loopback port of one run; 0 until the process that binds it has reported it."""
 
-    zenoh: int = field(default_factory=free_port)
-    http: int = field(default_factory=free_port)
-    world: int = field(default_factory=free_port)  # the SUMO world's zenoh (boxes to LiDARs)
+    zenoh: int = 0
+    http: int = 0
+    world: int = 0  # the SUMO world's zenoh (boxes to LiDARs)
     lidar: dict[str, tuple[int, int]] = field(default_factory=dict)  # rsu -> (msop, difop)
     links: dict[str, dict[str, tuple[int, int]]] = field(default_factory=dict)  # http, zenoh
     autoware: dict[str, int] = field(default_factory=dict)
@@ -34,14 +37,17 @@ class Ports:
     radio_control: dict[str, int] = field(default_factory=dict)
 
 
-def can_group(port: int) -> str:
-    """An IPv4 multicast group unique to this run (from a port only it holds)."""
-    return f"239.74.{port >> 8 & 0xFF}.{port & 0xFF}"
+def can_group(run_key: int, index: int) -> str:
+    """An IPv4 multicast group unique to this run and CAV: `run_key` (the demo's pid: no two
+    living processes share one) and the CAV's index share the group's 24 free bits."""
+    bits = ((run_key & 0x3FFFFF) << 2) | (index & 0x3)
+    return f"239.{bits >> 16 & 0xFF}.{bits >> 8 & 0xFF}.{bits & 0xFF}"
 
 
-def demo_deployment(field_yaml: Path, run: Path, ports: Ports, *,
-                    rsu_rate_hz: float) -> dict[str, Any]:
+def demo_deployment(field_yaml: Path, run: Path, ports: Ports, *, rsu_rate_hz: float,
+                    run_key: int | None = None) -> dict[str, Any]:
     """The field deployment (as a dict) moved onto `ports` and into `run`."""
+    run_key = os.getpid() if run_key is None else run_key
     src = field_yaml.parent
     dep = yaml.safe_load(field_yaml.read_text(encoding="utf-8"))
     dep["network"]["net"] = str((src / dep["network"]["net"]).resolve())
@@ -49,38 +55,40 @@ def demo_deployment(field_yaml: Path, run: Path, ports: Ports, *,
                         "edge": {"mode": "client", "connect": [f"tcp/127.0.0.1:{ports.zenoh}"]}}
     dep["cloud"]["http"] = {"host": "127.0.0.1", "port": ports.http}
     for rsu in dep["rsus"]:
-        msop, difop = ports.lidar.setdefault(rsu["id"], (free_port(), free_port()))
+        msop, difop = ports.lidar.get(rsu["id"], (0, 0))
         rsu["lidar"].update(host="127.0.0.1", msop_port=msop, difop_port=difop)
         rsu["rate_hz"] = rsu_rate_hz
-    for cav in dep["cavs"]:
+    for index, cav in enumerate(dep["cavs"]):
         cid = cav["id"]
         state = run / cid
         ns = cid.replace("-", "")
-        aw = ports.autoware.setdefault(cid, free_port())
+        aw = ports.autoware.get(cid, 0)
         cav["autoware"]["zenoh"] = {"mapping": "ros2dds", "connect": [f"tcp/127.0.0.1:{aw}"],
                                     "namespace": ns}
         if cav["autoware"]["flavour"] == "ai":
             cav["autoware"]["waypoint_dir"] = str(state / "waypoints")
-        metrics = ports.metrics.setdefault(cid, free_port())
-        cav["metrics_port"] = metrics
-        cav["can"] = {"interface": "udp_multicast", "channel": can_group(metrics),
+        cav["metrics_port"] = ports.metrics.get(cid, 0)
+        cav["can"] = {"interface": "udp_multicast", "channel": can_group(run_key, index),
                       "dbc": str((src / cav["can"]["dbc"]).resolve())}
         cav["standalone"]["queue_dir"] = str(state / "queue")
-        links = ports.links.setdefault(cid, {})
+        links = ports.links.get(cid, {})
         for link in cav["links"]:
-            http, zen = links.setdefault(link["name"], (free_port(), free_port()))
+            http, zen = links.get(link["name"], (0, 0))
             link["http"], link["zenoh"] = f"http://127.0.0.1:{http}", f"tcp/127.0.0.1:{zen}"
-        ports.radio_control.setdefault(cid, free_port())
     return dep
 
 
 def write_run(run: Path, ports: Ports, *, rsu_rate_hz: float,
               field_yaml: Path = FIELD) -> Path:
-    """Write the run's deployment (run/field.yaml) and make its folders; returns the path."""
+    """Write the run's deployment (run/field.yaml, replaced atomically: a process starting
+    meanwhile reads the old or the new one whole) and make its folders; returns the path."""
     run.mkdir(parents=True, exist_ok=True)
     dep = demo_deployment(field_yaml, run, ports, rsu_rate_hz=rsu_rate_hz)
     for cav in dep["cavs"]:
         (run / cav["id"]).mkdir(exist_ok=True)
     path = run / "field.yaml"
-    path.write_text(yaml.safe_dump(dep, sort_keys=False), encoding="utf-8")
+    fd, tmp = tempfile.mkstemp(prefix=".field-", suffix=".yaml", dir=run)
+    with os.fdopen(fd, "w", encoding="utf-8") as out:
+        out.write(yaml.safe_dump(dep, sort_keys=False))
+    os.replace(tmp, path)
     return path

@@ -25,7 +25,7 @@ from smdt.fakes.vehicle.ecu import FakeEcu
 from smdt.messages import Object
 from smdt.roadnet.mapmatch import MapMatcher
 from smdt.roadnet.net import RoadNet
-from smdt.transport import open_session
+from smdt.transport import asks_kernel_port, listen_locators, open_session
 
 
 class CavStack:
@@ -37,6 +37,9 @@ class CavStack:
         if not aw.connect or cav.can is None:
             raise ValueError(f"{cav.id}: the demo needs autoware.zenoh.connect and a can section")
         self.session = open_session(ZenohConfig(mode="peer", listen=[aw.connect[0]]))
+        # where the CAV dials this Autoware (port 0 in the config: the port it was given)
+        self.locator = (listen_locators(self.session, "peer")[0]
+                        if asks_kernel_port(aw.connect[0]) else aw.connect[0])
         self.bridge = open_bridge(AutowareZenoh(mapping="ros2dds", namespace=aw.namespace),
                                   session=self.session)
         self.ai: FakeAutowareAi | None = None

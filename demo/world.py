@@ -1,5 +1,6 @@
 """The demo's SUMO world (libsumo, its own process): `python -m smdt.demo.world --config
-RUN/field.yaml --case 1 --out RUN/world.json --listen tcp/127.0.0.1:PORT`.
+RUN/field.yaml --case 1 --out RUN/world.json --listen tcp/127.0.0.1:0` (port 0: the ports it
+bound go to $RUNTIME_DIRECTORY/ports.json as `world` and `autoware.<cav>`).
 
 At 10 Hz it steps SUMO (smdt.fakes.sumo); publishes the vehicles, pedestrians and parked car
 as boxes (on its own zenoh endpoint) for the RSUs' fake LiDARs (`smdt.demo.lidars`, one process
@@ -26,6 +27,7 @@ from typing import Any
 
 import numpy as np
 
+from smdt.bound_ports import report_ports
 from smdt.config import Deployment, ZenohConfig, load_deployment
 from smdt.demo.cases import CAR_SIZE, CASES, PEDESTRIAN_SIZE, CaseSpec
 from smdt.demo.lidars import boxes_key, encode_boxes
@@ -37,7 +39,7 @@ from smdt.messages import Label, Object
 from smdt.roadnet.mapmatch import MapMatcher
 from smdt.roadnet.sumo import load_roadnet
 from smdt.sdnotify import Notifier
-from smdt.transport import open_session
+from smdt.transport import asks_kernel_port, listen_locators, open_session
 
 TICK_S = 0.1
 
@@ -66,6 +68,8 @@ class World:
 
     def open(self) -> None:
         self.session = open_session(ZenohConfig(mode="peer", listen=[self._listen]))
+        self.locator = (listen_locators(self.session, "peer")[0]
+                        if asks_kernel_port(self._listen) else self._listen)
         self.boxes = self.session.declare_publisher(boxes_key(self.dep.site))
         self.traffic.start()
         for cav in self.dep.cavs:
@@ -181,6 +185,9 @@ def main(argv: Sequence[str]) -> int:
     notifier = Notifier()
     try:
         world.open()
+        report_ports({"world": world.locator,
+                      **{f"autoware.{cid}": st.locator for cid, st in world.stacks.items()}},
+                     notifier)
         notifier.ready(f"case {args.case}: {len(world.stacks)} CAVs")
         emit("ready")
         threading.Thread(target=_read_begin, args=(begin,), daemon=True).start()

@@ -48,6 +48,9 @@ NetId = Annotated[str, Field(min_length=1, max_length=128, pattern=r"^[^\s/]+$")
 Locator = Annotated[str, Field(pattern=r"^[a-z][a-z0-9\-]*/.+$")]
 Url = Annotated[str, Field(pattern=r"^https?://[^\s/]+(/\S*)?$")]
 Port = Annotated[int, Field(ge=1, le=65535)]
+# a port the daemon itself binds: 0 lets the kernel pick, and the daemon reports what it got
+# (smdt.bound_ports: sd_notify STATUS= and $RUNTIME_DIRECTORY/ports.json)
+BindPort = Annotated[int, Field(ge=0, le=65535)]
 Positive = Annotated[float, Field(gt=0, allow_inf_nan=False)]
 NonNeg = Annotated[float, Field(ge=0, allow_inf_nan=False)]
 Finite = Annotated[float, Field(allow_inf_nan=False)]
@@ -108,7 +111,7 @@ class NetworkConfig(Model):
 
 class HttpConfig(Model):
     host: str = "127.0.0.1"
-    port: Port = 8080
+    port: BindPort = 8080
     public_url: Url | None = None  # base of waypoints_url; defaults to http://host:port
 
 
@@ -136,15 +139,15 @@ class CloudConfig(Model):
     waypoint_spacing_m: Annotated[float, Field(gt=0, le=50)] = 1.0
     a_comfy_mps2: Positive = A_COMFY
     thresholds: Thresholds = Thresholds()
-    metrics_port: Port | None = None
+    metrics_port: BindPort | None = None
 
 
 class LidarConfig(Model):
     model: Literal["RS32", "RS80"]
     source: Literal["udp", "pcap"] = "udp"
     host: str = "0.0.0.0"
-    msop_port: Port = 6699
-    difop_port: Port = 7788
+    msop_port: BindPort = 6699
+    difop_port: BindPort = 7788
     pcap: RelPath | None = None
     angles_csv: RelPath | None = None
     min_range_m: NonNeg = 0.4
@@ -189,7 +192,7 @@ class RsuConfig(Model):
     perception: PerceptionConfig = PerceptionConfig()
     record: RecordConfig = RecordConfig()
     zenoh: ZenohConfig | None = None  # defaults to transport.edge
-    metrics_port: Port | None = None
+    metrics_port: BindPort | None = None
 
 
 class CanConfig(Model):
@@ -253,7 +256,7 @@ class CavConfig(Model):
     destination: PlaceConfig | None = None
     default_route: DeviceId | None = None
     sensing_range_m: Positive = 50.0
-    metrics_port: Port | None = None
+    metrics_port: BindPort | None = None
 
     @model_validator(mode="after")
     def _unique_links(self) -> Self:

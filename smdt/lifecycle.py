@@ -17,6 +17,7 @@ from types import FrameType
 
 from prometheus_client import CollectorRegistry, start_http_server
 
+from smdt.bound_ports import Bound, report_ports, status_line
 from smdt.sdnotify import Notifier
 
 log = logging.getLogger(__name__)
@@ -60,6 +61,12 @@ class Lifecycle:
     def status(self, text: str) -> None:
         self.notifier.status(text)
 
+    def bound(self, ports: Bound) -> None:
+        """Report the ports this daemon bound (STATUS= and $RUNTIME_DIRECTORY/ports.json)."""
+        where = report_ports(ports, self.notifier)
+        log.info("%s: bound %s%s", self.name, status_line(ports)[6:],
+                 f" (reported in {where})" if where else "")
+
     def run(self, step: Callable[[float], None], period_s: float) -> None:
         """Call `step(monotonic_now)` every `period_s` until stopped; `alive()` after each step."""
         next_at = time.monotonic()
@@ -99,9 +106,13 @@ class Closers:
                 log.exception("%s: closing %s failed", self.name, what)
 
 
-def start_metrics(port: int | None, registry: CollectorRegistry, host: str = "127.0.0.1") -> None:
-    """Serve Prometheus metrics of `registry` on host:port in a background thread."""
+def start_metrics(port: int | None, registry: CollectorRegistry,
+                  host: str = "127.0.0.1") -> int | None:
+    """Serve Prometheus metrics of `registry` on host:port in a background thread; the port
+    it bound (port 0: the one the kernel gave), or None when no port is configured."""
     if port is None:
-        return
-    start_http_server(port, addr=host, registry=registry)
-    log.info("metrics on http://%s:%d/metrics", host, port)
+        return None
+    server, _thread = start_http_server(port, addr=host, registry=registry)
+    bound = int(server.server_address[1])
+    log.info("metrics on http://%s:%d/metrics", host, bound)
+    return bound

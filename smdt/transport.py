@@ -28,7 +28,30 @@ def zenoh_config(cfg: ZenohConfig) -> zenoh.Config:
         conf.insert_json5("connect/endpoints", json.dumps(list(cfg.connect)))
     if cfg.listen:
         conf.insert_json5("listen/endpoints", json.dumps(list(cfg.listen)))
+    if any(asks_kernel_port(loc) for loc in cfg.listen):
+        # the only way to learn the port the kernel gave is the session's admin space
+        # (`@/<zid>/<mode>` lists its locators); read-only, and only for such sessions
+        conf.insert_json5("adminspace/enabled", "true")
+        conf.insert_json5("adminspace/permissions", json.dumps({"read": True, "write": False}))
     return conf
+
+
+def asks_kernel_port(locator: str) -> bool:
+    """True for a listen locator on port 0 ('tcp/127.0.0.1:0'): the kernel picks the port."""
+    hostport = locator.split("/", 1)[-1].split("#", 1)[0].split("?", 1)[0]
+    return hostport.rpartition(":")[2] == "0"
+
+
+def listen_locators(session: zenoh.Session, mode: str, timeout: float = 5.0) -> list[str]:
+    """The locators a router or peer session listens on, ports as bound (read from its admin
+    space, enabled by `zenoh_config` when a listen endpoint asks for port 0)."""
+    zid = session.info.zid()
+    for reply in session.get(f"@/{zid}/{mode}", timeout=timeout):
+        if reply.ok is not None:
+            info = json.loads(reply.ok.payload.to_bytes())
+            return [str(loc) for loc in info.get("locators", [])]
+    raise TransportError(f"zenoh {mode} session {zid}: its admin space did not answer "
+                         f"(is adminspace enabled?)")
 
 
 def open_session(cfg: ZenohConfig) -> zenoh.Session:

@@ -45,8 +45,9 @@ def run(config: str, cav_id: str, destination: Place | None = None) -> int:
     lifecycle.install_signal_handlers()
     node = CavNode(dep, cav_id, destination)
     try:
-        start_metrics(node.cav.metrics_port, node.metrics.registry)
+        metrics = start_metrics(node.cav.metrics_port, node.metrics.registry)
         node.open()
+        lifecycle.bound({"metrics": metrics} if metrics is not None else {})
 
         def step(now: float) -> None:
             node.step(now)

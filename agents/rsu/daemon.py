@@ -39,8 +39,12 @@ def run(config: str, rsu_id: str) -> int:
     lifecycle.install_signal_handlers()
     node = RsuNode(load_deployment(config), rsu_id)
     try:
-        start_metrics(node.rsu.metrics_port, node.metrics.registry)
+        metrics = start_metrics(node.rsu.metrics_port, node.metrics.registry)
         node.open()
+        bound: dict[str, int | str] = dict(node.perception.ports())
+        if metrics is not None:
+            bound["metrics"] = metrics
+        lifecycle.bound(bound)  # before READY: the LiDAR must know where to send
         while not lifecycle.stop.is_set():
             node.step(POLL_S)
             if node.ready():

@@ -1,8 +1,10 @@
 """A CAV's radios on loopback: one `Radio` per link, proxying the cloud's HTTP and zenoh ports.
 
 `python -m smdt.fakes.radio.cav_radios --config deploy/field.yaml --id cav-1 --control
-127.0.0.1:9100` listens on every link's `http` and `zenoh` port of that CAV and forwards to the
-cloud's HTTP port and zenoh listener; faults are set over a small HTTP control API:
+127.0.0.1:9100` listens on every link's `http` and `zenoh` port of that CAV (port 0: the kernel
+picks; every bound port goes to $RUNTIME_DIRECTORY/ports.json as `control`, `<link>.http`,
+`<link>.zenoh`) and forwards to the cloud's HTTP port and zenoh listener; faults are set over
+a small HTTP control API:
 `POST /radios/{name}` with {"delay_ms": [20, 42], "bandwidth_bps": 2e6, "drop_conn_pct": 5,
 "outage": "blackhole" | "refuse" | null}; `GET /radios` lists faults and counters.
 """
@@ -17,12 +19,14 @@ from collections.abc import Sequence
 from typing import Any, Literal
 from urllib.parse import urlsplit
 
-import uvicorn
 from fastapi import FastAPI, HTTPException
 from pydantic import BaseModel, ConfigDict
 
+from smdt.bound_ports import report_ports
 from smdt.config import Deployment, load_deployment
 from smdt.fakes.radio.proxy import Faults, Outage, RadioProxy
+from smdt.fakes.rigs.ports import HttpThread
+from smdt.sdnotify import Notifier
 
 Kind = Literal["http", "zenoh"]
 
@@ -150,27 +154,28 @@ def main(argv: Sequence[str]) -> int:
                                      description=__doc__)
     parser.add_argument("--config", required=True)
     parser.add_argument("--id", required=True, help="CAV id whose links to serve")
-    parser.add_argument("--control", default="127.0.0.1:9100", help="host:port of the control API")
+    parser.add_argument("--control", default="127.0.0.1:9100",
+                        help="host:port of the control API (port 0: the kernel picks)")
     args = parser.parse_args(argv)
     radios = radios_for(load_deployment(args.config), args.id)
     for radio in radios.values():
         radio.start()
     host, port = host_port(args.control)
-    server = uvicorn.Server(uvicorn.Config(control_app(radios), host=host, port=port,
-                                           log_level="warning"))
     # uvicorn re-raises a SIGTERM it caught in the main thread once it has shut down (exit
     # 143): serve from a thread and stop it on our own signal handler, so SIGTERM exits 0.
     stop = threading.Event()
     signal.signal(signal.SIGTERM, lambda *_: stop.set())
     signal.signal(signal.SIGINT, lambda *_: stop.set())
-    thread = threading.Thread(target=server.run, name="radio-control", daemon=True)
-    thread.start()
+    control = HttpThread(control_app(radios), host, port, name="radio-control").start()
+    bound: dict[str, int | str] = {"control": control.port}
+    for name, radio in radios.items():
+        bound.update({f"{name}.{kind}": proxy.port for kind, proxy in radio.proxies.items()})
+    report_ports(bound, Notifier())
     try:
-        while not stop.wait(0.5) and thread.is_alive():
+        while not stop.wait(0.5) and control.alive:
             pass
     finally:
-        server.should_exit = True
-        thread.join(timeout=5.0)
+        control.stop()
         for radio in radios.values():
             radio.stop()
     return 0

@@ -12,15 +12,15 @@ from __future__ import annotations
 import asyncio
 import hashlib
 import json
-import threading
 import time
 from dataclasses import dataclass
 from typing import Literal
 from urllib.parse import urlsplit
 
 import requests
-import uvicorn
 from fastapi import FastAPI, Request, Response
+
+from smdt.fakes.rigs.ports import HttpThread
 
 SPOILERS = ("corrupt", "gap", "garbage")
 
@@ -108,25 +108,17 @@ def tamper_app(upstream: str, modes: TamperModes) -> FastAPI:
 
 
 class TamperServer:
-    """Runs the tamper app with uvicorn on a thread; `url` is its base."""
+    """Runs the tamper app with uvicorn on a thread, on a port it binds (0: the kernel's pick);
+    `url` is its base."""
 
-    def __init__(self, upstream: str, port: int, modes: TamperModes | None = None) -> None:
+    def __init__(self, upstream: str, port: int = 0, modes: TamperModes | None = None) -> None:
         self.modes = modes or TamperModes()
-        self.url = f"http://127.0.0.1:{port}"
-        self.server = uvicorn.Server(uvicorn.Config(tamper_app(upstream, self.modes),
-                                                    host="127.0.0.1", port=port,
-                                                    log_level="warning", lifespan="off"))
-        self._thread = threading.Thread(target=self.server.run, name="tamper", daemon=True)
+        self._http = HttpThread(tamper_app(upstream, self.modes), port=port, name="tamper")
+        self.url = self._http.url
 
     def start(self, timeout: float = 10.0) -> TamperServer:
-        self._thread.start()
-        deadline = time.monotonic() + timeout
-        while not self.server.started:
-            if time.monotonic() > deadline or not self._thread.is_alive():
-                raise RuntimeError("tamper server did not start")
-            self._thread.join(0.01)
+        self._http.start(timeout)
         return self
 
     def stop(self) -> None:
-        self.server.should_exit = True
-        self._thread.join(timeout=5.0)
+        self._http.stop()

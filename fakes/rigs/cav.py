@@ -30,6 +30,7 @@ from prometheus_client.parser import text_string_to_metric_families
 
 from smdt import keys
 from smdt.agents.cav.routing.confirmed import default_route
+from smdt.bound_ports import PORTS_FILE, port_of
 from smdt.config import AutowareZenoh, ZenohConfig, load_deployment
 from smdt.drivers.autoware.bridge import open_bridge
 from smdt.drivers.autoware.messages import MapPose
@@ -45,26 +46,23 @@ from smdt.fakes.rigs.cav_field import (
     RigOptions,
     rig_deployment,
 )
-from smdt.fakes.rigs.ports import free_port
+from smdt.fakes.rigs.ports import runtime_env, wait_ports
 from smdt.fakes.vehicle.ecu_host import mode_key, set_key
 from smdt.fakes.vehicle.motion import VehicleFeed
 from smdt.messages import CavState, Label, Object, ObjectList
 from smdt.roadnet.sumo import load_roadnet
-from smdt.transport import open_session, subscribe
+from smdt.transport import listen_locators, open_session, subscribe
 
 
 class CavRig:
     def __init__(self, workdir: Path, options: RigOptions | None = None) -> None:
         self.dir, self.o = workdir, options or RigOptions()
-        self.ports = {k: free_port() for k in ("zenoh", "http", "autoware", "metrics")}
-        self.radios = {} if self.o.link_hosts else {
-            name: Radio(name, {"http": ("127.0.0.1", self.ports["http"]),
-                               "zenoh": ("127.0.0.1", self.ports["zenoh"])},
-                        {"http": free_port(), "zenoh": free_port()})
-            for name, _ in LINKS}
+        # 0 until whoever listens there has bound it: the cloud (zenoh, http) and the CAV
+        # (metrics) report theirs in ports.json, the fake Autoware and radios are in-process
+        self.ports = dict.fromkeys(("zenoh", "http", "autoware", "metrics"), 0)
+        self.radios: dict[str, Radio] = {}
         self.config = self.dir / "rig.yaml"
-        self.config.write_text(yaml.safe_dump(self.deployment()))
-        self.dep = load_deployment(self.config)
+        self._write_config()
         self.observer = Observer()
         self.procs: dict[str, subprocess.Popen[str]] = {}
         self.lines: dict[str, list[str]] = {}
@@ -74,11 +72,18 @@ class CavRig:
         self.ecu_changed = threading.Condition()
         self._closers: list[Callable[[], None]] = []
 
+    def _write_config(self) -> None:
+        """(Re)write rig.yaml with the ports known so far; a process reads it when it starts."""
+        self.config.write_text(yaml.safe_dump(self.deployment()))
+        self.dep = load_deployment(self.config)
+
     def _link_address(self, name: str) -> tuple[str, str]:
         if self.o.link_hosts:
             host = self.o.link_hosts[name]
             return (f"http://{host}:{self.ports['http']}", f"tcp/{host}:{self.ports['zenoh']}")
-        radio = self.radios[name]
+        radio = self.radios.get(name)
+        if radio is None:  # not started yet: nothing dials a link before the radios are up
+            return ("http://127.0.0.1:0", "tcp/127.0.0.1:0")
         return (radio.http_url, radio.zenoh_locator)
 
     def deployment(self) -> dict[str, Any]:
@@ -86,8 +91,13 @@ class CavRig:
 
     # -- processes ---------------------------------------------------------------------------
     def _spawn(self, name: str, argv: list[str], ready: str, *, timeout: float = 60.0,
-               wrapper: tuple[str, ...] = (), env_extra: dict[str, str] | None = None) -> None:
-        env = {**os.environ, "PYTHONUNBUFFERED": "1", **(env_extra or {})}
+               wrapper: tuple[str, ...] = (), env_extra: dict[str, str] | None = None
+               ) -> dict[str, int | str]:
+        """Start a process, wait for its `ready` line; the ports it reported."""
+        folder = self.dir / f"{name}.run"
+        if (folder / PORTS_FILE).exists():
+            (folder / PORTS_FILE).unlink()  # a restart reports afresh
+        env = {**os.environ, "PYTHONUNBUFFERED": "1", **(env_extra or {}), **runtime_env(folder)}
         proc = subprocess.Popen([*wrapper, sys.executable, "-m", *argv], stdout=subprocess.PIPE,
                                 stderr=subprocess.STDOUT, text=True, env=env)
         self.procs[name], self.lines[name] = proc, []
@@ -105,10 +115,21 @@ class CavRig:
         threading.Thread(target=read, name=f"read-{name}", daemon=True).start()
         if not seen.wait(timeout):
             raise RuntimeError(f"{name} did not get ready:\n{''.join(self.lines[name][-40:])}")
+        return wait_ports(folder, proc, timeout=timeout)  # written before READY
 
     def start_cloud(self) -> CavRig:
-        """Only the cloud process (for tests that run CAV parts in-process)."""
-        self._spawn("cloud", ["smdt.cli", "cloud", "--config", str(self.config)], ": ready (")
+        """Only the cloud process (for tests that run CAV parts in-process), then the radios
+        in front of it (unless the links are real networks)."""
+        bound = self._spawn("cloud", ["smdt.cli", "cloud", "--config", str(self.config)],
+                            ": ready (")
+        self.ports["zenoh"], self.ports["http"] = port_of(str(bound["zenoh"])), int(bound["http"])
+        if not self.o.link_hosts:
+            self.radios = {
+                name: Radio(name, {"http": ("127.0.0.1", self.ports["http"]),
+                                   "zenoh": ("127.0.0.1", self.ports["zenoh"])}).start()
+                for name, _ in LINKS}
+            self._closers.append(lambda: [r.stop() for r in self.radios.values()])
+        self._write_config()
         return self
 
     @property
@@ -116,12 +137,10 @@ class CavRig:
         return f"http://127.0.0.1:{self.ports['http']}"
 
     def start(self) -> CavRig:
-        for radio in self.radios.values():
-            radio.start()
-        self._closers.append(lambda: [r.stop() for r in self.radios.values()])
         self.start_cloud()
         self._observe()
         self._autoware()
+        self._write_config()
         if self.o.notify:
             self._notify_socket()
         self.start_cav()
@@ -132,12 +151,14 @@ class CavRig:
         env = ({"NOTIFY_SOCKET": str(self.dir / "notify.sock"), "WATCHDOG_USEC": "2000000"}
                if self.o.notify else None)
         if self.o.can:
-            self._spawn("cav", ["smdt.fakes.vehicle.ecu_host", "--report",
-                                f"tcp/{self.o.autoware_host}:{self.ports['autoware']}", "--",
-                                *cav], ": ready (", wrapper=self.o.cav_wrapper, env_extra=env)
+            bound = self._spawn("cav", ["smdt.fakes.vehicle.ecu_host", "--report",
+                                        f"tcp/{self.o.autoware_host}:{self.ports['autoware']}",
+                                        "--", *cav], ": ready (", wrapper=self.o.cav_wrapper,
+                                env_extra=env)
         else:
-            self._spawn("cav", ["smdt.cli", "cav", *cav], ": ready (", wrapper=self.o.cav_wrapper,
-                        env_extra=env)
+            bound = self._spawn("cav", ["smdt.cli", "cav", *cav], ": ready (",
+                                wrapper=self.o.cav_wrapper, env_extra=env)
+        self.ports["metrics"] = int(bound["metrics"])
 
     def stop_cav(self) -> int | None:
         proc = self.procs.pop("cav")
@@ -176,8 +197,8 @@ class CavRig:
         self._closers.append(lambda: ([x.undeclare() for x in subs], s.close()))
 
     def _autoware(self) -> None:
-        s = open_session(ZenohConfig(mode="peer", listen=[f"tcp/{self.o.autoware_host}:"
-                                                          f"{self.ports['autoware']}"]))
+        s = open_session(ZenohConfig(mode="peer", listen=[f"tcp/{self.o.autoware_host}:0"]))
+        self.ports["autoware"] = port_of(listen_locators(s, "peer")[0])
         self.autoware_session = s
         bridge = open_bridge(AutowareZenoh(mapping="ros2dds", namespace="cav1"), session=s)
         start = self._default_path()

@@ -88,7 +88,8 @@ class RigOptions:
 def rig_deployment(o: RigOptions, p: dict[str, int],
                    link_address: Callable[[str], tuple[str, str]],
                    workdir: Path) -> dict[str, Any]:
-    """The deployment YAML (as a dict) of a rig with ports `p` and files under `workdir`."""
+    """The deployment YAML (as a dict) of a rig with ports `p` and files under `workdir`; a
+    port of 0 is bound by whoever listens there and read back (smdt.fakes.rigs.ports)."""
     links = [{"name": name, "kind": kind, "priority": i + 1,
               "http": link_address(name)[0], "zenoh": link_address(name)[1],
               "probe_interval_s": o.probe_interval_s, "probe_timeout_s": o.probe_timeout_s,
@@ -106,7 +107,7 @@ def rig_deployment(o: RigOptions, p: dict[str, int],
         "destination": {"edge": "C2E", "pos": 30}, "default_route": "route-1",
         "metrics_port": p["metrics"]}
     if o.can:
-        cav["can"] = {"interface": "virtual", "channel": f"rig-{p['zenoh']}",
+        cav["can"] = {"interface": "virtual", "channel": "rig-can",  # one process's bus
                       "dbc": str(DBC)}
     return {"site": SITE, "network": {"net": str(NET), "speed_limit_kmh": 20},
             "transport": {"cloud": {"mode": "router",

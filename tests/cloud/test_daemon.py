@@ -4,12 +4,8 @@ default route; a route request over HTTP avoids it; a CAV already on that route 
 from __future__ import annotations
 
 import hashlib
-import os
 import queue
 import signal
-import subprocess
-import sys
-import threading
 import time
 from pathlib import Path
 
@@ -18,8 +14,8 @@ import requests
 import yaml
 
 from smdt import keys
+from smdt.bound_ports import port_of
 from smdt.config import ZenohConfig
-from smdt.fakes.rigs.ports import free_port
 from smdt.messages import CavState, Event, Label, Object, ObjectList, RouteReply, decode, encode
 from smdt.transport import Publisher, open_session, subscribe
 from smdt.waypoints import parse_waypoints
@@ -30,37 +26,23 @@ pytestmark = pytest.mark.timeout(60)
 
 
 @pytest.fixture
-def cloud(tmp_path: Path):
+def cloud(tmp_path: Path, start_daemon):
     data = yaml.safe_load((ROOT / "deploy" / "field.yaml").read_text())
-    zport, hport = free_port(), free_port()
     data["network"]["net"] = str(ROOT / "deploy" / "field.net.xml")
-    data["transport"]["cloud"]["listen"] = [f"tcp/127.0.0.1:{zport}"]
-    data["cloud"]["http"]["port"] = hport
+    data["transport"]["cloud"]["listen"] = ["tcp/127.0.0.1:0"]  # the daemon binds, then says
+    data["cloud"]["http"]["port"] = 0
     data["cloud"]["thresholds"].update(accident_persist_s=1.0, event_open_s=0.5)
     for cav in data["cavs"]:
         cav["can"]["dbc"] = str(ROOT / "deploy" / "field_vehicle.dbc")
     path = tmp_path / "field.yaml"
     path.write_text(yaml.safe_dump(data))
-    env = {**os.environ, "PYTHONUNBUFFERED": "1"}
-    proc = subprocess.Popen([sys.executable, "-m", "smdt.cli", "cloud", "--config", str(path)],
-                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=env)
-    ready = threading.Event()
-    lines: list[str] = []
-
-    def read() -> None:
-        assert proc.stdout is not None
-        for line in proc.stdout:
-            lines.append(line)
-            if "ready" in line and "cloud" in line:
-                ready.set()
-
-    threading.Thread(target=read, daemon=True).start()
-    assert ready.wait(30), "".join(lines)
-    yield {"zenoh": f"tcp/127.0.0.1:{zport}", "http": f"http://127.0.0.1:{hport}", "proc": proc,
-           "lines": lines}
-    if proc.poll() is None:
-        proc.kill()
-        proc.wait()
+    daemon = start_daemon("cloud", ["smdt.cli", "cloud", "--config", str(path)],
+                          need=("zenoh", "http"))
+    zenoh_at, http = str(daemon.ports["zenoh"]), int(daemon.ports["http"])
+    assert port_of(zenoh_at) != 0
+    assert http != 0
+    return {"zenoh": zenoh_at, "http": f"http://127.0.0.1:{http}", "proc": daemon.proc,
+           "log": daemon.log}
 
 
 @pytest.fixture
@@ -113,7 +95,7 @@ def test_accident_on_the_default_route_is_avoided(cloud, session) -> None:
             continue
         if event.kind == "accident" and event.element == "A2B" and event.state == "open":
             accident = event
-    assert accident is not None, "".join(cloud["lines"])
+    assert accident is not None, cloud["log"].read_text()[-3000:]
     assert accident.evidence == ["rsu-1"]
 
     # the CAV already on the default route is re-planned and told so on its route key

@@ -13,21 +13,34 @@ from smdt.config import Deployment, load_deployment
 from smdt.demo.collect import latency_terms, route_name
 from smdt.demo.report import summary, text_tables
 from smdt.demo.run import RunOptions
-from smdt.demo.setup import Ports, write_run
+from smdt.demo.setup import Ports, can_group, write_run
 from smdt.demo.vehicles import centre_pose, path_edges
 from smdt.roadnet.mapmatch import MapMatcher
 from smdt.roadnet.net import RoadNet
 
 
 def test_the_run_copy_of_the_field_is_valid_and_uses_its_own_ports(tmp_path: Path) -> None:
-    ports = Ports()
+    ports = Ports()  # nothing bound yet: every listener is asked to bind port 0
     dep = load_deployment(write_run(tmp_path, ports, rsu_rate_hz=5.0))
     assert [r.rate_hz for r in dep.rsus] == [5.0, 5.0, 5.0]
-    used = [ports.zenoh, ports.http, ports.world, *ports.autoware.values(),
-            *ports.metrics.values(), *ports.radio_control.values()]
-    used += [p for pair in ports.lidar.values() for p in pair]
-    used += [p for links in ports.links.values() for pair in links.values() for p in pair]
-    assert len(used) == len(set(used))
+    assert dep.transport.cloud.listen == ["tcp/127.0.0.1:0"]
+    assert dep.cloud.http.port == 0
+    assert {(r.lidar.msop_port, r.lidar.difop_port) for r in dep.rsus} == {(0, 0)}
+    assert {c.metrics_port for c in dep.cavs} == {0}
+    # what the processes reported goes into the next copy
+    ports.zenoh, ports.http = 40001, 40002
+    ports.lidar["rsu-3"] = (40003, 40004)
+    ports.links["cav-1"] = {"wimax": (40005, 40006)}
+    ports.autoware["cav-2"] = 40007
+    dep = load_deployment(write_run(tmp_path, ports, rsu_rate_hz=5.0))
+    assert dep.transport.edge.connect == ["tcp/127.0.0.1:40001"]
+    assert dep.cloud.http.port == 40002
+    assert (dep.rsu("rsu-3").lidar.msop_port, dep.rsu("rsu-3").lidar.difop_port) == (40003, 40004)
+    wimax = dep.cav("cav-1").links[0]
+    assert (wimax.name, wimax.http, wimax.zenoh) == ("wimax", "http://127.0.0.1:40005",
+                                                     "tcp/127.0.0.1:40006")
+    assert dep.cav("cav-2").autoware.zenoh.connect == ["tcp/127.0.0.1:40007"]
+    assert not list(tmp_path.glob(".field-*"))  # replaced atomically, no temp file left
     cav1, cav2 = dep.cav("cav-1"), dep.cav("cav-2")
     assert cav1.autoware.zenoh.namespace != cav2.autoware.zenoh.namespace
     assert cav1.can is not None
@@ -36,6 +49,12 @@ def test_the_run_copy_of_the_field_is_valid_and_uses_its_own_ports(tmp_path: Pat
     assert cav1.can.channel != cav2.can.channel
     assert cav1.autoware.waypoint_dir is not None
     assert cav1.autoware.waypoint_dir.is_relative_to(tmp_path)
+
+
+def test_can_groups_differ_per_run_and_cav() -> None:
+    groups = {can_group(pid, i) for pid in (1, 2, 4_194_303, 12345) for i in range(4)}
+    assert len(groups) == 16
+    assert all(g.startswith("239.") for g in groups)
 
 
 def test_a_waypoint_path_becomes_the_route_it_follows(field_deployment: Deployment,

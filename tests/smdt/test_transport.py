@@ -11,7 +11,6 @@ import pytest
 from smdt import keys
 from smdt.config import ZenohConfig
 from smdt.errors import TransportError
-from smdt.fakes.rigs.ports import free_port
 from smdt.messages import CavState, Object, ObjectList, encode
 from smdt.transport import Publisher, open_session, subscribe
 
@@ -102,9 +101,9 @@ def test_consumer_exception_does_not_stop_delivery(zenoh_pair, wait_until) -> No
 
 
 def test_unusable_endpoint_is_a_clear_error() -> None:
-    port = free_port()
     with socket.socket() as blocker:
-        blocker.bind(("127.0.0.1", port))
+        blocker.bind(("127.0.0.1", 0))  # held by another socket: zenoh cannot listen there
         blocker.listen()
+        port = blocker.getsockname()[1]
         with pytest.raises(TransportError, match=f"127.0.0.1:{port}"):
             open_session(ZenohConfig(mode="peer", listen=[f"tcp/127.0.0.1:{port}"]))

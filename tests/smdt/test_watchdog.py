@@ -13,24 +13,26 @@ import threading
 import time
 from collections.abc import Iterator
 from pathlib import Path
+from typing import Any
 
 import pytest
 import requests
 import yaml
 
 from smdt.agents.rsu.detector.pose import SensorPose
+from smdt.bound_ports import parse_status, port_of
 from smdt.fakes.lidar.output import UdpLidarSender
 from smdt.fakes.lidar.scene import Scene
 from smdt.fakes.lidar.unit import FakeLidar
 from smdt.fakes.rigs.cav_field import NET
-from smdt.fakes.rigs.ports import free_port
+from smdt.fakes.rigs.ports import refusing_port
 
 WATCHDOG_USEC = 400_000  # pings every 0.2 s
 RSU_POSE = {"x": -82.0, "y": -10.0, "z": 4.5, "yaw_deg": 45.0}
 
 
-def deployment(tmp: Path) -> tuple[Path, dict[str, int]]:
-    p = {k: free_port() for k in ("zenoh", "http", "msop", "difop", "aw")}
+def deployment(tmp: Path, p: dict[str, int]) -> Path:
+    """The test deployment on ports `p` (0: the daemon that listens there picks it)."""
     cloud_http = f"http://127.0.0.1:{p['http']}"
     dep = {
         "site": "wd", "network": {"net": str(NET)},
@@ -38,8 +40,7 @@ def deployment(tmp: Path) -> tuple[Path, dict[str, int]]:
                       "edge": {"mode": "client", "connect": [f"tcp/127.0.0.1:{p['zenoh']}"]}},
         "cloud": {"http": {"host": "127.0.0.1", "port": p["http"]}},
         "rsus": [{"id": "rsu-3", "pose": RSU_POSE, "lidar": {
-            "model": "RS80", "host": "127.0.0.1", "msop_port": p["msop"],
-            "difop_port": p["difop"]}}],
+            "model": "RS80", "host": "127.0.0.1", "msop_port": 0, "difop_port": 0}}],
         "cavs": [{"id": "cav-1", "token": "watchdog-test-token-0123", "autoware": {
             "flavour": "universe", "zenoh": {"mapping": "ros2dds",
                                              "connect": [f"tcp/127.0.0.1:{p['aw']}"]}},
@@ -49,7 +50,7 @@ def deployment(tmp: Path) -> tuple[Path, dict[str, int]]:
     }
     path = tmp / "wd.yaml"
     path.write_text(yaml.safe_dump(dep))
-    return path, p
+    return path
 
 
 class Notices:
@@ -72,6 +73,20 @@ class Notices:
             if f"{key}=1" in data.split("\n"):
                 return True
         return False
+
+    def ports(self, timeout: float) -> dict[str, str]:
+        """The ports of the first STATUS=ports ... datagram (AssertionError on timeout)."""
+        deadline = time.monotonic() + timeout
+        while (left := deadline - time.monotonic()) > 0:
+            self.sock.settimeout(left)
+            try:
+                data = self.sock.recv(4096).decode()
+            except TimeoutError:
+                break
+            for line in data.split("\n"):
+                if line.startswith("STATUS=") and (got := parse_status(line[7:])) is not None:
+                    return got
+        raise AssertionError("the daemon reported no ports")
 
     def count(self, key: str, seconds: float) -> int:
         n, end = 0, time.monotonic() + seconds
@@ -106,63 +121,87 @@ def wait_serving(url: str, proc: subprocess.Popen[bytes], timeout: float = 60.0)
     raise AssertionError(f"{url} never answered")
 
 
+class Lidar:
+    """The RSU's fake LiDAR, streaming once `start` has the ports the daemon bound."""
+
+    def __init__(self) -> None:
+        self.stop = threading.Event()
+        self.thread: threading.Thread | None = None
+        self.sender: UdpLidarSender | None = None
+
+    def start(self, msop: int, difop: int) -> None:
+        t0 = time.time()
+        fake = FakeLidar("RS80", Scene(ground_z=0.0, t_ref=t0), t0=t0,
+                         mount=SensorPose(**RSU_POSE))
+        sender = self.sender = UdpLidarSender(fake, "127.0.0.1", msop, difop)
+
+        def send() -> None:
+            sender.send_difop()
+            sender.send(revolutions=1000, stop=self.stop)
+
+        self.thread = threading.Thread(target=send, daemon=True)
+        self.thread.start()
+
+    def close(self) -> None:
+        self.stop.set()
+        if self.thread is not None:
+            self.thread.join(5)
+        if self.sender is not None:
+            self.sender.close()
+
+
 @pytest.fixture
-def lidar(tmp_path: Path) -> Iterator[dict[str, int]]:
-    """Ports of a deployment, with the RSU's fake LiDAR streaming into them."""
-    config, ports = deployment(tmp_path)
-    stop = threading.Event()
-    t0 = time.time()
-    fake = FakeLidar("RS80", Scene(ground_z=0.0, t_ref=t0), t0=t0,
-                     mount=SensorPose(**RSU_POSE))
-    sender = UdpLidarSender(fake, "127.0.0.1", ports["msop"], ports["difop"])
-
-    def send() -> None:
-        sender.send_difop()
-        sender.send(revolutions=1000, stop=stop)
-
-    thread = threading.Thread(target=send, daemon=True)
-    thread.start()
-    ports["config"] = config  # type: ignore[assignment]
-    yield ports
-    stop.set()
-    thread.join(5)
-    sender.close()
+def lidar() -> Iterator[Lidar]:
+    fake = Lidar()
+    yield fake
+    fake.close()
 
 
 @pytest.mark.parametrize("role", ["cloud", "rsu", "cav"])
-def test_ready_then_watchdog_from_the_loop_and_none_while_stalled(tmp_path: Path,
-                                                                  lidar: dict[str, int],
-                                                                  role: str) -> None:
-    config = str(lidar["config"])
+def test_ready_then_watchdog_from_the_loop_and_none_while_stalled(
+        tmp_path: Path, lidar: Lidar, start_daemon: Any, role: str) -> None:
     notices = Notices(tmp_path / "notify.sock")
     procs = []
-    try:
-        if role != "cloud":  # the edge daemons' router and HTTP API
-            cloud = start(["cloud", "--config", config], tmp_path / "cloud.log")
-            procs.append(cloud)
-            wait_serving(f"http://127.0.0.1:{lidar['http']}/healthz", cloud)
+    with refusing_port() as aw:  # no Autoware answers the CAV
+        ports = {"zenoh": 0, "http": 0, "aw": aw}
+        config = str(deployment(tmp_path, ports))
+        if role != "cloud":  # the edge daemons' router and HTTP API, on the ports it bound
+            cloud = start_daemon("cloud", ["smdt.cli", "cloud", "--config", config],
+                                 need=("zenoh", "http"))
+            ports.update(zenoh=port_of(str(cloud.ports["zenoh"])), http=int(cloud.ports["http"]))
+            config = str(deployment(tmp_path, ports))
+            wait_serving(f"http://127.0.0.1:{ports['http']}/healthz", cloud.proc)
         ids = {"cloud": [], "rsu": ["--id", "rsu-3"], "cav": ["--id", "cav-1"]}[role]
         daemon = start([role, "--config", config, *ids], tmp_path / f"{role}.log",
                        notices.path)
         procs.append(daemon)
-        assert notices.next("READY", 60), (tmp_path / f"{role}.log").read_text()[-3000:]
-        assert notices.count("WATCHDOG", 1.0) >= 3  # from the loop, every 0.2 s
-        daemon.send_signal(signal.SIGSTOP)  # the loop stalls
         try:
-            notices.count("WATCHDOG", 0.1)  # a ping already on its way
-            assert notices.count("WATCHDOG", 1.2) == 0
+            _ready_then_watchdog(notices, daemon, lidar, role, tmp_path / f"{role}.log")
         finally:
-            daemon.send_signal(signal.SIGCONT)
-        assert notices.count("WATCHDOG", 1.5) >= 3
-        daemon.send_signal(signal.SIGTERM)
-        assert notices.next("STOPPING", 15)
-        assert daemon.wait(15) == 0
+            for proc in reversed(procs):
+                if proc.poll() is None:
+                    proc.send_signal(signal.SIGTERM)
+                    try:
+                        proc.wait(15)
+                    except subprocess.TimeoutExpired:
+                        proc.kill()
+            notices.sock.close()
+
+
+def _ready_then_watchdog(notices: Notices, daemon: subprocess.Popen[bytes], lidar: Lidar,
+                         role: str, log: Path) -> None:
+    bound = notices.ports(60)  # before READY: an RSU needs its LiDAR to send first
+    if role == "rsu":
+        lidar.start(int(bound["msop"]), int(bound["difop"]))
+    assert notices.next("READY", 60), log.read_text()[-3000:]
+    assert notices.count("WATCHDOG", 1.0) >= 3  # from the loop, every 0.2 s
+    daemon.send_signal(signal.SIGSTOP)  # the loop stalls
+    try:
+        notices.count("WATCHDOG", 0.1)  # a ping already on its way
+        assert notices.count("WATCHDOG", 1.2) == 0
     finally:
-        for proc in reversed(procs):
-            if proc.poll() is None:
-                proc.send_signal(signal.SIGTERM)
-                try:
-                    proc.wait(15)
-                except subprocess.TimeoutExpired:
-                    proc.kill()
-        notices.sock.close()
+        daemon.send_signal(signal.SIGCONT)
+    assert notices.count("WATCHDOG", 1.5) >= 3
+    daemon.send_signal(signal.SIGTERM)
+    assert notices.next("STOPPING", 15)
+    assert daemon.wait(15) == 0

@@ -115,6 +115,9 @@ class AutowarePerception:
         sensed_at = conv.stamp if conv.stamp > 0 else now
         return Perceived(objects, sensed_at, t_rsu)
 
+    def ports(self) -> dict[str, int]:
+        return {}  # Autoware's output comes over the zenoh session: nothing bound here
+
     def counters(self) -> dict[str, int]:
         """The bridge's counters (received, malformed, bad_attachment, ...) and this stage's."""
         out = dict.fromkeys(COUNTERS, 0)

@@ -93,6 +93,15 @@ class LidarPerception:
     def start(self) -> None:
         self.source.start()
 
+    def ports(self) -> dict[str, int]:
+        """MSOP/DIFOP ports of a UDP source as bound (a capture or fake source binds none)."""
+        out = {}
+        for name in ("msop", "difop"):
+            address = getattr(self.source, f"{name}_address", None)
+            if address is not None:
+                out[name] = int(address[1])
+        return out
+
     def ready(self) -> bool:
         """Receiving: calibrated (DIFOP seen, or an angle CSV) and packets coming in."""
         return self.source.stream.calibrated and self.source.counters["packets"] > 0

@@ -65,6 +65,10 @@ class Perception(Protocol):
 
     def counters(self) -> dict[str, int]: ...
 
+    def ports(self) -> dict[str, int]:
+        """The ports this source bound (name -> port), as the kernel gave them."""
+        ...
+
     def close(self) -> None: ...
 
 

@@ -27,13 +27,14 @@ from rosbags.rosbag2 import Reader
 from smdt import keys
 from smdt.agents.rsu.detector.pose import SensorPose
 from smdt.agents.rsu.node import RsuNode
+from smdt.bound_ports import parse_status
 from smdt.config import Pose, load_deployment
 from smdt.drivers.autoware import messages as msgs
 from smdt.drivers.autoware import types
 from smdt.fakes.lidar.output import UdpLidarSender, write_pcap
 from smdt.fakes.lidar.scene import Box, Scene
 from smdt.fakes.lidar.unit import FakeLidar
-from smdt.fakes.rigs.ports import free_port
+from smdt.fakes.rigs.ports import ANY_PORT
 from smdt.messages import Health, Label, Object, ObjectList
 from smdt.transport import subscribe
 
@@ -162,13 +163,16 @@ def fake_rsu3(t0: float) -> FakeLidar:
 
 def test_lidar_packets_become_map_objects_and_health(tmp_path, router, spawn) -> None:
     port, session = router
-    msop, difop = free_port(socket.SOCK_DGRAM), free_port(socket.SOCK_DGRAM)
     bag = tmp_path / "rsu3-bag"
-    metrics_port = free_port()
-    config = field_copy(tmp_path, port, lidar={"msop_port": msop, "difop_port": difop},
-                        record={"bag": str(bag), "points": True}, metrics_port=metrics_port)
+    # port 0 everywhere: the daemon binds and says what it got (sd_notify STATUS=ports ...)
+    config = field_copy(tmp_path, port, lidar={"msop_port": 0, "difop_port": 0},
+                        record={"bag": str(bag), "points": True}, metrics_port=0)
     inbox = Inbox(session)
     daemon = spawn(config)
+    bound = parse_status(daemon.wait_notify("STATUS")["STATUS"])
+    assert bound is not None
+    msop, difop, metrics_port = (int(bound[k]) for k in ("msop", "difop", "metrics"))
+    assert 0 not in (msop, difop, metrics_port)
     fake = fake_rsu3(time.time())
     with UdpLidarSender(fake, "127.0.0.1", msop, difop) as tx:
         # READY needs calibration: DIFOP until the daemon has bound its ports and says so
@@ -285,10 +289,9 @@ def test_a_capture_through_the_node_in_process(tmp_path) -> None:
     """`lidar.source: pcap` (paced like the sensor), the same node the daemon runs."""
     capture = tmp_path / "rsu3.pcap"
     write_pcap(capture, fake_rsu3(time.time()), revolutions=6, msop_port=6703, difop_port=7792)
-    port = free_port()
     # rsu.zenoh overrides transport.edge: a peer of its own, no router needed in-process
-    config = field_copy(tmp_path, port, lidar={"source": "pcap", "pcap": str(capture)},
-                        zenoh={"mode": "peer", "listen": [f"tcp/127.0.0.1:{port}"]})
+    config = field_copy(tmp_path, 0, lidar={"source": "pcap", "pcap": str(capture)},
+                        zenoh={"mode": "peer", "listen": [ANY_PORT]})
     got: queue.Queue[ObjectList | Health] = queue.Queue()
     node = RsuNode(load_deployment(config), "rsu-3")
     healths: list[Health] = []

@@ -18,7 +18,8 @@ from typing import Any
 import pytest
 import zenoh
 
-from smdt.config import AutowareZenoh, ZenohConfig
+from smdt.bound_ports import port_of
+from smdt.config import AutowareZenoh
 from smdt.drivers.autoware import messages as msgs
 from smdt.drivers.autoware import types
 from smdt.drivers.autoware.backends import rmw_zenoh_wire as wire
@@ -39,9 +40,8 @@ from smdt.drivers.autoware.errors import (
     CdrError,
     ServiceUnavailableError,
 )
-from smdt.fakes.rigs.ports import free_port
+from smdt.fakes.rigs.ports import listening_session
 from smdt.messages import Label, Object
-from smdt.transport import open_session
 
 MAPPINGS = ["ros2dds", "rmw_zenoh"]
 TRACKED_KEY_ROS2DDS = "perception/object_recognition/tracking/objects"
@@ -77,9 +77,8 @@ class Collector:
 
 @pytest.fixture
 def ros() -> Iterator[tuple[zenoh.Session, int]]:
-    port = free_port()
-    session = open_session(ZenohConfig(mode="peer", listen=[f"tcp/127.0.0.1:{port}"]))
-    yield session, port
+    session, locator = listening_session("peer")
+    yield session, port_of(locator)
     session.close()
 
 

@@ -15,7 +15,7 @@ from typing import Any
 import pytest
 import zenoh
 
-from smdt.config import AutowareZenoh, ZenohConfig
+from smdt.config import AutowareZenoh
 from smdt.drivers.autoware import messages as msgs
 from smdt.drivers.autoware.bridge import AutowareBridge, open_bridge
 from smdt.drivers.autoware.messages import MapPose
@@ -27,8 +27,7 @@ from smdt.fakes.autoware.mission import (
     VehicleState,
 )
 from smdt.fakes.autoware.universe import FakeAutowareUniverse
-from smdt.fakes.rigs.ports import free_port
-from smdt.transport import open_session
+from smdt.fakes.rigs.ports import listening_session, refusing_port
 
 MAPPINGS = ["ros2dds", "rmw_zenoh"]
 STRAIGHT = (MapPose(200.0, 0.0), (MapPose(100.0, 0.0),))
@@ -39,10 +38,9 @@ class Stack:
     """A fake Autoware on its own listening session, and a routing client that dials it."""
 
     def __init__(self, mapping: str, change_delay_s: float = 0.0, **client: Any) -> None:
-        port = free_port()
-        self.session: zenoh.Session = open_session(
-            ZenohConfig(mode="peer", listen=[f"tcp/127.0.0.1:{port}"]))
-        cfg = AutowareZenoh(mapping=mapping, connect=[f"tcp/127.0.0.1:{port}"])
+        self.session: zenoh.Session
+        self.session, locator = listening_session("peer")
+        cfg = AutowareZenoh(mapping=mapping, connect=[locator])
         self.fake_bridge = open_bridge(cfg, session=self.session, node_name="mission_planner")
         self.fake = FakeAutowareUniverse(self.fake_bridge, change_delay_s=change_delay_s)
         self.bridge: AutowareBridge = open_bridge(cfg, node_name="smdt_cav")
@@ -168,9 +166,8 @@ def test_stale_state_view_retries_once(stack: Stack, wait_until: Any) -> None:
 
 @pytest.mark.parametrize("mapping", MAPPINGS)
 def test_no_autoware_or_a_slow_one(mapping: str) -> None:
-    port = free_port()
-    cfg = AutowareZenoh(mapping=mapping, connect=[f"tcp/127.0.0.1:{port}"])
-    with open_bridge(cfg) as lonely:
+    with refusing_port() as port, open_bridge(
+            AutowareZenoh(mapping=mapping, connect=[f"tcp/127.0.0.1:{port}"])) as lonely:
         client = RoutingClient(lonely, state_timeout_s=0.2)
         result = client.apply_route(*STRAIGHT)
         assert (result.success, result.code, result.operation) == (

@@ -19,16 +19,15 @@ from smdt.agents.cav.links.cloud_client import CloudClient
 from smdt.agents.cav.metrics import CavMetrics
 from smdt.agents.cav.routing.confirmed import RouteMemory
 from smdt.agents.cav.routing.service import RouteService, VehiclePose
-from smdt.config import AutowareZenoh, LinkConfig, ZenohConfig, s_thre, service_budget_s
+from smdt.config import AutowareZenoh, LinkConfig, s_thre, service_budget_s
 from smdt.drivers.autoware import messages as msgs
 from smdt.drivers.autoware.bridge import open_bridge
 from smdt.drivers.autoware.routing import RouteCode, RouteState, RoutingClient
 from smdt.fakes.autoware.universe import FakeAutowareUniverse
 from smdt.fakes.rigs.cav import CavRig
 from smdt.fakes.rigs.cav_field import CAV, TOKEN, RigOptions
-from smdt.fakes.rigs.ports import free_port
+from smdt.fakes.rigs.ports import listening_session
 from smdt.messages import Place
-from smdt.transport import open_session
 from smdt.waypoints import parse_waypoints
 
 pytestmark = pytest.mark.timeout(90)
@@ -40,9 +39,8 @@ V = 20 / 3.6
 def world(tmp_path_factory, field_net):
     tmp = tmp_path_factory.mktemp("universe")
     rig = CavRig(tmp, RigOptions(flavour="universe", can=False)).start_cloud()
-    port = free_port()
-    session = open_session(ZenohConfig(mode="peer", listen=[f"tcp/127.0.0.1:{port}"]))
-    cfg = AutowareZenoh(mapping="ros2dds", connect=[f"tcp/127.0.0.1:{port}"])
+    session, locator = listening_session("peer")
+    cfg = AutowareZenoh(mapping="ros2dds", connect=[locator])
     fake_bridge = open_bridge(cfg, session=session, node_name="mission_planner")
     fake = FakeAutowareUniverse(fake_bridge)
     bridge = open_bridge(cfg, node_name="smdt_cav")

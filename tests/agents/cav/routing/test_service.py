@@ -19,7 +19,7 @@ from smdt.fakes.autoware.ai import FakeWaypointLoader
 from smdt.fakes.radio.tamper import TamperServer
 from smdt.fakes.rigs.cav import CavRig
 from smdt.fakes.rigs.cav_field import CAV, TOKEN, RigOptions
-from smdt.fakes.rigs.ports import free_port
+from smdt.fakes.rigs.ports import listening_session
 from smdt.messages import Place, RouteReply, decode_json
 from smdt.transport import open_session
 
@@ -32,10 +32,9 @@ V = 20 / 3.6
 def world(tmp_path_factory, field_net):
     tmp = tmp_path_factory.mktemp("svc")
     rig = CavRig(tmp, RigOptions(can=False)).start_cloud()
-    tamper = TamperServer(rig.cloud_url, free_port()).start()
-    port = free_port()
-    autoware = open_session(ZenohConfig(mode="peer", listen=[f"tcp/127.0.0.1:{port}"]))
-    agent = open_session(ZenohConfig(mode="peer", connect=[f"tcp/127.0.0.1:{port}"]))
+    tamper = TamperServer(rig.cloud_url).start()
+    autoware, locator = listening_session("peer")
+    agent = open_session(ZenohConfig(mode="peer", connect=[locator]))
     loader = FakeWaypointLoader(autoware)
     sink = AiWaypointSink(tmp / "waypoints", ZenohLoaderTrigger(agent), load_timeout_s=2.0)
     link = LinkConfig(name="wimax", kind="wimax", priority=1, http=tamper.url)
