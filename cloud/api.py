@@ -4,7 +4,9 @@ Bodies are decoded with msgspec (`decode_json`), so a bad body gets a 422 naming
 the OpenAPI document carries the msgspec JSON schemas of the bodies. Every /v1 endpoint needs a
 CAV's bearer token (401 without or unknown); a route request for another CAV, or another CAV's
 waypoint file, is 403. Beyond DESIGN.md's table, `GET /v1/latency?since=T` gives the Table VII
-terms (max / min / mean ms, count) over the samples since T, e.g. over one test drive.
+terms (max / min / mean ms, count) over the samples since T, e.g. over one test drive, and
+`GET /v1/cavs/{id}/routes?since=T` every route reply the cloud served or pushed to that CAV
+(its own token only), kept for the run.
 """
 
 from __future__ import annotations
@@ -143,6 +145,18 @@ def _v1(app: FastAPI, service: CloudService) -> None:
             raise ApiError(422, err.field, err.reason) from None
         # every field, defaults included: a client should not have to know the defaults
         return _json(msgspec.structs.asdict(reply))
+
+    @app.get("/v1/cavs/{cav_id}/routes")
+    def given(cav_id: str, request: Request, since: float = 0.0) -> JSONResponse:
+        """Every route reply the cloud served or pushed to this CAV since `since` (epoch s),
+        oldest first; `dropped` counts the oldest ones no longer kept."""
+        who = _caller(service, request)
+        if who != cav_id:
+            raise ApiError(403, "cav_id", f"this token belongs to {who}, not {cav_id!r}")
+        if not math.isfinite(since):
+            raise ApiError(422, "since", "must be a finite time in seconds since the epoch")
+        return JSONResponse({"cav_id": cav_id, "dropped": service.given.dropped(cav_id),
+                             "given": [g.as_dict() for g in service.given.of(cav_id, since)]})
 
     @app.get("/v1/routes/{route_id}/waypoints.csv", response_class=Response,
              responses={200: {"content": {"text/csv": {}}}})

@@ -59,6 +59,16 @@ class IngestCollector(Collector):
             stale.add_metric(key, s.staleness(now) if s.last_rx is not None else float("nan"))
         yield from fams.values()
         yield from (missing, pdr, stale)
+        by_source = GaugeMetricFamily(
+            "smdt_source_pdr", "packet delivery ratio of a sender over the run (all its topics)",
+            labels=["source"])
+        expected = GaugeMetricFamily(
+            "smdt_source_expected_messages", "messages a sender's seqs say it sent (accepted + "
+            "missing)", labels=["source"])
+        for source, d in sorted(self.stats.by_source().items()):
+            by_source.add_metric([source], d.pdr)
+            expected.add_metric([source], d.messages + d.missing)
+        yield from (by_source, expected)
 
 
 class CloudMetrics:

@@ -204,6 +204,7 @@ class CloudNode:
             service.metrics.observe("cloud_planning", result.planning_ms / 1e3)
         for reply in replies:
             self._route_pub(reply.cav_id).put(reply)
+            service.given.add(reply, "pushed")
             service.metrics.routes.labels(reply.status, "push").inc()
             log.info("pushed route %s v%d to %s (%s)", reply.route_id, reply.version,
                      reply.cav_id, reply.status)

@@ -13,6 +13,7 @@ import time
 from collections.abc import Callable
 
 from smdt.cloud.metrics import CloudMetrics
+from smdt.cloud.navigation.route_log import RouteLog
 from smdt.cloud.navigation.route_store import RouteVersion
 from smdt.cloud.snapshot import build_snapshot
 from smdt.cloud.twin import DigitalTwin
@@ -34,6 +35,7 @@ class CloudService:
         self._seq = itertools.count(1)
         self.ready = False
         self.src = self.engine.config.src
+        self.given = RouteLog()  # every reply served or pushed, for GET /v1/cavs/{id}/routes
 
     def cav_for_token(self, token: str) -> str | None:
         """The CAV a bearer token belongs to (constant-time compare against every token)."""
@@ -77,6 +79,7 @@ class CloudService:
                 route = self.engine.request_route(cav_id, now, x=req.x, y=req.y, yaw=req.yaw,
                                                   speed=req.speed, destination=req.destination)
             reply = self.reply(route, now, cav_id)
+        self.given.add(reply, "served")
         self.metrics.observe("cloud_planning", route.planner_ms / 1e3)
         self.metrics.routes.labels(route.status, "http").inc()
         return reply

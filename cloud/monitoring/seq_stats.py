@@ -1,5 +1,5 @@
 """Per-source ingest counters: messages, bad messages, gaps and duplicates from `seq`, packet
-delivery ratio and staleness, for each stream (sender, topic).
+delivery ratio and staleness, for each stream (sender, topic), and delivery per sender.
 
 A stream is one sender's messages on one topic (e.g. rsu-1 objects); `seq` is expected to grow
 by one per message on it. A seq already seen is a duplicate (a CAV flushing its offline queue
@@ -43,6 +43,22 @@ class StreamStats:
         return now - self.last_rx if self.last_rx is not None else float("inf")
 
 
+@dataclass
+class SourceDelivery:
+    """One sender's messages over the run, all its topics: the paper's per-device PDR
+    (Tables V/VII; > 95 % required). Losses after a sender's last message cannot be seen from
+    seq and are not counted."""
+
+    source: str
+    messages: int = 0
+    missing: int = 0
+
+    @property
+    def pdr(self) -> float:
+        expected = self.messages + self.missing
+        return self.messages / expected if expected else 1.0
+
+
 class IngestStats:
     """All streams the cloud has heard from, keyed by (topic, source)."""
 
@@ -81,6 +97,15 @@ class IngestStats:
         s.max_stamp = max(s.max_stamp, stamp)
         s.last_rx = now
         return True
+
+    def by_source(self) -> dict[str, SourceDelivery]:
+        """Delivery per sender over the whole run, every topic of it together."""
+        out: dict[str, SourceDelivery] = {}
+        for s in list(self.streams.values()):
+            d = out.setdefault(s.source, SourceDelivery(s.source))
+            d.messages += s.messages
+            d.missing += s.missing
+        return out
 
     def reject(self, topic: str, source: str) -> None:
         """Count a message that failed validation."""

@@ -35,7 +35,7 @@ def host_port(text: str) -> tuple[str, int]:
     """'tcp/127.0.0.1:7447', 'http://h:8080' or 'h:8080' -> ('h', port)."""
     if "://" in text:
         parts = urlsplit(text)
-        return parts.hostname or "127.0.0.1", parts.port or 80
+        return parts.hostname or "127.0.0.1", 80 if parts.port is None else parts.port
     text = text.split("/", 1)[1] if "/" in text else text
     host, _, port = text.rpartition(":")
     return host.strip("[]") or "127.0.0.1", int(port)

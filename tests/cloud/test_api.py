@@ -129,7 +129,7 @@ def test_dt_events_health_metrics_openapi(client: TestClient, service: CloudServ
         spec["components"]["schemas"])
     assert set(spec["paths"]) == {"/healthz", "/metrics", "/v1/cavs/{cav_id}/route",
                                   "/v1/routes/{route_id}/waypoints.csv", "/v1/dt", "/v1/events",
-                                  "/v1/latency"}
+                                  "/v1/latency", "/v1/cavs/{cav_id}/routes"}
 
 
 def test_events_on_the_route_are_flagged(client: TestClient, service: CloudService) -> None:
@@ -192,3 +192,34 @@ def test_latency_window(field_deployment: Deployment) -> None:
     assert local.get("/v1/latency", params={"since": 0}, headers=T1).json()["i2c"]["count"] == 4
     assert local.get("/v1/latency", params={"since": "soon"}, headers=T1).status_code == 422
     assert local.get("/v1/latency", params={"since": "nan"}, headers=T1).status_code == 422
+
+
+def test_every_route_given_is_kept_for_the_cav(client: TestClient, service: CloudService) -> None:
+    before = len(client.get("/v1/cavs/cav-1/routes", headers=T1).json()["given"])
+    reply = post(client, {**GOOD, "reason": "initial"}).json()
+    got = client.get("/v1/cavs/cav-1/routes", headers=T1).json()
+    assert got["cav_id"] == "cav-1"
+    assert got["dropped"] == 0
+    assert len(got["given"]) == before + 1
+    last = got["given"][-1]
+    assert (last["how"], last["route_id"], last["version"], last["links"]) == (
+        "served", reply["route_id"], reply["version"], reply["links"])
+    assert client.get("/v1/cavs/cav-1/routes", params={"since": last["at"] + 1},
+                      headers=T1).json()["given"] == []
+    assert client.get("/v1/cavs/cav-1/routes").status_code == 401
+    assert client.get("/v1/cavs/cav-1/routes", headers=T2).status_code == 403
+    assert client.get("/v1/cavs/cav-1/routes", params={"since": "nan"},
+                      headers=T1).status_code == 422
+
+
+def test_the_route_log_is_bounded_per_cav() -> None:
+    from smdt.cloud.navigation.route_log import RouteLog
+    from smdt.messages import RouteReply
+
+    log = RouteLog(max_per_cav=3)
+    for v in range(1, 6):
+        log.add(RouteReply(src="cloud", seq=v, stamp=float(v), cav_id="cav-1", status="ok",
+                           route_id="r", version=v, links=["O2A"]), "pushed")
+    assert [g.version for g in log.of("cav-1")] == [3, 4, 5]
+    assert log.dropped("cav-1") == 2
+    assert log.of("cav-2") == []

@@ -81,3 +81,31 @@ def test_ingest_counts_gaps_duplicates_late_and_restarts() -> None:
     st.reject("rsu/objects", "rsu-1")
     assert s.bad == 1
     assert s.staleness(10.0) == pytest.approx(1.0)
+
+
+def test_delivery_per_source_over_the_run_adds_up_every_topic() -> None:
+    st = IngestStats()
+    for seq in (0, 1, 2, 5):  # 3, 4 missing on objects
+        st.accept("cav/objects", "cav-1", seq, 1.0 + seq, 1.0)
+    for seq in range(6):  # state complete
+        st.accept("cav/state", "cav-1", seq, 1.0 + seq, 1.0)
+    st.accept("rsu/objects", "rsu-1", 0, 1.0, 1.0)
+    by = st.by_source()
+    assert (by["cav-1"].messages, by["cav-1"].missing) == (10, 2)
+    assert by["cav-1"].pdr == pytest.approx(10 / 12)
+    assert by["rsu-1"].pdr == 1.0
+    st.accept("cav/objects", "cav-1", 3, 4.0, 2.0)  # a late one is delivered after all
+    assert st.by_source()["cav-1"].pdr == pytest.approx(11 / 12)
+
+
+def test_source_pdr_is_in_the_metrics() -> None:
+    from prometheus_client import generate_latest
+
+    from smdt.cloud.metrics import CloudMetrics
+
+    st = IngestStats()
+    for seq in (0, 1, 3):
+        st.accept("rsu/objects", "rsu-2", seq, 1.0 + seq, 1.0)
+    text = generate_latest(CloudMetrics(st, lambda: 10.0).registry).decode()
+    assert 'smdt_source_pdr{source="rsu-2"} 0.75' in text
+    assert 'smdt_source_expected_messages{source="rsu-2"} 4.0' in text

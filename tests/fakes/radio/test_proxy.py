@@ -163,6 +163,8 @@ def test_host_port_parses_locators_and_urls():
     assert host_port("tcp/127.0.0.1:7447") == ("127.0.0.1", 7447)
     assert host_port("http://10.0.0.2:8080/x") == ("10.0.0.2", 8080)
     assert host_port("tcp/[::1]:7447") == ("::1", 7447)
+    assert host_port("http://127.0.0.1:0") == ("127.0.0.1", 0)  # port 0: bind, then report
+    assert host_port("http://h") == ("h", 80)
 
 
 def test_radios_for_a_cav_of_the_field_listen_on_its_link_ports(field_deployment):
