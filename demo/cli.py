@@ -81,7 +81,12 @@ def main(argv: list[str]) -> int:
             shutil.rmtree(runs, ignore_errors=True)
     wall = time.monotonic() - t0
     report = summary(results, wall_s=wall, options=options)
-    write_report(out, results, report)
+    try:
+        write_report(out, results, report)
+    except Exception as err:  # the summary is still printed: it says what the run measured
+        report["report_error"] = f"{type(err).__name__}: {err}"
+        report["pass"] = False
+        progress(f"the report could not be written to {out}: {err}")
     if args.json:
         print(json.dumps(report, indent=2))
     else:

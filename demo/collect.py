@@ -1,8 +1,10 @@
 """What one demo case produced, gathered while its processes still run: the cloud's Table VII
-terms over the drive (/v1/latency since the case began; /metrics for the whole run),
-/v1/events, the CAVs' ServiceTiming log lines and CAN counters, the RSUs' Health, and the
-world's record (which gives the route the ego was given: what its Autoware held once its route
-round at A was over, map-matched); then the case's checks."""
+terms over the drive (/v1/latency since the case began; /metrics for the whole run, with each
+source's PDR), /v1/events, every route the cloud gave the ego (/v1/cavs/{ego}/routes: the route
+given is the last one it gave while the ego was still on its start edge, the one that decides
+the first junction), the CAVs' ServiceTiming log lines and CAN counters, the RSUs' Health, and
+the world's record (what each Autoware loaded, what each vehicle drove); then the case's
+checks, each failed one with why and the log lines that show it."""
 
 from __future__ import annotations
 
@@ -89,6 +91,85 @@ def loaded_after(loads: list[dict[str, Any]], asked: dict[str, Any] | None) -> l
     return list(held[-1]["edges"]) if held else []
 
 
+PDR_MIN = 0.95  # the paper's requirement (Tables V/VII)
+
+
+def source_pdr(text: str) -> dict[str, float]:
+    """smdt_source_pdr of the cloud's /metrics: each sender's delivery ratio over the run."""
+    out = {}
+    for fam in text_string_to_metric_families(text):
+        for s in fam.samples:
+            if s.name == "smdt_source_pdr" and "source" in s.labels:
+                out[s.labels["source"]] = float(s.value)
+    return out
+
+
+def given_at_start(given: list[dict[str, Any]], start_edge: str) -> dict[str, Any] | None:
+    """The last usable route the cloud gave while the vehicle was still on `start_edge` (a
+    route given mid-way starts where the vehicle is): the one that decides the first turn."""
+    usable = [g for g in given if g["status"] != "unreachable" and start_edge in g["links"]]
+    return usable[-1] if usable else None
+
+
+def log_lines(path: Path, needles: tuple[str, ...], n: int = 12) -> list[str]:
+    """The last `n` lines of a log that contain any of `needles`."""
+    try:
+        lines = path.read_text(encoding="utf-8", errors="replace").splitlines()
+    except OSError:
+        return []
+    return [f"{path.name}: {line}" for line in lines if any(k in line for k in needles)][-n:]
+
+
+def explain(result: dict[str, Any], run: CaseRun) -> dict[str, dict[str, Any]]:
+    """For each failed check: why (from what was collected) and the log lines that show it."""
+    spec, logs = run.spec, run.run / "logs"
+    ego = spec.ego
+    given = [f"v{g['version']} {g['route']} ({g['how']}, {g['reason'] or g['status']})"
+             for g in result.get("routes_given", [])]
+    events = [f"{e['kind']} at {e['element']} by {', '.join(e['evidence'])}"
+              for e in result.get("events", [])]
+    reasons = {
+        "event opened": (f"the cloud opened {events or 'no event'}; expected "
+                         f"{spec.expected_kind} at {spec.expected_element}",
+                         [(logs / "cloud.log", ("event ",))]),
+        f"{spec.expected_source} in evidence": (
+            f"evidence {result.get('detected_by')}; expected {spec.expected_source}",
+            [(logs / "cloud.log", ("event ",)),
+             (logs / f"{spec.expected_source}.log", ("warning", "error", "published"))]),
+        f"{ego} given {spec.expected_route}": (
+            f"the cloud gave {ego}: {given or 'nothing'}; the last while on "
+            f"{spec.starts[ego].edge}: {result.get('route_given')}",
+            [(logs / "cloud.log", (f"to {ego}", "route")), (logs / f"{ego}.log", ("route",))]),
+        f"{ego} drove {spec.expected_route}": (
+            f"{ego} drove {result.get('driven_edges')} ({result.get('driven_route')})",
+            [(logs / f"{ego}.log", ("route", "standalone", "link"))]),
+        f"{ego} arrived": (
+            f"arrived: {result.get('world', {}).get('arrived')}; stages "
+            f"{[st['stage'] for st in run.stages][-5:]}",
+            [(logs / "world.log", ("timeout", "stop", "arrive", "Error"))]),
+        "every source's PDR > 95 %": (
+            f"PDR by source: {result.get('pdr')}",
+            [(logs / "cloud.log", ("gap", "bad message"))]),
+    }
+    bad_exit = [n for n, c in result.get("exit_codes", {}).items() if c != 0]
+    reasons["every process exited 0 on SIGTERM"] = (
+        f"exit codes {({n: result['exit_codes'][n] for n in bad_exit})} (None: killed after "
+        f"SIGTERM)", [(logs / f"{n}.log", ("error", "Error", "Traceback", "stop"))
+                      for n in bad_exit])
+    if spec.lead:
+        reasons[f"{spec.lead} stopped before the pedestrians"] = (
+            f"stop of {spec.lead}: {result.get('world', {}).get('stops', {}).get(spec.lead)}",
+            [(logs / "world.log", ("stop",))])
+    out = {}
+    for check, ok in result["checks"].items():
+        if ok:
+            continue
+        why, sources = reasons.get(check, (f"{check} is false", []))
+        lines = [line for path, needles in sources for line in log_lines(path, needles)]
+        out[check] = {"why": why, "log": lines}
+    return out
+
+
 def collect(run: CaseRun) -> dict[str, Any]:
     spec, dep = run.spec, run.dep
     base = f"http://127.0.0.1:{run.ports.http}"
@@ -111,10 +192,18 @@ def collect(run: CaseRun) -> dict[str, Any]:
     asked = next((t for t in rounds[spec.ego] if t["reason"] in REQUEST_REASONS
                   and t["junction"] == "A" and t["outcome"] in ("applied", "same")), None)
     world = json.loads((run.run / "world.json").read_text(encoding="utf-8"))
-    given_edges = loaded_after(world["loads"].get(spec.ego, []), asked)
+    # what the cloud gave the ego over the whole case, from its own record
+    record = requests.get(f"{base}/v1/cavs/{spec.ego}/routes", headers=auth,
+                          timeout=HTTP_S).json()["given"]
+    for g in record:
+        g["route"] = route_name(dep.routes, g["links"])
+    decided = given_at_start(record, spec.starts[spec.ego].edge)
+    given_edges = list(decided["links"]) if decided else []
+    given = decided["route"] if decided else None
+    loaded_edges = loaded_after(world["loads"].get(spec.ego, []), asked)
     driven = world["driven"].get(spec.ego, [])
-    given = route_name(dep.routes, given_edges)
     driven_route = route_name(dep.routes, driven)
+    pdr = source_pdr(metrics)
     lead_stop = world["stops"].get(spec.lead) if spec.lead else None
     checks = {
         "event opened": event is not None,
@@ -123,6 +212,7 @@ def collect(run: CaseRun) -> dict[str, Any]:
         f"{spec.ego} given {spec.expected_route}": given == spec.expected_route,
         f"{spec.ego} drove {spec.expected_route}": driven_route == spec.expected_route,
         f"{spec.ego} arrived": spec.ego in world["arrived"],
+        "every source's PDR > 95 %": bool(pdr) and min(pdr.values()) > PDR_MIN,
     }
     if spec.lead:
         checks[f"{spec.lead} stopped before the pedestrians"] = (
@@ -131,7 +221,9 @@ def collect(run: CaseRun) -> dict[str, Any]:
         "case": spec.number, "title": spec.title,
         "event": event, "events": seen,
         "detected_by": event["evidence"] if event else [],
-        "route_given": given, "route_given_edges": given_edges,
+        "route_given": given, "route_given_edges": given_edges, "routes_given": record,
+        "route_loaded": route_name(dep.routes, loaded_edges), "route_loaded_edges": loaded_edges,
+        "pdr": pdr,
         "driven_route": driven_route, "driven_edges": driven,
         "expected": {"kind": spec.expected_kind, "element": spec.expected_element,
                      "source": spec.expected_source, "route": spec.expected_route},

@@ -27,6 +27,7 @@ CLOUD_TERMS = {"I2C comm.": "i2c", "RSU computing (detection)": "rsu_compute",
                "V2C comm.": "v2c", "Cloud monitoring": "cloud_monitoring",
                "Cloud planning": "cloud_planning", "Localization (NDT)": "localization"}
 PAPER_T_DT, PAPER_T_SVC = 155.15, 810.59
+PAPER_PDR_MIN, PAPER_PDR = 0.95, 0.9953  # Tables V/VII: required, measured with raw points
 
 
 def _stats(values: list[float]) -> dict[str, float | int | None]:
@@ -75,14 +76,20 @@ def summary(results: list[dict[str, Any]], *, wall_s: float, options: RunOptions
               "expected_source": r["expected"]["source"], "pass": r["pass"],
               "checks": r["checks"], "wall_s": r["wall_s"], "startup_s": r["startup_s"],
               "t_svc_ms": r["request"]["t_svc_ms"] if r["request"] else None,
-              "cpu_s": r.get("cpu_s", {})}
+              "cpu_s": r.get("cpu_s", {}), "pdr": r.get("pdr", {}), "why": r.get("why", {})}
              for r in results]
+    pdr: dict[str, float] = {}
+    for r in results:  # the worst of each source over the cases
+        for source, value in r.get("pdr", {}).items():
+            pdr[source] = min(value, pdr.get(source, value))
     return {
         "cases": cases, "latency": latency,
         "t_dt_max_ms": t_dt, "t_svc_max_ms": max(svc) if svc else None,
         "t_svc_eq8_ms": eq8, "t_svc_terms_max_ms": terms, "t_svc_rounds": len(svc),
         "budget_ms": service_budget_s(V_MAX_MPS) * 1e3,
         "paper": {"t_dt_max_ms": PAPER_T_DT, "t_svc_max_ms": PAPER_T_SVC},
+        "pdr": pdr, "pdr_min": min(pdr.values()) if pdr else None,
+        "paper_pdr": {"required": PAPER_PDR_MIN, "with_point_clouds": PAPER_PDR},
         "t_rsu_health_ms": _stats([v for r in results for v in r["t_rsu_max_ms"] if v]),
         "options": {"lidar_rpm": options.lidar_rpm, "rsu_rate_hz": options.rsu_rate_hz,
                     "v2c_delay_ms": options.v2c_delay_ms},
@@ -133,17 +140,34 @@ def text_tables(report: dict[str, Any]) -> str:
               f"{_ms(report['t_rsu_health_ms']['mean_ms'])} ms",
               f"T_dt {'<' if report['t_dt_max_ms'] < (report['t_svc_max_ms'] or 0) else '>='} "
               f"T_svc; V2C delay injected: {report['options']['v2c_delay_ms'] or 'none'} ms",
+              "PDR per source over each run (worst case): " + (", ".join(
+                  f"{k} {v * 100:.2f} %" for k, v in sorted(report["pdr"].items())) or "-")
+              + f" (paper: > {report['paper_pdr']['required'] * 100:.0f} % required, "
+              f"{report['paper_pdr']['with_point_clouds'] * 100:.2f} % with raw point clouds)",
               *[f"case {c['case']}: {c['wall_s']:.1f} s wall ({c['startup_s']:.1f} s start-up), "
                 f"{_cpu(c['cpu_s'], c['wall_s'])}" for c in report["cases"]],
               f"wall time {report['wall_s']:.1f} s; "
-              f"{'PASS' if report['pass'] else 'FAIL'}"]
+              f"{'PASS' if report['pass'] else 'FAIL'}",
+              *failures(report)]
     return "\n".join(lines)
+
+
+def failures(report: dict[str, Any], lines_per_check: int = 8) -> list[str]:
+    """Every failed check of every case: why, then the log lines that show it."""
+    out = []
+    for c in report["cases"]:
+        for check, why in c.get("why", {}).items():
+            out.append(f"case {c['case']} FAILED {check}: {why['why']}")
+            out += [f"    {line}" for line in why["log"][-lines_per_check:]]
+    return out
 
 
 def write_report(out: Path, results: list[dict[str, Any]], report: dict[str, Any]) -> None:
     out.mkdir(parents=True, exist_ok=True)
     pictures = []
     for r in results:
+        if "world" not in r:  # the case did not run to its end: nothing to draw
+            continue
         png = out / f"case-{r['case']}.png"
         plot_case(r, png)
         pictures.append(f"![Case #{r['case']}]({png.name})")

@@ -20,7 +20,7 @@ from smdt import keys
 from smdt.bound_ports import port_of
 from smdt.config import ZenohConfig, load_deployment
 from smdt.demo.cases import CaseSpec
-from smdt.demo.collect import collect
+from smdt.demo.collect import collect, explain
 from smdt.demo.processes import DemoError, Supervisor
 from smdt.demo.setup import Ports, write_run
 from smdt.fakes.rigs.ports import runtime_env, wait_ports
@@ -207,26 +207,59 @@ class CaseRun:
         self._sockets.cleanup()
 
 
+def failed_case(spec: CaseSpec, err: BaseException, wall_s: float,
+                logs: dict[str, str]) -> dict[str, Any]:
+    """The result of a case that could not run to its end: one failed check saying why, with
+    the end of every log; the report still has a row for it."""
+    check = "the case ran to its end"
+    lines = [f"{name}.log: {line}" for name, text in logs.items()
+             for line in text.splitlines()[-6:]]
+    return {"case": spec.number, "title": spec.title, "event": None, "events": [],
+            "detected_by": [], "route_given": None, "route_given_edges": [], "routes_given": [],
+            "driven_route": None, "driven_edges": [], "pdr": {},
+            "expected": {"kind": spec.expected_kind, "element": spec.expected_element,
+                         "source": spec.expected_source, "route": spec.expected_route},
+            "checks": {check: False}, "pass": False,
+            "why": {check: {"why": f"{type(err).__name__}: {err}", "log": lines}},
+            "error": str(err), "latency": {}, "latency_lifetime": {}, "timings": {},
+            "request": None, "t_rsu_ms": [], "t_rsu_max_ms": [], "wall_s": round(wall_s, 2),
+            "startup_s": round(wall_s, 2), "cpu_s": {}}
+
+
 def run_case(spec: CaseSpec, run: Path, options: RunOptions, progress: Progress
              ) -> dict[str, Any]:
-    """Run one case on its own processes; the collected result with exit codes and timing."""
-    case = CaseRun(spec, run, options, progress)
-    daemons = [r.id for r in case.dep.rsus] + [c.id for c in case.dep.cavs]
+    """Run one case on its own processes; the collected result with exit codes and timing. A
+    case that cannot run to its end (a part that does not start, a world that never finishes)
+    is a failed result saying why, not an exception."""
     t0 = time.monotonic()
     try:
-        case.start()
-        started = time.monotonic() - t0
-        result = case.play()
-        result["exit_codes"] = case.stop()
-        result["checks"]["every process exited 0 on SIGTERM"] = all(
-            code == 0 for code in result["exit_codes"].values())
-        result["pass"] = all(result["checks"].values())
-        result["startup_s"] = round(started, 2)
-        result["cpu_s"] = case.cpu
-        result["wall_s"] = round(time.monotonic() - t0, 2)
-        result["ready_after_s"] = {n: c.ready_after_s for n, c in case.sup.children.items()}
-        result["watchdog_pings"] = {n: c.count("WATCHDOG") for n, c in case.sup.children.items()
-                                    if n in ("cloud", *daemons)}
-        return result
+        case = CaseRun(spec, run, options, progress)
+    except Exception as err:  # whatever stops a case is reported as its failure
+        return failed_case(spec, err, time.monotonic() - t0, {})
+    try:
+        return _run(case, t0)
+    except Exception as err:
+        progress(f"{case._stamp()} case {spec.number} failed: {err}")
+        logs = {name: child.tail(6) for name, child in case.sup.children.items()}
+        return failed_case(spec, err, time.monotonic() - t0, logs)
     finally:
         case.close()
+
+
+def _run(case: CaseRun, t0: float) -> dict[str, Any]:
+    daemons = [r.id for r in case.dep.rsus] + [c.id for c in case.dep.cavs]
+    case.start()
+    started = time.monotonic() - t0
+    result = case.play()
+    result["exit_codes"] = case.stop()
+    result["checks"]["every process exited 0 on SIGTERM"] = all(
+        code == 0 for code in result["exit_codes"].values())
+    result["pass"] = all(result["checks"].values())
+    result["why"] = explain(result, case)
+    result["startup_s"] = round(started, 2)
+    result["cpu_s"] = case.cpu
+    result["wall_s"] = round(time.monotonic() - t0, 2)
+    result["ready_after_s"] = {n: c.ready_after_s for n, c in case.sup.children.items()}
+    result["watchdog_pings"] = {n: c.count("WATCHDOG") for n, c in case.sup.children.items()
+                                if n in ("cloud", *daemons)}
+    return result
