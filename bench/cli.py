@@ -15,6 +15,8 @@ BENCHES: dict[str, tuple[str, str]] = {
     "detect": ("smdt.bench.detect_chain",
                "detector recall and error by range band through fake RS80 packets, vs baseline"),
     "links": ("smdt.bench.links", "link switch, standalone, resync and T_svc with injected delay"),
+    "demo": ("smdt.bench.demo", "smdt demo N times in a row beside K CPU hogs: passes, worst "
+             "T_dt/T_svc"),
     "sim": ("smdt.bench.sim", "a paper-scale SUMO run with the DT in the loop beside SUMO alone"),
 }
 
