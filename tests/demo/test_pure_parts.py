@@ -105,3 +105,42 @@ def test_table_vii_from_the_clouds_metrics_and_the_cavs_rounds() -> None:
     assert report["t_svc_eq8_ms"] == pytest.approx(5 + 20 + 10 + 80)
     assert report["pass"]
     assert "route-1" in text_tables(report)
+
+
+def test_the_route_given_is_the_last_the_cloud_gave_before_the_first_junction() -> None:
+    from smdt.demo.collect import given_at_start
+
+    r1, r2 = ["O2A", "A2B", "B2C", "C2E"], ["O2A", "A2D", "D2C", "C2E"]
+    record = [{"status": "ok", "links": r1, "version": 1},  # initial, before the event
+              {"status": "ok", "links": r2, "version": 2},  # at S_thre, around it
+              {"status": "unreachable", "links": [], "version": 0},
+              {"status": "ok", "links": r2[2:], "version": 3}]  # mid-way, past A
+    assert given_at_start(record, "O2A")["version"] == 2
+    assert given_at_start(record[:1], "O2A")["version"] == 1
+    assert given_at_start(record[2:], "O2A") is None
+
+
+def test_source_pdr_from_the_clouds_metrics() -> None:
+    from smdt.demo.collect import source_pdr
+
+    text = ('# TYPE smdt_source_pdr gauge\nsmdt_source_pdr{source="rsu-1"} 1.0\n'
+            'smdt_source_pdr{source="cav-2"} 0.96\n')
+    assert source_pdr(text) == {"rsu-1": 1.0, "cav-2": 0.96}
+
+
+def test_a_case_that_did_not_finish_is_a_failed_row_that_says_why(tmp_path: Path) -> None:
+    from smdt.demo.cases import CASES
+    from smdt.demo.report import write_report
+    from smdt.demo.run import failed_case
+
+    bad = failed_case(CASES[1], RuntimeError("rsu-2 sent no READY within 120 s"), 130.0,
+                      {"rsu-2": "line one\nlidar: no packets"})
+    report = summary([bad], wall_s=131.0, options=RunOptions())
+    assert report["pass"] is False
+    (row,) = report["cases"]
+    assert row["checks"] == {"the case ran to its end": False}
+    text = text_tables(report)
+    assert "case 1 FAILED the case ran to its end: RuntimeError: rsu-2 sent no READY" in text
+    assert "rsu-2.log: lidar: no packets" in text
+    write_report(tmp_path, [bad], report)  # no picture for it, but a report
+    assert "the case ran to its end: NO" in (tmp_path / "report.md").read_text()
