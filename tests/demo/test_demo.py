@@ -38,3 +38,19 @@ def test_both_cases_pass_through_smdt_demo(tmp_path: Path) -> None:
     assert (out / "case-2.png").stat().st_size > 10_000
     assert "case 1" in proc.stderr
     assert "arrives at the destination" in proc.stderr
+
+
+def test_case_1_passes_beside_two_cpu_hogs(tmp_path: Path) -> None:
+    """The same demo with two CPU-bound processes beside it the whole time (issue 14): every
+    check is read from what the parts recorded, not from a timing window, so it still passes;
+    a failure prints which check failed and why."""
+    from smdt.bench.demo import hogs, run_demo
+
+    with hogs(2):
+        report = run_demo(tmp_path / "report", ["--case", "1"])
+    assert "error" not in report, report.get("error")
+    (case,) = report["cases"]
+    assert case["pass"], (case["checks"], case.get("why"))
+    assert report["exit"] == 0
+    assert case["route_given"] == "route-2"
+    assert min(case["pdr"].values()) > 0.95
