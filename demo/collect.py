@@ -91,6 +91,23 @@ def loaded_after(loads: list[dict[str, Any]], asked: dict[str, Any] | None) -> l
     return list(held[-1]["edges"]) if held else []
 
 
+HTTP_TRIES = 3
+
+
+def _get(url: str, **kw: Any) -> requests.Response:
+    """GET with HTTP_S per try and HTTP_TRIES tries: on a host this busy a daemon's HTTP thread
+    can wait long for a core, and a case's record is worth the wait."""
+    for attempt in range(HTTP_TRIES):
+        try:
+            r = requests.get(url, timeout=HTTP_S, **kw)
+            r.raise_for_status()
+            return r
+        except (requests.ConnectionError, requests.Timeout):
+            if attempt == HTTP_TRIES - 1:
+                raise
+    raise AssertionError("unreachable")
+
+
 PDR_MIN = 0.95  # the paper's requirement (Tables V/VII)
 
 
@@ -175,11 +192,10 @@ def collect(run: CaseRun) -> dict[str, Any]:
     base = f"http://127.0.0.1:{run.ports.http}"
     ego = dep.cav(spec.ego)
     auth = {"Authorization": f"Bearer {ego.token.get_secret_value()}"}
-    metrics = requests.get(f"{base}/metrics", timeout=HTTP_S).text
-    events = requests.get(f"{base}/v1/events", headers=auth, timeout=HTTP_S).json()
+    metrics = _get(f"{base}/metrics").text
+    events = _get(f"{base}/v1/events", headers=auth).json()
     # Table VII over the drive itself (from "begin"), not over the processes' start-up
-    window = requests.get(f"{base}/v1/latency", params={"since": run.begun_at}, headers=auth,
-                          timeout=HTTP_S).json()
+    window = _get(f"{base}/v1/latency", params={"since": run.begun_at}, headers=auth).json()
     seen = [*events.get("active", []), *events.get("cleared", [])]
     event = next((e for e in seen if e["kind"] == spec.expected_kind
                   and e["element"] == spec.expected_element), None)
@@ -187,14 +203,13 @@ def collect(run: CaseRun) -> dict[str, Any]:
     can_frames = {}
     for c in dep.cavs:
         port = run.ports.metrics[c.id]  # as the CAV reported it (configured as 0)
-        text = requests.get(f"http://127.0.0.1:{port}/metrics", timeout=HTTP_S).text
+        text = _get(f"http://127.0.0.1:{port}/metrics").text
         can_frames[c.id] = metric_value(text, "smdt_cav_can_frames")
     asked = next((t for t in rounds[spec.ego] if t["reason"] in REQUEST_REASONS
                   and t["junction"] == "A" and t["outcome"] in ("applied", "same")), None)
     world = json.loads((run.run / "world.json").read_text(encoding="utf-8"))
     # what the cloud gave the ego over the whole case, from its own record
-    record = requests.get(f"{base}/v1/cavs/{spec.ego}/routes", headers=auth,
-                          timeout=HTTP_S).json()["given"]
+    record = _get(f"{base}/v1/cavs/{spec.ego}/routes", headers=auth).json()["given"]
     for g in record:
         g["route"] = route_name(dep.routes, g["links"])
     decided = given_at_start(record, spec.starts[spec.ego].edge)
