@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import socket
 import threading
 import time
@@ -107,3 +108,24 @@ def test_unusable_endpoint_is_a_clear_error() -> None:
         port = blocker.getsockname()[1]
         with pytest.raises(TransportError, match=f"127.0.0.1:{port}"):
             open_session(ZenohConfig(mode="peer", listen=[f"tcp/127.0.0.1:{port}"]))
+
+
+def test_only_a_port_0_session_opens_its_admin_space() -> None:
+    from smdt.transport import asks_kernel_port, listen_locators, zenoh_config
+
+    assert asks_kernel_port("tcp/127.0.0.1:0")
+    assert asks_kernel_port("tcp/[::1]:0#iface=lo")
+    assert not asks_kernel_port("tcp/127.0.0.1:7447")
+    assert not asks_kernel_port("tcp/127.0.0.1:10")
+    named = zenoh_config(ZenohConfig(mode="peer", listen=["tcp/127.0.0.1:7447"]))
+    assert json.loads(named.get_json("adminspace/enabled")) is False
+    any_port = zenoh_config(ZenohConfig(mode="peer", listen=["tcp/127.0.0.1:0"]))
+    assert json.loads(any_port.get_json("adminspace/permissions")) == {"read": True,
+                                                                       "write": False}
+    session = open_session(ZenohConfig(mode="peer", listen=["tcp/127.0.0.1:0"]))
+    try:
+        (locator,) = listen_locators(session, "peer")
+        assert locator.startswith("tcp/127.0.0.1:")
+        assert not locator.endswith(":0")
+    finally:
+        session.close()
