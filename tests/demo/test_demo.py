@@ -40,6 +40,7 @@ def test_both_cases_pass_through_smdt_demo(tmp_path: Path) -> None:
     assert "arrives at the destination" in proc.stderr
 
 
+@pytest.mark.timeout(600)
 def test_case_1_passes_beside_two_cpu_hogs(tmp_path: Path) -> None:
     """The same demo with two CPU-bound processes beside it the whole time (issue 14): every
     check is read from what the parts recorded, not from a timing window, so it still passes;
