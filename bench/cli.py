@@ -17,6 +17,7 @@ BENCHES: dict[str, tuple[str, str]] = {
     "links": ("smdt.bench.links", "link switch, standalone, resync and T_svc with injected delay"),
     "demo": ("smdt.bench.demo", "smdt demo N times in a row beside K CPU hogs: passes, worst "
              "T_dt/T_svc"),
+    "load": ("smdt.bench.load", "RSUs one real cloud takes in: objects/s, DT age, CPU, RSS, shed"),
     "sim": ("smdt.bench.sim", "a paper-scale SUMO run with the DT in the loop beside SUMO alone"),
 }
 

@@ -68,13 +68,16 @@ def demo_deployment(field_yaml: Path, run: Path, ports: Ports, *, rsu_rate_hz: f
         if cav["autoware"]["flavour"] == "ai":
             cav["autoware"]["waypoint_dir"] = str(state / "waypoints")
         cav["metrics_port"] = ports.metrics.get(cid, 0)
-        cav["can"] = {"interface": "udp_multicast", "channel": can_group(run_key, index),
-                      "dbc": str((src / cav["can"]["dbc"]).resolve())}
+        cav["can"] = {**cav["can"], "interface": "udp_multicast",
+                      "channel": can_group(run_key, index),
+                      "dbc": str((src / cav["can"]["dbc"]).resolve())}  # signals, counters kept
         cav["standalone"]["queue_dir"] = str(state / "queue")
         links = ports.links.get(cid, {})
         for link in cav["links"]:
             http, zen = links.get(link["name"], (0, 0))
             link["http"], link["zenoh"] = f"http://127.0.0.1:{http}", f"tcp/127.0.0.1:{zen}"
+            for real in ("interface", "source"):  # the field's radios; here loopback proxies
+                link.pop(real, None)
     return dep
 
 

@@ -3,7 +3,8 @@
 #
 #   deploy/install.sh [options] cloud | rsu ID | cav ID
 #
-# Creates the `smdt` system user, a venv under /opt/smdt with the package, the deployment
+# Creates the `smdt` system user, a venv under /opt/smdt with the package and the role's extra
+# (`smdt[cloud]`, `smdt[rsu]`, `smdt[cav]`; deploy/check_wheels.sh checks a platform), the deployment
 # under /etc/smdt (deployment.yaml plus the network, DBC and angle files next to it), the
 # systemd units, and enables the unit of the role. Running it again changes only what differs.
 set -euo pipefail
@@ -99,7 +100,8 @@ if [ "$skip_venv" -eq 0 ]; then
     else
         run python3 -m venv "$venv"
     fi
-    run "$venv/bin/python" -m pip install --quiet --upgrade "$src"
+    # the role's extra only: a vehicle gets no web server, a roadside unit no CAN stack
+    run "$venv/bin/python" -m pip install --quiet --upgrade "$src[$role]"
 fi
 
 # 3. The deployment: the YAML as deployment.yaml, and the data files beside it.
@@ -126,6 +128,30 @@ fi
 for file in "$src"/systemd/*.service; do
     place "$file" "$units/$(basename "$file")" 0644
 done
+
+# 4b. A vehicle's CAN bitrate belongs to the interface, not to python-can (which ignores it on
+# socketcan): systemd-networkd sets it from the deployment ([CAN] BitRate=, systemd.network(5));
+# the CAV daemon refuses a bus running at another rate.
+py="$venv/bin/python"
+[ -x "$py" ] || py=${PYTHON:-python3}
+if [ "$role" = cav ]; then
+    if can=$("$py" -c "import sys; from smdt.config import load_deployment as l; \
+c = l(sys.argv[1]).cav(sys.argv[2]).can; \
+print(c.channel, c.bitrate) if c is not None and c.interface == 'socketcan' else None" \
+            "$config" "$id" 2>/dev/null) && [ -n "$can" ]; then
+        read -r channel bitrate <<<"$can"
+        network="$root/etc/systemd/network"
+        [ -d "$network" ] && echo "unchanged: $network" || run install -d -m 0755 "$network"
+        tmp=$(mktemp)
+        printf '# written by SMDT install.sh from %s\n[Match]\nName=%s\n\n[CAN]\nBitRate=%s\n' \
+            "$(basename "$config")" "$channel" "$bitrate" >"$tmp"
+        place "$tmp" "$network/80-smdt-$channel.network" 0644
+        rm -f "$tmp"
+        if [ "$start" -eq 1 ]; then run systemctl restart systemd-networkd; fi
+    else
+        echo "not written: the CAN bitrate file (no socketcan bus for $id, or smdt not importable by $py)"
+    fi
+fi
 
 # 5. Enable and start the role's unit.
 if [ "$start" -eq 1 ]; then

@@ -9,7 +9,7 @@ from __future__ import annotations
 import math
 import re
 from pathlib import Path
-from typing import Annotated, Any, Literal, Self, TypeVar
+from typing import Annotated, Any, Literal, TypeVar
 
 import yaml
 from pydantic import (
@@ -17,11 +17,13 @@ from pydantic import (
     BaseModel,
     ConfigDict,
     Field,
+    IPvAnyAddress,
     SecretStr,
     ValidationError,
     ValidationInfo,
     model_validator,
 )
+from typing_extensions import Self
 
 from smdt.errors import ConfigError
 
@@ -69,6 +71,25 @@ class Pose(Model):
     yaw_deg: Annotated[float, Field(ge=-360, le=360)] = 0.0
     pitch_deg: Annotated[float, Field(ge=-90, le=90)] = 0.0
     roll_deg: Annotated[float, Field(ge=-90, le=90)] = 0.0
+
+
+class FrameConfig(Model):
+    """How the device's own map frame (its Autoware map) lies in the net's (smdt.frames):
+    rigid, net = R(yaw_deg) · device + (x, y) and z + z; or geo-referenced by the vehicle's
+    Autoware map_projector_info.yaml against the SUMO net's <location> projection."""
+
+    x: Finite = 0.0
+    y: Finite = 0.0
+    z: Finite = 0.0
+    yaw_deg: Annotated[float, Field(ge=-360, le=360)] = 0.0
+    projector: RelPath | None = None
+
+    @model_validator(mode="after")
+    def _one_kind(self) -> Self:
+        if self.projector is not None and (self.x or self.y or self.yaw_deg):
+            raise ValueError("a frame is either rigid (x, y, yaw_deg) or geo-referenced "
+                             "(projector), not both")
+        return self
 
 
 class PlaceConfig(Model):
@@ -140,6 +161,8 @@ class CloudConfig(Model):
     a_comfy_mps2: Positive = A_COMFY
     thresholds: Thresholds = Thresholds()
     metrics_port: BindPort | None = None
+    # arrivals a source may have waiting for the DT step; beyond it the oldest are shed
+    ingest_per_source: Annotated[int, Field(ge=1, le=1000)] = 4
 
 
 class LidarConfig(Model):
@@ -185,6 +208,7 @@ class RecordConfig(Model):
 
 class RsuConfig(Model):
     id: DeviceId
+    frame: FrameConfig | None = None  # its Autoware map frame in the net's
     pose: Pose
     range_m: Positive = 40.0  # what the RSU reports and the cloud counts as observed
     rate_hz: Annotated[float, Field(gt=0, le=50)] = 10.0
@@ -195,15 +219,74 @@ class RsuConfig(Model):
     metrics_port: BindPort | None = None
 
 
+class CanSignalRef(Model):
+    """One signal of the vehicle's DBC. Its physical value (the DBC's scaling applied) times
+    `scale` plus `offset` is SMDT's unit; `values` names raw codes (SMDT name -> codes)."""
+
+    frame: Annotated[str, Field(min_length=1, max_length=128)]
+    signal: Annotated[str, Field(min_length=1, max_length=128)]
+    scale: Finite = 1.0
+    offset: Finite = 0.0
+    values: dict[str, list[int]] | None = None
+
+
+class CanFrameIntegrity(Model):
+    """How a frame proves it is fresh and whole, where the vendor's DBC defines it: a rolling
+    counter signal (must step by one; a repeated value is a stale frame) and a checksum signal
+    (one byte-aligned byte over the other bytes of the frame)."""
+
+    counter: str | None = None
+    checksum: str | None = None
+    algorithm: Literal["crc8_sae_j1850", "xor8", "sum8"] = "crc8_sae_j1850"
+
+
+def _field(frame: str, signal: str, **more: Any) -> CanSignalRef:
+    return CanSignalRef(frame=frame, signal=signal, **more)
+
+
+class CanSignals(Model):
+    """SMDT's inputs (speed in m/s, gear, autonomy, driver override) and its mode output, mapped
+    onto the vehicle's frames and signals. The defaults are deploy/field_vehicle.dbc's names."""
+
+    speed: CanSignalRef = _field("VEHICLE_SPEED", "speed_kph", scale=1 / 3.6)
+    speed_valid: CanSignalRef | None = _field("VEHICLE_SPEED", "speed_valid")
+    gear: CanSignalRef = _field("GEAR_STATE", "gear")
+    autonomy: CanSignalRef = _field("AUTONOMY_STATE", "autonomy_state")
+    driver_override: CanSignalRef | None = _field("AUTONOMY_STATE", "driver_override")
+    mode: CanSignalRef = _field("SMDT_MODE_CMD", "mode",
+                                values={"manual": [0], "autonomous": [1], "standalone": [2]})
+    standalone: CanSignalRef | None = _field("SMDT_MODE_CMD", "standalone")
+    link_up: CanSignalRef | None = _field("SMDT_MODE_CMD", "link_up")
+    route_version: CanSignalRef | None = _field("SMDT_MODE_CMD", "route_version")
+
+    @model_validator(mode="after")
+    def _one_output_frame(self) -> Self:
+        for name in ("standalone", "link_up", "route_version"):
+            ref = getattr(self, name)
+            if ref is not None and ref.frame != self.mode.frame:
+                raise ValueError(f"{name} is written with the mode: its frame must be "
+                                 f"{self.mode.frame!r}, not {ref.frame!r}")
+        modes = set(self.mode.values or {})
+        if modes != {"manual", "autonomous", "standalone"}:
+            raise ValueError("mode.values must give the codes of manual, autonomous and "
+                             "standalone")
+        return self
+
+
 class CanConfig(Model):
     """python-can bus of the vehicle: socketcan on the car; `virtual` (one process) or
     `udp_multicast` (channel = an IPv4/IPv6 multicast group, one per vehicle; between
-    processes of one host) where a fake ECU stands in for the car."""
+    processes of one host) where a fake ECU stands in for the car. A vendor DBC is used as it
+    is: `signals` maps SMDT's inputs and output onto it, `frames` names its counters and
+    checksums. The socketcan bitrate is the interface's (set by systemd-networkd or
+    `ip link set can0 type can bitrate N`); the daemon refuses a bus running at another."""
 
     interface: Literal["socketcan", "virtual", "udp_multicast"] = "socketcan"
     channel: str = "can0"
     dbc: RelPath
     bitrate: Annotated[int, Field(ge=10_000, le=8_000_000)] = 500_000
+    signals: CanSignals = CanSignals()
+    frames: dict[str, CanFrameIntegrity] = {}
 
 
 class AutowareConfig(Model):
@@ -226,6 +309,10 @@ class LinkConfig(Model):
     priority: Annotated[int, Field(ge=1, le=100)]  # 1 = preferred
     http: Url
     zenoh: Locator | None = None
+    # the radio's network interface (e.g. wwan0) and/or its source address: zenoh, HTTP and
+    # probes of this link leave by it (agents.cav.links.interface), not by the default route
+    interface: Annotated[str, Field(pattern=r"^[A-Za-z0-9_.:\-]{1,15}$")] | None = None
+    source: IPvAnyAddress | None = None
     probe_interval_s: Annotated[float, Field(gt=0, le=60)] = 0.2
     probe_timeout_s: Annotated[float, Field(gt=0, le=60)] = 0.5
     failure_latency_ms: Positive = 1000.0
@@ -245,6 +332,7 @@ class StandaloneConfig(Model):
 
 class CavConfig(Model):
     id: DeviceId
+    frame: FrameConfig | None = None  # its Autoware map frame in the net's
     name: str = ""
     token: Annotated[SecretStr, AfterValidator(_long_enough)]
     v_max_kmh: Annotated[float, Field(gt=0, le=200)] = 20.0

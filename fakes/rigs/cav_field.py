@@ -15,6 +15,9 @@ from smdt.messages import CavState, ObjectList
 ROOT = Path(__file__).resolve().parents[2]
 NET = ROOT / "deploy" / "field.net.xml"
 DBC = ROOT / "deploy" / "field_vehicle.dbc"
+# the field DBC's frames each carry a 4-bit rolling counter (as deploy/field.yaml declares)
+FIELD_DBC_COUNTERS = {frame: {"counter": "counter"} for frame in (
+    "VEHICLE_SPEED", "GEAR_STATE", "AUTONOMY_STATE", "SMDT_MODE_CMD")}
 SITE = "rig"
 CAV = "cav-1"
 TOKEN = "rig-token-cav-1-0123456789"
@@ -32,6 +35,8 @@ class Arrival:
     active_link: str = ""
     route_id: str = ""
     route_version: int = 0
+    x: float = 0.0
+    y: float = 0.0
 
 
 @dataclass
@@ -45,7 +50,7 @@ class Observer:
     def on_state(self, _key: str, m: CavState) -> None:
         with self.changed:
             self.states.append(Arrival(time.time(), m.seq, m.stamp, m.mode.value,
-                                       m.active_link, m.route_id, m.route_version))
+                                       m.active_link, m.route_id, m.route_version, m.x, m.y))
             self.changed.notify_all()
 
     def on_objects(self, _key: str, m: ObjectList) -> None:
@@ -79,6 +84,8 @@ class RigOptions:
     # (e.g. ["ip", "netns", "exec", "vehicle"]).
     notify: bool = False  # give the CAV a NOTIFY_SOCKET (and a 2 s watchdog), record what it says
     link_hosts: dict[str, str] | None = None
+    link_interfaces: dict[str, str] | None = None  # each link's own interface (netns test)
+    frame: dict[str, Any] | None = None  # the CAV's map frame in the net's (its `frame`)
     cloud_host: str = "127.0.0.1"
     autoware_host: str = "127.0.0.1"
     cav_wrapper: tuple[str, ...] = ()
@@ -94,6 +101,7 @@ def rig_deployment(o: RigOptions, p: dict[str, int],
               "http": link_address(name)[0], "zenoh": link_address(name)[1],
               "probe_interval_s": o.probe_interval_s, "probe_timeout_s": o.probe_timeout_s,
               "down_count": o.down_count, "up_count": o.up_count}
+             | ({"interface": o.link_interfaces[name]} if o.link_interfaces else {})
              for i, (name, kind) in enumerate(LINKS)]
     autoware: dict[str, Any] = {"flavour": o.flavour, "zenoh": {
         "mapping": "ros2dds", "connect": [f"tcp/{o.autoware_host}:{p['autoware']}"],
@@ -106,9 +114,11 @@ def rig_deployment(o: RigOptions, p: dict[str, int],
                        "queue_max": o.queue_max},
         "destination": {"edge": "C2E", "pos": 30}, "default_route": "route-1",
         "metrics_port": p["metrics"]}
+    if o.frame:
+        cav["frame"] = o.frame
     if o.can:
         cav["can"] = {"interface": "virtual", "channel": "rig-can",  # one process's bus
-                      "dbc": str(DBC)}
+                      "dbc": str(DBC), "frames": FIELD_DBC_COUNTERS}
     return {"site": SITE, "network": {"net": str(NET), "speed_limit_kmh": 20},
             "transport": {"cloud": {"mode": "router",
                                     "listen": [f"tcp/{o.cloud_host}:{p['zenoh']}"]}},
