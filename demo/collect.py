@@ -108,9 +108,9 @@ def _get(url: str, **kw: Any) -> requests.Response:
     raise AssertionError("unreachable")
 
 
-# the paper's requirement (Tables V/VII): reported beside each source, not a check: the cloud's
-# ingest queue sheds a busy cloud's oldest lists before their seq is counted, so on a loaded
-# host smdt_source_pdr also counts what the cloud shed, not only what the network lost
+# the paper's requirement (Tables V/VII): reported beside each source (`pdr_below_paper`), not
+# yet a check: on a busy host the CAVs' PDR measured 0.41-0.81 while the RSUs' stayed 1.0 (seq
+# gaps on cav/state and cav/objects: lost on the CAV's path), a finding for the CAV uplink
 PDR_MIN = 0.95
 
 
