@@ -110,7 +110,8 @@ def _get(url: str, **kw: Any) -> requests.Response:
 
 # the paper's requirement (Tables V/VII): reported beside each source (`pdr_below_paper`), not
 # yet a check: on a busy host the CAVs' PDR measured 0.41-0.81 while the RSUs' stayed 1.0 (seq
-# gaps on cav/state and cav/objects: lost on the CAV's path), a finding for the CAV uplink
+# gaps on cav/state and cav/objects; cause not yet found: the CAV's radio path, or the cloud's
+# ingest queue shedding cav/objects, which leaves the same gaps)
 PDR_MIN = 0.95
 
 
