@@ -32,8 +32,9 @@ from prometheus_client.parser import text_string_to_metric_families
 
 from smdt import keys
 from smdt.bench.output import print_fields
+from smdt.bound_ports import port_of
 from smdt.config import ZenohConfig
-from smdt.fakes.rigs.ports import free_port
+from smdt.fakes.rigs.ports import runtime_env, wait_ports
 from smdt.messages import Label, Object, ObjectList, encode
 from smdt.transport import open_session
 
@@ -103,9 +104,11 @@ def _proc(pid: int) -> tuple[float, float]:
 
 def _metrics(base: str) -> dict[str, float]:
     text = requests.get(f"{base}/metrics", timeout=10).text
-    out = {"messages": 0.0, "shed": 0.0}
+    out = {"messages": 0.0, "shed": 0.0, "pdr_min": 1.0}
     for family in text_string_to_metric_families(text):
         for sample in family.samples:
+            if sample.name == "smdt_source_pdr":  # each sender over the run so far
+                out["pdr_min"] = min(out["pdr_min"], sample.value)
             if (sample.name == "smdt_ingest_messages_total"
                     and sample.labels.get("topic") == "rsu/objects"):
                 out["messages"] += sample.value
@@ -129,6 +132,7 @@ def _step(base: str, token: str, pid: int, rsus: int, *, warmup_s: float,
             "dt_age_p99_ms": round(age.get("p99_ms", float("nan")), 1),
             "cloud_cpu": round((cpu1 - cpu0) / (t1 - t0), 2),
             "cloud_rss_mb": round(rss, 1), "shed": int(m1["shed"] - m0["shed"]),
+            "pdr_min": round(m1["pdr_min"], 5),
             "load_avg": round(os.getloadavg()[0], 1)}
 
 
@@ -136,13 +140,22 @@ def run(steps: list[int], *, warmup_s: float, measure_s: float, soak_s: float,
         publishers: int, quiet: bool) -> dict[str, Any]:
     top = max(steps)
     with tempfile.TemporaryDirectory(prefix="smdt-load-") as tmp:
-        ports = {"zenoh": free_port(), "http": free_port()}
-        config = deployment(top, ports, Path(tmp))
+        # port 0: the cloud binds and reports what it got (ports.json in its runtime folder)
+        config = deployment(top, {"zenoh": 0, "http": 0}, Path(tmp))
         dep = yaml.safe_load(config.read_text())
         token = dep["cavs"][0]["token"]
+        runtime = Path(tmp) / "cloud.run"
         cloud = subprocess.Popen([sys.executable, "-m", "smdt.cli", "cloud", "--config",
                                   str(config), "--log-level", "warning"],
-                                 stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+                                 stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True,
+                                 env={**os.environ, **runtime_env(runtime)})
+        try:
+            bound = wait_ports(runtime, cloud, timeout=120.0, need=("zenoh", "http"))
+        except RuntimeError as err:
+            cloud.kill()
+            raise SystemExit(f"smdt cloud did not start: {err}: "
+                             f"{(cloud.stderr.read() if cloud.stderr else '')[-2000:]}") from err
+        ports = {"zenoh": port_of(str(bound["zenoh"])), "http": int(bound["http"])}
         base = f"http://127.0.0.1:{ports['http']}"
         ctx = multiprocessing.get_context("spawn")
         stop, active = ctx.Event(), ctx.Value("i", 0)
@@ -222,12 +235,15 @@ def main(argv: list[str]) -> int:
         print(json.dumps(out))
         return 0
     print(f"{'rsus':>6} {'objects/s':>10} {'age p50':>8} {'age p99':>8} {'cpu':>5} "
-          f"{'rss MB':>7} {'shed':>6} {'load':>5}")
+          f"{'rss MB':>7} {'shed':>6} {'PDR min':>8} {'load':>5}")
     for r in out["steps"]:
         print(f"{r['rsus']:>6} {r['objects_per_s']:>10} {r['dt_age_p50_ms']:>8} "
               f"{r['dt_age_p99_ms']:>8} {r['cloud_cpu']:>5} {r['cloud_rss_mb']:>7} "
-              f"{r['shed']:>6} {r['load_avg']:>5}")
+              f"{r['shed']:>6} {r['pdr_min'] * 100:>7.2f}% {r['load_avg']:>5}")
     print_fields({"max_rsus_held": out["max_rsus_held"],
                   "held means": f"nothing shed and DT age p99 < {HELD_P99_MS:.0f} ms",
+                  "PDR": "worst source's smdt_source_pdr over the run (paper: > 95 % "
+                         "required; a shed list never reaches the seq count, so it counts as "
+                         "not delivered)",
                   **({"soak": out["soak"]} if "soak" in out else {})}, as_json=False, width=13)
     return 0

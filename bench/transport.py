@@ -23,11 +23,11 @@ import zenoh
 
 from smdt import keys
 from smdt.config import Deployment, ZenohConfig, parse_deployment
-from smdt.fakes.rigs.ports import free_port
+from smdt.fakes.rigs.ports import listening_session
 from smdt.messages import Label, Object, ObjectList, encode
 from smdt.security import pki
 from smdt.security.tls import cloud_settings, device_settings
-from smdt.transport import Publisher, open_session, subscribe
+from smdt.transport import Publisher, listen_locators, open_session, subscribe
 
 SITE = "bench"
 
@@ -67,9 +67,8 @@ class _Probe:
 
 
 def measure(n: int, block: int = 50, warmup: int = 200) -> dict[str, float]:
-    port = free_port()
-    a = open_session(ZenohConfig(mode="peer", listen=[f"tcp/127.0.0.1:{port}"]))
-    b = open_session(ZenohConfig(mode="peer", connect=[f"tcp/127.0.0.1:{port}"]))
+    a, locator = listening_session("peer")
+    b = open_session(ZenohConfig(mode="peer", connect=[locator]))
     try:
         smdt_probe, raw_probe = _Probe(), _Probe()
         subs = [
@@ -119,16 +118,16 @@ def measure(n: int, block: int = 50, warmup: int = 200) -> dict[str, float]:
     return result
 
 
-def _bench_deployment(folder: Path, plain_port: int, tls_port: int) -> tuple[Deployment,
-                                                                            Deployment]:
-    """A one-RSU site, plain and TLS (a CA and the cloud's and rsu-1's certificates)."""
+def _bench_deployment(folder: Path) -> tuple[Deployment, Deployment]:
+    """A one-RSU site, plain and TLS (a CA and the cloud's and rsu-1's certificates); the
+    routers listen on port 0 and the clients are pointed at what they bound (`_Pair`)."""
     now = dt.datetime.now(dt.timezone.utc)
     pki.init_folder(folder, now)
     pki.issue_into(folder, pki.CLOUD_ID, ["127.0.0.1"], now)
     pki.issue_into(folder, "rsu-1", [], now)
 
-    def dep(proto: str, port: int, security: dict[str, object]) -> Deployment:
-        ep = f"{proto}/127.0.0.1:{port}"
+    def dep(proto: str, security: dict[str, object]) -> Deployment:
+        ep = f"{proto}/127.0.0.1:0"
         return parse_deployment({
             "site": SITE, "network": {"net": str(folder / "unused.net.xml")},
             "transport": {"cloud": {"mode": "router", "listen": [ep]},
@@ -136,7 +135,7 @@ def _bench_deployment(folder: Path, plain_port: int, tls_port: int) -> tuple[Dep
             "rsus": [{"id": "rsu-1", "pose": {"x": 0, "y": 0}, "lidar": {"model": "RS80"}}]})
 
     tls = {"tls": {"ca": str(folder / pki.CA_CERT), "dir": str(folder)}}
-    return dep("tcp", plain_port, {"insecure": True}), dep("tls", tls_port, tls)
+    return dep("tcp", {"insecure": True}), dep("tls", tls)
 
 
 class _Pair:
@@ -144,7 +143,9 @@ class _Pair:
 
     def __init__(self, dep: Deployment) -> None:
         self.router = open_session(dep.transport.cloud, cloud_settings(dep))
-        self.client = open_session(dep.transport.edge, device_settings(dep, "rsu-1"))
+        bound = listen_locators(self.router, "router")[0]
+        edge = dep.transport.edge.model_copy(update={"connect": [bound]})
+        self.client = open_session(edge, device_settings(dep, "rsu-1"))
         self.probe = _Probe()
         key = keys.rsu_objects(SITE, "rsu-1")
         self.sub: zenoh.Subscriber = subscribe(self.router, keys.all_of(SITE, "rsu", "objects"),
@@ -161,7 +162,7 @@ class _Pair:
 def measure_tls(n: int, block: int = 50, warmup: int = 200) -> dict[str, float]:
     """p50/p99 of RSU -> cloud router over plain TCP and over mTLS + ACL, in one run."""
     with tempfile.TemporaryDirectory(prefix="smdt-bench-pki-") as tmp:
-        plain_dep, tls_dep = _bench_deployment(Path(tmp), free_port(), free_port())
+        plain_dep, tls_dep = _bench_deployment(Path(tmp))
         pairs = {"plain": _Pair(plain_dep)}
         try:
             pairs["tls"] = _Pair(tls_dep)

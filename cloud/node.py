@@ -17,6 +17,7 @@ line; this is the second).
 from __future__ import annotations
 
 import logging
+import socket
 import threading
 import time
 from dataclasses import dataclass
@@ -35,7 +36,13 @@ from smdt.lifecycle import Closers
 from smdt.logs import EveryMinute
 from smdt.messages import CavState, Health, ObjectList, encode
 from smdt.security.tls import cloud_settings, uvicorn_ssl
-from smdt.transport import Publisher, open_session, subscribe
+from smdt.transport import (
+    Publisher,
+    asks_kernel_port,
+    listen_locators,
+    open_session,
+    subscribe,
+)
 
 log = logging.getLogger("smdt.cloud")
 STREAMS: tuple[tuple[str, str, type[Any]], ...] = (
@@ -89,14 +96,29 @@ class CloudNode:
             raise
 
     def open(self) -> None:
-        """Start the HTTP API; returns once it listens (TransportError if it does not)."""
+        """Start the HTTP API; returns once it listens (TransportError if it does not). The
+        socket is bound here, so `http_port` is the port served (port 0: the kernel's pick)."""
         http = self.dep.cloud.http
-        config = uvicorn.Config(create_app(self.service), host=http.host, port=http.port,
-                                log_config=None, access_log=False, lifespan="off",
-                                limit_concurrency=http.max_concurrency,
+        family = socket.AF_INET6 if ":" in http.host else socket.AF_INET
+        sock = socket.socket(family, socket.SOCK_STREAM)
+        try:
+            sock.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
+            sock.bind((http.host, http.port))
+            sock.listen(2048)
+        except OSError as err:
+            sock.close()
+            raise TransportError(f"cannot bind HTTP {http.host}:{http.port}: {err}") from err
+        self._closers.push("HTTP socket", sock.close)
+        self.http_port = int(sock.getsockname()[1])
+        if http.public_url is None:
+            scheme = "https" if uvicorn_ssl(self.dep) else "http"
+            self.service.base_url = f"{scheme}://{http.host}:{self.http_port}"
+        config = uvicorn.Config(create_app(self.service), log_config=None, access_log=False,
+                                lifespan="off", limit_concurrency=http.max_concurrency,
                                 **uvicorn_ssl(self.dep))
         server = uvicorn.Server(config)
-        thread = threading.Thread(target=server.run, name="http", daemon=True)
+        thread = threading.Thread(target=server.run, kwargs={"sockets": [sock]}, name="http",
+                                  daemon=True)
 
         def stop_http() -> None:
             server.should_exit = True
@@ -109,7 +131,7 @@ class CloudNode:
         deadline = time.monotonic() + HTTP_START_S
         while not server.started:
             if not thread.is_alive() or time.monotonic() > deadline:
-                raise TransportError(f"HTTP server did not start on {http.host}:{http.port}")
+                raise TransportError(f"HTTP server did not start on {http.host}:{self.http_port}")
             time.sleep(0.01)
         if self.service.readers:
             log.info("live view at %s/view (an operator read token is required)",
@@ -125,6 +147,13 @@ class CloudNode:
         self.foxglove = FoxgloveLive(config, f"smdt {self.dep.site}")
         self._closers.push("Foxglove server", self.foxglove.close)
         log.info("Foxglove WebSocket server on %s:%d", config.host, self.foxglove.port)
+
+    def zenoh_locators(self) -> list[str]:
+        """The locators the cloud's router listens on, as bound."""
+        cfg = self.dep.transport.cloud
+        if not any(asks_kernel_port(loc) for loc in cfg.listen):
+            return list(cfg.listen)
+        return listen_locators(self.session, cfg.mode)
 
     def close(self) -> None:
         """Stop HTTP, then undeclare the subscribers and publishers and close the session."""
@@ -233,6 +262,7 @@ class CloudNode:
             service.metrics.observe("cloud_planning", result.planning_ms / 1e3)
         for reply in replies:
             self._route_pub(reply.cav_id).put(reply)
+            service.given.add(reply, "pushed")
             service.metrics.routes.labels(reply.status, "push").inc()
             log.info("pushed route %s v%d to %s (%s)", reply.route_id, reply.version,
                      reply.cav_id, reply.status)

@@ -1,8 +1,10 @@
 """What one demo case produced, gathered while its processes still run: the cloud's Table VII
-terms over the drive (/v1/latency since the case began; /metrics for the whole run),
-/v1/events, the CAVs' ServiceTiming log lines and CAN counters, the RSUs' Health, and the
-world's record (which gives the route the ego was given: what its Autoware held once its route
-round at A was over, map-matched); then the case's checks."""
+terms over the drive (/v1/latency since the case began; /metrics for the whole run, with each
+source's PDR), /v1/events, every route the cloud gave the ego (/v1/cavs/{ego}/routes: the route
+given is the last one it gave while the ego was still on its start edge, the one that decides
+the first junction), the CAVs' ServiceTiming log lines and CAN counters, the RSUs' Health, and
+the world's record (what each Autoware loaded, what each vehicle drove); then the case's
+checks, each failed one with why and the log lines that show it."""
 
 from __future__ import annotations
 
@@ -102,11 +104,101 @@ def reader_token(dep: Deployment) -> str:
     return token.get_secret_value()
 
 
-def _get(url: str, auth: dict[str, str], verify: str | bool, **params: float) -> requests.Response:
-    """A GET of the cloud's API that must succeed (an HTTPError names the status otherwise)."""
-    resp = requests.get(url, params=params, headers=auth, timeout=HTTP_S, verify=verify)
-    resp.raise_for_status()
-    return resp
+HTTP_TRIES = 3
+
+
+def _get(url: str, **kw: Any) -> requests.Response:
+    """GET with HTTP_S per try and HTTP_TRIES tries: on a host this busy a daemon's HTTP thread
+    can wait long for a core, and a case's record is worth the wait."""
+    for attempt in range(HTTP_TRIES):
+        try:
+            r = requests.get(url, timeout=HTTP_S, **kw)
+            r.raise_for_status()
+            return r
+        except (requests.ConnectionError, requests.Timeout):
+            if attempt == HTTP_TRIES - 1:
+                raise
+    raise AssertionError("unreachable")
+
+
+# the paper's requirement (Tables V/VII): reported beside each source (`pdr_below_paper`), not
+# yet a check: on a busy host the CAVs' PDR measured 0.41-0.81 while the RSUs' stayed 1.0 (seq
+# gaps on cav/state and cav/objects; cause not yet found: the CAV's radio path, or the cloud's
+# ingest queue shedding cav/objects, which leaves the same gaps)
+PDR_MIN = 0.95
+
+
+def source_pdr(text: str) -> dict[str, float]:
+    """smdt_source_pdr of the cloud's /metrics: each sender's delivery ratio over the run."""
+    out = {}
+    for fam in text_string_to_metric_families(text):
+        for s in fam.samples:
+            if s.name == "smdt_source_pdr" and "source" in s.labels:
+                out[s.labels["source"]] = float(s.value)
+    return out
+
+
+def given_at_start(given: list[dict[str, Any]], start_edge: str) -> dict[str, Any] | None:
+    """The last usable route the cloud gave while the vehicle was still on `start_edge` (a
+    route given mid-way starts where the vehicle is): the one that decides the first turn."""
+    usable = [g for g in given if g["status"] != "unreachable" and start_edge in g["links"]]
+    return usable[-1] if usable else None
+
+
+def log_lines(path: Path, needles: tuple[str, ...], n: int = 12) -> list[str]:
+    """The last `n` lines of a log that contain any of `needles`."""
+    try:
+        lines = path.read_text(encoding="utf-8", errors="replace").splitlines()
+    except OSError:
+        return []
+    return [f"{path.name}: {line}" for line in lines if any(k in line for k in needles)][-n:]
+
+
+def explain(result: dict[str, Any], run: CaseRun) -> dict[str, dict[str, Any]]:
+    """For each failed check: why (from what was collected) and the log lines that show it."""
+    spec, logs = run.spec, run.run / "logs"
+    ego = spec.ego
+    given = [f"v{g['version']} {g['route']} ({g['how']}, {g['reason'] or g['status']})"
+             for g in result.get("routes_given", [])]
+    events = [f"{e['kind']} at {e['element']} by {', '.join(e['evidence'])}"
+              for e in result.get("events", [])]
+    reasons = {
+        "event opened": (f"the cloud opened {events or 'no event'}; expected "
+                         f"{spec.expected_kind} at {spec.expected_element}",
+                         [(logs / "cloud.log", ("event ",))]),
+        f"{spec.expected_source} in evidence": (
+            f"evidence {result.get('detected_by')}; expected {spec.expected_source}",
+            [(logs / "cloud.log", ("event ",)),
+             (logs / f"{spec.expected_source}.log", ("warning", "error", "published"))]),
+        f"{ego} given {spec.expected_route}": (
+            f"the cloud gave {ego}: {given or 'nothing'}; the last while on "
+            f"{spec.starts[ego].edge}: {result.get('route_given')}",
+            [(logs / "cloud.log", (f"to {ego}", "route")), (logs / f"{ego}.log", ("route",))]),
+        f"{ego} drove {spec.expected_route}": (
+            f"{ego} drove {result.get('driven_edges')} ({result.get('driven_route')})",
+            [(logs / f"{ego}.log", ("route", "standalone", "link"))]),
+        f"{ego} arrived": (
+            f"arrived: {result.get('world', {}).get('arrived')}; stages "
+            f"{[st['stage'] for st in run.stages][-5:]}",
+            [(logs / "world.log", ("timeout", "stop", "arrive", "Error"))]),
+    }
+    bad_exit = [n for n, c in result.get("exit_codes", {}).items() if c != 0]
+    reasons["every process exited 0 on SIGTERM"] = (
+        f"exit codes {({n: result['exit_codes'][n] for n in bad_exit})} (None: killed after "
+        f"SIGTERM)", [(logs / f"{n}.log", ("error", "Error", "Traceback", "stop"))
+                      for n in bad_exit])
+    if spec.lead:
+        reasons[f"{spec.lead} stopped before the pedestrians"] = (
+            f"stop of {spec.lead}: {result.get('world', {}).get('stops', {}).get(spec.lead)}",
+            [(logs / "world.log", ("stop",))])
+    out = {}
+    for check, ok in result["checks"].items():
+        if ok:
+            continue
+        why, sources = reasons.get(check, (f"{check} is false", []))
+        lines = [line for path, needles in sources for line in log_lines(path, needles)]
+        out[check] = {"why": why, "log": lines}
+    return out
 
 
 def collect(run: CaseRun) -> dict[str, Any]:
@@ -114,25 +206,34 @@ def collect(run: CaseRun) -> dict[str, Any]:
     base = f"{'https' if dep.transport.tls else 'http'}://127.0.0.1:{run.ports.http}"
     verify = http_verify(dep)
     auth = {"Authorization": f"Bearer {reader_token(dep)}"}
-    metrics = _get(f"{base}/metrics", auth, verify).text
-    events = _get(f"{base}/v1/events", auth, verify).json()
+    metrics = _get(f"{base}/metrics", headers=auth, verify=verify).text
+    events = _get(f"{base}/v1/events", headers=auth, verify=verify).json()
     # Table VII over the drive itself (from "begin"), not over the processes' start-up
-    window = _get(f"{base}/v1/latency", auth, verify, since=run.begun_at).json()
+    window = _get(f"{base}/v1/latency", params={"since": run.begun_at}, headers=auth,
+                  verify=verify).json()
     seen = [*events.get("active", []), *events.get("cleared", [])]
     event = next((e for e in seen if e["kind"] == spec.expected_kind
                   and e["element"] == spec.expected_element), None)
     rounds = {c.id: timings(run.run / "logs" / f"{c.id}.log") for c in dep.cavs}
     can_frames = {}
     for c in dep.cavs:
-        text = requests.get(f"http://127.0.0.1:{c.metrics_port}/metrics", timeout=HTTP_S).text
+        port = run.ports.metrics[c.id]  # as the CAV reported it (configured as 0)
+        text = _get(f"http://127.0.0.1:{port}/metrics").text
         can_frames[c.id] = metric_value(text, "smdt_cav_can_frames")
     asked = next((t for t in rounds[spec.ego] if t["reason"] in REQUEST_REASONS
                   and t["junction"] == "A" and t["outcome"] in ("applied", "same")), None)
     world = json.loads((run.run / "world.json").read_text(encoding="utf-8"))
-    given_edges = loaded_after(world["loads"].get(spec.ego, []), asked)
+    # what the cloud gave the ego over the whole case, from its own record
+    record = _get(f"{base}/v1/cavs/{spec.ego}/routes", headers=auth).json()["given"]
+    for g in record:
+        g["route"] = route_name(dep.routes, g["links"])
+    decided = given_at_start(record, spec.starts[spec.ego].edge)
+    given_edges = list(decided["links"]) if decided else []
+    given = decided["route"] if decided else None
+    loaded_edges = loaded_after(world["loads"].get(spec.ego, []), asked)
     driven = world["driven"].get(spec.ego, [])
-    given = route_name(dep.routes, given_edges)
     driven_route = route_name(dep.routes, driven)
+    pdr = source_pdr(metrics)
     lead_stop = world["stops"].get(spec.lead) if spec.lead else None
     checks = {
         "event opened": event is not None,
@@ -149,7 +250,9 @@ def collect(run: CaseRun) -> dict[str, Any]:
         "case": spec.number, "title": spec.title,
         "event": event, "events": seen,
         "detected_by": event["evidence"] if event else [],
-        "route_given": given, "route_given_edges": given_edges,
+        "route_given": given, "route_given_edges": given_edges, "routes_given": record,
+        "route_loaded": route_name(dep.routes, loaded_edges), "route_loaded_edges": loaded_edges,
+        "pdr": pdr, "pdr_below_paper": sorted(k for k, v in pdr.items() if v <= PDR_MIN),
         "driven_route": driven_route, "driven_edges": driven,
         "expected": {"kind": spec.expected_kind, "element": spec.expected_element,
                      "source": spec.expected_source, "route": spec.expected_route},

@@ -1,9 +1,12 @@
-"""The demo's copy of the field deployment: deploy/field.yaml with free loopback ports and
-every file inside the run directory, so a demo runs beside anything else on the machine.
+"""The demo's copy of the field deployment: deploy/field.yaml on loopback ports and with every
+file inside the run directory, so a demo runs beside anything else on the machine.
 
-Each CAV gets its own radios (a proxy port per link), its own Autoware zenoh endpoint and
-namespace (the two vehicles' Autoware topics never meet), its own CAN multicast group and
-metrics port; each RSU its own LiDAR ports and the demo's detection rate. With `tls` the
+Every port starts at 0: the process that listens binds it and reports what it got (ports.json
+in its runtime folder, smdt.bound_ports); the run fills `Ports` in from those reports and writes
+the deployment again before it starts a process that dials them. Each CAV gets its own radios
+(a proxy per link), its own Autoware zenoh endpoint and namespace (the two vehicles' Autoware
+topics never meet), its own CAN multicast group and metrics port; each RSU its own LiDAR ports
+and the demo's detection rate. With `tls` the
 field's links are TLS with access control, as on the field: the run makes its own CA and a
 certificate per device in RUN/pki (smdt.security.pki); the radios proxy the TLS bytes
 unchanged. Without it the run says `insecure: true` (the default until the CAV's probes, one
@@ -13,6 +16,8 @@ fresh connection each, fit a TLS handshake in their timeout behind the demo's ra
 from __future__ import annotations
 
 import datetime as dt
+import os
+import tempfile
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -20,7 +25,6 @@ from typing import Any
 
 import yaml
 
-from smdt.fakes.rigs.ports import free_port
 from smdt.route_signature import key_file
 from smdt.security import pki
 
@@ -30,11 +34,11 @@ FIELD = ROOT / "deploy" / "field.yaml"
 
 @dataclass
 class Ports:
-    """Every loopback port of one run."""
+    """Every loopback port of one run; 0 until the process that binds it has reported it."""
 
-    zenoh: int = field(default_factory=free_port)
-    http: int = field(default_factory=free_port)
-    world: int = field(default_factory=free_port)  # the SUMO world's zenoh (boxes to LiDARs)
+    zenoh: int = 0
+    http: int = 0
+    world: int = 0  # the SUMO world's zenoh (boxes to LiDARs)
     lidar: dict[str, tuple[int, int]] = field(default_factory=dict)  # rsu -> (msop, difop)
     links: dict[str, dict[str, tuple[int, int]]] = field(default_factory=dict)  # http, zenoh
     autoware: dict[str, int] = field(default_factory=dict)
@@ -42,9 +46,11 @@ class Ports:
     radio_control: dict[str, int] = field(default_factory=dict)
 
 
-def can_group(port: int) -> str:
-    """An IPv4 multicast group unique to this run (from a port only it holds)."""
-    return f"239.74.{port >> 8 & 0xFF}.{port & 0xFF}"
+def can_group(run_key: int, index: int) -> str:
+    """An IPv4 multicast group unique to this run and CAV: `run_key` (the demo's pid: no two
+    living processes share one) and the CAV's index share the group's 24 free bits."""
+    bits = ((run_key & 0x3FFFFF) << 2) | (index & 0x3)
+    return f"239.{bits >> 16 & 0xFF}.{bits >> 8 & 0xFF}.{bits & 0xFF}"
 
 
 def make_pki(folder: Path, devices: list[str]) -> dict[str, str]:
@@ -59,11 +65,12 @@ def make_pki(folder: Path, devices: list[str]) -> dict[str, str]:
     return {"ca": str(folder / pki.CA_CERT), "dir": str(folder)}
 
 
-def demo_deployment(field_yaml: Path, run: Path, ports: Ports, *,
-                    rsu_rate_hz: float, readers: Sequence[str] = (),
-                    tls: bool = False) -> dict[str, Any]:
+def demo_deployment(field_yaml: Path, run: Path, ports: Ports, *, rsu_rate_hz: float,
+                    readers: Sequence[str] = (), tls: bool = False,
+                    run_key: int | None = None) -> dict[str, Any]:
     """The field deployment (as a dict) moved onto `ports` and into `run`; `readers` are the
     live view's operator tokens (`smdt demo --view`), `tls` makes the run's own CA."""
+    run_key = os.getpid() if run_key is None else run_key
     src = field_yaml.parent
     dep = yaml.safe_load(field_yaml.read_text(encoding="utf-8"))
     dep["network"]["net"] = str((src / dep["network"]["net"]).resolve())
@@ -85,45 +92,48 @@ def demo_deployment(field_yaml: Path, run: Path, ports: Ports, *,
         dep["cloud"]["http"]["readers"] = [*dep["cloud"]["http"].get("readers", []), *(
             {"name": f"view-{i}", "token": token} for i, token in enumerate(readers))]
     for rsu in dep["rsus"]:
-        msop, difop = ports.lidar.setdefault(rsu["id"], (free_port(), free_port()))
+        msop, difop = ports.lidar.get(rsu["id"], (0, 0))
         # the fake units send from loopback: bind it and take packets only from it
         rsu["lidar"].update(host="127.0.0.1", sensor_host="127.0.0.1", msop_port=msop,
                             difop_port=difop)
         rsu["rate_hz"] = rsu_rate_hz
-    for cav in dep["cavs"]:
+    for index, cav in enumerate(dep["cavs"]):
         cid = cav["id"]
         state = run / cid
         ns = cid.replace("-", "")
-        aw = ports.autoware.setdefault(cid, free_port())
+        aw = ports.autoware.get(cid, 0)
         cav["autoware"]["zenoh"] = {"mapping": "ros2dds", "connect": [f"tcp/127.0.0.1:{aw}"],
                                     "namespace": ns}
         if cav["autoware"]["flavour"] == "ai":
             cav["autoware"]["waypoint_dir"] = str(state / "waypoints")
-        metrics = ports.metrics.setdefault(cid, free_port())
-        cav["metrics_port"] = metrics
-        cav["can"] = {**cav["can"], "interface": "udp_multicast", "channel": can_group(metrics),
+        cav["metrics_port"] = ports.metrics.get(cid, 0)
+        cav["can"] = {**cav["can"], "interface": "udp_multicast",
+                      "channel": can_group(run_key, index),
                       "dbc": str((src / cav["can"]["dbc"]).resolve())}  # signals, counters kept
         cav["standalone"]["queue_dir"] = str(state / "queue")
-        links = ports.links.setdefault(cid, {})
+        links = ports.links.get(cid, {})
         for link in cav["links"]:
-            http, zen = links.setdefault(link["name"], (free_port(), free_port()))
+            http, zen = links.get(link["name"], (0, 0))
             link["http"] = f"{http_scheme}://127.0.0.1:{http}"
             link["zenoh"] = f"{proto}/127.0.0.1:{zen}"
             for real in ("interface", "source"):  # the field's radios; here loopback proxies
                 link.pop(real, None)
-        ports.radio_control.setdefault(cid, free_port())
     return dep
 
 
 def write_run(run: Path, ports: Ports, *, rsu_rate_hz: float,
               field_yaml: Path = FIELD, readers: Sequence[str] = (),
               tls: bool = False) -> Path:
-    """Write the run's deployment (run/field.yaml) and make its folders; returns the path."""
+    """Write the run's deployment (run/field.yaml, replaced atomically: a process starting
+    meanwhile reads the old or the new one whole) and make its folders; returns the path."""
     run.mkdir(parents=True, exist_ok=True)
     dep = demo_deployment(field_yaml, run, ports, rsu_rate_hz=rsu_rate_hz, readers=readers,
                           tls=tls)
     for cav in dep["cavs"]:
         (run / cav["id"]).mkdir(exist_ok=True)
     path = run / "field.yaml"
-    path.write_text(yaml.safe_dump(dep, sort_keys=False), encoding="utf-8")
+    fd, tmp = tempfile.mkstemp(prefix=".field-", suffix=".yaml", dir=run)
+    with os.fdopen(fd, "w", encoding="utf-8") as out:
+        out.write(yaml.safe_dump(dep, sort_keys=False))
+    os.replace(tmp, path)
     return path

@@ -67,6 +67,9 @@ Url = Annotated[str, Field(pattern=r"^https?://[^\s/]+(/\S*)?$")]
 Sha256Hex = Annotated[str, Field(pattern=r"^[0-9a-f]{64}$")]
 Token = Annotated[SecretStr, AfterValidator(_long_enough)]
 Port = Annotated[int, Field(ge=1, le=65535)]
+# a port the daemon itself binds: 0 lets the kernel pick, and the daemon reports what it got
+# (smdt.bound_ports: sd_notify STATUS= and $RUNTIME_DIRECTORY/ports.json)
+BindPort = Annotated[int, Field(ge=0, le=65535)]
 Positive = Annotated[float, Field(gt=0, allow_inf_nan=False)]
 NonNeg = Annotated[float, Field(ge=0, allow_inf_nan=False)]
 Finite = Annotated[float, Field(allow_inf_nan=False)]
@@ -175,7 +178,7 @@ class ReaderConfig(Model):
 
 class HttpConfig(Model):
     host: str = "127.0.0.1"
-    port: Port = 8080
+    port: BindPort = 8080
     public_url: Url | None = None  # base of waypoints_url; defaults to http://host:port
     max_body_bytes: Annotated[int, Field(ge=1024, le=16 * 1024 * 1024)] = 64 * 1024
     # open connections + tasks before uvicorn answers 503; every radio of every CAV probes
@@ -238,7 +241,7 @@ class CloudConfig(Model):
     waypoint_spacing_m: Annotated[float, Field(gt=0, le=50)] = 1.0
     a_comfy_mps2: Positive = A_COMFY
     thresholds: Thresholds = Thresholds()
-    metrics_port: Port | None = None  # a second, token-less /metrics: bind it to an operator
+    metrics_port: BindPort | None = None  # a second, token-less /metrics: bind it to an operator
     metrics_host: str = "127.0.0.1"  # address only (the API's /metrics needs a read token)
     # the route store's journal (routes.sqlite): versions continue across a restart; by default
     # systemd's $STATE_DIRECTORY (the unit's StateDirectory=), else memory only
@@ -294,8 +297,8 @@ class LidarConfig(Model):
     source: Literal["udp", "pcap"] = "udp"
     host: IPv4 = "0.0.0.0"
     sensor_host: IPv4 | None = None
-    msop_port: Port = 6699
-    difop_port: Port = 7788
+    msop_port: BindPort = 6699
+    difop_port: BindPort = 7788
     pcap: RelPath | None = None
     angles_csv: RelPath | None = None
     min_range_m: NonNeg = 0.4
@@ -345,7 +348,7 @@ class RsuConfig(Model):
     perception: PerceptionConfig = PerceptionConfig()
     record: RecordConfig = RecordConfig()
     zenoh: ZenohConfig | None = None  # defaults to transport.edge
-    metrics_port: Port | None = None
+    metrics_port: BindPort | None = None
 
 
 class CanSignalRef(Model):
@@ -506,7 +509,7 @@ class CavConfig(Model):
     destination: PlaceConfig | None = None
     default_route: DeviceId | None = None
     sensing_range_m: Positive = 50.0
-    metrics_port: Port | None = None
+    metrics_port: BindPort | None = None
 
     @model_validator(mode="after")
     def _unique_links(self) -> Self:

@@ -3,7 +3,14 @@ deployment loaded once per run, loopback zenoh sessions, rmw_zenoh's key format,
 a real ROS 1 master with rospy listeners (Debian's ros-core / python3-rospy);
 and the field made secure (a CA and a certificate per device in a tmp folder).
 
-Loopback ports come from smdt.fakes.rigs.ports, which the rigs, demo and benches use too.
+Loopback ports: never pick one by binding 0, closing and passing the number on (the old
+``free_port``, a race with every ephemeral port the host opens meanwhile). Whoever listens binds
+port 0 and says what it got; smdt.fakes.rigs.ports, which the rigs, demo and benches use too:
+- a daemon: port 0 in its config, then ``start_daemon(name, argv, tmp_path)`` -> ``.ports``
+  (its $RUNTIME_DIRECTORY/ports.json), or the `start_daemon` fixture here (stopped at the end);
+- a zenoh session: ``listening_session(mode)`` -> (session, locator), or `zenoh_pair`/`router`;
+- an in-process HTTP app: ``HttpThread(app).start().port``;
+- a port that refuses connections: ``with refusing_port() as port: ...``.
 """
 
 from __future__ import annotations
@@ -26,9 +33,11 @@ import pytest
 import yaml
 import zenoh
 
+from smdt.bound_ports import port_of
 from smdt.config import Deployment, ZenohConfig, load_deployment, parse_deployment
 from smdt.drivers.autoware import types
-from smdt.fakes.rigs.ports import free_port
+from smdt.fakes.rigs.ports import Daemon, free_port, listening_session
+from smdt.fakes.rigs.ports import start_daemon as _start_daemon
 from smdt.roadnet.net import RoadNet
 from smdt.roadnet.sumo import load_roadnet
 from smdt.security import pki
@@ -107,9 +116,8 @@ def wait_until() -> Wait:
 @pytest.fixture
 def zenoh_pair() -> Iterator[tuple[zenoh.Session, zenoh.Session]]:
     """Two peer sessions on loopback TCP: the first listens, the second dials it."""
-    port = free_port()
-    listener = open_session(ZenohConfig(mode="peer", listen=[f"tcp/127.0.0.1:{port}"]))
-    dialer = open_session(ZenohConfig(mode="peer", connect=[f"tcp/127.0.0.1:{port}"]))
+    listener, locator = listening_session("peer")
+    dialer = open_session(ZenohConfig(mode="peer", connect=[locator]))
     yield listener, dialer
     dialer.close()
     listener.close()
@@ -117,11 +125,26 @@ def zenoh_pair() -> Iterator[tuple[zenoh.Session, zenoh.Session]]:
 
 @pytest.fixture
 def router() -> Iterator[tuple[int, zenoh.Session]]:
-    """A zenoh router listening on a loopback port: (port, session)."""
-    port = free_port()
-    session = open_session(ZenohConfig(mode="router", listen=[f"tcp/127.0.0.1:{port}"]))
-    yield port, session
+    """A zenoh router listening on a loopback port (bound by itself): (port, session)."""
+    session, locator = listening_session("router")
+    yield port_of(locator), session
     session.close()
+
+
+@pytest.fixture
+def start_daemon(tmp_path: Path) -> Iterator[Callable[..., Daemon]]:
+    """`start_daemon(name, argv, need=(), env=None)`: `python -m argv...` (configure its ports
+    as 0) started with its runtime folder under tmp_path; returns once it has written
+    ports.json, as a `Daemon` (``.ports``, ``.proc``, ``.log``); SIGTERMed at the end."""
+    started: list[Daemon] = []
+
+    def start(name: str, argv: list[str], **kw: Any) -> Daemon:
+        started.append(_start_daemon(name, argv, tmp_path, **kw))
+        return started[-1]
+
+    yield start
+    for daemon in reversed(started):
+        daemon.stop()
 
 
 def _rmw_key(topic: str, typename: str, hash_part: str | None = None) -> str:

@@ -98,7 +98,8 @@ class RigOptions:
 def rig_deployment(o: RigOptions, p: dict[str, int],
                    link_address: Callable[[str], tuple[str, str]],
                    workdir: Path) -> dict[str, Any]:
-    """The deployment YAML (as a dict) of a rig with ports `p` and files under `workdir`."""
+    """The deployment YAML (as a dict) of a rig with ports `p` and files under `workdir`; a
+    port of 0 is bound by whoever listens there and read back (smdt.fakes.rigs.ports)."""
     signing_key = workdir / "route_signing.pem"
     links = [{"name": name, "kind": kind, "priority": i + 1,
               "http": link_address(name)[0], "zenoh": link_address(name)[1],
@@ -122,7 +123,7 @@ def rig_deployment(o: RigOptions, p: dict[str, int],
     if o.frame:
         cav["frame"] = o.frame
     if o.can:
-        cav["can"] = {"interface": "virtual", "channel": f"rig-{p['zenoh']}",
+        cav["can"] = {"interface": "virtual", "channel": "rig-can",  # one process's bus
                       "dbc": str(DBC), "frames": FIELD_DBC_COUNTERS}
     return {"site": SITE, "network": {"net": str(NET), "speed_limit_kmh": 20},
             "transport": {"cloud": {"mode": "router",

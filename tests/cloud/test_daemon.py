@@ -71,7 +71,7 @@ def test_accident_on_the_default_route_is_avoided(cloud, session) -> None:
             continue
         if event.kind == "accident" and event.element == "A2B" and event.state == "open":
             accident = event
-    assert accident is not None, "".join(cloud["lines"])
+    assert accident is not None, cloud["log"].read_text()[-3000:]
     assert accident.evidence == ["rsu-1"]
 
     # the CAV already on the default route is re-planned and told so on its route key

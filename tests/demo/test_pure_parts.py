@@ -13,21 +13,34 @@ from smdt.config import Deployment, load_deployment
 from smdt.demo.collect import latency_terms, route_name
 from smdt.demo.report import summary, text_tables
 from smdt.demo.run import RunOptions
-from smdt.demo.setup import Ports, write_run
+from smdt.demo.setup import Ports, can_group, write_run
 from smdt.demo.vehicles import centre_pose, path_edges
 from smdt.roadnet.mapmatch import MapMatcher
 from smdt.roadnet.net import RoadNet
 
 
 def test_the_run_copy_of_the_field_is_valid_and_uses_its_own_ports(tmp_path: Path) -> None:
-    ports = Ports()
+    ports = Ports()  # nothing bound yet: every listener is asked to bind port 0
     dep = load_deployment(write_run(tmp_path, ports, rsu_rate_hz=5.0))
     assert [r.rate_hz for r in dep.rsus] == [5.0, 5.0, 5.0]
-    used = [ports.zenoh, ports.http, ports.world, *ports.autoware.values(),
-            *ports.metrics.values(), *ports.radio_control.values()]
-    used += [p for pair in ports.lidar.values() for p in pair]
-    used += [p for links in ports.links.values() for pair in links.values() for p in pair]
-    assert len(used) == len(set(used))
+    assert dep.transport.cloud.listen == ["tcp/127.0.0.1:0"]
+    assert dep.cloud.http.port == 0
+    assert {(r.lidar.msop_port, r.lidar.difop_port) for r in dep.rsus} == {(0, 0)}
+    assert {c.metrics_port for c in dep.cavs} == {0}
+    # what the processes reported goes into the next copy
+    ports.zenoh, ports.http = 40001, 40002
+    ports.lidar["rsu-3"] = (40003, 40004)
+    ports.links["cav-1"] = {"wimax": (40005, 40006)}
+    ports.autoware["cav-2"] = 40007
+    dep = load_deployment(write_run(tmp_path, ports, rsu_rate_hz=5.0))
+    assert dep.transport.edge.connect == ["tcp/127.0.0.1:40001"]
+    assert dep.cloud.http.port == 40002
+    assert (dep.rsu("rsu-3").lidar.msop_port, dep.rsu("rsu-3").lidar.difop_port) == (40003, 40004)
+    wimax = dep.cav("cav-1").links[0]
+    assert (wimax.name, wimax.http, wimax.zenoh) == ("wimax", "http://127.0.0.1:40005",
+                                                     "tcp/127.0.0.1:40006")
+    assert dep.cav("cav-2").autoware.zenoh.connect == ["tcp/127.0.0.1:40007"]
+    assert not list(tmp_path.glob(".field-*"))  # replaced atomically, no temp file left
     cav1, cav2 = dep.cav("cav-1"), dep.cav("cav-2")
     assert cav1.autoware.zenoh.namespace != cav2.autoware.zenoh.namespace
     assert cav1.can is not None
@@ -48,6 +61,12 @@ def test_the_field_listens_on_the_real_network_and_the_demo_on_loopback(
     demo = load_deployment(write_run(tmp_path, Ports(), rsu_rate_hz=5.0))
     assert {(r.lidar.host, r.lidar.sensor_host) for r in demo.rsus} == {("127.0.0.1",
                                                                           "127.0.0.1")}
+
+
+def test_can_groups_differ_per_run_and_cav() -> None:
+    groups = {can_group(pid, i) for pid in (1, 2, 4_194_303, 12345) for i in range(4)}
+    assert len(groups) == 16
+    assert all(g.startswith("239.") for g in groups)
 
 
 def test_a_waypoint_path_becomes_the_route_it_follows(field_deployment: Deployment,
@@ -136,3 +155,42 @@ def test_the_tls_run_makes_its_own_ca_and_a_certificate_per_device(tmp_path: Pat
         cert = device_settings(dep, device)["transport/link/tls/connect_certificate"]
         assert common_name(Path(cert).read_bytes()) == device
     assert all(link.http.startswith("https://") for c in dep.cavs for link in c.links)
+
+
+def test_the_route_given_is_the_last_the_cloud_gave_before_the_first_junction() -> None:
+    from smdt.demo.collect import given_at_start
+
+    r1, r2 = ["O2A", "A2B", "B2C", "C2E"], ["O2A", "A2D", "D2C", "C2E"]
+    record = [{"status": "ok", "links": r1, "version": 1},  # initial, before the event
+              {"status": "ok", "links": r2, "version": 2},  # at S_thre, around it
+              {"status": "unreachable", "links": [], "version": 0},
+              {"status": "ok", "links": r2[2:], "version": 3}]  # mid-way, past A
+    assert given_at_start(record, "O2A")["version"] == 2
+    assert given_at_start(record[:1], "O2A")["version"] == 1
+    assert given_at_start(record[2:], "O2A") is None
+
+
+def test_source_pdr_from_the_clouds_metrics() -> None:
+    from smdt.demo.collect import source_pdr
+
+    text = ('# TYPE smdt_source_pdr gauge\nsmdt_source_pdr{source="rsu-1"} 1.0\n'
+            'smdt_source_pdr{source="cav-2"} 0.96\n')
+    assert source_pdr(text) == {"rsu-1": 1.0, "cav-2": 0.96}
+
+
+def test_a_case_that_did_not_finish_is_a_failed_row_that_says_why(tmp_path: Path) -> None:
+    from smdt.demo.cases import CASES
+    from smdt.demo.report import write_report
+    from smdt.demo.run import failed_case
+
+    bad = failed_case(CASES[1], RuntimeError("rsu-2 sent no READY within 120 s"), 130.0,
+                      {"rsu-2": "line one\nlidar: no packets"})
+    report = summary([bad], wall_s=131.0, options=RunOptions())
+    assert report["pass"] is False
+    (row,) = report["cases"]
+    assert row["checks"] == {"the case ran to its end": False}
+    text = text_tables(report)
+    assert "case 1 FAILED the case ran to its end: RuntimeError: rsu-2 sent no READY" in text
+    assert "rsu-2.log: lidar: no packets" in text
+    write_report(tmp_path, [bad], report)  # no picture for it, but a report
+    assert "the case ran to its end: NO" in (tmp_path / "report.md").read_text()
