@@ -102,8 +102,9 @@ def _proc(pid: int) -> tuple[float, float]:
     return cpu, rss
 
 
-def _metrics(base: str) -> dict[str, float]:
-    text = requests.get(f"{base}/metrics", timeout=10).text
+def _metrics(base: str, token: str) -> dict[str, float]:
+    text = requests.get(f"{base}/metrics", timeout=10,
+                        headers={"Authorization": f"Bearer {token}"}).text
     out = {"messages": 0.0, "shed": 0.0, "pdr_min": 1.0}
     for family in text_string_to_metric_families(text):
         for sample in family.samples:
@@ -120,9 +121,9 @@ def _metrics(base: str) -> dict[str, float]:
 def _step(base: str, token: str, pid: int, rsus: int, *, warmup_s: float,
           measure_s: float) -> dict[str, Any]:
     time.sleep(warmup_s)  # the publishers ramp to the new count; the cloud settles
-    m0, (cpu0, _), t0 = _metrics(base), _proc(pid), time.time()
+    m0, (cpu0, _), t0 = _metrics(base, token), _proc(pid), time.time()
     time.sleep(measure_s)
-    m1, (cpu1, rss), t1 = _metrics(base), _proc(pid), time.time()
+    m1, (cpu1, rss), t1 = _metrics(base, token), _proc(pid), time.time()
     window = requests.get(f"{base}/v1/latency", params={"since": t0}, timeout=10,
                           headers={"Authorization": f"Bearer {token}"}).json()
     age = window.get("dt_age", {})
@@ -143,7 +144,7 @@ def run(steps: list[int], *, warmup_s: float, measure_s: float, soak_s: float,
         # port 0: the cloud binds and reports what it got (ports.json in its runtime folder)
         config = deployment(top, {"zenoh": 0, "http": 0}, Path(tmp))
         dep = yaml.safe_load(config.read_text())
-        token = dep["cavs"][0]["token"]
+        token = dep["cloud"]["http"]["readers"][0]["token"]  # an operator's read token
         runtime = Path(tmp) / "cloud.run"
         cloud = subprocess.Popen([sys.executable, "-m", "smdt.cli", "cloud", "--config",
                                   str(config), "--log-level", "warning"],

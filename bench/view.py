@@ -10,6 +10,7 @@ reported by one RSU and fused by the engine (the same path as the cloud's).
 from __future__ import annotations
 
 import argparse
+import hashlib
 import shutil
 import statistics
 import threading
@@ -86,7 +87,7 @@ def _draw_ms(frames: dict[str, dict[str, Any]], net: dict[str, Any], reps: int
     hub = ViewHub()
     hub.set_net(net)
     app = FastAPI()
-    mount(app, hub, [TOKEN])
+    mount(app, hub, [hashlib.sha256(TOKEN.encode()).hexdigest()])  # readers are digests
     port = free_port()
     server = uvicorn.Server(uvicorn.Config(app, host="127.0.0.1", port=port, log_config=None,
                                            access_log=False, lifespan="off"))

@@ -235,7 +235,7 @@ def _v1(app: FastAPI, service: CloudService) -> None:
         oldest first; `dropped` counts the oldest ones no longer kept."""
         who = _caller(service, request)
         if who != cav_id:
-            raise ApiError(403, "cav_id", f"this token belongs to {who}, not {cav_id!r}")
+            raise ApiError(403, "cav_id", f"this token is not {cav_id!r}'s")  # names no owner
         if not math.isfinite(since):
             raise ApiError(422, "since", "must be a finite time in seconds since the epoch")
         return JSONResponse({"cav_id": cav_id, "dropped": service.given.dropped(cav_id),

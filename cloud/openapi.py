@@ -45,6 +45,7 @@ OPERATIONS: dict[tuple[str, str], tuple[str, str | None, tuple[int, ...]]] = {
     ("/v1/dt", "get"): ("dt", READER, (401, 403, 429)),
     ("/v1/events", "get"): ("events", READER, (401, 403, 429)),
     ("/v1/cavs/{cav_id}/route", "post"): ("route", CAV, (401, 403, 413, 422, 429)),
+    ("/v1/cavs/{cav_id}/routes", "get"): ("routes_given", CAV, (401, 403, 422, 429)),
     ("/v1/routes/{route_id}/waypoints.csv", "get"): ("waypoints", CAV, (401, 404, 422, 429)),
 }
 # a reply's route id and version are how its waypoint file is fetched (an OpenAPI link)

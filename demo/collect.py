@@ -224,7 +224,10 @@ def collect(run: CaseRun) -> dict[str, Any]:
                   and t["junction"] == "A" and t["outcome"] in ("applied", "same")), None)
     world = json.loads((run.run / "world.json").read_text(encoding="utf-8"))
     # what the cloud gave the ego over the whole case, from its own record
-    record = _get(f"{base}/v1/cavs/{spec.ego}/routes", headers=auth).json()["given"]
+    ego = dep.cav(spec.ego)  # the record is the CAV's own: read with its token (a lab's inline)
+    ego_auth = {"Authorization": f"Bearer {ego.token.get_secret_value()}"}
+    record = _get(f"{base}/v1/cavs/{spec.ego}/routes", headers=ego_auth,
+                  verify=verify).json()["given"]
     for g in record:
         g["route"] = route_name(dep.routes, g["links"])
     decided = given_at_start(record, spec.starts[spec.ego].edge)

@@ -9,6 +9,7 @@ run is paced to `speed` × real time, so a person can follow it.
 
 from __future__ import annotations
 
+import hashlib
 import threading
 import time
 from dataclasses import dataclass, replace
@@ -54,7 +55,7 @@ class SimView:
         self.hub = ViewHub()
         self.hub.set_net(self.source.layout.message)
         app = FastAPI(docs_url=None, redoc_url=None, openapi_url=None)
-        mount(app, self.hub, [spec.token])
+        mount(app, self.hub, [hashlib.sha256(spec.token.encode()).hexdigest()])
         self.server = uvicorn.Server(uvicorn.Config(app, host=spec.host, port=spec.port,
                                                     log_config=None, access_log=False,
                                                     lifespan="off"))

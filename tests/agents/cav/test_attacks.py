@@ -16,7 +16,7 @@ from cryptography.hazmat.primitives.asymmetric.ed25519 import Ed25519PrivateKey
 from smdt import keys
 from smdt.config import ZenohConfig
 from smdt.fakes.rigs.cav import CavRig
-from smdt.fakes.rigs.cav_field import CAV, SITE, RigOptions
+from smdt.fakes.rigs.cav_field import CAV, READER, SITE, RigOptions
 from smdt.messages import RouteReply, encode
 from smdt.route_signature import RouteSigner
 from smdt.transport import open_session
@@ -114,7 +114,8 @@ def test_a_corrupted_outbox_is_moved_aside_and_the_cav_starts(rig: CavRig, wait_
     assert rig.observer.wait(lambda o: o.states[-1].stamp > stopped + 1.0, 20)
 
     def restarts() -> float:  # the cloud steps at 10 Hz: it may hear the state a step later
-        text = requests.get(f"{rig.cloud_url}/metrics", timeout=5).text
+        text = requests.get(f"{rig.cloud_url}/metrics", timeout=5,
+                            headers={"Authorization": f"Bearer {READER}"}).text
         found = [line for line in text.splitlines()
                  if line.startswith("smdt_ingest_restarts_total")
                  and 'source="cav-1"' in line and 'topic="cav/state"' in line]

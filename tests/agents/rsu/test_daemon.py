@@ -334,8 +334,7 @@ def test_autoware_objects_through_both_mappings(tmp_path, router, spawn, mapping
 def test_a_capture_through_the_node_in_process(tmp_path) -> None:
     """`lidar.source: pcap` (paced like the sensor), the same node the daemon runs."""
     capture = tmp_path / "rsu3.pcap"
-    # from the unit's LIDAR_IP
-    write_pcap(capture, fake_rsu3(time.time()), revolutions=6, msop_port=6703, difop_port=7792)
+    write_pcap(capture, fake_rsu3(time.time()), revolutions=6)  # from the unit's LIDAR_IP
     # rsu.zenoh overrides transport.edge: a peer of its own, no router needed in-process
     config = field_copy(tmp_path, 0, lidar={"source": "pcap", "pcap": str(capture),
                                             "sensor_host": LIDAR_IP},

@@ -30,9 +30,11 @@ def problems(data: dict[str, Any], deploy_dir: Path) -> list[tuple[str, str]]:
 
 
 def secure_data(dep: Deployment) -> dict[str, Any]:
-    data = dep.model_dump(mode="json")
-    for cav in data["cavs"]:
-        cav["token"] = "a-token-of-16-chars"
+    data = dep.model_dump(mode="json")  # secrets come out masked: give each its own again
+    for i, cav in enumerate(data["cavs"]):
+        cav["token"] = f"a-token-of-16-chars-{i}"
+    for i, reader in enumerate(data["cloud"]["http"]["readers"]):
+        reader["token"] = f"a-reader-token-of-16-{i}"
     return data
 
 
