@@ -7,15 +7,19 @@ for good and memory stays bounded (at most `per_source` lists for each of at mos
 `max_sources` sources). A CAV's states and an RSU's health are not shed that way: a CAV that
 comes back from standalone flushes its whole offline queue at once, and none of it may be lost;
 they are bounded by `backlog` per source instead (the CAV outbox's own size). Shed arrivals
-are counted per stream; arrivals of a source beyond `max_sources` are counted as `overflow`
-(an id flood cannot grow the queue).
+are counted per stream, and a small record of each (`summarize`: e.g. its stream, source, seq
+and stamp, never the payload) is handed over (`take_shed`, at most `max_shed` between two
+steps) so the cloud counts it as delivered: shedding is the cloud's choice, not a loss on the
+network, and a source's PDR must not say otherwise. Arrivals
+of a source beyond `max_sources` are counted as `overflow` (an id flood cannot grow the queue).
 """
 
 from __future__ import annotations
 
 import threading
 from collections import Counter, OrderedDict, deque
-from typing import Generic, Protocol, TypeVar
+from collections.abc import Callable
+from typing import Any, Generic, Protocol, TypeVar
 
 
 class Keyed(Protocol):
@@ -34,7 +38,8 @@ class IngestQueue(Generic[A]):
     """Thread-safe: `put` from the transport's threads, `drain` from the DT loop."""
 
     def __init__(self, per_source: int = 4, max_sources: int = 10_000,
-                 backlog: int = 10_000) -> None:
+                 backlog: int = 10_000, max_shed: int = 20_000,
+                 summarize: Callable[[A], Any] | None = None) -> None:
         if per_source < 1 or max_sources < 1 or backlog < 1:
             raise ValueError("per_source, max_sources and backlog must be at least 1")
         self.per_source = per_source
@@ -42,6 +47,8 @@ class IngestQueue(Generic[A]):
         self.max_sources = max_sources
         self.shed: Counter[str] = Counter()  # by stream ("rsu/objects"), and "overflow"
         self._pending: OrderedDict[tuple[str, str, str], deque[A]] = OrderedDict()
+        self._summarize = summarize
+        self._shed: deque[Any] = deque(maxlen=max_shed)
         self._lock = threading.Lock()
         self._count = 0
 
@@ -56,7 +63,9 @@ class IngestQueue(Generic[A]):
                 waiting = self._pending[key] = deque()
             bound = self.per_source if arrival.topic == "objects" else self.backlog
             if len(waiting) >= bound:
-                waiting.popleft()
+                dropped = waiting.popleft()
+                if self._summarize is not None:
+                    self._shed.append(self._summarize(dropped))
                 self.shed[f"{arrival.role}/{arrival.topic}"] += 1
                 self._count -= 1
             waiting.append(arrival)
@@ -68,6 +77,13 @@ class IngestQueue(Generic[A]):
             pending, self._pending = self._pending, OrderedDict()
             self._count = 0
         return [a for waiting in pending.values() for a in waiting]
+
+    def take_shed(self) -> list[Any]:
+        """The records of the arrivals shed since the last call, oldest first (to count)."""
+        with self._lock:
+            shed = list(self._shed)
+            self._shed.clear()
+        return shed
 
     def empty(self) -> bool:
         return len(self) == 0

@@ -62,6 +62,13 @@ class Arrival:
     error: MessageError | None = None
 
 
+def _shed_record(a: Arrival) -> tuple[str, str, int, float, float] | None:
+    """What the seq counters need of a shed arrival (not its objects)."""
+    if a.msg is None or a.error is not None:
+        return None
+    return f"{a.role}/{a.topic}", a.msg.src, a.msg.seq, a.msg.stamp, a.received
+
+
 class CloudNode:
     """The cloud daemon's serving parts; the engine is only touched under `service.lock`."""
 
@@ -69,7 +76,8 @@ class CloudNode:
         self.service = service
         self.dep = service.dep
         # bounded per source, newest kept: a cloud that falls behind sheds old lists
-        self.inbox: IngestQueue[Arrival] = IngestQueue(self.dep.cloud.ingest_per_source)
+        self.inbox: IngestQueue[Arrival] = IngestQueue(self.dep.cloud.ingest_per_source,
+                                                       summarize=_shed_record)
         self._shed_seen: dict[str, int] = {}
         self.limiter = EveryMinute()
         self.devices = {"rsu": frozenset(r.id for r in self.dep.rsus),
@@ -239,6 +247,9 @@ class CloudNode:
         service = self.service
         now = service.clock()
         with service.lock:
+            for record in self.inbox.take_shed():  # received, not applied: still delivered
+                if record is not None:
+                    service.engine.ingest.accept(*record)
             for arrival in self.inbox.drain():
                 self._apply(arrival)
             result = service.engine.step(now)

@@ -20,7 +20,7 @@ class Arr:
 
 
 def test_a_source_keeps_its_newest_and_the_rest_is_shed_and_counted() -> None:
-    q: IngestQueue[Arr] = IngestQueue(per_source=3)
+    q: IngestQueue[Arr] = IngestQueue(per_source=3, summarize=lambda a: a.seq)
     for seq in range(10):
         q.put(Arr("rsu", "objects", "rsu-1", seq))
     q.put(Arr("cav", "state", "cav-1", 0))
@@ -29,6 +29,8 @@ def test_a_source_keeps_its_newest_and_the_rest_is_shed_and_counted() -> None:
     assert [a.seq for a in out if a.device == "rsu-1"] == [7, 8, 9]  # newest, in order
     assert [a.device for a in out].count("cav-1") == 1  # one source never sheds another's
     assert q.shed == {"rsu/objects": 7}
+    assert q.take_shed() == list(range(7))  # their records, to count them as delivered
+    assert q.take_shed() == []
     assert len(q) == 0
     assert q.drain() == []
 
