@@ -41,10 +41,6 @@ def _delay(text: str | None) -> tuple[float, float] | None:
     return pair
 
 
-def view_url(port: int, token: str) -> str:
-    return f"http://127.0.0.1:{port}/view?token={token}"
-
-
 def _parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="smdt demo", description=__doc__.splitlines()[0])
     p.add_argument("--case", type=int, choices=sorted(CASES), action="append",
@@ -81,9 +77,8 @@ def main(argv: list[str]) -> int:
     def progress(line: str) -> None:
         print(line, file=sys.stderr, flush=True)
 
-    if view_port:
-        # the operator asked for this URL: its token is a fresh one for this run only
-        progress(f"live view: {view_url(view_port, view_token)}")
+    # --view: the URL (its token is a fresh one for this run only) is printed by each case once
+    # its cloud serves it; the page keeps one port and reconnects from case to case
     t0 = time.monotonic()
     results: list[dict[str, Any]] = []
     try:

@@ -43,6 +43,11 @@ class RunOptions:
     tls: bool = False
 
 
+def view_url(port: int, token: str) -> str:
+    """The live view of a case's cloud (`smdt demo --view`)."""
+    return f"http://127.0.0.1:{port}/view?token={token}"
+
+
 class CaseRun:
     def __init__(self, spec: CaseSpec, run: Path, options: RunOptions, progress: Progress) -> None:
         self.spec, self.run, self.o, self.say = spec, run, options, progress
@@ -135,6 +140,8 @@ class CaseRun:
         self.ports.zenoh, self.ports.http = port_of(str(bound["zenoh"])), int(bound["http"])
         self._write()
         self.say(f"{self._stamp()} cloud ready")
+        if self.o.view_port:
+            self.say(f"{self._stamp()} live view: {view_url(self.ports.http, self.o.view_token)}")
         self._observe()
         radios = {cav.id: self._spawn(f"radios-{cav.id}", [
             "smdt.fakes.radio.cav_radios", "--config", cfg, "--id", cav.id,

@@ -124,7 +124,7 @@ def test_view_option_gives_every_case_one_view_port_and_token(tmp_path: Path) ->
 
     from smdt.cloud.api import create_app
     from smdt.cloud.service import CloudService
-    from smdt.demo.cli import view_url
+    from smdt.demo.run import view_url
     from smdt.fakes.rigs.ports import free_port
 
     port, token = free_port(), "view-token-of-this-demo-run"
