@@ -129,8 +129,13 @@ def test_spoofed_devices_ghosts_and_a_poisoned_seq_leave_the_dt_unchanged(cloud,
         def metrics() -> str:
             return requests.get(f"{http}/metrics", headers=AUTH, timeout=5).text
 
+        stream = {"source": "rsu-2", "topic": "rsu/objects"}
+        # the loop stops at the first snapshot with the car: its last lists may still be on
+        # their way into the DT, so wait for every one (+ the jump) before reading the counters
         assert wait_until(lambda: _sample(metrics(), "smdt_ingest_foreign_total",
-                                          reason="unknown_device") >= expected_unknown, 30)
+                                          reason="unknown_device") >= expected_unknown
+                          and _sample(metrics(), "smdt_ingest_messages_total", **stream)
+                          >= seq + 1, 30)
         text = metrics()
         assert _sample(text, "smdt_ingest_foreign_total", reason="unknown_device") == \
             expected_unknown
@@ -138,7 +143,6 @@ def test_spoofed_devices_ghosts_and_a_poisoned_seq_leave_the_dt_unchanged(cloud,
         assert "ghost" not in text
         assert "rsu-9" not in text
         assert _sample(text, "smdt_users") == 0
-        stream = {"source": "rsu-2", "topic": "rsu/objects"}
         assert _sample(text, "smdt_ingest_future_stamps_total", **stream) == 1
         assert _sample(text, "smdt_ingest_seq_jumps_total", **stream) == 1
         assert _sample(text, "smdt_ingest_duplicates_total", **stream) == 0
