@@ -55,8 +55,8 @@ def deployment(rsus: int, ports: dict[str, int], folder: Path) -> Path:
     for cav in dep["cavs"]:
         cav["can"]["dbc"] = str((FIELD.parent / cav["can"]["dbc"]).resolve())
         cav["standalone"]["queue_dir"] = str(folder / cav["id"])
-        cav["autoware"].pop("waypoint_dir", None) if cav["autoware"]["flavour"] != "ai" \
-            else cav["autoware"].update(waypoint_dir=str(folder / cav["id"] / "wp"))
+        if cav["autoware"]["flavour"] == "ai":
+            cav["autoware"]["waypoint_dir"] = str(folder / cav["id"] / "wp")
     dep["transport"]["cloud"] = {"mode": "router", "listen": [f"tcp/127.0.0.1:{ports['zenoh']}"]}
     dep["cloud"]["http"] = {**dep["cloud"].get("http", {}), "host": "127.0.0.1",
                             "port": ports["http"]}

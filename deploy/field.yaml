@@ -1,3 +1,7 @@
+# LAB CONFIGURATION: security is OFF here (`transport.insecure: true`, inline demo tokens) so that
+# the demo and the tests run on one machine without a CA. Its roads, devices and LiDAR addresses
+# are the real field's; before it goes on the field, switch it to TLS as the transport comment
+# below says, and give the CAVs and readers `token_sha256` only.
 # The Tokyo Tech Smart Mobility R&E Field of the paper's Section IV, as a deployment.
 # A square road section (corners A, B, C, D, 76 m a side; left-hand traffic, 20 km/h, priority
 # junctions; see field.nod.xml),
@@ -13,7 +17,7 @@ network:
   jam_density_per_lane: 0.1333
   speed_limit_kmh: 20
 
-# Plain TCP/HTTP on loopback: this file is the lab copy of the field (tests, demo). On the field,
+# Lab only: plain TCP/HTTP on loopback (tests, demo). On the field,
 # replace `insecure: true` with `tls: {ca: pki/ca.crt, dir: pki}` (`smdt pki init|issue`), use
 # tls/ endpoints and https:// links; `smdt acl --config` prints the router's access control.
 transport:

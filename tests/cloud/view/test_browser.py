@@ -40,7 +40,7 @@ if not Path(CHROMIUM).exists():  # CI installs it (.ci/run); say so rather than 
     if os.environ.get("CI"):
         raise RuntimeError(f"chromium is not installed at {CHROMIUM} (apt-get install chromium)")
     pytest.skip(f"no chromium at {CHROMIUM}: apt-get install chromium", allow_module_level=True)
-sync_api = pytest.importorskip("playwright.sync_api", reason="pip install playwright")
+from playwright import sync_api  # noqa: E402  (the test extra installs it)
 
 
 class Cloud:

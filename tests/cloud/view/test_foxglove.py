@@ -12,21 +12,18 @@ import struct
 from collections.abc import Iterator
 from typing import Any
 
+import foxglove  # noqa: F401  (the cloud and test extras install both: missing ones fail)
 import pytest
+from google.protobuf import descriptor_pb2, descriptor_pool, message_factory
+from pydantic import ValidationError
+from websockets.sync.client import connect
 
-pytest.importorskip("foxglove", reason="pip install 'smdt[cloud]'")
-descriptor_pb2 = pytest.importorskip("google.protobuf.descriptor_pb2",
-                                     reason="pip install protobuf")
-from google.protobuf import descriptor_pool, message_factory  # noqa: E402
-from pydantic import ValidationError  # noqa: E402
-from websockets.sync.client import connect  # noqa: E402
-
-from smdt.cloud.node import CloudNode  # noqa: E402
-from smdt.cloud.service import CloudService  # noqa: E402
-from smdt.cloud.view.foxglove import SCENE_TOPIC, TABLE_TOPIC, scene_update  # noqa: E402
-from smdt.config import Deployment, FoxgloveConfig, TransportConfig, ZenohConfig  # noqa: E402
-from smdt.fakes.rigs.ports import free_port  # noqa: E402
-from smdt.messages import CavState, Label, Object, ObjectList, Place  # noqa: E402
+from smdt.cloud.node import CloudNode
+from smdt.cloud.service import CloudService
+from smdt.cloud.view.foxglove import SCENE_TOPIC, TABLE_TOPIC, scene_update
+from smdt.config import Deployment, FoxgloveConfig, TransportConfig, ZenohConfig
+from smdt.fakes.rigs.ports import free_port
+from smdt.messages import CavState, Label, Object, ObjectList, Place
 
 pytestmark = pytest.mark.timeout(60)
 OBJECTS = [Object(track_id=1, label=Label.CAR, x=-1.6, y=-20.0, yaw=1.57, vy=3.0),

@@ -6,14 +6,13 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import mcap.reader as mcap_reader  # the test extra installs it: a missing one fails
 import pytest
 
 from smdt.agents.rsu.bag.record import OBJECTS_TOPIC, TF_STATIC_TOPIC, BagRecorder
 from smdt.config import LidarConfig, Pose, RsuConfig
 from smdt.drivers.autoware.types import typestore
 from smdt.messages import Label, Object
-
-mcap_reader = pytest.importorskip("mcap.reader", reason="pip install mcap")
 
 T0 = 1_790_000_000.0
 RSU = RsuConfig(id="rsu-7", pose=Pose(x=20.0, y=-5.0, z=4.5, yaw_deg=90.0), range_m=40.0,

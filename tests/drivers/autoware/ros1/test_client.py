@@ -8,7 +8,7 @@ import pytest
 from smdt.drivers.autoware.ros1 import lane
 from smdt.drivers.autoware.ros1.client import Ros1Adapter, Ros1Error, Ros1Settings
 from smdt.drivers.autoware.waypoint_loader import read_lane
-from smdt.fakes.rigs.ports import free_port
+from smdt.fakes.rigs.ports import refusing_port
 
 FILE = "x,y,z,yaw,velocity,change_flag,steering_flag\n1,2,3,0.5,36,0,1\n2,2,3,0.5,36,0,2\n"
 
@@ -34,7 +34,12 @@ def test_a_latched_lane_reaches_a_rospy_subscriber(rosmaster, ros1_listener):
 
 
 def test_no_master_is_a_clear_error_and_nothing_is_published(tmp_path):
-    adapter = Ros1Adapter(Ros1Settings(master_uri=f"http://127.0.0.1:{free_port()}",
+    with refusing_port() as port:  # held, never listening: no master can be there
+        _no_master(tmp_path, port)
+
+
+def _no_master(tmp_path, port: int) -> None:
+    adapter = Ros1Adapter(Ros1Settings(master_uri=f"http://127.0.0.1:{port}",
                                        node_name="/smdt_test", ros_ip="127.0.0.1",
                                        log_dir=tmp_path))
     _, points = read_lane(FILE)
