@@ -19,6 +19,8 @@ BENCHES: dict[str, tuple[str, str]] = {
     "links": ("smdt.bench.links", "link switch, standalone, resync and T_svc with injected delay"),
     "demo": ("smdt.bench.demo", "smdt demo N times in a row beside K CPU hogs: passes, worst "
              "T_dt/T_svc"),
+    "faults": ("smdt.bench.faults", "cloud, RSU and router restarts, link flaps, loss and clock "
+               "skew while both CAVs drive: lost, recovery, duplicates, routes kept"),
     "load": ("smdt.bench.load", "RSUs one real cloud takes in: objects/s, DT age, CPU, RSS, shed"),
     "view": ("smdt.bench.view", "live view: frame build, payload and browser draw, 2,000 objects "
                                 "beside an empty DT"),

@@ -36,6 +36,7 @@ class CaseSpec:
     ego_depart_s: float = 0.0
     lead_wait_s: float = 1.0
     timeout_s: float = 90.0
+    laps: bool = False  # every CAV drives off at once and starts again where it began on arrival
 
 
 # Route #1 runs A-B: five people stand on the A2B lane within 10 m of B (d > d_thre needs four
@@ -68,3 +69,17 @@ CASE_2 = CaseSpec(
 )
 
 CASES = {1: CASE_1, 2: CASE_2}
+
+# Not a case of the paper: the field `smdt bench faults` injects its faults into. Both CAVs
+# drive laps of route #1 (start to destination, then from their start again) for as long as the
+# bench runs; the car standing on A2D is an accident rsu-3 sees, so the DT always holds an open
+# event and the routes avoid it.
+FAULT_FIELD = CaseSpec(
+    number=3,
+    title="Both CAVs driving laps beside an accident (fault injection)",
+    starts={"cav-2": Start("O2A", 24.0), "cav-1": Start("O2A", 14.0)},
+    ego="cav-1", lead=None, pedestrians=(), parked=(Start("A2D", 45.0),),
+    expected_kind="accident", expected_element="A2D", expected_source="rsu-3",
+    expected_route="route-1", timeout_s=86_400.0, laps=True,
+)
+WORLDS = {**CASES, FAULT_FIELD.number: FAULT_FIELD}  # what `smdt.demo.world --case` can run

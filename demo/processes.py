@@ -15,7 +15,7 @@ import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import BinaryIO
+from typing import Any, BinaryIO
 
 from smdt.errors import SmdtError
 
@@ -36,6 +36,8 @@ class Child:
     ready: threading.Event = field(default_factory=threading.Event)
     started: float = field(default_factory=time.monotonic)
     ready_after_s: float | None = None
+    argv: list[str] = field(default_factory=list)
+    spawn_kw: dict[str, Any] = field(default_factory=dict, repr=False)
 
     def tail(self, lines: int = 25) -> str:
         try:
@@ -64,10 +66,13 @@ class Supervisor:
         self._socks: list[socket.socket] = []
 
     def spawn(self, name: str, argv: list[str], *, on_line: Callable[[str], None] | None = None,
-              notify: bool = True, nice: int = 0, env: dict[str, str] | None = None) -> Child:
+              notify: bool = True, nice: int = 0, env: dict[str, str] | None = None,
+              append: bool = False) -> Child:
         """Start `python -m argv...`; with `on_line`, stdout also goes line by line to it (and
         stdin is a pipe the caller may write to); `nice` lowers its scheduling priority; `env`
-        adds to the environment (e.g. RUNTIME_DIRECTORY)."""
+        adds to the environment (e.g. RUNTIME_DIRECTORY); `append` keeps the log of a part
+        started before under the same name (a restart)."""
+        spawn_kw = {"on_line": on_line, "notify": notify, "nice": nice, "env": env}
         env = {**os.environ, "PYTHONUNBUFFERED": "1", "OPENBLAS_NUM_THREADS": "1",
                "OMP_NUM_THREADS": "1", **(env or {})}
         env.pop("NOTIFY_SOCKET", None)
@@ -80,7 +85,7 @@ class Supervisor:
             self._socks.append(sock)
             env.update(NOTIFY_SOCKET=str(path), WATCHDOG_USEC=str(WATCHDOG_USEC))
         log = self.logs / f"{name}.log"
-        out = log.open("wb")
+        out = log.open("ab" if append else "wb")
         piped = on_line is not None
         proc = subprocess.Popen([sys.executable, "-m", *argv], env=env,
                                 stdout=subprocess.PIPE if piped else out,
@@ -91,7 +96,7 @@ class Supervisor:
             with contextlib.suppress(ProcessLookupError):  # it may have exited already
                 os.setpriority(os.PRIO_PROCESS, proc.pid,
                                min(os.getpriority(os.PRIO_PROCESS, 0) + nice, 19))
-        child = self.children[name] = Child(name, proc, log)
+        child = self.children[name] = Child(name, proc, log, argv=list(argv), spawn_kw=spawn_kw)
         if sock is not None:
             threading.Thread(target=self._notices, args=(child, sock), daemon=True,
                              name=f"notify-{name}").start()
@@ -166,6 +171,21 @@ class Supervisor:
                 proc.wait()
                 codes[name] = None  # did not stop on SIGTERM
         return codes
+
+    def kill(self, name: str) -> int:
+        """SIGKILL one child (a crash: nothing is drained or flushed) and reap it."""
+        proc = self.children[name].proc
+        if proc.poll() is None:
+            proc.send_signal(signal.SIGKILL)
+        return proc.wait()
+
+    def restart(self, name: str, argv: list[str] | None = None) -> Child:
+        """Start a child that has exited again, as systemd's Restart= would: the same command
+        (or `argv`), environment and notify socket, its log continued."""
+        old = self.children[name]
+        if old.proc.poll() is None:
+            raise DemoError(f"{name} still runs (pid {old.proc.pid}): stop or kill it first")
+        return self.spawn(name, argv or old.argv, append=True, **old.spawn_kw)
 
     def close(self) -> None:
         running = [n for n, c in self.children.items() if c.proc.poll() is None]

@@ -64,6 +64,7 @@ class CaseRun:
         self.health: list[Health] = []
         self._t0 = time.monotonic()
         self.begun_at = time.time()  # set again when the case begins
+        self.env: dict[str, dict[str, str]] = {}  # a part's own environment (e.g. STATE_DIRECTORY)
 
     def _stamp(self) -> str:
         return f"[case {self.spec.number} {time.monotonic() - self._t0:5.1f} s]"
@@ -97,7 +98,7 @@ class CaseRun:
     def _spawn(self, name: str, argv: list[str], **kw: Any) -> Path:
         """Start a part with its own runtime folder (where it reports its ports)."""
         folder = self.run / "runtime" / name
-        self.sup.spawn(name, argv, env=runtime_env(folder), **kw)
+        self.sup.spawn(name, argv, env={**self.env.get(name, {}), **runtime_env(folder)}, **kw)
         return folder
 
     def _ports_of(self, name: str, folder: Path, need: tuple[str, ...] = ()
@@ -140,6 +141,7 @@ class CaseRun:
         self.ports.zenoh, self.ports.http = port_of(str(bound["zenoh"])), int(bound["http"])
         self._write()
         self.say(f"{self._stamp()} cloud ready")
+        self._cloud_ready()
         if self.o.view_port:
             self.say(f"{self._stamp()} live view: {view_url(self.ports.http, self.o.view_token)}")
         self._observe()
@@ -180,6 +182,10 @@ class CaseRun:
             bound = self._ports_of(cav.id, self.run / "runtime" / cav.id, ("metrics",))
             self.ports.metrics[cav.id] = int(bound["metrics"])
         self.say(f"{self._stamp()} {len(lidars)} LiDARs, {', '.join(edges)} ready")
+
+    def _cloud_ready(self) -> None:
+        """Called once the cloud's ports are known, before any edge starts (a subclass may put
+        something between the edges and the cloud, then `_write`)."""
 
     def _observe(self) -> None:
         # The harness watches as the cloud would (its certificate reads the whole site).

@@ -38,6 +38,7 @@ class Ports:
 
     zenoh: int = 0
     http: int = 0
+    edge_zenoh: int = 0  # where the RSUs dial the cloud's router, when not `zenoh` (a proxy)
     world: int = 0  # the SUMO world's zenoh (boxes to LiDARs)
     lidar: dict[str, tuple[int, int]] = field(default_factory=dict)  # rsu -> (msop, difop)
     links: dict[str, dict[str, tuple[int, int]]] = field(default_factory=dict)  # http, zenoh
@@ -76,8 +77,9 @@ def demo_deployment(field_yaml: Path, run: Path, ports: Ports, *, rsu_rate_hz: f
     dep["network"]["net"] = str((src / dep["network"]["net"]).resolve())
     proto, http_scheme = ("tls", "https") if tls else ("tcp", "http")
     router = f"{proto}/127.0.0.1:{ports.zenoh}"
+    edge = f"{proto}/127.0.0.1:{ports.edge_zenoh}" if ports.edge_zenoh else router
     dep["transport"] = {"cloud": {"mode": "router", "listen": [router]},
-                        "edge": {"mode": "client", "connect": [router]}}
+                        "edge": {"mode": "client", "connect": [edge]}}
     if tls:
         dep["transport"]["tls"] = make_pki(run / "pki", [r["id"] for r in dep["rsus"]] +
                                            [c["id"] for c in dep["cavs"]])

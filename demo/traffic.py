@@ -41,6 +41,7 @@ class Traffic:
         self.last: dict[str, Car] = {}
         self._still_since: dict[str, float] = {}
         self._braking: set[str] = set()
+        self.laps: dict[str, int] = {}
 
     def start(self) -> None:
         world = self.world.open()
@@ -75,6 +76,20 @@ class Traffic:
         """Seconds the vehicle has been standing (0 while it moves)."""
         since = self._still_since.get(vid)
         return 0.0 if since is None else self.world.time - since
+
+    def again(self, vid: str) -> None:
+        """A CAV that arrived starts its next lap from where the case began (`CaseSpec.laps`)."""
+        start = self.case.starts[vid]
+        route = next(r for r in self.dep.routes
+                     if r.id == (self.dep.cav(vid).default_route or ""))
+        dest = self.dep.poc.destination if self.dep.poc else None
+        self.laps[vid] = self.laps.get(vid, 0) + 1
+        self.world.add_held(vid, route.edges, start.pos, vtype=VTYPE,
+                            arrival_pos=dest.pos if dest else None, lap=self.laps[vid])
+        self.arrived.discard(vid)
+        self._braking.discard(vid)
+        self._still_since.pop(vid, None)
+        self.world.release(vid)
 
     def release(self, vid: str) -> None:
         self.released.add(vid)

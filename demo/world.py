@@ -29,7 +29,7 @@ import numpy as np
 
 from smdt.bound_ports import report_ports
 from smdt.config import Deployment, ZenohConfig, load_deployment
-from smdt.demo.cases import CAR_SIZE, CASES, PEDESTRIAN_SIZE, CaseSpec
+from smdt.demo.cases import CAR_SIZE, PEDESTRIAN_SIZE, WORLDS, CaseSpec
 from smdt.demo.lidars import boxes_key, encode_boxes
 from smdt.demo.record import WorldRecord
 from smdt.demo.traffic import Traffic
@@ -112,6 +112,9 @@ class World:
     # -- the case --------------------------------------------------------------------------
     def _script(self, t: float) -> None:
         case, traffic = self.case, self.traffic
+        if case.laps:
+            self._laps(t)
+            return
         if case.lead and case.lead not in traffic.released:
             traffic.release(case.lead)
             self.record.departed[case.lead] = t
@@ -130,6 +133,19 @@ class World:
         elif t > case.timeout_s:
             emit("timeout", t=round(t, 2))
             self.record.timeout = True
+            self.done = True
+
+    def _laps(self, t: float) -> None:
+        """The fault field: every CAV drives at once and starts again once it arrived."""
+        for cav_id in self.stacks:
+            if cav_id not in self.traffic.released:
+                self.traffic.release(cav_id)
+                emit("depart", cav=cav_id, t=round(t, 2))
+            elif cav_id in self.traffic.arrived:
+                self.traffic.again(cav_id)
+                emit("lap", cav=cav_id, lap=self.traffic.laps[cav_id], t=round(t, 2))
+        if t > self.case.timeout_s:
+            emit("timeout", t=round(t, 2))
             self.done = True
 
     def _follow(self, t: float | None) -> None:
@@ -174,14 +190,14 @@ def main(argv: Sequence[str]) -> int:
     parser = argparse.ArgumentParser(prog="python -m smdt.demo.world",
                                      description=__doc__.splitlines()[0])
     parser.add_argument("--config", required=True)
-    parser.add_argument("--case", type=int, choices=sorted(CASES), required=True)
+    parser.add_argument("--case", type=int, choices=sorted(WORLDS), required=True)
     parser.add_argument("--out", required=True, help="where the world's record goes (JSON)")
     parser.add_argument("--listen", required=True, help="zenoh locator the LiDARs connect to")
     args = parser.parse_args(argv)
     stop, begin = threading.Event(), threading.Event()
     signal.signal(signal.SIGTERM, lambda *_: stop.set())
     signal.signal(signal.SIGINT, lambda *_: stop.set())
-    world = World(load_deployment(args.config), CASES[args.case], args.listen)
+    world = World(load_deployment(args.config), WORLDS[args.case], args.listen)
     notifier = Notifier()
     try:
         world.open()

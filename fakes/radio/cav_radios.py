@@ -6,7 +6,8 @@ picks; every bound port goes to $RUNTIME_DIRECTORY/ports.json as `control`, `<li
 `<link>.zenoh`) and forwards to the cloud's HTTP port and zenoh listener; faults are set over
 a small HTTP control API:
 `POST /radios/{name}` with {"delay_ms": [20, 42], "bandwidth_bps": 2e6, "drop_conn_pct": 5,
-"outage": "blackhole" | "refuse" | null}; `GET /radios` lists faults and counters.
+"loss_pct": 5, "reorder_pct": 5, "outage": "blackhole" | "refuse" | null}; `GET /radios`
+lists faults and counters.
 """
 
 from __future__ import annotations
@@ -121,6 +122,8 @@ class FaultsBody(BaseModel):
     delay_ms: tuple[float, float] | None = None
     bandwidth_bps: float | None = None
     drop_conn_pct: float | None = None
+    loss_pct: float | None = None
+    reorder_pct: float | None = None
     outage: Outage | None = None
 
 

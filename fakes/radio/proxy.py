@@ -5,6 +5,11 @@ ports. Faults are changed at runtime from any thread (`set`, `cut`, `restore`, `
 - delay: one-way, uniform in [min, max] ms per chunk, order kept (a later chunk never overtakes);
 - bandwidth: serialisation time per chunk at `bandwidth_bps`, both directions;
 - loss: a share of new connections is reset at once (what a lost SYN/probe looks like end to end);
+- segment loss and reordering (`loss_pct`, `reorder_pct`, per chunk): every link carries TCP
+  (zenoh, HTTP), whose receiver gets the bytes whole and in order, so above TCP a lost segment
+  is the stream stalling one retransmission timeout (`RTO_S`, Linux's minimum) and a segment
+  that came late is the stream held until it arrives (up to `REORDER_S`); the later chunks wait
+  behind it (head-of-line blocking), as they do on a real link;
 - outage "blackhole": nothing is forwarded, bytes are discarded (the radio is out of range);
   every connection that lived through it is reset when it ends, as the association is gone;
 - outage "refuse": every connection is reset and new ones are refused (the interface is down).
@@ -23,6 +28,8 @@ from typing import Any, Literal
 
 Outage = Literal["blackhole", "refuse"]
 CHUNK = 65536
+RTO_S = 0.2  # TCP_RTO_MIN of Linux: the least a lost segment holds the stream up
+REORDER_S = 0.03  # how late a reordered segment comes, at most
 Dest = Callable[[], asyncio.StreamWriter | None]
 
 
@@ -31,6 +38,8 @@ class Faults:
     delay_ms: tuple[float, float] = (0.0, 0.0)
     bandwidth_bps: float | None = None
     drop_conn_pct: float = 0.0
+    loss_pct: float = 0.0
+    reorder_pct: float = 0.0
     outage: Outage | None = None
 
 
@@ -42,6 +51,8 @@ class ProxyStats:
     bytes_up: int = 0  # client -> target
     bytes_down: int = 0
     discarded: int = 0  # bytes eaten by a blackhole
+    lost: int = 0  # chunks held for a retransmission (loss_pct)
+    reordered: int = 0  # chunks held for a late segment (reorder_pct)
 
 
 @dataclass(eq=False)
@@ -189,6 +200,12 @@ class RadioProxy:
                 tx_free += len(data) * 8 / f.bandwidth_bps
             lo, hi = f.delay_ms
             delay = (lo + (hi - lo) * self._rng.random()) / 1000.0 if hi > 0 else 0.0
+            if f.loss_pct and self._rng.random() * 100 < f.loss_pct:
+                delay += RTO_S
+                self.stats.lost += 1
+            elif f.reorder_pct and self._rng.random() * 100 < f.reorder_pct:
+                delay += REORDER_S * self._rng.random()
+                self.stats.reordered += 1
             await queue.put((tx_free + delay, data))
             if up:
                 self.stats.bytes_up += len(data)

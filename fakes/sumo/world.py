@@ -151,12 +151,15 @@ class SumoWorld:
                             departPos="base", departSpeed="max", arrivalPos="max")
 
     def add_held(self, vid: str, edges: Sequence[str], pos: float, *, lane: int | None = None,
-                 vtype: str = DEFAULT_VTYPE, arrival_pos: float | None = None) -> None:
+                 vtype: str = DEFAULT_VTYPE, arrival_pos: float | None = None,
+                 lap: int = 0) -> None:
         """A vehicle standing from now `pos` m along edges[0] (on SUMO's lane index `lane`, the
         first when None) until `release`; it then drives `edges` and leaves `arrival_pos` m
-        along the last one (at its end when None)."""
-        libsumo.route.add(f"route-{vid}", list(edges))
-        libsumo.vehicle.add(vid, f"route-{vid}", typeID=vtype, depart="now",
+        along the last one (at its end when None). `lap` > 0 adds it again after it arrived
+        (SUMO route ids cannot be reused)."""
+        route = f"route-{vid}" if lap == 0 else f"route-{vid}-lap{lap}"
+        libsumo.route.add(route, list(edges))
+        libsumo.vehicle.add(vid, route, typeID=vtype, depart="now",
                             departLane="first" if lane is None else str(lane),
                             departPos=f"{pos:.2f}", departSpeed="0",
                             arrivalPos="max" if arrival_pos is None else f"{arrival_pos:.2f}")
