@@ -17,11 +17,11 @@ import dataclasses
 import signal
 import threading
 from collections.abc import Sequence
-from typing import Any, Literal
+from typing import Annotated, Any, Literal
 from urllib.parse import urlsplit
 
 from fastapi import FastAPI, HTTPException
-from pydantic import BaseModel, ConfigDict
+from pydantic import BaseModel, ConfigDict, Field
 
 from smdt.bound_ports import report_ports
 from smdt.config import Deployment, load_deployment
@@ -121,9 +121,9 @@ class FaultsBody(BaseModel):
     model_config = ConfigDict(extra="forbid")
     delay_ms: tuple[float, float] | None = None
     bandwidth_bps: float | None = None
-    drop_conn_pct: float | None = None
-    loss_pct: float | None = None
-    reorder_pct: float | None = None
+    drop_conn_pct: Annotated[float, Field(ge=0, le=100)] | None = None
+    loss_pct: Annotated[float, Field(ge=0, le=100)] | None = None
+    reorder_pct: Annotated[float, Field(ge=0, le=100)] | None = None
     outage: Outage | None = None
 
 

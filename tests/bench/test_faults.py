@@ -44,7 +44,8 @@ def test_the_ledger_counts_lost_seqs_and_what_a_restarted_cloud_would_take_twice
     assert led.totals()["dt_duplicates"] == 1
     led.arrive("cav/state", "cav-1", 3, 103.0)  # late, not lost
     assert led.totals()["lost"] == 0
-    assert led.totals()["lost_cav"] == 0 and led.totals()["lost_rsu"] == 0
+    assert led.totals()["lost_cav"] == 0
+    assert led.totals()["lost_rsu"] == 0
 
 
 def test_an_rsu_that_restarts_starts_its_seqs_over_without_a_loss():
@@ -123,14 +124,16 @@ def test_the_cloud_killed_and_restarted_comes_back_whole_with_versions_going_on(
 def test_an_rsu_killed_and_restarted_leaves_the_dt_then_returns(bench: Bench):
     row = _run(bench, "rsu_restart")
     assert row["lost_rsu"] == 0
-    assert row["expired_in_dt"] and row["back_in_dt"]
+    assert row["expired_in_dt"]
+    assert row["back_in_dt"]
     assert row["health_restarts"] >= 1  # the cloud's counters show the gap
 
 
 @pytest.mark.timeout(300)
 def test_the_router_restarted_is_the_cloud_restarted(bench: Bench):
     row = _run(bench, "router_restart")
-    assert row["version_conflicts"] == 0 and row["versions_continue"]
+    assert row["version_conflicts"] == 0
+    assert row["versions_continue"]
 
 
 @pytest.mark.timeout(300)
@@ -152,5 +155,6 @@ def test_loss_and_reordering_on_every_link_lose_nothing(bench: Bench):
 def test_an_edge_whose_clock_is_ahead_stays_in_the_dt(bench: Bench):
     row = _run(bench, "clock_skew")
     assert row["lost"] == 0
-    assert row["in_dt"] and row["still_whole"]
+    assert row["in_dt"]
+    assert row["still_whole"]
 

@@ -90,6 +90,31 @@ def test_jittered_delay_keeps_order(proxy):
     assert got == b"".join(f"{i:03d}".encode() for i in range(50))
 
 
+def test_segment_loss_and_reordering_stall_the_stream_but_keep_every_byte_in_order(proxy):
+    proxy.set(loss_pct=20.0, reorder_pct=20.0)
+    with socket.create_connection(("127.0.0.1", proxy.port), timeout=10) as s:
+        for i in range(60):
+            s.sendall(f"{i:03d}".encode())
+            time.sleep(0.002)  # separate chunks, each lost or late on its own
+        got = b""
+        while len(got) < 180:
+            got += s.recv(4096)
+    assert got == b"".join(f"{i:03d}".encode() for i in range(60))  # TCP: whole and in order
+    assert proxy.stats.lost > 0
+    assert proxy.stats.reordered > 0
+
+
+def test_the_control_api_sets_segment_loss_and_reordering(echo):
+    radio = Radio("wifi", {"http": echo}).start()
+    try:
+        client = TestClient(control_app({"wifi": radio}))
+        body = client.post("/radios/wifi", json={"loss_pct": 5, "reorder_pct": 5}).json()
+        assert body["faults"]["loss_pct"] == body["faults"]["reorder_pct"] == 5
+        assert client.post("/radios/wifi", json={"loss_pct": 101}).status_code == 422
+    finally:
+        radio.stop()
+
+
 def test_bandwidth_limit_sets_the_transfer_time(proxy):
     proxy.set(bandwidth_bps=2e6)
     payload = b"x" * 50_000  # 400 kbit each way at 2 Mbit/s: >= 0.2 s per direction
