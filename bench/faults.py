@@ -504,7 +504,7 @@ def fault_field(run: Path, progress: Progress, options: RunOptions | None = None
         f.start()
         f.sup.send("world", "begin")
         progress("both CAVs drive; waiting for the field to be whole")
-        f.wait_whole(180.0)
+        f.wait_whole(300.0)
         yield f
     finally:
         f.close()

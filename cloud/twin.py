@@ -19,6 +19,7 @@ import numpy as np
 
 from smdt.cloud.events.book import EventBook, Kind, Where
 from smdt.cloud.events.hold import EventHold
+from smdt.cloud.events.journal import EventJournal
 from smdt.cloud.monitoring.fusion import Fusion, Reports
 from smdt.cloud.monitoring.monitor import Monitor
 from smdt.cloud.monitoring.seq_stats import IngestStats
@@ -83,7 +84,9 @@ class DigitalTwin:
         self.fusion = Fusion(th.fusion_gate_m, th.fusion_window_s, th.object_ttl_s)
         link_mid = np.array([_midpoint(net.link_shape(i)) for i in range(net.n_links)])
         self.events = EventBook(net.node_ids, net.link_ids, net.node_xy, link_mid, th,
-                                src=config.src)
+                                src=config.src, journal=(
+                                    EventJournal(config.state_dir / "events.sqlite")
+                                    if config.state_dir is not None else None))
         journal = (RouteJournal(config.state_dir / "routes.sqlite")
                    if config.state_dir is not None else None)
         self.nav = Navigator(net, self.graph, self.v_free, config.waypoint_spacing_m,
@@ -103,7 +106,9 @@ class DigitalTwin:
         self._poses: dict[str, tuple[float, float, float, float, int | None, float | None,
                                      float]] = {}
         self._new_trips: dict[str, tuple[Place, float]] = {}
-        self.blocked = np.zeros(net.n_links, dtype=bool)
+        # the events restored from the journal are avoided from the first request on
+        self.blocked = self.graph.blocked_links(self.events.event_nodes(),
+                                                self.events.event_links())
 
     @staticmethod
     def from_deployment(dep: Deployment, state_dir: Path | None = None) -> DigitalTwin:

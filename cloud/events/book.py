@@ -6,11 +6,14 @@ once its condition has held for `open_after_s` and clears once it has been absen
 `clear_after_s`. Accidents open after max(accident_persist_s, event_open_s): "vehicles there
 below v_thre for accident_persist_s" is already the debounce. Events can also be opened by an
 operator or a simulation (`EventBook.inject`); those stay until `EventBook.clear`.
+
+With a journal (events.journal) the open events and the counters survive a restart: a restored
+event is active again at once (its detector too, so it clears by the same hysteresis when its
+condition stays absent), and new events are numbered on.
 """
 
 from __future__ import annotations
 
-import itertools
 from collections import deque
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -20,6 +23,7 @@ import msgspec
 import numpy as np
 from scipy.spatial import cKDTree
 
+from smdt.cloud.events.journal import EventJournal, SavedEvent
 from smdt.config import Thresholds
 from smdt.messages import Event
 
@@ -108,7 +112,7 @@ class EventBook:
 
     def __init__(self, node_ids: np.ndarray, link_ids: np.ndarray, node_xy: np.ndarray,
                  link_xy: np.ndarray, th: Thresholds, *, src: str = "cloud",
-                 keep_cleared: int = 256) -> None:
+                 keep_cleared: int = 256, journal: EventJournal | None = None) -> None:
         self.node_ids, self.link_ids = node_ids, link_ids
         self.node_xy, self.link_xy = node_xy, link_xy
         self.src = src
@@ -123,9 +127,33 @@ class EventBook:
         self._active: dict[tuple[Kind, Where, int], Event] = {}
         self._injected: set[str] = set()
         self._cleared: deque[Event] = deque(maxlen=keep_cleared)
-        self._ids = itertools.count(1)
-        self._seq = itertools.count(1)
+        self._next_id, self._next_seq = 1, 1
         self.version = 0  # bumps whenever the set of active events changes
+        self.journal = journal
+        self.restored = 0  # open events taken back from the journal at start
+        if journal is not None:
+            self._restore(journal)
+
+    def _restore(self, journal: EventJournal) -> None:
+        saved, self._next_id, self._next_seq = journal.load()
+        for row in saved:
+            det = self._detectors.get((row.kind, row.where))  # type: ignore[arg-type]
+            if det is None or not 0 <= row.index < len(det.active):
+                continue  # another network's event
+            det.active[row.index] = True
+            self._active[(row.kind, row.where, row.index)] = row.event  # type: ignore[index]
+            if row.injected:
+                self._injected.add(row.event.event_id)
+            self.restored += 1
+        if self.restored:
+            self.version += 1
+
+    def _take(self, counter: Literal["id", "seq"]) -> int:
+        if counter == "id":
+            self._next_id += 1
+            return self._next_id - 1
+        self._next_seq += 1
+        return self._next_seq - 1
 
     def _element(self, where: Where, index: int) -> tuple[str, float, float]:
         if where == "node":
@@ -137,20 +165,25 @@ class EventBook:
     def _open(self, kind: Kind, where: Where, index: int, *, now: float, value: float,
               evidence: list[str]) -> Event:
         element, x, y = self._element(where, index)
-        event = Event(src=self.src, seq=next(self._seq), stamp=now,
-                      event_id=f"E{next(self._ids)}-{kind}-{element}"[:64], kind=kind,
+        event = Event(src=self.src, seq=self._take("seq"), stamp=now,
+                      event_id=f"E{self._take('id')}-{kind}-{element}"[:64], kind=kind,
                       where=where, element=element, x=x, y=y, opened_at=now,
                       value=float(np.clip(value, -1e9, 1e9)), evidence=sorted(evidence)[:64])
         self._active[(kind, where, index)] = event
         self.version += 1
+        if self.journal is not None:
+            self.journal.opened(SavedEvent(kind, where, index, event, False), self._next_id,
+                                self._next_seq)
         return event
 
     def _close(self, key: tuple[Kind, Where, int], now: float) -> Event:
         event = msgspec.structs.replace(self._active.pop(key), state="cleared", cleared_at=now,
-                                        seq=next(self._seq), stamp=now)
+                                        seq=self._take("seq"), stamp=now)
         self._injected.discard(event.event_id)
         self._cleared.append(event)
         self.version += 1
+        if self.journal is not None:
+            self.journal.closed(*key, self._next_id, self._next_seq)
         return event
 
     def update(self, cond: Conditions, now: float, evidence: Evidence) -> tuple[list[Event],
@@ -182,6 +215,9 @@ class EventBook:
             return existing
         event = self._open(kind, where, index, now=now, value=value, evidence=evidence or [])
         self._injected.add(event.event_id)
+        if self.journal is not None:
+            self.journal.opened(SavedEvent(kind, where, index, event, True), self._next_id,
+                                self._next_seq)
         return event
 
     def clear(self, event_id: str, now: float) -> Event | None:
