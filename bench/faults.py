@@ -143,6 +143,7 @@ class Seen:
     """One CavState as it reached the router."""
 
     at: float
+    seq: int
     mode: str
     link: str
     route_id: str
@@ -215,8 +216,8 @@ class FaultField(CaseRun):
 
         def state(_key: str, m: CavState) -> None:
             self.ledger.arrive("cav/state", m.src, m.seq, m.stamp)
-            self.watch.add(m.src, Seen(time.time(), m.mode.value, m.active_link, m.route_id,
-                                       m.route_version))
+            self.watch.add(m.src, Seen(time.time(), m.seq, m.mode.value, m.active_link,
+                                       m.route_id, m.route_version))
 
         self._subs: list[zenoh.Subscriber] = [
             subscribe(self.session, keys.all_of(site, "rsu", "objects"), ObjectList, objects),
@@ -251,8 +252,9 @@ class FaultField(CaseRun):
                                         for e in snap.events)
 
     def whole(self) -> tuple[bool, str]:
-        """The cloud stepping its DT, every RSU and CAV fresh at its router, the accident open
-        (restored or detected again), both CAVs autonomous; when not, what is missing."""
+        """The cloud stepping its DT, every RSU and CAV fresh at its router (a CAV in
+        standalone mode sends nothing live), the accident open (restored or detected again);
+        when not, what is missing."""
         now = time.time()
         if self.dt.at is None or now - self.dt.at > FRESH_S:
             return False, "no fresh DT snapshot"
@@ -261,10 +263,6 @@ class FaultField(CaseRun):
             return False, f"stale: {', '.join(missing)}"
         if not self.accident_open():
             return False, "accident not open"
-        for cav in self.dep.cavs:
-            last = self.watch.last(cav.id)
-            if last is None or now - last.at > FRESH_S or last.mode != "autonomous":
-                return False, f"{cav.id} not autonomous ({last.mode if last else 'silent'})"
         return True, "whole"
 
     def wait_whole(self, timeout: float = WHOLE_S) -> float:
@@ -318,12 +316,13 @@ class FaultField(CaseRun):
 
 def routes_kept(states: dict[str, list[Seen]]) -> int:
     """CAVs whose every state in the window names a route and whose version of a route never
-    went back."""
+    went back, in the CAV's own order (its seq: a queue flushed after an outage delivers old
+    states after new ones, and resends some)."""
     kept = 0
     for rows in states.values():
         highest: dict[str, int] = {}
         ok = bool(rows)
-        for s in rows:
+        for s in sorted({s.seq: s for s in rows}.values(), key=lambda s: s.seq):
             if not s.route_id or s.version < highest.get(s.route_id, 0):
                 ok = False
                 break
@@ -428,7 +427,7 @@ class Bench:
             row["flaps"] = flaps
             row["switches"] = sum(1 for a, b in itertools.pairwise(links) if a != b)
             row["back_on_first_link"] = self._wait(
-                lambda: (self.f.watch.last(cav) or Seen(0, "", "", "", 0)).link == link,
+                lambda: (self.f.watch.last(cav) or Seen(0, 0, "", "", "", 0)).link == link,
                 WHOLE_S)
             row["back_after_s"] = round(time.monotonic() - restored, 2)
         return row

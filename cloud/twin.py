@@ -9,6 +9,7 @@ and then Algorithm 1's event-triggered re-plan, and says which users got a new r
 from __future__ import annotations
 
 import gc
+import math
 import time
 from dataclasses import dataclass, field
 from itertools import chain
@@ -22,6 +23,7 @@ from smdt.cloud.events.hold import EventHold
 from smdt.cloud.events.journal import EventJournal
 from smdt.cloud.monitoring.fusion import Fusion, Reports
 from smdt.cloud.monitoring.monitor import Monitor
+from smdt.cloud.monitoring.seq_journal import SeqJournal
 from smdt.cloud.monitoring.seq_stats import IngestStats
 from smdt.cloud.navigation.journal import RouteJournal
 from smdt.cloud.navigation.navigator import Navigator, Trip
@@ -34,6 +36,7 @@ from smdt.messages import CavState, Event, Health, Label, Object, ObjectList, Pl
 from smdt.roadnet.net import RoadNet
 from smdt.roadnet.sumo import load_roadnet
 
+SEQ_SAVE_S = 0.2  # how often the ingest's seqs are saved: a SIGKILL forgets at most this much
 _ROW_FIELDS = ("x", "y", "yaw", "vx", "vy", "length", "width", "label")
 _ROW = attrgetter(*_ROW_FIELDS)
 
@@ -92,6 +95,12 @@ class DigitalTwin:
         self.nav = Navigator(net, self.graph, self.v_free, config.waypoint_spacing_m,
                              config.a_comfy, journal=journal)
         self.ingest = IngestStats(config.max_stamp_ahead_s)
+        # what the ingest took in, kept across a restart (a CAV resends what was in flight)
+        self.seq_journal = (SeqJournal(config.state_dir / "ingest.sqlite")
+                            if config.state_dir is not None else None)
+        if self.seq_journal is not None:
+            self.seq_journal.restore(self.ingest)
+        self._seq_saved_at = -math.inf
         self._sources: list[str] = []
         self._source_index: dict[str, int] = {}
         self._pending: list[Reports] = []
@@ -295,6 +304,9 @@ class DigitalTwin:
     def step(self, now: float) -> StepResult:
         """Run the DT pipeline and Algorithm 1 at time `now` (s)."""
         t0 = time.perf_counter()
+        if self.seq_journal is not None and now - self._seq_saved_at >= SEQ_SAVE_S:
+            self.seq_journal.save(self.ingest)
+            self._seq_saved_at = now
         self.fusion.step(Reports.concat([*self._pending, self._take_lists()]), now)
         self._pending = []
         observed = self.monitor.observed(now, self._rsu_seen, self._cav_seen)

@@ -59,10 +59,12 @@ def test_an_rsu_that_restarts_starts_its_seqs_over_without_a_loss():
 
 
 def test_a_route_is_kept_while_every_state_names_it_and_no_version_goes_back():
-    ok = [Seen(1, "autonomous", "wimax", "r1", 1), Seen(2, "standalone", "", "r1", 1),
-          Seen(3, "autonomous", "wifi", "r1", 2)]
-    back = [Seen(1, "autonomous", "wimax", "r1", 2), Seen(2, "autonomous", "wimax", "r1", 1)]
-    lost = [Seen(1, "autonomous", "wimax", "", 0)]
+    ok = [Seen(1, 1, "autonomous", "wimax", "r1", 1), Seen(2, 2, "standalone", "", "r1", 1),
+          Seen(3, 4, "autonomous", "wifi", "r1", 2),
+          Seen(4, 3, "autonomous", "wifi", "r1", 1),  # flushed late: older in the CAV's order
+          Seen(5, 4, "autonomous", "wifi", "r1", 2)]  # resent
+    back = [Seen(1, 1, "autonomous", "wimax", "r1", 2), Seen(2, 2, "autonomous", "wimax", "r1", 1)]
+    lost = [Seen(1, 1, "autonomous", "wimax", "", 0)]
     assert routes_kept({"a": ok, "b": back, "c": lost, "d": []}) == 1
 
 

@@ -1,0 +1,97 @@
+"""The ingest's seq state on disk: every stream's counters, highest seq and stamp and its open
+holes in SQLite, beside the route and event journals, so a cloud that is killed and restarted
+still knows what it took in. A CAV's uplink is at least once (agents.cav.uplink): when its link
+goes, what was in flight is sent again; without this a restarted cloud would take all of it
+into the DT a second time. It also keeps a sender's delivery ratio over the whole run.
+
+Saved once per DT step (only the streams that changed), so a SIGKILL forgets at most one step
+of seqs. WAL with synchronous=NORMAL; a damaged file is moved aside and the ingest starts empty.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import logging
+import sqlite3
+import time
+from pathlib import Path
+
+from smdt.cloud.monitoring.seq_stats import IngestStats, StreamStats
+
+log = logging.getLogger(__name__)
+
+SCHEMA = """
+CREATE TABLE IF NOT EXISTS streams (topic TEXT, source TEXT, state TEXT,
+    PRIMARY KEY (topic, source));
+"""
+_SKIP = ("topic", "source", "holes", "before_jump")
+
+
+def _row(s: StreamStats) -> str:
+    d = {f.name: getattr(s, f.name) for f in dataclasses.fields(s) if f.name not in _SKIP}
+    d["holes"] = sorted(s.holes)
+    return json.dumps(d)
+
+
+class SeqJournal:
+    """SQLite file of an `IngestStats`."""
+
+    def __init__(self, path: Path) -> None:
+        self.path = path
+        path.parent.mkdir(parents=True, exist_ok=True)
+        self._saved: dict[tuple[str, str], str] = {}
+        try:
+            self._db = self._open(path)
+        except sqlite3.DatabaseError as err:
+            aside = path.with_name(f"{path.name}.damaged-{int(time.time())}")
+            path.rename(aside)
+            log.error("seq journal %s is damaged (%s): moved to %s, starting empty",
+                      path, err, aside)
+            self._db = self._open(path)
+
+    @staticmethod
+    def _open(path: Path) -> sqlite3.Connection:
+        db = sqlite3.connect(str(path), check_same_thread=False, isolation_level=None)
+        db.execute("PRAGMA journal_mode=WAL")
+        db.execute("PRAGMA synchronous=NORMAL")
+        db.executescript(SCHEMA)
+        db.execute("SELECT count(*) FROM streams").fetchone()  # a damaged file fails here
+        return db
+
+    def restore(self, stats: IngestStats) -> int:
+        """Put the saved streams into `stats`; how many."""
+        n = 0
+        names = {f.name for f in dataclasses.fields(StreamStats)} - set(_SKIP)
+        for topic, source, text in self._db.execute("SELECT topic, source, state FROM streams"):
+            try:
+                state = json.loads(text)
+                s = stats.stream(topic, source)
+                for name in names & state.keys():
+                    setattr(s, name, type(getattr(s, name))(state[name])
+                            if getattr(s, name) is not None else state[name])
+                s.holes = {int(h) for h in state.get("holes", [])}
+            except (ValueError, TypeError) as err:
+                log.error("seq journal %s: dropping stream %s/%s (%s)", self.path, topic,
+                          source, err)
+                stats.streams.pop((topic, source), None)
+                continue
+            self._saved[(topic, source)] = text
+            n += 1
+        return n
+
+    def save(self, stats: IngestStats) -> int:
+        """Write the streams that changed since the last save; how many."""
+        rows = []
+        for key, s in list(stats.streams.items()):
+            text = _row(s)
+            if self._saved.get(key) != text:
+                rows.append((key[0], key[1], text))
+                self._saved[key] = text
+        if rows:
+            with self._db:
+                self._db.executemany("INSERT OR REPLACE INTO streams VALUES (?,?,?)", rows)
+        return len(rows)
+
+    def close(self) -> None:
+        self._db.close()
