@@ -7,7 +7,8 @@ rsu-3 sees). The RSUs reach the cloud's router through a wire (a `RadioProxy` he
 through their radios (`smdt.fakes.radio.cav_radios`, set over its control port). In order:
 
 1. cloud_kill: `smdt cloud` SIGKILLed, restarted after the unit's RestartSec (as systemd's
-   Restart=on-failure would) with the same state folder (STATE_DIRECTORY: its route journal);
+   Restart=on-failure would) with the same state folder (STATE_DIRECTORY: its route, event and
+   seq journals);
 2. rsu_restart: rsu-2 SIGKILLed and restarted; its objects expire in the DT, then return; the
    cloud's Health figures (staleness, sender restarts) show the gap;
 3. router_restart: the zenoh router is the cloud's own session (`transport.cloud.mode:

@@ -36,7 +36,10 @@ from smdt.messages import CavState, Event, Health, Label, Object, ObjectList, Pl
 from smdt.roadnet.net import RoadNet
 from smdt.roadnet.sumo import load_roadnet
 
-SEQ_SAVE_S = 0.2  # how often the ingest's seqs are saved: a SIGKILL forgets at most this much
+# The ingest's seqs are saved at the start of every step, before the step fuses what they
+# accepted: a message is either saved and fused, or neither (a crash in between loses it from
+# the DT, never fuses it twice), so a CAV's resend after a cloud crash reaches the DT once.
+SEQ_SAVE_S = 0.0
 _ROW_FIELDS = ("x", "y", "yaw", "vx", "vy", "length", "width", "label")
 _ROW = attrgetter(*_ROW_FIELDS)
 

@@ -4,8 +4,9 @@ still knows what it took in. A CAV's uplink is at least once (agents.cav.uplink)
 goes, what was in flight is sent again; without this a restarted cloud would take all of it
 into the DT a second time. It also keeps a sender's delivery ratio over the whole run.
 
-Saved once per DT step (only the streams that changed), so a SIGKILL forgets at most one step
-of seqs. WAL with synchronous=NORMAL; a damaged file is moved aside and the ingest starts empty.
+Saved at the start of every DT step, before the step fuses what was accepted (only the streams
+that changed): a message is saved and fused or neither, so none reaches the DT twice. WAL with
+synchronous=NORMAL; a damaged file is moved aside and the ingest starts empty.
 """
 
 from __future__ import annotations
