@@ -20,13 +20,15 @@ through their radios (`smdt.fakes.radio.cav_radios`, set over its control port).
 6. clock_skew: rsu-3 restarted on a host whose clock is 2 s ahead (smdt.fakes.clock_skew).
 
 Figures per fault, all from this run: `lost` = uplink seqs (RSU objects and health, CAV state
-and objects) never seen at a subscriber on the cloud's router, over the fault and its recovery
-(target 0); `dt_duplicates` = messages the cloud would take into the DT twice: the seq rule of
-its ingest (`IngestStats`) replayed per cloud lifetime on what arrived, a message counted when
-accepted in more than one (target 0); `routes_kept` = CAVs that kept a route through the fault
-(every state names one, no version goes back) and `recovery_s` = end of the fault (restart
-issued, link restored) -> the field whole again: every RSU and CAV fresh in the cloud's
-/metrics (staleness under `FRESH_S`), the accident open, both CAVs autonomous.
+and objects) never seen at a subscriber on the cloud's router, over the fault and its
+recovery (target 0); `dt_duplicates` = messages the cloud took in (its smdt_ingest_messages
+over the run, kept across restarts by its seq journal) beyond the distinct ones that reached
+its router (target 0), beside `twice_without_memory`: what a cloud that forgot its seqs at a
+restart would have taken twice (its seq rule replayed per lifetime on what arrived);
+`routes_kept` = CAVs that kept a route through the fault (every state names one, no version
+goes back, in the CAV's seq order); `recovery_s` = end of the fault (restart issued, link
+restored) -> the field whole again: every RSU and CAV fresh at the cloud's router (younger
+than `FRESH_S`), the DT stepping and the accident open.
 """
 
 from __future__ import annotations
@@ -48,11 +50,13 @@ from typing import Any
 
 import requests
 import zenoh
+from prometheus_client.parser import text_string_to_metric_families
 
 from smdt import keys
 from smdt.cloud.monitoring.seq_stats import IngestStats
 from smdt.config import ZenohConfig
 from smdt.demo.cases import FAULT_FIELD
+from smdt.demo.collect import reader_token
 from smdt.demo.run import CaseRun, RunOptions
 from smdt.fakes.radio.proxy import RadioProxy
 from smdt.messages import CavState, Health, ObjectList, Snapshot
@@ -94,7 +98,8 @@ class Ledger:
         self.run = IngestStats()  # never reset: a seq missing from it was never delivered
         self.life = IngestStats()  # the cloud's ingest in its current lifetime
         self.accepted: Counter[tuple[str, str, int, float]] = Counter()
-        self.dt_duplicates = 0
+        self.distinct: dict[tuple[str, str], set[tuple[int, float]]] = {}
+        self.twice_without_memory = 0  # what a cloud forgetting its seqs would take twice
         self.resent = 0  # arrivals the cloud drops as duplicates (a CAV's queue resending)
         self._last: dict[str, float] = {}  # device -> when its RSU objects / CAV state came
 
@@ -104,13 +109,14 @@ class Ledger:
             if topic in ("rsu/objects", "cav/state"):
                 self._last[src] = now
             self.run.accept(topic, src, seq, stamp, now)
+            self.distinct.setdefault((topic, src), set()).add((seq, stamp))
             if not self.life.accept(topic, src, seq, stamp, now):
                 self.resent += 1
                 return
             key = (topic, src, seq, stamp)
             self.accepted[key] += 1
             if self.accepted[key] > 1:
-                self.dt_duplicates += 1
+                self.twice_without_memory += 1
 
     def last_seen(self) -> dict[str, float]:
         with self.lock:
@@ -125,6 +131,13 @@ class Ledger:
         with self.lock:
             self.life = IngestStats()
 
+    def taken_twice(self, accepted: dict[tuple[str, str], float]) -> int:
+        """Messages the cloud says it took in (`accepted` per stream, its smdt_ingest_messages
+        over the run) beyond the distinct ones that ever reached its router."""
+        with self.lock:
+            return sum(max(0, int(n) - len(self.distinct.get(key, ()))) for key, n in
+                       accepted.items())
+
     def lost(self) -> int:
         with self.lock:
             return sum(s.missing for s in self.run.streams.values())
@@ -135,7 +148,7 @@ class Ledger:
             return {"lost": sum(s.missing for s in streams),
                     "lost_rsu": sum(s.missing for s in streams if s.topic.startswith("rsu/")),
                     "lost_cav": sum(s.missing for s in streams if s.topic.startswith("cav/")),
-                    "dt_duplicates": self.dt_duplicates, "resent": self.resent,
+                    "twice_without_memory": self.twice_without_memory, "resent": self.resent,
                     "messages": sum(s.messages for s in self.run.streams.values())}
 
 
@@ -277,6 +290,24 @@ class FaultField(CaseRun):
             time.sleep(0.1)
         raise RuntimeError(f"the field was not whole again within {timeout:.0f} s: {why}")
 
+    def accepted(self) -> dict[tuple[str, str], float]:
+        """smdt_ingest_messages of the cloud's /metrics: what it took in per (topic, source)
+        over the run (its seq journal keeps them across restarts); a busy cloud is asked
+        again."""
+        for attempt in range(10):
+            try:
+                text = requests.get(f"http://127.0.0.1:{self.ports.http}/metrics", timeout=10,
+                                    headers={"Authorization":
+                                             f"Bearer {reader_token(self.dep)}"}).text
+                return {(smp.labels["topic"], smp.labels["source"]): smp.value
+                        for fam in text_string_to_metric_families(text) for smp in fam.samples
+                        if smp.name == "smdt_ingest_messages_total"}
+            except (requests.RequestException, ValueError, KeyError):
+                if attempt == 9:
+                    raise
+                time.sleep(1.0)
+        return {}
+
     def given(self) -> dict[str, list[dict[str, Any]]]:
         """Every route reply the cloud (this lifetime) gave each CAV (its own record, read
         with the CAV's token; a busy cloud is asked again)."""
@@ -357,14 +388,18 @@ class Bench:
         """Figures of one fault: from just before it to its recovery plus `settle_s`."""
         self.say(f"fault {fault}: injecting")
         t0, before = time.time(), self.f.ledger.totals()
+        twice0 = self.f.ledger.taken_twice(self.f.accepted())
         yield row
         time.sleep(self.d.settle_s)  # late seqs still arrive: they are not lost
         after = self.f.ledger.totals()
+        twice = self.f.ledger.taken_twice(self.f.accepted())
         states = {c.id: self.f.watch.since(c.id, t0) for c in self.f.dep.cavs}
         row.update(fault=fault, lost=after["lost"] - before["lost"],
                    lost_rsu=after["lost_rsu"] - before["lost_rsu"],
                    lost_cav=after["lost_cav"] - before["lost_cav"],
-                   dt_duplicates=after["dt_duplicates"] - before["dt_duplicates"],
+                   dt_duplicates=twice - twice0,
+                   twice_without_memory=(after["twice_without_memory"]
+                                         - before["twice_without_memory"]),
                    resent=after["resent"] - before["resent"],
                    messages=after["messages"] - before["messages"],
                    routes_kept=routes_kept(states), cavs=len(states),
@@ -526,7 +561,7 @@ def run_faults(field_: FaultField, names: Sequence[str], durations: Durations,
 
 
 COLUMNS = ("fault", "recovery_s", "lost", "lost_rsu", "lost_cav", "dt_duplicates", "routes_kept",
-           "resent", "messages")
+           "twice_without_memory", "resent", "messages")
 
 
 def table(rows: list[dict[str, Any]]) -> str:

@@ -30,22 +30,24 @@ from smdt.demo.run import RunOptions
 SHORT = Durations(settle_s=3.0, flap_s=12.0, flap_period_s=2.0, loss_s=10.0, skew_s=4.0)
 
 
-def test_the_ledger_counts_lost_seqs_and_what_a_restarted_cloud_would_take_twice():
+def test_the_ledger_counts_lost_seqs_and_what_a_restarted_cloud_took_twice():
     led = Ledger()
     for seq in (0, 1, 2, 4):  # 3 never came
         led.arrive("cav/state", "cav-1", seq, 100.0 + seq)
     led.arrive("cav/state", "cav-1", 2, 102.0)  # a resend in the same cloud lifetime: dropped
     assert led.totals()["lost"] == 1
     assert led.totals()["resent"] == 1
-    assert led.totals()["dt_duplicates"] == 0
+    assert led.totals()["twice_without_memory"] == 0
     led.cloud_restarted()
-    led.arrive("cav/state", "cav-1", 4, 104.0)  # the new cloud has no memory: taken again
+    led.arrive("cav/state", "cav-1", 4, 104.0)  # a cloud without memory would take it again
     led.arrive("cav/state", "cav-1", 5, 105.0)
-    assert led.totals()["dt_duplicates"] == 1
+    assert led.totals()["twice_without_memory"] == 1
     led.arrive("cav/state", "cav-1", 3, 103.0)  # late, not lost
     assert led.totals()["lost"] == 0
     assert led.totals()["lost_cav"] == 0
-    assert led.totals()["lost_rsu"] == 0
+    # six distinct messages reached the router: a cloud that says it took seven took one twice
+    assert led.taken_twice({("cav/state", "cav-1"): 6.0}) == 0
+    assert led.taken_twice({("cav/state", "cav-1"): 7.0}) == 1
 
 
 def test_an_rsu_that_restarts_starts_its_seqs_over_without_a_loss():
