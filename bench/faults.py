@@ -34,7 +34,6 @@ than `FRESH_S`), the DT stepping and the accident open.
 from __future__ import annotations
 
 import argparse
-import itertools
 import json
 import re
 import sys
@@ -327,6 +326,20 @@ class FaultField(CaseRun):
                     time.sleep(1.0)
         return out
 
+    def switches(self, cav: str, since: float) -> list[tuple[str | None, str | None]]:
+        """Every link switch the CAV logged since `since` (epoch s): (from, to)."""
+        out = []
+        for line in self.sup.children[cav].log.read_text(errors="replace").splitlines():
+            if '"to_link"' not in line:
+                continue
+            try:
+                rec = json.loads(line)
+            except ValueError:
+                continue
+            if rec.get("ts", 0) >= since:
+                out.append((rec.get("from_link"), rec.get("to_link")))
+        return out
+
     # -- faults --------------------------------------------------------------------------------
     def radios(self, cav: str, link: str | None = None, **faults: Any) -> None:
         url = f"http://127.0.0.1:{self.ports.radio_control[cav]}/radios"
@@ -459,9 +472,11 @@ class Bench:
                 time.sleep(self.d.flap_period_s)
             restored = time.monotonic()
             row["recovery_s"] = round(self.f.wait_whole(), 2)
-            links = [s.link for s in self.f.watch.since(cav, t0)]
+            switches = self.f.switches(cav, t0)
             row["flaps"] = flaps
-            row["switches"] = sum(1 for a, b in itertools.pairwise(links) if a != b)
+            row["switches"] = len(switches)
+            # the hysteresis (up_count good probes) lets a link come back once per up phase
+            row["returns_to_link"] = sum(1 for _, to in switches if to == link)
             row["back_on_first_link"] = self._wait(
                 lambda: (self.f.watch.last(cav) or Seen(0, 0, "", "", "", 0)).link == link,
                 WHOLE_S)

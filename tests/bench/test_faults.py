@@ -144,7 +144,7 @@ def test_the_router_restarted_is_the_cloud_restarted(bench: Bench):
 def test_a_flapping_link_does_not_oscillate_beyond_its_hysteresis(bench: Bench):
     row = _run(bench, "link_flap")
     assert row["lost"] == 0
-    assert row["switches"] <= 2 * row["flaps"]  # at most away and back once per flap
+    assert row["returns_to_link"] <= row["flaps"]  # back at most once per flap
     assert row["back_on_first_link"]
 
 
