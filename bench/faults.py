@@ -20,11 +20,11 @@ through their radios (`smdt.fakes.radio.cav_radios`, set over its control port).
 6. clock_skew: rsu-3 restarted on a host whose clock is 2 s ahead (smdt.fakes.clock_skew).
 
 Figures per fault, all from this run: `lost` = uplink seqs (RSU objects and health, CAV state
-and objects) never seen at a subscriber on the cloud's router, over the fault and its
-recovery (target 0); `dt_duplicates` = messages the cloud took in (its smdt_ingest_messages
-over the run, kept across restarts by its seq journal) beyond the distinct ones that reached
-its router (target 0), beside `twice_without_memory`: what a cloud that forgot its seqs at a
-restart would have taken twice (its seq rule replayed per lifetime on what arrived);
+and objects) the cloud still misses after the fault and its recovery, from its own seq record
+(its ingest journal, which outlives its restarts; `lost_rsu` / `lost_cav`; target 0);
+`dt_duplicates` = messages of a CAV stream the cloud took in beyond its distinct seqs (target
+0), beside `twice_without_memory`: what a cloud that forgot its seqs at a restart would have
+taken twice (its seq rule replayed per lifetime on what a subscriber on its router saw);
 `routes_kept` = CAVs that kept a route through the fault (every state names one, no version
 goes back, in the CAV's seq order); `recovery_s` = end of the fault (restart issued, link
 restored) -> the field whole again: every RSU and CAV fresh at the cloud's router (younger
@@ -36,6 +36,7 @@ from __future__ import annotations
 import argparse
 import json
 import re
+import sqlite3
 import sys
 import tempfile
 import threading
@@ -49,13 +50,11 @@ from typing import Any
 
 import requests
 import zenoh
-from prometheus_client.parser import text_string_to_metric_families
 
 from smdt import keys
 from smdt.cloud.monitoring.seq_stats import IngestStats
 from smdt.config import ZenohConfig
 from smdt.demo.cases import FAULT_FIELD
-from smdt.demo.collect import reader_token
 from smdt.demo.run import CaseRun, RunOptions
 from smdt.fakes.radio.proxy import RadioProxy
 from smdt.messages import CavState, Health, ObjectList, Snapshot
@@ -67,6 +66,7 @@ FRESH_S = 3.0  # a source is reporting when its last message is younger than thi
 WHOLE_S = 90.0  # the longest a recovery is waited for
 LOSS_PCT = 5.0
 SKEW_S = 2.0
+INGEST_DB = "ingest.sqlite"  # the cloud's seq journal (smdt.cloud.monitoring.seq_journal)
 
 Progress = Callable[[str], None]
 
@@ -97,7 +97,6 @@ class Ledger:
         self.run = IngestStats()  # never reset: a seq missing from it was never delivered
         self.life = IngestStats()  # the cloud's ingest in its current lifetime
         self.accepted: Counter[tuple[str, str, int, float]] = Counter()
-        self.distinct: dict[tuple[str, str], set[tuple[int, float]]] = {}
         self.twice_without_memory = 0  # what a cloud forgetting its seqs would take twice
         self.resent = 0  # arrivals the cloud drops as duplicates (a CAV's queue resending)
         self._last: dict[str, float] = {}  # device -> when its RSU objects / CAV state came
@@ -108,7 +107,6 @@ class Ledger:
             if topic in ("rsu/objects", "cav/state"):
                 self._last[src] = now
             self.run.accept(topic, src, seq, stamp, now)
-            self.distinct.setdefault((topic, src), set()).add((seq, stamp))
             if not self.life.accept(topic, src, seq, stamp, now):
                 self.resent += 1
                 return
@@ -129,13 +127,6 @@ class Ledger:
     def cloud_restarted(self) -> None:
         with self.lock:
             self.life = IngestStats()
-
-    def taken_twice(self, accepted: dict[tuple[str, str], float]) -> int:
-        """Messages the cloud says it took in (`accepted` per stream, its smdt_ingest_messages
-        over the run) beyond the distinct ones that ever reached its router."""
-        with self.lock:
-            return sum(max(0, int(n) - len(self.distinct.get(key, ()))) for key, n in
-                       accepted.items())
 
     def lost(self) -> int:
         with self.lock:
@@ -289,23 +280,8 @@ class FaultField(CaseRun):
             time.sleep(0.1)
         raise RuntimeError(f"the field was not whole again within {timeout:.0f} s: {why}")
 
-    def accepted(self) -> dict[tuple[str, str], float]:
-        """smdt_ingest_messages of the cloud's /metrics: what it took in per (topic, source)
-        over the run (its seq journal keeps them across restarts); a busy cloud is asked
-        again."""
-        for attempt in range(10):
-            try:
-                text = requests.get(f"http://127.0.0.1:{self.ports.http}/metrics", timeout=10,
-                                    headers={"Authorization":
-                                             f"Bearer {reader_token(self.dep)}"}).text
-                return {(smp.labels["topic"], smp.labels["source"]): smp.value
-                        for fam in text_string_to_metric_families(text) for smp in fam.samples
-                        if smp.name == "smdt_ingest_messages_total"}
-            except (requests.RequestException, ValueError, KeyError):
-                if attempt == 9:
-                    raise
-                time.sleep(1.0)
-        return {}
+    def cloud_figures(self) -> dict[str, int]:
+        return cloud_figures(self.run / "state" / "cloud" / INGEST_DB)
 
     def given(self) -> dict[str, list[dict[str, Any]]]:
         """Every route reply the cloud (this lifetime) gave each CAV (its own record, read
@@ -359,6 +335,28 @@ class FaultField(CaseRun):
         self.sup.wait_ready(["cloud"], 120.0)
 
 
+def cloud_figures(path: Path) -> dict[str, int]:
+    """From the cloud's own seq record (its ingest journal in its state folder, which outlives
+    its restarts): seqs still missing (lost), split by role, and messages taken in beyond the
+    distinct seqs of a stream (in the DT twice; CAV streams, the ones that resend: seqs from
+    0, no sender restart)."""
+    out = {"lost": 0, "lost_rsu": 0, "lost_cav": 0, "dt_duplicates": 0}
+    if not path.exists():
+        return out
+    db = sqlite3.connect(f"file:{path}?mode=ro", uri=True, timeout=10)
+    try:
+        rows = db.execute("SELECT topic, state FROM streams").fetchall()
+    finally:
+        db.close()
+    for topic, text in rows:
+        st = json.loads(text)
+        out["lost"] += st["missing"]
+        out["lost_rsu" if topic.startswith("rsu/") else "lost_cav"] += st["missing"]
+        if topic.startswith("cav/") and not st["restarts"] and not st["jumps"]:
+            out["dt_duplicates"] += max(0, st["messages"] - (st["max_seq"] + 1 - st["missing"]))
+    return out
+
+
 def routes_kept(states: dict[str, list[Seen]]) -> int:
     """CAVs whose every state in the window names a route and whose version of a route never
     went back, in the CAV's own order (its seq: a queue flushed after an outage delivers old
@@ -400,17 +398,13 @@ class Bench:
     def window(self, fault: str, row: dict[str, Any]) -> Iterator[dict[str, Any]]:
         """Figures of one fault: from just before it to its recovery plus `settle_s`."""
         self.say(f"fault {fault}: injecting")
-        t0, before = time.time(), self.f.ledger.totals()
-        twice0 = self.f.ledger.taken_twice(self.f.accepted())
+        t0, before, cloud0 = time.time(), self.f.ledger.totals(), self.f.cloud_figures()
         yield row
         time.sleep(self.d.settle_s)  # late seqs still arrive: they are not lost
-        after = self.f.ledger.totals()
-        twice = self.f.ledger.taken_twice(self.f.accepted())
+        after, cloud = self.f.ledger.totals(), self.f.cloud_figures()
         states = {c.id: self.f.watch.since(c.id, t0) for c in self.f.dep.cavs}
-        row.update(fault=fault, lost=after["lost"] - before["lost"],
-                   lost_rsu=after["lost_rsu"] - before["lost_rsu"],
-                   lost_cav=after["lost_cav"] - before["lost_cav"],
-                   dt_duplicates=twice - twice0,
+        row.update(fault=fault, **{k: cloud[k] - cloud0[k] for k in cloud},
+                   lost_at_observer=after["lost"] - before["lost"],
                    twice_without_memory=(after["twice_without_memory"]
                                          - before["twice_without_memory"]),
                    resent=after["resent"] - before["resent"],

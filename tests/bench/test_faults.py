@@ -19,11 +19,14 @@ from smdt.bench.faults import (
     Durations,
     Ledger,
     Seen,
+    cloud_figures,
     fault_field,
     restart_sec,
     routes_kept,
     version_conflicts,
 )
+from smdt.cloud.monitoring.seq_journal import SeqJournal
+from smdt.cloud.monitoring.seq_stats import IngestStats
 from smdt.demo.run import RunOptions
 
 # short faults: the properties are the bench's, the minute of flapping is the bench's alone
@@ -45,9 +48,6 @@ def test_the_ledger_counts_lost_seqs_and_what_a_restarted_cloud_took_twice():
     led.arrive("cav/state", "cav-1", 3, 103.0)  # late, not lost
     assert led.totals()["lost"] == 0
     assert led.totals()["lost_cav"] == 0
-    # six distinct messages reached the router: a cloud that says it took seven took one twice
-    assert led.taken_twice({("cav/state", "cav-1"): 6.0}) == 0
-    assert led.taken_twice({("cav/state", "cav-1"): 7.0}) == 1
 
 
 def test_an_rsu_that_restarts_starts_its_seqs_over_without_a_loss():
@@ -58,6 +58,21 @@ def test_an_rsu_that_restarts_starts_its_seqs_over_without_a_loss():
         led.arrive("rsu/objects", "rsu-2", seq, 30.0 + seq)
     assert led.totals()["lost"] == 0
     assert led.restarts("rsu/objects", "rsu-2") == 1
+
+
+def test_the_clouds_own_seq_record_gives_lost_and_twice_taken(tmp_path: Path):
+    stats, journal = IngestStats(), SeqJournal(tmp_path / "ingest.sqlite")
+    for seq in (0, 1, 2, 4):  # 3 missing
+        stats.accept("cav/state", "cav-1", seq, 100.0 + seq, 105.0)
+    for seq in (0, 2):  # 1 missing
+        stats.accept("rsu/objects", "rsu-1", seq, 100.0 + seq, 105.0)
+    journal.save(stats)
+    assert cloud_figures(tmp_path / "ingest.sqlite") == {
+        "lost": 2, "lost_rsu": 1, "lost_cav": 1, "dt_duplicates": 0}
+    stats.stream("cav/state", "cav-1").messages += 1  # a cloud that took one seq twice
+    journal.save(stats)
+    assert cloud_figures(tmp_path / "ingest.sqlite")["dt_duplicates"] == 1
+    assert cloud_figures(tmp_path / "none.sqlite")["lost"] == 0
 
 
 def test_a_route_is_kept_while_every_state_names_it_and_no_version_goes_back():
