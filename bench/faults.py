@@ -182,9 +182,13 @@ class LastSnapshot:
 
     last: Snapshot | None = None
     at: float | None = None
+    source_at: dict[str, float] = field(default_factory=dict)  # last snapshot naming each
 
     def on(self, _key: str, snap: Snapshot) -> None:
         self.last, self.at = snap, time.time()
+        for obj in snap.objects:
+            for src in obj.sources:
+                self.source_at[src] = self.at
 
 
 class FaultField(CaseRun):
@@ -499,9 +503,11 @@ class Bench:
             self.f.sup.restart(rsu_id, ["smdt.fakes.clock_skew", "--offset-s", str(SKEW_S),
                                         *child.argv])
             row["recovery_s"] = round(self.f.wait_whole(), 2)
+            back = time.time()
             time.sleep(self.d.skew_s)
             row["max_stamp_ahead_s"] = self.f.dep.cloud.max_stamp_ahead_s
-            row["in_dt"] = rsu_id in self.f.dt_sources()
+            # its objects in the DT since it came back (a detection may flicker frame to frame)
+            row["in_dt"] = self.f.dt.source_at.get(rsu_id, 0.0) >= back
             row["still_whole"] = self.f.whole()[0]
         return row
 
