@@ -259,14 +259,15 @@ class FaultField(CaseRun):
                                         and e.element == FAULT_FIELD.expected_element
                                         for e in snap.events)
 
-    def whole(self) -> tuple[bool, str]:
+    def whole(self, since: float = 0.0) -> tuple[bool, str]:
         """The cloud stepping its DT, every RSU and CAV fresh at its router (a CAV in
         standalone mode sends nothing live), the accident open (restored or detected again);
         when not, what is missing."""
         now = time.time()
-        if self.dt.at is None or now - self.dt.at > FRESH_S:
+        if self.dt.at is None or now - self.dt.at > FRESH_S or self.dt.at < since:
             return False, "no fresh DT snapshot"
-        missing = [f"{d} ({s:.1f} s)" for d, s in self.staleness().items() if s > FRESH_S]
+        fresh = min(FRESH_S, now - since)  # and every edge heard from since `since`
+        missing = [f"{d} ({s:.1f} s)" for d, s in self.staleness().items() if s > fresh]
         if missing:
             return False, f"stale: {', '.join(missing)}"
         if not self.accident_open():
@@ -274,11 +275,12 @@ class FaultField(CaseRun):
         return True, "whole"
 
     def wait_whole(self, timeout: float = WHOLE_S) -> float:
-        """Seconds until the field is whole (a RuntimeError saying what is missing if never)."""
-        t0 = time.monotonic()
+        """Seconds from now until the field is whole with every edge heard from since now (a
+        RuntimeError saying what is missing if never)."""
+        t0, since = time.monotonic(), time.time()
         why = ""
         while time.monotonic() - t0 < timeout:
-            ok, why = self.whole()
+            ok, why = self.whole(since)
             if ok:
                 return time.monotonic() - t0
             time.sleep(0.1)
@@ -427,10 +429,13 @@ class Bench:
             self.f.restart_cloud(crash=crash)
             time.sleep(restart_sec())
             restarted = time.time()
-            self.f.start_cloud_again()
-            row["recovery_s"] = round(self.f.wait_whole(), 2)
+            self.f.start_cloud_again()  # the restart as systemd issues it, until READY
+            row["ready_s"] = round(time.time() - restarted, 2)
+            self.f.wait_whole()
+            whole = time.time()
+            row["recovery_s"] = round(whole - restarted, 2)  # restart issued -> whole
+            row["outage_s"] = round(whole - killed, 2)  # crash -> whole
             after = self.f.given()
-            row["outage_s"] = round(time.time() - killed - row["recovery_s"], 2)
             row["version_conflicts"] = version_conflicts(before, after)
             row["versions_continue"] = all(
                 max((int(g["version"]) for g in after[c] if g["route_id"] == rid), default=v)
@@ -499,10 +504,13 @@ class Bench:
     def skew(self, rsu_id: str = "rsu-3") -> dict[str, Any]:
         with self.window("clock_skew", {"rsu": rsu_id, "offset_s": SKEW_S}) as row:
             child = self.f.sup.children[rsu_id]
+            restarts0 = self.f.ledger.restarts("rsu/objects", rsu_id)
             self.f.sup.stop([rsu_id])
             self.f.sup.restart(rsu_id, ["smdt.fakes.clock_skew", "--offset-s", str(SKEW_S),
                                         *child.argv])
             row["recovery_s"] = round(self.f.wait_whole(), 2)
+            row["restarted_skewed"] = self._wait(
+                lambda: self.f.ledger.restarts("rsu/objects", rsu_id) > restarts0, WHOLE_S)
             back = time.time()
             time.sleep(self.d.skew_s)
             row["max_stamp_ahead_s"] = self.f.dep.cloud.max_stamp_ahead_s
