@@ -308,19 +308,30 @@ class FaultField(CaseRun):
                     time.sleep(1.0)
         return out
 
-    def switches(self, cav: str, since: float) -> list[tuple[str | None, str | None]]:
-        """Every link switch the CAV logged since `since` (epoch s): (from, to)."""
+    def records(self, name: str, since: float, needle: str) -> list[dict[str, Any]]:
+        """The JSON log records of part `name` since `since` (epoch s) containing `needle`."""
         out = []
-        for line in self.sup.children[cav].log.read_text(errors="replace").splitlines():
-            if '"to_link"' not in line:
+        for line in self.sup.children[name].log.read_text(errors="replace").splitlines():
+            if needle not in line:
                 continue
             try:
                 rec = json.loads(line)
             except ValueError:
                 continue
             if rec.get("ts", 0) >= since:
-                out.append((rec.get("from_link"), rec.get("to_link")))
+                out.append(rec)
         return out
+
+    def switches(self, cav: str, since: float) -> list[tuple[str | None, str | None]]:
+        """Every link switch the CAV logged since `since`: (from, to)."""
+        return [(r.get("from_link"), r.get("to_link"))
+                for r in self.records(cav, since, '"to_link"')]
+
+    def standalone_after(self, cav: str, since: float) -> float | None:
+        """Seconds from `since` until the CAV said it went standalone (its own log)."""
+        recs = [r for r in self.records(cav, since, '"standalone: ')
+                if str(r.get("msg", "")).startswith("standalone:")]
+        return round(recs[0]["ts"] - since, 2) if recs else None
 
     # -- faults --------------------------------------------------------------------------------
     def radios(self, cav: str, link: str | None = None, **faults: Any) -> None:
@@ -416,8 +427,8 @@ class Bench:
                    resent=after["resent"] - before["resent"],
                    messages=after["messages"] - before["messages"],
                    routes_kept=routes_kept(states), cavs=len(states),
-                   standalone={c: any(s.mode == "standalone" for s in rows)
-                               for c, rows in states.items()})
+                   standalone={c.id: self.f.standalone_after(c.id, t0) is not None
+                               for c in self.f.dep.cavs})
         self.say(f"fault {fault}: recovered in {row.get('recovery_s')} s, lost {row['lost']}, "
                  f"dt duplicates {row['dt_duplicates']}, routes kept {row['routes_kept']}/"
                  f"{row['cavs']}")
@@ -440,9 +451,8 @@ class Bench:
             row["versions_continue"] = all(
                 max((int(g["version"]) for g in after[c] if g["route_id"] == rid), default=v)
                 >= v for c in before for rid, v in _highest(before[c]).items())
-            row["standalone_after_s"] = {
-                c.id: _first_standalone(self.f.watch.since(c.id, killed), killed)
-                for c in self.f.dep.cavs}
+            row["standalone_after_s"] = {c.id: self.f.standalone_after(c.id, killed)
+                                         for c in self.f.dep.cavs}
             row["standalone_configured_s"] = {c.id: c.standalone.after_s
                                               for c in self.f.dep.cavs}
             row["restart_sec"] = round(restarted - killed, 2)
@@ -539,10 +549,6 @@ def _highest(given: list[dict[str, Any]]) -> dict[str, int]:
     return out
 
 
-def _first_standalone(rows: list[Seen], since: float) -> float | None:
-    return next((round(s.at - since, 2) for s in rows if s.mode == "standalone"), None)
-
-
 FAULTS: dict[str, Callable[[Bench], dict[str, Any]]] = {
     "cloud_kill": lambda b: b.cloud("cloud_kill", crash=True),
     "rsu_restart": lambda b: b.rsu(),
@@ -619,7 +625,7 @@ def main(argv: Sequence[str]) -> int:
             fault_field(args.out or Path(tmp), progress,
                         RunOptions(lidar_rpm=args.lidar_rpm)) as f:
         rows = run_faults(f, names, durations, progress)
-        summary = {"faults": rows, "totals": f.ledger.totals(),
+        summary = {"faults": rows, "at_router_subscriber": f.ledger.totals(),
                    "targets": {"lost": 0, "dt_duplicates": 0, "routes_kept": len(f.dep.cavs)},
                    "fresh_s": FRESH_S, "restart_sec": restart_sec()}
     if args.json:
