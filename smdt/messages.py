@@ -201,6 +201,21 @@ class Event(Header, kw_only=True):
     evidence: Annotated[list[DeviceId], msgspec.Meta(max_length=64)] = []
 
 
+Celsius = Annotated[float, msgspec.Meta(ge=-256.0, le=256.0)]
+
+
+class LidarStatus(Struct, kw_only=True):
+    """What the LiDAR's DIFOP diagnosis block says (RoboSense; drivers/robosense/diagnosis.py)."""
+
+    bottom_board_c: Celsius
+    top_board_c: Celsius
+    motor_rpm: Annotated[float, msgspec.Meta(ge=0.0, le=11000.0)]
+    pps_lock: bool = False
+    gprmc_lock: bool = False
+    utc_lock: bool = False
+    compensation_ok: bool = True
+
+
 class Health(Header, kw_only=True):
     """Periodic health of an edge daemon: rates, counters and the edge compute time."""
 
@@ -211,7 +226,8 @@ class Health(Header, kw_only=True):
                         msgspec.Meta(max_length=64)] = {}
     t_rsu_ms: Millis = 0.0
     # the sensor's own temperature (RoboSense: from its packets), None where it reports none
-    temperature_c: Annotated[float, msgspec.Meta(ge=-256.0, le=256.0)] | None = None
+    temperature_c: Celsius | None = None
+    lidar: LidarStatus | None = None  # the DIFOP's diagnosis, where the sensor sends one
 
 
 class LinkState(Struct, kw_only=True):

@@ -8,6 +8,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Literal
 
+from smdt.messages import LidarStatus
+
 Status = Literal["ok", "degraded", "down"]
 
 # Counters whose increase makes the period "degraded", by what they mean.
@@ -28,7 +30,8 @@ INPUT_COUNTERS = ("packets", "received")  # LiDAR packets, or Autoware messages
 class HealthReport:
     """rates: per second over the period, plus `t_rsu_max_ms`; counters: totals since start;
     t_rsu_ms: mean T_RSU of the period; problems: PROBLEMS counters that grew, by how much;
-    temperature_c: the sensor's own temperature, where it reports one."""
+    temperature_c: the sensor's own temperature, where it reports one; lidar: its DIFOP's
+    diagnosis (board temperatures, motor speed, time lock)."""
 
     status: Status
     reason: str
@@ -37,6 +40,7 @@ class HealthReport:
     t_rsu_ms: float
     problems: dict[str, int]
     temperature_c: float | None = None
+    lidar: LidarStatus | None = None
 
 
 class HealthTracker:
@@ -55,7 +59,8 @@ class HealthTracker:
         return now - self._start >= self.period_s
 
     def report(self, now: float, counters: dict[str, int], *, ready: bool,
-               failure: str | None = None, temperature_c: float | None = None) -> HealthReport:
+               failure: str | None = None, temperature_c: float | None = None,
+               lidar: LidarStatus | None = None) -> HealthReport:
         elapsed = max(now - self._start, 1e-9)
         delta = {k: v - self._last.get(k, 0) for k, v in counters.items()}
         rates = {name: round(delta.get(key, 0) / elapsed, 3) for key, name in RATES.items()
@@ -80,4 +85,4 @@ class HealthTracker:
             status, reason = "ok", ""
         self._start, self._last, self._samples = now, dict(counters), []
         return HealthReport(status, reason, rates, dict(counters), round(t_mean, 3), problems,
-                            temperature_c)
+                            temperature_c, lidar)

@@ -54,6 +54,24 @@ class _LastReport(Collector):
                                      labels=["rsu"])
             temp.add_metric([self.rsu_id], report.temperature_c)
             yield temp
+        if report.lidar is not None:
+            lidar = report.lidar
+            boards = GaugeMetricFamily("smdt_rsu_lidar_board_temperature_celsius",
+                                       "the LiDAR's board temperatures, from its DIFOP",
+                                       labels=["rsu", "board"])
+            boards.add_metric([self.rsu_id, "bottom"], lidar.bottom_board_c)
+            boards.add_metric([self.rsu_id, "top"], lidar.top_board_c)
+            yield boards
+            rpm = GaugeMetricFamily("smdt_rsu_lidar_motor_rpm",
+                                    "the LiDAR motor's real speed, from its DIFOP", labels=["rsu"])
+            rpm.add_metric([self.rsu_id], lidar.motor_rpm)
+            yield rpm
+            lock = GaugeMetricFamily("smdt_rsu_lidar_time_lock", "1 while the LiDAR's clock is "
+                                     "locked to that GPS signal (DIFOP gps_st)",
+                                     labels=["rsu", "signal"])
+            for signal in ("pps", "gprmc", "utc"):
+                lock.add_metric([self.rsu_id, signal], float(getattr(lidar, f"{signal}_lock")))
+            yield lock
 
 
 class RsuMetrics:

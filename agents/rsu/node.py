@@ -118,9 +118,10 @@ class RsuNode:
     def send_health(self, now: float, failure: str | None = None) -> HealthReport:
         report = self.health.report(now, self.counters(), ready=self.perception.ready(),
                                     failure=failure or self.perception.failure(),
-                                    temperature_c=self.perception.temperature_c())
+                                    temperature_c=self.perception.temperature_c(),
+                                    lidar=self.perception.lidar_status())
         self.uplink.send_health(report.status, report.rates, report.counters, report.t_rsu_ms,
-                                report.temperature_c)
+                                temperature_c=report.temperature_c, lidar=report.lidar)
         self.metrics.health(report)
         if report.status != self.last_status:
             log.info("rsu %s: status %s%s", self.rsu.id, report.status,

@@ -12,7 +12,7 @@ import zenoh
 
 from smdt import keys
 from smdt.agents.rsu.health import Status
-from smdt.messages import Health, Object, ObjectList
+from smdt.messages import Health, LidarStatus, Object, ObjectList
 from smdt.transport import Publisher
 
 
@@ -36,10 +36,11 @@ class Uplink:
         return msg
 
     def send_health(self, status: Status, rates: dict[str, float], counters: dict[str, int],
-                    t_rsu_ms: float, temperature_c: float | None = None) -> Health:
+                    t_rsu_ms: float, *, temperature_c: float | None = None,
+                    lidar: LidarStatus | None = None) -> Health:
         msg = Health(src=self.rsu_id, seq=self.health_seq, stamp=self._clock(), status=status,
                      rates=rates, counters=counters, t_rsu_ms=t_rsu_ms,
-                     temperature_c=temperature_c)
+                     temperature_c=temperature_c, lidar=lidar)
         self._health.put(msg)
         self.health_seq += 1
         return msg

@@ -192,6 +192,12 @@ def info(args: argparse.Namespace) -> int:
         print("  angle tables: not read (pass --model)")
         return 0
     print(f"  return mode: {difop.return_mode.value} (0x{difop.return_code:02X})")
+    diag = infos[-1].diagnosis  # the state: the latest one
+    locks = [name for name, on in (("PPS", diag.pps_lock), ("GPRMC", diag.gprmc_lock),
+                                   ("UTC", diag.utc_lock)) if on]
+    print(f"  boards: bottom {diag.bottom_board_c:.1f} °C, top {diag.top_board_c:.1f} °C"
+          f"{'' if diag.compensation_ok else ' (temperature compensation abnormal)'}")
+    print(f"  motor: {diag.motor_rpm:.1f} rpm; time lock: {', '.join(locks) or 'none'}")
     for name, table, problem in (
         ("vertical", difop.vert_deg, difop.vert_problem),
         ("horizontal", difop.horiz_deg, difop.horiz_problem),

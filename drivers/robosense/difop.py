@@ -1,4 +1,5 @@
-"""DIFOP (device info) decoding: rpm, return mode, serial and the unit's angle tables."""
+"""DIFOP (device info) decoding: rpm, return mode, serial, the diagnosis block (diagnosis.py)
+and the unit's angle tables."""
 
 from __future__ import annotations
 
@@ -7,6 +8,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from smdt.drivers.robosense.calibration import ANGLE_MAX_DEG, ANGLE_MIN_DEG, Calibration
+from smdt.drivers.robosense.diagnosis import Diagnosis, decode_diagnosis
 from smdt.drivers.robosense.errors import BadMagicError, WrongLengthError
 from smdt.drivers.robosense.models import DIFOP_MAGIC, PACKET_LEN, LidarModel, ReturnMode
 
@@ -30,6 +32,7 @@ class DifopInfo:
     horiz_deg: np.ndarray | None
     vert_problem: str | None
     horiz_problem: str | None
+    diagnosis: Diagnosis
 
     @property
     def calibration(self) -> Calibration | None:
@@ -83,4 +86,5 @@ def decode_difop(data: bytes, model: LidarModel) -> DifopInfo:
         horiz_deg=horiz,
         vert_problem=vert_problem,
         horiz_problem=horiz_problem,
+        diagnosis=decode_diagnosis(data),
     )

@@ -19,6 +19,7 @@ from dataclasses import asdict, dataclass
 import numpy as np
 
 from smdt.drivers.robosense.calibration import Calibration
+from smdt.drivers.robosense.diagnosis import Diagnosis
 from smdt.drivers.robosense.difop import DifopInfo, decode_difop
 from smdt.drivers.robosense.errors import PacketError
 from smdt.drivers.robosense.frames import FrameAssembler, LidarFrame
@@ -102,6 +103,8 @@ class LidarStream:
         self.counters = LidarCounters()
         self.difop: DifopInfo | None = None  # the first decodable one: its rpm/mode rule
         self.temperature_c: float | None = None  # the unit's, from the latest good packet
+        # the latest DIFOP's diagnosis block, from DIFOPs that agree with the locked first one
+        self.diagnosis: Diagnosis | None = None
         self._assembler = FrameAssembler(split_deg=split_deg, model=self.model.name)
         self._decoder: MsopDecoder | None = None
         self._last_key: float | None = None
@@ -123,6 +126,7 @@ class LidarStream:
             return None
         if info.calibration is None:
             self.counters.difop_invalid_angles += 1
+        agrees = True
         if self.difop is None:
             self.difop = info
             if info.rpm != self.rpm or info.return_mode is not self.return_mode:
@@ -132,6 +136,7 @@ class LidarStream:
             self.counters.difop_rpm_changed += 1
             self._reject(info, f"rpm {info.rpm}, return mode {info.return_mode.value} (locked: "
                                f"{self.rpm}, {self.return_mode.value})")  # fmt: skip
+            agrees = False
         calib = info.calibration
         if calib is not None and self._fixed_calibration is None:
             if self.calibration is None:
@@ -140,6 +145,9 @@ class LidarStream:
             elif not calib.same_angles(self.calibration):
                 self.counters.difop_calibration_changed += 1
                 self._reject(info, "angle tables that differ from the locked ones")
+                agrees = False
+        if agrees and info.serial == self.difop.serial:
+            self.diagnosis = info.diagnosis
         return info
 
     def _reject(self, info: DifopInfo, what: str) -> None:

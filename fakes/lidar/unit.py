@@ -15,6 +15,7 @@ import numpy as np
 
 from smdt.agents.rsu.detector.pose import SensorPose
 from smdt.drivers.robosense import Calibration
+from smdt.drivers.robosense.diagnosis import Diagnosis, encode_diagnosis
 from smdt.drivers.robosense.difop import RETURN_MODE_OFFSET, RPM_OFFSET, SERIAL_OFFSET
 from smdt.drivers.robosense.layout import block_flag_value, magic_value, msop_dtype
 from smdt.drivers.robosense.models import (
@@ -54,6 +55,9 @@ class FakeLidar:
     phase_deg: float = 0.0
     serial: bytes = DEFAULT_SERIAL
     temperature_c: float = 41.5
+    # the DIFOP's diagnosis block; None: what the unit's own state says (its rpm, boards near
+    # its header temperature, no GPS)
+    diagnosis: Diagnosis | None = None
     calendar_tz: str = "UTC"  # RS32: the zone its clock keeps (see timestamps.calendar_zone)
     range_noise_m: float = 0.0
     seed: int = 0
@@ -185,6 +189,11 @@ class FakeLidar:
         pkt[RPM_OFFSET : RPM_OFFSET + 2] = self.rpm.to_bytes(2, "big")
         pkt[SERIAL_OFFSET : SERIAL_OFFSET + 6] = self.serial
         pkt[RETURN_MODE_OFFSET] = model.return_code(self.return_mode)
+        encode_diagnosis(pkt, self.diagnosis or Diagnosis(
+            bottom_c=(self.temperature_c, self.temperature_c),
+            top_c=(self.temperature_c + 2.0, self.temperature_c + 2.0),
+            motor_rpm=float(self.rpm), pps_lock=False, gprmc_lock=False, utc_lock=False,
+            compensation_ok=True))
         tables = (
             (model.difop_vert_offset, calib.vert_deg),
             (model.difop_horiz_offset, calib.horiz_deg),

@@ -23,6 +23,7 @@ from smdt.drivers.autoware.convert import convert_objects
 from smdt.drivers.autoware.messages import DETECTED_OBJECTS, TRACKED_OBJECTS
 from smdt.frames import DeviceFrame, objects_to_net
 from smdt.logs import EveryMinute
+from smdt.messages import LidarStatus
 
 if TYPE_CHECKING:
     import zenoh
@@ -94,6 +95,9 @@ class AutowarePerception:
 
     def temperature_c(self) -> float | None:
         return None  # Autoware's objects say nothing of the sensor
+
+    def lidar_status(self) -> LidarStatus | None:
+        return None
 
     def failure(self) -> str | None:
         return None

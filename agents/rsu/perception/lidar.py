@@ -21,6 +21,7 @@ from smdt.agents.rsu.perception.protocol import Perceived, detector_config, in_r
 from smdt.config import LidarConfig, RsuConfig
 from smdt.drivers.robosense import LidarFrame, load_angle_csv, model_by_name, open_source
 from smdt.logs import EveryMinute
+from smdt.messages import LidarStatus
 
 log = logging.getLogger(__name__)
 
@@ -114,6 +115,15 @@ class LidarPerception:
 
     def temperature_c(self) -> float | None:
         return self.source.temperature_c
+
+    def lidar_status(self) -> LidarStatus | None:
+        diag = self.source.diagnosis
+        if diag is None:
+            return None
+        return LidarStatus(bottom_board_c=diag.bottom_board_c, top_board_c=diag.top_board_c,
+                           motor_rpm=diag.motor_rpm, pps_lock=diag.pps_lock,
+                           gprmc_lock=diag.gprmc_lock, utc_lock=diag.utc_lock,
+                           compensation_ok=diag.compensation_ok)
 
     def failure(self) -> str | None:
         if not self.source.finished.is_set():

@@ -17,7 +17,7 @@ import msgspec
 from smdt.agents.rsu.detector.detections import TrackedObject
 from smdt.agents.rsu.detector.detector import DetectorConfig
 from smdt.config import RsuConfig
-from smdt.messages import MAX_OBJECTS, Object
+from smdt.messages import MAX_OBJECTS, LidarStatus, Object
 
 if TYPE_CHECKING:
     from smdt.drivers.robosense import LidarFrame
@@ -61,6 +61,10 @@ class Perception(Protocol):
 
     def temperature_c(self) -> float | None:
         """The sensor's own temperature (°C) where it reports one, for Health."""
+        ...
+
+    def lidar_status(self) -> LidarStatus | None:
+        """What the sensor's own diagnosis says (boards, motor, time lock), for Health."""
         ...
 
     def failure(self) -> str | None:

@@ -18,6 +18,7 @@ from typing import Any
 import numpy as np
 from typing_extensions import Self
 
+from smdt.drivers.robosense.diagnosis import Diagnosis
 from smdt.drivers.robosense.errors import LidarSourceError
 from smdt.drivers.robosense.frames import LidarFrame
 from smdt.drivers.robosense.models import LidarModel
@@ -89,6 +90,12 @@ class LidarSource(ABC):
         """The unit's temperature from its latest good MSOP packet (None before one)."""
         with self._lock:
             return self.stream.temperature_c
+
+    @property
+    def diagnosis(self) -> Diagnosis | None:
+        """The latest trusted DIFOP's diagnosis block (None before one)."""
+        with self._lock:
+            return self.stream.diagnosis
 
     def wait_for(self, counter: str, value: int, timeout: float | None = None) -> bool:
         """Block until `counters[counter] >= value` (True) or `timeout` s pass (False)."""

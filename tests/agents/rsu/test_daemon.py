@@ -196,6 +196,10 @@ def test_lidar_packets_become_map_objects_and_health(tmp_path, router, spawn) ->
             health = inbox.wait_for(Health, lambda h: h.counters.get("published", 0) > 0)
             assert health.rates["packets_per_s"] > 0
             assert health.temperature_c == fake.temperature_c  # the unit's, from its packets
+            assert health.lidar is not None  # and its DIFOP's diagnosis block
+            assert health.lidar.bottom_board_c == fake.temperature_c
+            assert health.lidar.motor_rpm == 600.0
+            assert not health.lidar.utc_lock
             assert health.counters["frames"] > 0
             assert health.t_rsu_ms > 0
             assert health.rates["t_rsu_max_ms"] >= health.t_rsu_ms
@@ -203,6 +207,9 @@ def test_lidar_packets_become_map_objects_and_health(tmp_path, router, spawn) ->
             assert 'smdt_rsu_events_total{name="frames",rsu="rsu-3"}' in scraped
             assert "smdt_rsu_t_rsu_seconds_count" in scraped
             assert 'smdt_rsu_lidar_temperature_celsius{rsu="rsu-3"} 41.5' in scraped
+            assert 'smdt_rsu_lidar_board_temperature_celsius{board="bottom",rsu="rsu-3"} 41.5' \
+                in scraped
+            assert 'smdt_rsu_lidar_time_lock{rsu="rsu-3",signal="utc"} 0.0' in scraped
 
             # Bad packets on the daemon's MSOP port are counted; the objects keep coming.
             tx.send_msop(b"\x00" * 100)

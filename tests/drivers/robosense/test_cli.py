@@ -97,6 +97,8 @@ def test_info_prints_what_difop_says(rs32_pcap: Path) -> None:
     assert "return mode: strongest (0x01)" in out
     assert "vertical angles: 32 found, -25.000..15.000 deg" in out
     assert "MSOP: 453 packets" in out
+    assert "boards: bottom 41.5 °C, top 43.5 °C" in out  # the fake's, from the DIFOP
+    assert "motor: 600.0 rpm; time lock: none" in out
 
 
 def test_info_says_unknown_model_when_the_magic_is_shared(rs32_pcap: Path) -> None:
