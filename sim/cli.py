@@ -1,4 +1,5 @@
-"""`smdt sim run` (one SUMO evaluation run) and `smdt sim sweep` (the paper's Fig. 10)."""
+"""`smdt sim run` (one SUMO evaluation run), `smdt sim sweep` (the paper's Fig. 10) and
+`smdt sim validate` (a simulation YAML)."""
 
 from __future__ import annotations
 
@@ -48,6 +49,8 @@ def _parser() -> argparse.ArgumentParser:
                          "instead of local processes; --out must be on a shared file system")
     sw.add_argument("--report-only", action="store_true",
                     help="only rebuild the CSV, markdown and plots from finished runs")
+    check = sub.add_parser("validate", help="check a simulation YAML: ok, or every problem")
+    check.add_argument("file", type=Path)
     return parser
 
 
@@ -127,6 +130,15 @@ def _report_is_current(out: Path) -> bool:
 
 def main(argv: list[str]) -> int:
     args = _parser().parse_args(argv)
+    if args.command == "validate":
+        try:
+            load_sim_config(args.file)
+        except ConfigError as err:
+            for path, msg in err.problems:
+                print(f"{err.file}: {path}: {msg}" if path else f"{err.file}: {msg}")
+            return 1
+        print("ok")
+        return 0
     return _run(args) if args.command == "run" else _sweep(args)
 
 

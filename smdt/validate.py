@@ -9,6 +9,9 @@ from __future__ import annotations
 import argparse
 import sys
 from collections.abc import Sequence
+from pathlib import Path
+
+import yaml
 
 from smdt.config import Deployment, PlaceConfig, load_deployment, missing_files
 from smdt.errors import ConfigError, RoadNetError
@@ -50,10 +53,25 @@ def network_problems(dep: Deployment) -> list[tuple[str, str]]:
     return found
 
 
+SIMULATION_KEYS = {"demand", "sweep", "rerouting"}  # sim/config.py's, never a deployment's
+
+
+def _is_simulation(file: str) -> bool:
+    try:
+        data = yaml.safe_load(Path(file).read_text(encoding="utf-8"))
+    except (OSError, yaml.YAMLError):
+        return False  # load_deployment says what is wrong with it
+    return isinstance(data, dict) and bool(SIMULATION_KEYS & data.keys())
+
+
 def main(argv: Sequence[str]) -> int:
     parser = argparse.ArgumentParser(prog="smdt validate", description=__doc__)
     parser.add_argument("file", help="deployment YAML, e.g. deploy/field.yaml")
     args = parser.parse_args(argv)
+    if _is_simulation(args.file):
+        print(f"{args.file}: a simulation config, not a deployment: check it with "
+              f"`smdt sim validate {args.file}`")
+        return 1
     try:
         deployment = load_deployment(args.file)
         problems = missing_files(deployment)

@@ -9,6 +9,8 @@ from pathlib import Path
 
 import sumolib
 
+from smdt import validate
+from smdt.sim import cli
 from smdt.sim.config import load_sim_config
 
 SIM = Path(__file__).resolve().parents[2] / "deploy" / "sim"
@@ -37,3 +39,22 @@ def test_paper_config_uses_a_90_node_unsignalised_city() -> None:
     assert (cfg.demand.vehicles, cfg.demand.duration_s, cfg.sumo.step_s) == (300, 600, 1.0)
     assert (min(cfg.sweep.cav_users), max(cfg.sweep.cav_users)) == (10, 100)
     assert (min(cfg.sweep.events), max(cfg.sweep.events)) == (0, 10)
+
+
+def test_congested_config_is_the_paper_with_three_times_the_demand() -> None:
+    paper, congested = (load_sim_config(SIM / f"{name}.yaml") for name in ("paper", "congested"))
+    assert congested.network == paper.network
+    assert congested.demand.vehicles == 3 * paper.demand.vehicles
+    assert congested.demand.duration_s == paper.demand.duration_s
+    assert congested.events == paper.events
+    assert congested.sensing == paper.sensing
+    share = congested.cav_users / congested.demand.vehicles
+    assert share == paper.cav_users / paper.demand.vehicles
+    assert congested.sweep.events == paper.sweep.events
+
+
+def test_validate_tells_a_simulation_config_from_a_deployment(capsys) -> None:
+    assert validate.main([str(SIM / "congested.yaml")]) == 1
+    assert "smdt sim validate" in capsys.readouterr().out
+    assert cli.main(["validate", str(SIM / "congested.yaml")]) == 0
+    assert capsys.readouterr().out.strip() == "ok"
