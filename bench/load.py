@@ -42,6 +42,8 @@ FIELD = Path(__file__).resolve().parents[1] / "deploy" / "field.yaml"
 OBJECTS = 20
 RATE_HZ = 10.0
 HELD_P99_MS = 100.0
+# a cloud that answers its operator this late is itself a finding; the bench still reports
+SCRAPE_TIMEOUT_S = 60.0
 
 
 def deployment(rsus: int, ports: dict[str, int], folder: Path) -> Path:
@@ -103,7 +105,7 @@ def _proc(pid: int) -> tuple[float, float]:
 
 
 def _metrics(base: str, token: str) -> dict[str, float]:
-    text = requests.get(f"{base}/metrics", timeout=10,
+    text = requests.get(f"{base}/metrics", timeout=SCRAPE_TIMEOUT_S,
                         headers={"Authorization": f"Bearer {token}"}).text
     out = {"messages": 0.0, "shed": 0.0, "pdr_min": 1.0}
     for family in text_string_to_metric_families(text):
@@ -124,7 +126,7 @@ def _step(base: str, token: str, pid: int, rsus: int, *, warmup_s: float,
     m0, (cpu0, _), t0 = _metrics(base, token), _proc(pid), time.time()
     time.sleep(measure_s)
     m1, (cpu1, rss), t1 = _metrics(base, token), _proc(pid), time.time()
-    window = requests.get(f"{base}/v1/latency", params={"since": t0}, timeout=10,
+    window = requests.get(f"{base}/v1/latency", params={"since": t0}, timeout=SCRAPE_TIMEOUT_S,
                           headers={"Authorization": f"Bearer {token}"}).json()
     age = window.get("dt_age", {})
     return {"rsus": rsus,
