@@ -35,7 +35,7 @@ from smdt.drivers.robosense import Calibration
 from smdt.fakes.lidar.output import LIDAR_IP, UdpLidarSender, write_pcap
 from smdt.fakes.lidar.scene import Box, Scene
 from smdt.fakes.lidar.unit import FakeLidar
-from smdt.fakes.rigs.ports import ANY_PORT, free_port
+from smdt.fakes.rigs.ports import ANY_PORT
 from smdt.messages import Health, Label, Object, ObjectList
 from smdt.transport import subscribe
 
@@ -236,10 +236,13 @@ def test_forged_difops_change_nothing_in_a_running_rsu(tmp_path, router, spawn) 
     field network and from the sensor's own address. The first is dropped as wrong_source, the
     second counted and not applied; the RSU keeps reporting the car where it stands."""
     port, session = router
-    msop, difop = free_port(socket.SOCK_DGRAM), free_port(socket.SOCK_DGRAM)
-    config = field_copy(tmp_path, port, lidar={"msop_port": msop, "difop_port": difop})
+    # port 0: the daemon binds MSOP/DIFOP itself and says what it got (STATUS=ports ...)
+    config = field_copy(tmp_path, port, lidar={"msop_port": 0, "difop_port": 0})
     inbox = Inbox(session)
     daemon = spawn(config)
+    bound = parse_status(daemon.wait_notify("STATUS")["STATUS"])
+    assert bound is not None
+    msop, difop = int(bound["msop"]), int(bound["difop"])
     fake = fake_rsu3(time.time())
     tilted = Calibration(fake.angles.vert_deg + 3.0, fake.angles.horiz_deg)
     forged = FakeLidar("RS80", corner_scene(time.time()), calibration=tilted, rpm=1200).difop()
