@@ -41,7 +41,8 @@ from smdt.fakes.rigs.ports import start_daemon as _start_daemon
 from smdt.roadnet.net import RoadNet
 from smdt.roadnet.sumo import load_roadnet
 from smdt.security import pki
-from smdt.transport import open_session
+from smdt.security.tls import cloud_settings
+from smdt.transport import listen_locators, open_session
 
 ROOT = Path(__file__).resolve().parents[1]
 DEPLOY = ROOT / "deploy"
@@ -73,9 +74,11 @@ def field_deployment() -> Deployment:
     return load_deployment(DEPLOY / "field.yaml")
 
 
-def make_secure_field(folder: Path, zenoh_port: int) -> Deployment:
+def make_secure_field(folder: Path, zenoh_port: int = 0) -> Deployment:
     """deploy/field.yaml with TLS on: a CA and every device's certificate (the cloud's for
-    127.0.0.1 and localhost) in `folder`, the router on tls/127.0.0.1:`zenoh_port`, HTTPS links."""
+    127.0.0.1 and localhost) in `folder`, the router on tls/127.0.0.1:`zenoh_port`, HTTPS links.
+    Port 0 (the default): whoever opens the router binds the port; `at_router` then points the
+    edge at the locator it bound."""
     now = dt.datetime.now(dt.timezone.utc)
     data = yaml.safe_load((DEPLOY / "field.yaml").read_text(encoding="utf-8"))
     pki.init_folder(folder, now)
@@ -92,10 +95,34 @@ def make_secure_field(folder: Path, zenoh_port: int) -> Deployment:
     return parse_deployment(data, "field.yaml (secure)", DEPLOY)
 
 
+def at_router(dep: Deployment, locator: str) -> Deployment:
+    """`dep` with the cloud's router on `locator` (as bound) and the edge dialling it."""
+    transport = dep.transport.model_copy(update={
+        "cloud": dep.transport.cloud.model_copy(update={"listen": [locator]}),
+        "edge": dep.transport.edge.model_copy(update={"connect": [locator]})})
+    return dep.model_copy(update={"transport": transport})
+
+
 @pytest.fixture
-def secure_field(tmp_path: Path) -> Callable[[int], Deployment]:
-    """`secure_field(zenoh_port)`: make_secure_field with its PKI under tmp_path/pki."""
-    return lambda port: make_secure_field(tmp_path / "pki", port)
+def secure_field(tmp_path: Path) -> Callable[..., Deployment]:
+    """`secure_field(zenoh_port=0)`: make_secure_field with its PKI under tmp_path/pki."""
+    return lambda port=0: make_secure_field(tmp_path / "pki", port)
+
+
+@pytest.fixture
+def secure_router(secure_field: Callable[..., Deployment]
+                  ) -> Iterator[tuple[Deployment, zenoh.Session]]:
+    """The secure field's router (TLS + access control) on a loopback port it bound itself:
+    (the deployment with its router and edge on that locator, the router's session)."""
+    dep = secure_field()
+    session = open_session(dep.transport.cloud, cloud_settings(dep))
+    try:
+        dep = at_router(dep, listen_locators(session, "router")[0])
+    except BaseException:
+        session.close()
+        raise
+    yield dep, session
+    session.close()
 
 
 def _wait_until(pred: Callable[[], object], timeout: float = 5.0) -> bool:

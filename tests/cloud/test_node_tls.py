@@ -14,18 +14,19 @@ from smdt.agents.cav.links.probe import http_probe
 from smdt.cloud.node import Arrival, CloudNode
 from smdt.cloud.service import CloudService
 from smdt.config import Deployment, ZenohConfig
-from smdt.fakes.rigs.ports import free_port
 from smdt.messages import ObjectList, encode
 from smdt.security.tls import device_settings, http_verify
-from smdt.transport import open_session
+from smdt.transport import asks_kernel_port, open_session
 
 TIMEOUT = 20.0
 
 
 @pytest.fixture
-def secure_node(secure_field: Callable[[int], Deployment]) -> Iterator[CloudNode]:
-    dep = secure_field(free_port())
-    http = dep.cloud.http.model_copy(update={"port": free_port()})
+def secure_node(secure_field: Callable[..., Deployment]) -> Iterator[CloudNode]:
+    """The cloud node on the secure field, its router and HTTP on port 0: it binds both and
+    says what it got (`zenoh_locators()`, `http_port`), as the daemon reports them."""
+    dep = secure_field()
+    http = dep.cloud.http.model_copy(update={"port": 0})
     dep = dep.model_copy(update={"cloud": dep.cloud.model_copy(update={"http": http})})
     node = CloudNode(CloudService(dep))
     try:
@@ -37,9 +38,10 @@ def secure_node(secure_field: Callable[[int], Deployment]) -> Iterator[CloudNode
 
 
 def test_http_is_tls_verified_with_the_field_ca(secure_node: CloudNode) -> None:
-    http = secure_node.dep.cloud.http
-    assert secure_node.service.base_url == f"https://127.0.0.1:{http.port}"
-    url = f"https://127.0.0.1:{http.port}/healthz"
+    port = secure_node.http_port
+    assert port != 0
+    assert secure_node.service.base_url == f"https://127.0.0.1:{port}"
+    url = f"https://127.0.0.1:{port}/healthz"
     verify = http_verify(secure_node.dep)
     assert requests.get(url, verify=verify, timeout=TIMEOUT).status_code == 200
     rtt, why = http_probe(url, TIMEOUT, requests.Session(), verify=verify)
@@ -47,7 +49,7 @@ def test_http_is_tls_verified_with_the_field_ca(secure_node: CloudNode) -> None:
     with pytest.raises(requests.exceptions.SSLError):
         requests.get(url, timeout=TIMEOUT)  # the system's roots do not know the field's CA
     with pytest.raises(requests.exceptions.ConnectionError):
-        requests.get(f"http://127.0.0.1:{http.port}/healthz", timeout=TIMEOUT)
+        requests.get(f"http://127.0.0.1:{port}/healthz", timeout=TIMEOUT)
 
 
 def arrivals(node: CloudNode, until: Callable[[Arrival], bool]) -> list[Arrival]:
@@ -63,7 +65,10 @@ def arrivals(node: CloudNode, until: Callable[[Arrival], bool]) -> list[Arrival]
 
 def test_a_spoofed_rsu_never_reaches_the_cloud(secure_node: CloudNode, wait_until) -> None:
     dep = secure_node.dep
-    rsu2 = open_session(ZenohConfig(mode="client", connect=list(dep.transport.edge.connect)),
+    locators = secure_node.zenoh_locators()  # the router's, as bound
+    assert locators
+    assert not any(asks_kernel_port(loc) for loc in locators)
+    rsu2 = open_session(ZenohConfig(mode="client", connect=locators),
                         device_settings(dep, "rsu-2"))
     try:
         spoof = rsu2.declare_publisher(keys.rsu_objects(dep.site, "rsu-1"), express=True)

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import datetime as dt
 import threading
-from collections.abc import Callable, Iterator
+from collections.abc import Callable
 from pathlib import Path
 
 import pytest
@@ -14,10 +14,9 @@ import zenoh
 from smdt import keys
 from smdt.config import Deployment, TlsConfig, ZenohConfig
 from smdt.errors import TransportError
-from smdt.fakes.rigs.ports import free_port
 from smdt.security import pki
 from smdt.security.acl import access_control
-from smdt.security.tls import cloud_settings, device_settings, zenoh_tls
+from smdt.security.tls import device_settings, zenoh_tls
 from smdt.transport import open_session
 
 TIMEOUT = 20.0
@@ -45,12 +44,9 @@ class Inbox:
 
 
 @pytest.fixture
-def field(secure_field: Callable[[int], Deployment]) -> Iterator[tuple[Deployment, zenoh.Session]]:
-    port = free_port()
-    dep = secure_field(port)
-    router = open_session(dep.transport.cloud, cloud_settings(dep))
-    yield dep, router
-    router.close()
+def field(secure_router: tuple[Deployment, zenoh.Session]) -> tuple[Deployment, zenoh.Session]:
+    """The secure router on the port it bound, the deployment's edge dialling it."""
+    return secure_router
 
 
 def cloud_subscribers(router: zenoh.Session, site: str, inbox: Inbox) -> list[zenoh.Subscriber]:
@@ -175,7 +171,7 @@ def test_a_cav_gets_only_its_own_route_and_cannot_forge_one(field, wait_until) -
 
 
 def test_generated_rules_name_every_device_and_deny_the_rest(secure_field) -> None:
-    dep = secure_field(free_port())
+    dep = secure_field()
     acl = access_control(dep)
     assert acl["enabled"] is True
     assert acl["default_permission"] == "deny"

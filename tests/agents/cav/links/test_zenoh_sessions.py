@@ -13,19 +13,17 @@ import zenoh
 from smdt import keys
 from smdt.agents.cav.links.zenoh_sessions import ZenohLink
 from smdt.config import Deployment
-from smdt.fakes.rigs.ports import free_port
 from smdt.messages import RouteReply, encode
-from smdt.security.tls import cloud_settings, device_settings
-from smdt.transport import open_session
+from smdt.security.tls import device_settings
 
 TIMEOUT = 20.0
 
 
 def test_a_tls_link_carries_the_uplink_and_the_cavs_route(
-        secure_field: Callable[[int], Deployment], wait_until: Callable[..., bool]) -> None:
-    dep = secure_field(free_port())
+        secure_router: tuple[Deployment, zenoh.Session],
+        wait_until: Callable[..., bool]) -> None:
+    dep, router = secure_router  # on the port the router bound, the edge dialling it
     site = dep.site
-    router = open_session(dep.transport.cloud, cloud_settings(dep))
     heard = threading.Event()
     routes: queue.SimpleQueue[RouteReply] = queue.SimpleQueue()
     subs: list[zenoh.Subscriber] = [
@@ -50,4 +48,3 @@ def test_a_tls_link_carries_the_uplink_and_the_cavs_route(
         link.close()
         for sub in subs:
             sub.undeclare()
-        router.close()
