@@ -12,7 +12,6 @@ import requests
 from smdt.cloud.node import CloudNode
 from smdt.cloud.service import CloudService
 from smdt.config import Deployment, ReaderConfig, TransportConfig, ZenohConfig
-from smdt.fakes.rigs.ports import free_port
 from smdt.messages import Label, Object, ObjectList
 
 READER = "operator-read-token-0123456789"
@@ -20,7 +19,8 @@ pytestmark = pytest.mark.timeout(60)
 
 
 def _node(dep: Deployment, readers: list[str]) -> CloudNode:
-    http = dep.cloud.http.model_copy(update={"port": free_port(), "readers": [
+    # port 0: the node binds HTTP itself; its base_url names the port it got
+    http = dep.cloud.http.model_copy(update={"port": 0, "readers": [
         ReaderConfig(name=f"view-{i}", token=token) for i, token in enumerate(readers)]})
     dep = dep.model_copy(update={
         "transport": TransportConfig(cloud=ZenohConfig(mode="peer")),
