@@ -49,6 +49,8 @@ def run(config_path: str) -> int:
         bound.update({f"zenoh{i or ''}": loc for i, loc in enumerate(locators)})
         if metrics is not None:
             bound["metrics"] = metrics
+        if node.foxglove is not None:
+            bound["foxglove"] = node.foxglove.port
         lifecycle.bound(bound)
         service.ready = True
         lifecycle.ready(f"site {dep.site}: zenoh {locators}, "

@@ -219,7 +219,7 @@ class FoxgloveConfig(Model):
 
     enabled: bool = False
     host: str = "127.0.0.1"
-    port: Port = 8765
+    port: BindPort = 8765  # 0: the kernel picks; the cloud reports it (ports.json "foxglove")
     tls_cert: RelPath | None = None  # PEM; both or neither
     tls_key: RelPath | None = None
 

@@ -31,18 +31,20 @@ class _Lines:
 
 @pytest.fixture
 def start_cloud(tmp_path: Path) -> Iterator[Callable[..., CloudProcess]]:
-    """A factory: start_cloud(**cloud.http keys) starts one `smdt cloud` and waits until it
-    reported its bound ports; each is stopped at the end of the test if it still runs."""
+    """A factory: start_cloud(cloud=None, **cloud.http keys) starts one `smdt cloud` (`cloud`:
+    more keys of its cloud section) and waits until it reported its bound ports (``"ports"``);
+    each is stopped at the end of the test if it still runs."""
     daemons: list[Daemon] = []
     counter = itertools.count()
 
-    def start(**http: Any) -> CloudProcess:
+    def start(cloud: dict[str, Any] | None = None, **http: Any) -> CloudProcess:
         n = next(counter)
         data = yaml.safe_load((ROOT / "deploy" / "field.yaml").read_text())
         data["network"]["net"] = str(ROOT / "deploy" / "field.net.xml")
         data["transport"]["cloud"]["listen"] = ["tcp/127.0.0.1:0"]
         data["cloud"]["http"].update(port=0, **http)
         data["cloud"]["thresholds"].update(accident_persist_s=1.0, event_open_s=0.5)
+        data["cloud"].update(cloud or {})
         for cav in data["cavs"]:
             cav["can"]["dbc"] = str(ROOT / "deploy" / "field_vehicle.dbc")
         path = tmp_path / f"field-{n}.yaml"
@@ -54,7 +56,8 @@ def start_cloud(tmp_path: Path) -> Iterator[Callable[..., CloudProcess]]:
         assert port_of(zenoh_at) != 0
         assert port != 0
         return {"zenoh": zenoh_at, "http": f"http://127.0.0.1:{port}", "port": port,
-                "proc": daemon.proc, "log": daemon.log, "lines": _Lines(daemon.log)}
+                "proc": daemon.proc, "log": daemon.log, "lines": _Lines(daemon.log),
+                "ports": daemon.ports}
 
     yield start
     for daemon in reversed(daemons):

@@ -22,7 +22,6 @@ from smdt.cloud.node import CloudNode
 from smdt.cloud.service import CloudService
 from smdt.cloud.view.foxglove import SCENE_TOPIC, TABLE_TOPIC, scene_update
 from smdt.config import Deployment, FoxgloveConfig, TransportConfig, ZenohConfig
-from smdt.fakes.rigs.ports import free_port
 from smdt.messages import CavState, Label, Object, ObjectList, Place
 
 pytestmark = pytest.mark.timeout(60)
@@ -98,8 +97,9 @@ def node(field_deployment: Deployment) -> Iterator[CloudNode]:
     dep = field_deployment.model_copy(update={
         "transport": TransportConfig(cloud=ZenohConfig(mode="peer")),
         "cloud": cloud.model_copy(update={
-            "http": cloud.http.model_copy(update={"port": free_port()}),
-            "foxglove": FoxgloveConfig(enabled=True, port=free_port())})})
+            # port 0 for both: the node binds them and says what it got
+            "http": cloud.http.model_copy(update={"port": 0}),
+            "foxglove": FoxgloveConfig(enabled=True, port=0)})})
     node = CloudNode(CloudService(dep))
     node.open()
     yield node
@@ -109,7 +109,8 @@ def node(field_deployment: Deployment) -> Iterator[CloudNode]:
 
 
 def test_live_server_streams_the_dt_to_a_foxglove_client(node: CloudNode) -> None:
-    port = node.dep.cloud.foxglove.port
+    port = node.foxglove.port  # as bound
+    assert port != 0
     with connect(f"ws://127.0.0.1:{port}", subprotocols=["foxglove.sdk.v1"],
                  open_timeout=10) as ws:
         assert ws.subprotocol == "foxglove.sdk.v1"
@@ -156,3 +157,13 @@ def test_live_server_streams_the_dt_to_a_foxglove_client(node: CloudNode) -> Non
     table = json.loads(got[8])
     assert "cloud_monitoring" in table["latency_ms"] or table["latency_ms"] == {}
     assert {(s["topic"], s["source"]) for s in table["pdr"]} >= {("rsu/objects", "rsu-1")}
+
+
+def test_the_cloud_daemon_reports_the_foxglove_port_it_bound(start_cloud) -> None:
+    cloud = start_cloud(cloud={"foxglove": {"enabled": True, "port": 0}})
+    port = int(cloud["ports"]["foxglove"])  # its ports.json, written before READY
+    assert port != 0
+    with connect(f"ws://127.0.0.1:{port}", subprotocols=["foxglove.sdk.v1"],
+                 open_timeout=10) as ws:
+        assert ws.subprotocol == "foxglove.sdk.v1"
+        assert json.loads(ws.recv(timeout=10))["op"] == "serverInfo"
