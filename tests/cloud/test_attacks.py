@@ -5,11 +5,7 @@ CAV flood, a poisoned seq on rsu-2. Each is dropped, counted, and leaves the DT 
 
 from __future__ import annotations
 
-import os
 import re
-import subprocess
-import sys
-import threading
 import time
 from pathlib import Path
 
@@ -20,7 +16,6 @@ import zenoh
 
 from smdt import keys
 from smdt.config import ZenohConfig
-from smdt.fakes.rigs.ports import free_port
 from smdt.messages import CavState, Label, Object, ObjectList, Place, encode
 from smdt.transport import open_session
 
@@ -32,12 +27,12 @@ AUTH = {"Authorization": "Bearer demo-read-token-operator"}  # cloud.http.reader
 
 
 @pytest.fixture
-def cloud(tmp_path: Path):
+def cloud(tmp_path: Path, start_daemon):
     data = yaml.safe_load((ROOT / "deploy" / "field.yaml").read_text())
-    zport, hport = free_port(), free_port()
     data["network"]["net"] = str(ROOT / "deploy" / "field.net.xml")
-    data["transport"]["cloud"]["listen"] = [f"tcp/127.0.0.1:{zport}"]
-    data["cloud"]["http"]["port"] = hport
+    # port 0 for zenoh and HTTP: the daemon binds them and reports them in its ports.json
+    data["transport"]["cloud"]["listen"] = ["tcp/127.0.0.1:0"]
+    data["cloud"]["http"]["port"] = 0
     data["cloud"]["http"]["rate_per_client_hz"] = 100_000  # the test polls the DT in a loop
     data["cloud"]["http"]["rate_burst"] = 100_000
     # the attacks burst rsu-2's stream faster than the DT steps: keep every list (this is the
@@ -47,29 +42,11 @@ def cloud(tmp_path: Path):
         cav["can"]["dbc"] = str(ROOT / "deploy" / "field_vehicle.dbc")
     path = tmp_path / "field.yaml"
     path.write_text(yaml.safe_dump(data))
-    env = {**os.environ, "PYTHONUNBUFFERED": "1"}
-    proc = subprocess.Popen([sys.executable, "-m", "smdt.cli", "cloud", "--config", str(path)],
-                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=env)
-    ready = threading.Event()
-    lines: list[str] = []
-
-    def read() -> None:
-        assert proc.stdout is not None
-        for line in proc.stdout:
-            lines.append(line)
-            if "ready" in line and "cloud" in line:
-                ready.set()
-
-    threading.Thread(target=read, daemon=True).start()
-    assert ready.wait(60), "".join(lines)
-    yield {"zenoh": f"tcp/127.0.0.1:{zport}", "http": f"http://127.0.0.1:{hport}",
-           "lines": lines}
-    proc.terminate()
-    try:
-        proc.wait(timeout=15)
-    except subprocess.TimeoutExpired:
-        proc.kill()
-        proc.wait()
+    daemon = start_daemon("cloud", ["smdt.cli", "cloud", "--config", str(path)],
+                          need=("zenoh", "http"))
+    return {"zenoh": str(daemon.ports["zenoh"]),
+            "http": f"http://127.0.0.1:{int(daemon.ports['http'])}",
+            "log": daemon.log}
 
 
 def _sample(text: str, name: str, **labels: str) -> float:
@@ -149,6 +126,6 @@ def test_spoofed_devices_ghosts_and_a_poisoned_seq_leave_the_dt_unchanged(cloud,
         assert _sample(text, "smdt_ingest_messages_total", **stream) == seq + 1  # + the jump
         assert _sample(text, "smdt_ingest_pdr", **stream) == 1.0
         assert "rsu-1" not in re.findall(r'source="([^"]+)"', text)  # the spoof made no stream
-        assert not any("Traceback" in line for line in cloud["lines"])
+        assert "Traceback" not in cloud["log"].read_text(errors="replace")
     finally:
         attacker.close()
