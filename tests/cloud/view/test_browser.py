@@ -12,9 +12,6 @@ from __future__ import annotations
 import os
 import queue
 import shutil
-import signal
-import subprocess
-import sys
 import threading
 import time
 from collections.abc import Iterator
@@ -26,7 +23,7 @@ import yaml
 
 from smdt import keys
 from smdt.config import ZenohConfig
-from smdt.fakes.rigs.ports import free_port
+from smdt.fakes.rigs.ports import Daemon, start_daemon
 from smdt.messages import CavState, Event, Label, Object, ObjectList, Place
 from smdt.transport import Publisher, open_session, subscribe
 
@@ -44,54 +41,50 @@ from playwright import sync_api  # noqa: E402  (the test extra installs it)
 
 
 class Cloud:
-    """`smdt cloud` in its own process; restartable on the same ports."""
+    """`smdt cloud` in its own process. The first start binds zenoh and HTTP on port 0 and
+    reports them (ports.json); the config is then rewritten to name those ports, so a restart
+    binds them again, as a systemd restart of a configured cloud does (the page reconnects to
+    the same URL, the publishers to the same locator)."""
 
-    def __init__(self, config: Path) -> None:
-        self.config, self.lines = config, []
-        self.proc: subprocess.Popen[str] | None = None
+    def __init__(self, config: Path, workdir: Path) -> None:
+        self.config, self.workdir = config, workdir
+        self.daemon: Daemon | None = None
+        self.starts = 0
+        self.zenoh, self.http = "", ""
 
     def start(self) -> None:
-        env = {**os.environ, "PYTHONUNBUFFERED": "1"}
-        self.proc = subprocess.Popen(
-            [sys.executable, "-m", "smdt.cli", "cloud", "--config", str(self.config)],
-            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=env)
-        ready = threading.Event()
-
-        def read(proc: subprocess.Popen[str]) -> None:
-            assert proc.stdout is not None
-            for line in proc.stdout:
-                self.lines.append(line)
-                if "ready" in line and "cloud" in line:
-                    ready.set()
-
-        threading.Thread(target=read, args=(self.proc,), daemon=True).start()
-        assert ready.wait(60), "".join(self.lines)
+        self.daemon = start_daemon(f"cloud-{self.starts}",
+                                   ["smdt.cli", "cloud", "--config", str(self.config)],
+                                   self.workdir, need=("zenoh", "http"))
+        self.starts += 1
+        zenoh_at, http_port = str(self.daemon.ports["zenoh"]), int(self.daemon.ports["http"])
+        if self.starts == 1:
+            data = yaml.safe_load(self.config.read_text())
+            data["transport"]["cloud"]["listen"] = [zenoh_at]
+            data["cloud"]["http"]["port"] = http_port
+            self.config.write_text(yaml.safe_dump(data))
+            self.zenoh, self.http = zenoh_at, f"http://127.0.0.1:{http_port}"
+        assert (zenoh_at, f"http://127.0.0.1:{http_port}") == (self.zenoh, self.http)
 
     def stop(self) -> None:
-        if self.proc is not None and self.proc.poll() is None:
-            self.proc.send_signal(signal.SIGTERM)
-            try:
-                self.proc.wait(20)
-            except subprocess.TimeoutExpired:
-                self.proc.kill()
-                self.proc.wait()
+        if self.daemon is not None:
+            self.daemon.stop(20.0)
 
 
 @pytest.fixture
 def cloud(tmp_path: Path) -> Iterator[dict[str, Any]]:
     data = yaml.safe_load((ROOT / "deploy" / "field.yaml").read_text())
-    zport, hport = free_port(), free_port()
     data["network"]["net"] = str(ROOT / "deploy" / "field.net.xml")
-    data["transport"]["cloud"]["listen"] = [f"tcp/127.0.0.1:{zport}"]
-    data["cloud"]["http"].update(port=hport, readers=[{"name": "browser", "token": READER}])
+    data["transport"]["cloud"]["listen"] = ["tcp/127.0.0.1:0"]
+    data["cloud"]["http"].update(port=0, readers=[{"name": "browser", "token": READER}])
     data["cloud"]["thresholds"].update(accident_persist_s=1.0, event_open_s=0.5)
     for cav in data["cavs"]:
         cav["can"]["dbc"] = str(ROOT / "deploy" / "field_vehicle.dbc")
     path = tmp_path / "field.yaml"
     path.write_text(yaml.safe_dump(data))
-    proc = Cloud(path)
+    proc = Cloud(path, tmp_path)
     proc.start()
-    yield {"zenoh": f"tcp/127.0.0.1:{zport}", "http": f"http://127.0.0.1:{hport}", "proc": proc}
+    yield {"zenoh": proc.zenoh, "http": proc.http, "proc": proc}
     proc.stop()
 
 
