@@ -18,7 +18,7 @@ from typing import Any
 import pytest
 import zenoh
 
-from smdt.config import AutowareZenoh, ZenohConfig
+from smdt.config import AutowareZenoh
 from smdt.drivers.autoware import messages as msgs
 from smdt.drivers.autoware import types
 from smdt.drivers.autoware.bridge import LATCHED_QOS, AutowareBridge, open_bridge
@@ -27,8 +27,7 @@ from smdt.drivers.autoware.messages import MapPose
 from smdt.drivers.autoware.operation_mode import OperationModeClient
 from smdt.drivers.autoware.routing import RouteState, RoutingClient
 from smdt.fakes.autoware.universe import FakeAutowareUniverse
-from smdt.fakes.rigs.ports import free_port
-from smdt.transport import open_session
+from smdt.fakes.rigs.ports import listening_session
 
 HUMBLE = "TypeHashNotSupported"
 ZID = "0123456789abcdef0123456789abcdef"
@@ -51,9 +50,8 @@ class HumbleNode:
     """What a Humble ROS 2 node on rmw_zenoh puts on the wire, on its own listening session."""
 
     def __init__(self, *, announce: bool) -> None:
-        self.port = free_port()
-        self.session = open_session(ZenohConfig(mode="peer",
-                                                listen=[f"tcp/127.0.0.1:{self.port}"]))
+        # listens on loopback port 0; `locator` is what it bound
+        self.session, self.locator = listening_session("peer")
         self.announce = announce
         self.entities: list[Any] = [self.session.liveliness().declare_token(
             f"@ros2_lv/0/{ZID}/0/0/NN/%/%/humble_node")]
@@ -113,7 +111,7 @@ class HumbleNode:
 
 def bridge_to(node: HumbleNode, distro: str) -> AutowareBridge:
     return open_bridge(AutowareZenoh(mapping="rmw_zenoh", ros_distro=distro,
-                                     connect=[f"tcp/127.0.0.1:{node.port}"]), node_name="smdt")
+                                     connect=[node.locator]), node_name="smdt")
 
 
 CASES = [("humble", False), ("auto", True)]  # configured (no tokens needed), or learned
@@ -264,13 +262,12 @@ def test_learned_tokens_follow_the_peer(wait_until: Any) -> None:
 def test_autoware_universe_on_humble_end_to_end(wait_until: Any) -> None:
     """A Humble Autoware (the fake, its bridge keyed for Humble) and a CAV on `auto`: routes
     are set and engaged over Humble's keys."""
-    port = free_port()
-    session = open_session(ZenohConfig(mode="peer", listen=[f"tcp/127.0.0.1:{port}"]))
+    session, locator = listening_session("peer")  # loopback port 0, as bound
     aw = open_bridge(AutowareZenoh(mapping="rmw_zenoh", ros_distro="humble"), session=session,
                      node_name="mission_planner")
     fake = FakeAutowareUniverse(aw)
     cav = open_bridge(AutowareZenoh(mapping="rmw_zenoh", ros_distro="auto",
-                                    connect=[f"tcp/127.0.0.1:{port}"]), node_name="smdt_cav")
+                                    connect=[locator]), node_name="smdt_cav")
     routing, modes = RoutingClient(cav), OperationModeClient(cav)
     try:
         fake.publish_vehicle(MapPose(0.0, 0.0), 0.0)
