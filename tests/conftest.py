@@ -19,6 +19,7 @@ import datetime as dt
 import json
 import os
 import queue
+import re
 import shutil
 import subprocess
 import threading
@@ -36,7 +37,7 @@ import zenoh
 from smdt.bound_ports import port_of
 from smdt.config import Deployment, ZenohConfig, load_deployment, parse_deployment
 from smdt.drivers.autoware import types
-from smdt.fakes.rigs.ports import Daemon, free_port, listening_session
+from smdt.fakes.rigs.ports import Daemon, listening_session
 from smdt.fakes.rigs.ports import start_daemon as _start_daemon
 from smdt.roadnet.net import RoadNet
 from smdt.roadnet.sumo import load_roadnet
@@ -216,23 +217,42 @@ class Ros1Master:
                 "ROS_HOME": str(self.home), "ROS_LOG_DIR": str(self.home)}
 
 
+MASTER_URI = re.compile(r"Master initialized: port\[\d+\], uri\[(http://[^\]]+)\]")
+
+
+def _master_uri(log: Path) -> str | None:
+    """The URI a rosmaster bound, from its master.log ("Master initialized: port[0],
+    uri[http://127.0.0.1:PORT/]", rosmaster/master.py); None until it has written it."""
+    try:
+        match = MASTER_URI.search(log.read_text(errors="replace"))
+    except FileNotFoundError:
+        return None
+    return match.group(1).rstrip("/") if match else None
+
+
 @pytest.fixture
 def rosmaster(tmp_path: Path) -> Iterator[Ros1Master]:
-    """A real ROS 1 master (rosmaster --core) on a free loopback port, up when yielded."""
+    """A real ROS 1 master (rosmaster --core) on a loopback port it bound itself (-p 0), up
+    when yielded; its URI is read from what it logged (ROS_LOG_DIR/master.log)."""
     tool = _need_ros1()
-    port = free_port()
-    master = Ros1Master(f"http://127.0.0.1:{port}", tmp_path / "ros")
-    master.home.mkdir()
-    proc = subprocess.Popen([tool, "--core", "-p", str(port)], env=master.env(),
+    home = tmp_path / "ros"
+    home.mkdir()
+    env = {k: v for k, v in Ros1Master("", home).env().items() if k != "ROS_MASTER_URI"}
+    proc = subprocess.Popen([tool, "--core", "-p", "0"], env=env,
                             stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-
-    def answers() -> bool:
-        try:
-            return xmlrpc.client.ServerProxy(master.uri).getPid("/test")[0] == 1
-        except OSError:
-            return False
-
     try:
+        assert _wait_until(lambda: _master_uri(home / "master.log") is not None
+                           or proc.poll() is not None, 30.0), "rosmaster logged no URI"
+        uri = _master_uri(home / "master.log")
+        assert uri is not None, f"rosmaster exited with {proc.returncode} before binding"
+        master = Ros1Master(uri, home)
+
+        def answers() -> bool:
+            try:
+                return xmlrpc.client.ServerProxy(master.uri).getPid("/test")[0] == 1
+            except OSError:
+                return False
+
         assert _wait_until(answers, 30.0), f"rosmaster did not come up on {master.uri}"
         yield master
     finally:
