@@ -13,11 +13,13 @@ import hashlib
 import threading
 import time
 from dataclasses import dataclass, replace
+from pathlib import Path
 
 import numpy as np
 import uvicorn
 from fastapi import FastAPI
 
+from smdt.bound_ports import RUNTIME_ENV, listen_tcp, report_ports
 from smdt.cloud.snapshot import build_snapshot
 from smdt.cloud.twin import DigitalTwin
 from smdt.cloud.view.server import ViewHub, mount
@@ -31,12 +33,15 @@ START_S = 15.0
 
 @dataclass(frozen=True)
 class ViewSpec:
-    """Where the view listens and how fast the run goes while it is on."""
+    """Where the view listens and how fast the run goes while it is on. Port 0: the kernel
+    picks; the view reports the port it bound as "view" in ports.json (smdt.bound_ports) in
+    `runtime_dir`, else in $RUNTIME_DIRECTORY when set."""
 
     port: int
     token: str
     host: str = "127.0.0.1"
     speed: float = 1.0  # simulated seconds per wall second
+    runtime_dir: Path | None = None
 
     @property
     def url(self) -> str:
@@ -56,16 +61,25 @@ class SimView:
         self.hub.set_net(self.source.layout.message)
         app = FastAPI(docs_url=None, redoc_url=None, openapi_url=None)
         mount(app, self.hub, [hashlib.sha256(spec.token.encode()).hexdigest()])
-        self.server = uvicorn.Server(uvicorn.Config(app, host=spec.host, port=spec.port,
-                                                    log_config=None, access_log=False,
+        try:
+            self.sock = listen_tcp(spec.host, spec.port)
+        except OSError as err:
+            raise TransportError(f"cannot bind the view on {spec.host}:{spec.port}: {err}"
+                                 ) from err
+        self.port = int(self.sock.getsockname()[1])
+        self.server = uvicorn.Server(uvicorn.Config(app, log_config=None, access_log=False,
                                                     lifespan="off"))
-        self.thread = threading.Thread(target=self.server.run, name="view", daemon=True)
+        self.thread = threading.Thread(target=self.server.run, kwargs={"sockets": [self.sock]},
+                                       name="view", daemon=True)
         self.thread.start()
         deadline = time.monotonic() + START_S
         while not self.server.started:
             if not self.thread.is_alive() or time.monotonic() > deadline:
-                raise TransportError(f"view did not start on {spec.host}:{spec.port}")
+                self.close()
+                raise TransportError(f"view did not start on {spec.host}:{self.port}")
             time.sleep(0.01)
+        env = None if spec.runtime_dir is None else {RUNTIME_ENV: str(spec.runtime_dir)}
+        report_ports({"view": self.port}, env=env)
         self._seq = 0
         self._t0: tuple[float, float] | None = None  # (sim t, wall) when pacing began
 
@@ -98,4 +112,6 @@ class SimView:
 
     def close(self) -> None:
         self.server.should_exit = True
-        self.thread.join(timeout=5.0)
+        if self.thread.is_alive():
+            self.thread.join(timeout=5.0)
+        self.sock.close()

@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import json
 import os
+import socket
 import tempfile
 from collections.abc import Mapping
 from pathlib import Path
@@ -25,6 +26,22 @@ RUNTIME_ENV = "RUNTIME_DIRECTORY"
 PORTS_FILE = "ports.json"
 
 Bound = Mapping[str, int | str]
+
+
+def listen_tcp(host: str, port: int, backlog: int = 128) -> socket.socket:
+    """A TCP socket bound to host:port (0: the kernel picks) and listening, for a server
+    (uvicorn's ``sockets=``) to serve; its ``getsockname()[1]`` is the port to report. The
+    OSError of a failed bind (EADDRINUSE, ...) is raised with the socket closed."""
+    family = socket.AF_INET6 if ":" in host else socket.AF_INET
+    sock = socket.socket(family, socket.SOCK_STREAM)
+    try:
+        sock.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
+        sock.bind((host, port))
+        sock.listen(backlog)
+    except BaseException:
+        sock.close()
+        raise
+    return sock
 
 
 def runtime_dir(env: Mapping[str, str] | None = None) -> Path | None:

@@ -5,14 +5,13 @@ from __future__ import annotations
 
 import json
 import threading
-import time
 from pathlib import Path
 from typing import Any
 
 import pytest
 import requests
 
-from smdt.fakes.rigs.ports import free_port
+from smdt.bound_ports import read_ports
 from smdt.roadnet.sumo import load_roadnet
 from smdt.sim.config import parse_sim_config
 from smdt.sim.nets import grid_net
@@ -23,7 +22,8 @@ pytestmark = [pytest.mark.slow, pytest.mark.timeout(240)]
 TOKEN = "sim-view-token-0123456789"
 
 
-def test_a_simulation_run_serves_its_engine_with_ground_truth(tmp_path: Path) -> None:
+def test_a_simulation_run_serves_its_engine_with_ground_truth(tmp_path: Path,
+                                                              wait_until) -> None:
     net_path = grid_net(tmp_path / "grid.net.xml")
     net = load_roadnet(net_path)
     cfg = parse_sim_config({
@@ -32,20 +32,20 @@ def test_a_simulation_run_serves_its_engine_with_ground_truth(tmp_path: Path) ->
         "cav_users": 6,
         "sensing": {"noise_m": 0.2, "dropout": 0.0, "rsu_nodes": ["C2"], "rsu_range_m": 60.0},
     })
-    view = ViewSpec(free_port(), TOKEN, speed=20.0)
+    # port 0: the run's process binds the view and reports the port in its ports.json
+    folder = tmp_path / "view.run"
+    view = ViewSpec(0, TOKEN, speed=20.0, runtime_dir=folder)
     done: dict[str, Any] = {}
     run = threading.Thread(target=lambda: done.update(
         body=run_isolated(RunSpec(cfg, "dt", view=view), tmp_path / "run")), daemon=True)
     run.start()
-    url = f"http://127.0.0.1:{view.port}/view/stream"
-    deadline = time.monotonic() + 120
-    reply = None
-    while reply is None and time.monotonic() < deadline and run.is_alive():
-        try:
-            reply = requests.get(url, params={"token": TOKEN}, stream=True, timeout=30)
-        except requests.ConnectionError:
-            time.sleep(0.2)  # SUMO and the engine still loading in the run's process
-    assert reply is not None, "the run's view never listened"
+    # SUMO and the engine load in the run's process first
+    assert wait_until(lambda: read_ports(folder) is not None or not run.is_alive(), 120)
+    bound = read_ports(folder)
+    assert bound is not None, "the run's view never reported its port"
+    assert int(bound["view"]) != 0
+    url = f"http://127.0.0.1:{bound['view']}/view/stream"
+    reply = requests.get(url, params={"token": TOKEN}, stream=True, timeout=30)
     assert requests.get(url, params={"token": "x" * 20}, timeout=10).status_code == 401
     net_msg, frame = None, None
     name = ""

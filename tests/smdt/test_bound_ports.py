@@ -9,6 +9,7 @@ from pathlib import Path
 import pytest
 
 from smdt.bound_ports import (
+    listen_tcp,
     parse_status,
     port_of,
     read_ports,
@@ -59,3 +60,15 @@ def test_other_statuses_are_not_ports() -> None:
     ("127.0.0.1:9", 9), ("tcp/127.0.0.1:0", 0), ("tcp/10.0.0.1:7447#iface=eth0", 7447)])
 def test_port_of(address: str, port: int) -> None:
     assert port_of(address) == port
+
+
+def test_listen_tcp_binds_port_0_and_keeps_it() -> None:
+    with listen_tcp("127.0.0.1", 0) as server:
+        port = int(server.getsockname()[1])
+        assert port != 0
+        with socket.create_connection(("127.0.0.1", port), timeout=5):
+            conn, _peer = server.accept()  # listening: the connect was queued, not refused
+            conn.close()
+        # the port stays this socket's while it is open: a second bind of it fails
+        with pytest.raises(OSError, match="in use"), listen_tcp("127.0.0.1", port):
+            pass
