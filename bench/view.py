@@ -13,13 +13,11 @@ import argparse
 import hashlib
 import shutil
 import statistics
-import threading
 import time
 from pathlib import Path
 from typing import Any
 
 import numpy as np
-import uvicorn
 from fastapi import FastAPI
 
 from smdt.bench.output import print_fields
@@ -29,7 +27,7 @@ from smdt.cloud.view.server import ViewHub, mount
 from smdt.cloud.view.source import ViewSource, rsus_of
 from smdt.cloud.view.stream import frame_message, sse
 from smdt.config import load_deployment
-from smdt.fakes.rigs.ports import free_port
+from smdt.fakes.rigs.ports import HttpThread
 from smdt.messages import Label
 
 TOKEN = "bench-view-token-0123456789"
@@ -88,19 +86,13 @@ def _draw_ms(frames: dict[str, dict[str, Any]], net: dict[str, Any], reps: int
     hub.set_net(net)
     app = FastAPI()
     mount(app, hub, [hashlib.sha256(TOKEN.encode()).hexdigest()])  # readers are digests
-    port = free_port()
-    server = uvicorn.Server(uvicorn.Config(app, host="127.0.0.1", port=port, log_config=None,
-                                           access_log=False, lifespan="off"))
-    thread = threading.Thread(target=server.run, daemon=True)
-    thread.start()
-    while not server.started:
-        time.sleep(0.01)
+    server = HttpThread(app, name="bench-view").start()  # on a port 0 socket it holds
     out: dict[str, float] = {}
     try:
         with sync_playwright() as pw:
             browser = pw.chromium.launch(executable_path=chromium, args=["--no-sandbox"])
             page = browser.new_page(viewport={"width": 1280, "height": 800})
-            page.goto(f"http://127.0.0.1:{port}/view?token={TOKEN}")
+            page.goto(f"{server.url}/view?token={TOKEN}")
             page.wait_for_function("() => window.__smdt.connected && window.__smdt.net",
                                    timeout=30_000)
             for name, frame in frames.items():
@@ -119,8 +111,7 @@ def _draw_ms(frames: dict[str, dict[str, Any]], net: dict[str, Any], reps: int
                 out[name] = statistics.median(samples)
             browser.close()
     finally:
-        server.should_exit = True
-        thread.join(5)
+        server.stop()
     return out
 
 
