@@ -18,6 +18,7 @@ import shutil
 import sys
 import tempfile
 import time
+from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
@@ -25,7 +26,6 @@ from smdt.demo.cases import CASES
 from smdt.demo.report import summary, text_tables, write_report
 from smdt.demo.run import RunOptions, run_case
 from smdt.errors import ConfigError
-from smdt.fakes.rigs.ports import free_port
 
 
 def _delay(text: str | None) -> tuple[float, float] | None:
@@ -56,6 +56,9 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--view", action="store_true",
                    help="serve the cloud's live view on one port through both cases and print "
                         "its URL (the page reconnects to each case's cloud)")
+    p.add_argument("--view-port", type=int, default=0, metavar="PORT",
+                   help="the live view's port (default 0: the first case's cloud binds one and "
+                        "reports it, the later cases' clouds bind that one)")
     p.add_argument("--rsu-rate-hz", type=float, default=5.0,
                    help="frames an RSU detects per second (the others are skipped, counted)")
     p.add_argument("--tls", action="store_true",
@@ -66,7 +69,10 @@ def _parser() -> argparse.ArgumentParser:
 def main(argv: list[str]) -> int:
     args = _parser().parse_args(argv)
     delay = _delay(args.v2c_delay_ms)
-    view_port, view_token = (free_port(), secrets.token_urlsafe(24)) if args.view else (None, "")
+    if not 0 <= args.view_port <= 65535:
+        raise ConfigError("--view-port", [("", f"0..65535, not {args.view_port}")])
+    view_port = args.view_port if args.view else None
+    view_token = secrets.token_urlsafe(24) if args.view else ""
     options = RunOptions(lidar_rpm=args.lidar_rpm, rsu_rate_hz=args.rsu_rate_hz,
                          v2c_delay_ms=None if delay == (0.0, 0.0) else delay,
                          view_port=view_port, view_token=view_token, tls=args.tls)
@@ -85,6 +91,9 @@ def main(argv: list[str]) -> int:
         for number in sorted(set(args.case or CASES)):
             progress(f"== case {number}: {CASES[number].title}")
             results.append(run_case(CASES[number], runs / f"case-{number}", options, progress))
+            if options.view_port == 0 and results[-1].get("view_port"):
+                # the page keeps its URL: the later cases' clouds bind what this one got
+                options = replace(options, view_port=int(results[-1]["view_port"]))
             verdict = "PASS" if results[-1]["pass"] else "FAIL"
             progress(f"== case {number}: {verdict} in {results[-1]['wall_s']:.1f} s")
     finally:

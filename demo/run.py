@@ -38,7 +38,9 @@ class RunOptions:
     lidar_rpm: int = 600
     rsu_rate_hz: float = 5.0
     v2c_delay_ms: tuple[float, float] | None = None
-    view_port: int | None = None  # `--view`: every case's cloud serves /view on this port
+    # `--view`: every case's cloud serves /view on this port; 0: the first case's cloud binds
+    # one and reports it (the result's "view_port"), the later cases' clouds are given it
+    view_port: int | None = None
     view_token: str = ""
     tls: bool = False
 
@@ -51,9 +53,10 @@ def view_url(port: int, token: str) -> str:
 class CaseRun:
     def __init__(self, spec: CaseSpec, run: Path, options: RunOptions, progress: Progress) -> None:
         self.spec, self.run, self.o, self.say = spec, run, options, progress
-        self.ports = Ports(http=options.view_port) if options.view_port else Ports()
+        view = options.view_port is not None
+        self.ports = Ports(http=options.view_port or 0) if view else Ports()
         self.config = write_run(run, self.ports, rsu_rate_hz=options.rsu_rate_hz,
-                                readers=[options.view_token] if options.view_port else [],
+                                readers=[options.view_token] if view else [],
                                 tls=options.tls)
         self.dep = load_deployment(self.config)
         self._sockets = tempfile.TemporaryDirectory(prefix="smdt-demo-")  # short unix paths
@@ -140,7 +143,7 @@ class CaseRun:
         self.ports.zenoh, self.ports.http = port_of(str(bound["zenoh"])), int(bound["http"])
         self._write()
         self.say(f"{self._stamp()} cloud ready")
-        if self.o.view_port:
+        if self.o.view_port is not None:
             self.say(f"{self._stamp()} live view: {view_url(self.ports.http, self.o.view_token)}")
         self._observe()
         radios = {cav.id: self._spawn(f"radios-{cav.id}", [
@@ -252,13 +255,16 @@ def run_case(spec: CaseSpec, run: Path, options: RunOptions, progress: Progress
     except Exception as err:  # whatever stops a case is reported as its failure
         return failed_case(spec, err, time.monotonic() - t0, {})
     try:
-        return _run(case, t0)
+        result = _run(case, t0)
     except Exception as err:
         progress(f"{case._stamp()} case {spec.number} failed: {err}")
         logs = {name: child.tail(6) for name, child in case.sup.children.items()}
-        return failed_case(spec, err, time.monotonic() - t0, logs)
+        result = failed_case(spec, err, time.monotonic() - t0, logs)
     finally:
         case.close()
+    if options.view_port is not None and case.ports.http:
+        result["view_port"] = case.ports.http  # as the cloud bound it: the next case's
+    return result
 
 
 def _run(case: CaseRun, t0: float) -> dict[str, Any]:
