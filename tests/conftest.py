@@ -3,8 +3,9 @@ deployment loaded once per run, loopback zenoh sessions, rmw_zenoh's key format,
 a real ROS 1 master with rospy listeners (Debian's ros-core / python3-rospy);
 and the field made secure (a CA and a certificate per device in a tmp folder).
 
-Loopback ports: never pick one by binding 0, closing and passing the number on (the old
-``free_port``, a race with every ephemeral port the host opens meanwhile). Whoever listens binds
+Loopback ports: never pick one by binding 0, closing and passing the number on (a race with
+every ephemeral port the host opens meanwhile; tests/fakes/rigs/test_ports.py fails on any such
+helper in the repository). Whoever listens binds
 port 0 and says what it got; smdt.fakes.rigs.ports, which the rigs, demo and benches use too:
 - a daemon: port 0 in its config, then ``start_daemon(name, argv, tmp_path)`` -> ``.ports``
   (its $RUNTIME_DIRECTORY/ports.json), or the `start_daemon` fixture here (stopped at the end);

@@ -1,8 +1,9 @@
 """Loopback ports for rigs, the demo, benches and tests, without a race: whoever listens binds
 port 0 itself and says what it got; nothing hands a probed port number to another process.
 
-How to convert code that used the old ``free_port()`` (bind 0, close, reuse — a race with every
-ephemeral port the host opens meanwhile):
+Never bind port 0, close and hand the number on (a race with every ephemeral port the host
+opens meanwhile; tests/fakes/rigs/test_ports.py fails on any such helper in the repository).
+Instead:
 
 - a daemon (`smdt cloud|rsu|cav`, the fake radios, the demo's world): give port 0 in its config
   (``tcp/127.0.0.1:0``, ``http.port: 0``, ``metrics_port: 0``, ``msop_port: 0``) and start it
@@ -31,7 +32,7 @@ from typing import Any
 import uvicorn
 import zenoh
 
-from smdt.bound_ports import RUNTIME_ENV, read_ports
+from smdt.bound_ports import RUNTIME_ENV, listen_tcp, read_ports
 from smdt.config import ZenohConfig
 from smdt.transport import listen_locators, open_session
 
@@ -133,10 +134,7 @@ class HttpThread:
 
     def __init__(self, app: Any, host: str = "127.0.0.1", port: int = 0,
                  name: str = "http") -> None:
-        self.sock = socket.socket(socket.AF_INET, socket.SOCK_STREAM)
-        self.sock.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
-        self.sock.bind((host, port))
-        self.sock.listen(128)
+        self.sock = listen_tcp(host, port)
         self.host, self.port = host, int(self.sock.getsockname()[1])
         self.url = f"http://{host}:{self.port}"
         self.server = uvicorn.Server(uvicorn.Config(app, log_level="warning", lifespan="off"))
@@ -162,23 +160,3 @@ class HttpThread:
         if self._thread.is_alive():
             self._thread.join(timeout=5.0)
         self.sock.close()
-
-
-_given: set[int] = set()
-_given_lock = threading.Lock()
-
-
-def free_port(kind: socket.SocketKind = socket.SOCK_STREAM) -> int:
-    """The old way, still used by callers not yet converted (issue 14 item 1 is open for them:
-    tests of the TLS field, the live view and Foxglove, rmw_zenoh, ROS 1, the demo's --view
-    port): a loopback port nothing was bound to a moment ago, never the same twice in one
-    process. It races with every ephemeral port the host opens meanwhile; new code uses the
-    helpers above."""
-    while True:
-        with socket.socket(socket.AF_INET, kind) as s:
-            s.bind(("127.0.0.1", 0))
-            port = int(s.getsockname()[1])
-        with _given_lock:
-            if port not in _given:
-                _given.add(port)
-                return port
