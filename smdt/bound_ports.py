@@ -6,8 +6,10 @@ A daemon binds what its config names, or port 0, and then reports what it got, t
 - ``$RUNTIME_DIRECTORY/ports.json`` (systemd's ``RuntimeDirectory=``; the first path when it
   lists several), written atomically (temp file + rename), so a reader sees all or nothing.
 
-A supervisor (the demo, the rigs, tests) reads the file with `read_ports`; the fakes' helper
-`smdt.fakes.rigs.ports.wait_ports` waits for it beside the process.
+A server in this process binds with `listen_tcp` (port 0 allowed), serves that socket and
+reports ``getsockname()``'s port. A supervisor (the demo, the rigs, tests) reads the file with
+`read_ports`; the fakes' helper `smdt.fakes.rigs.ports.wait_ports` waits for it beside the
+process.
 """
 
 from __future__ import annotations
