@@ -3,8 +3,9 @@ deployment loaded once per run, loopback zenoh sessions, rmw_zenoh's key format,
 a real ROS 1 master with rospy listeners (Debian's ros-core / python3-rospy);
 and the field made secure (a CA and a certificate per device in a tmp folder).
 
-Loopback ports: never pick one by binding 0, closing and passing the number on (the old
-``free_port``, a race with every ephemeral port the host opens meanwhile). Whoever listens binds
+Loopback ports: never pick one by binding 0, closing and passing the number on (a race with
+every ephemeral port the host opens meanwhile; tests/fakes/rigs/test_ports.py fails on any such
+helper in the repository). Whoever listens binds
 port 0 and says what it got; smdt.fakes.rigs.ports, which the rigs, demo and benches use too:
 - a daemon: port 0 in its config, then ``start_daemon(name, argv, tmp_path)`` -> ``.ports``
   (its $RUNTIME_DIRECTORY/ports.json), or the `start_daemon` fixture here (stopped at the end);
@@ -19,6 +20,7 @@ import datetime as dt
 import json
 import os
 import queue
+import re
 import shutil
 import subprocess
 import threading
@@ -36,12 +38,13 @@ import zenoh
 from smdt.bound_ports import port_of
 from smdt.config import Deployment, ZenohConfig, load_deployment, parse_deployment
 from smdt.drivers.autoware import types
-from smdt.fakes.rigs.ports import Daemon, free_port, listening_session
+from smdt.fakes.rigs.ports import Daemon, listening_session
 from smdt.fakes.rigs.ports import start_daemon as _start_daemon
 from smdt.roadnet.net import RoadNet
 from smdt.roadnet.sumo import load_roadnet
 from smdt.security import pki
-from smdt.transport import open_session
+from smdt.security.tls import cloud_settings
+from smdt.transport import listen_locators, open_session
 
 ROOT = Path(__file__).resolve().parents[1]
 DEPLOY = ROOT / "deploy"
@@ -73,9 +76,11 @@ def field_deployment() -> Deployment:
     return load_deployment(DEPLOY / "field.yaml")
 
 
-def make_secure_field(folder: Path, zenoh_port: int) -> Deployment:
+def make_secure_field(folder: Path, zenoh_port: int = 0) -> Deployment:
     """deploy/field.yaml with TLS on: a CA and every device's certificate (the cloud's for
-    127.0.0.1 and localhost) in `folder`, the router on tls/127.0.0.1:`zenoh_port`, HTTPS links."""
+    127.0.0.1 and localhost) in `folder`, the router on tls/127.0.0.1:`zenoh_port`, HTTPS links.
+    Port 0 (the default): whoever opens the router binds the port; `at_router` then points the
+    edge at the locator it bound."""
     now = dt.datetime.now(dt.timezone.utc)
     data = yaml.safe_load((DEPLOY / "field.yaml").read_text(encoding="utf-8"))
     pki.init_folder(folder, now)
@@ -92,10 +97,34 @@ def make_secure_field(folder: Path, zenoh_port: int) -> Deployment:
     return parse_deployment(data, "field.yaml (secure)", DEPLOY)
 
 
+def at_router(dep: Deployment, locator: str) -> Deployment:
+    """`dep` with the cloud's router on `locator` (as bound) and the edge dialling it."""
+    transport = dep.transport.model_copy(update={
+        "cloud": dep.transport.cloud.model_copy(update={"listen": [locator]}),
+        "edge": dep.transport.edge.model_copy(update={"connect": [locator]})})
+    return dep.model_copy(update={"transport": transport})
+
+
 @pytest.fixture
-def secure_field(tmp_path: Path) -> Callable[[int], Deployment]:
-    """`secure_field(zenoh_port)`: make_secure_field with its PKI under tmp_path/pki."""
-    return lambda port: make_secure_field(tmp_path / "pki", port)
+def secure_field(tmp_path: Path) -> Callable[..., Deployment]:
+    """`secure_field(zenoh_port=0)`: make_secure_field with its PKI under tmp_path/pki."""
+    return lambda port=0: make_secure_field(tmp_path / "pki", port)
+
+
+@pytest.fixture
+def secure_router(secure_field: Callable[..., Deployment]
+                  ) -> Iterator[tuple[Deployment, zenoh.Session]]:
+    """The secure field's router (TLS + access control) on a loopback port it bound itself:
+    (the deployment with its router and edge on that locator, the router's session)."""
+    dep = secure_field()
+    session = open_session(dep.transport.cloud, cloud_settings(dep))
+    try:
+        dep = at_router(dep, listen_locators(session, "router")[0])
+    except BaseException:
+        session.close()
+        raise
+    yield dep, session
+    session.close()
 
 
 def _wait_until(pred: Callable[[], object], timeout: float = 5.0) -> bool:
@@ -189,23 +218,42 @@ class Ros1Master:
                 "ROS_HOME": str(self.home), "ROS_LOG_DIR": str(self.home)}
 
 
+MASTER_URI = re.compile(r"Master initialized: port\[\d+\], uri\[(http://[^\]]+)\]")
+
+
+def _master_uri(log: Path) -> str | None:
+    """The URI a rosmaster bound, from its master.log ("Master initialized: port[0],
+    uri[http://127.0.0.1:PORT/]", rosmaster/master.py); None until it has written it."""
+    try:
+        match = MASTER_URI.search(log.read_text(errors="replace"))
+    except FileNotFoundError:
+        return None
+    return match.group(1).rstrip("/") if match else None
+
+
 @pytest.fixture
 def rosmaster(tmp_path: Path) -> Iterator[Ros1Master]:
-    """A real ROS 1 master (rosmaster --core) on a free loopback port, up when yielded."""
+    """A real ROS 1 master (rosmaster --core) on a loopback port it bound itself (-p 0), up
+    when yielded; its URI is read from what it logged (ROS_LOG_DIR/master.log)."""
     tool = _need_ros1()
-    port = free_port()
-    master = Ros1Master(f"http://127.0.0.1:{port}", tmp_path / "ros")
-    master.home.mkdir()
-    proc = subprocess.Popen([tool, "--core", "-p", str(port)], env=master.env(),
+    home = tmp_path / "ros"
+    home.mkdir()
+    env = {k: v for k, v in Ros1Master("", home).env().items() if k != "ROS_MASTER_URI"}
+    proc = subprocess.Popen([tool, "--core", "-p", "0"], env=env,
                             stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-
-    def answers() -> bool:
-        try:
-            return xmlrpc.client.ServerProxy(master.uri).getPid("/test")[0] == 1
-        except OSError:
-            return False
-
     try:
+        assert _wait_until(lambda: _master_uri(home / "master.log") is not None
+                           or proc.poll() is not None, 30.0), "rosmaster logged no URI"
+        uri = _master_uri(home / "master.log")
+        assert uri is not None, f"rosmaster exited with {proc.returncode} before binding"
+        master = Ros1Master(uri, home)
+
+        def answers() -> bool:
+            try:
+                return xmlrpc.client.ServerProxy(master.uri).getPid("/test")[0] == 1
+            except OSError:
+                return False
+
         assert _wait_until(answers, 30.0), f"rosmaster did not come up on {master.uri}"
         yield master
     finally:
