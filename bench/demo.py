@@ -10,7 +10,10 @@ The hogs are started here and ended here (by their pid); they run at the demo's 
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
+import os
+import signal
 import subprocess
 import sys
 import tempfile
@@ -42,13 +45,38 @@ def hogs(count: int) -> Iterator[list[subprocess.Popen[bytes]]]:
             proc.wait()
 
 
+def run_group(cmd: Sequence[str], timeout: float) -> subprocess.CompletedProcess[str]:
+    """`cmd` in a process group of its own; on timeout the whole group is ended (SIGTERM, then
+    SIGKILL), so a demo cut short leaves none of its daemons behind to load the host, then
+    TimeoutExpired is raised as subprocess.run would."""
+    proc = subprocess.Popen(list(cmd), stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                            start_new_session=True)
+    try:
+        out, err = proc.communicate(timeout=timeout)
+    except subprocess.TimeoutExpired:
+        for sig, grace in ((signal.SIGTERM, 15.0), (signal.SIGKILL, 5.0)):
+            try:
+                os.killpg(proc.pid, sig)
+            except ProcessLookupError:
+                break
+            try:
+                proc.communicate(timeout=grace)
+                break
+            except subprocess.TimeoutExpired:
+                continue
+        raise
+    finally:
+        with contextlib.suppress(ProcessLookupError):  # members may outlive their leader
+            os.killpg(proc.pid, signal.SIGKILL)
+    return subprocess.CompletedProcess(proc.args, proc.returncode, out, err)
+
+
 def run_demo(out: Path, extra: Sequence[str] = ()) -> dict[str, Any]:
     """One `smdt demo --json` run: its summary (or why there is none) and its exit code."""
     t0 = time.monotonic()
     try:
-        proc = subprocess.run([sys.executable, "-m", "smdt.cli", "demo", "--json", "--out",
-                               str(out), *extra], capture_output=True, text=True,
-                              timeout=RUN_TIMEOUT_S, check=False)
+        proc = run_group([sys.executable, "-m", "smdt.cli", "demo", "--json", "--out", str(out),
+                          *extra], RUN_TIMEOUT_S)
     except subprocess.TimeoutExpired:
         return {"pass": False, "exit": None, "error": f"no end within {RUN_TIMEOUT_S:.0f} s",
                 "wall_s": time.monotonic() - t0}

@@ -4,10 +4,13 @@ prints no summary is a failed run saying why, and the pass count and worst figur
 from __future__ import annotations
 
 import os
+import subprocess
 import sys
 from pathlib import Path
 
-from smdt.bench.demo import aggregate, hogs, run_demo
+import pytest
+
+from smdt.bench.demo import aggregate, hogs, run_demo, run_group
 
 
 def _cpu_s(pid: int) -> float:
@@ -52,3 +55,20 @@ def test_pass_counts_failed_checks_and_worst_figures() -> None:
     assert out["t_svc_over_budget_runs"] == 1
     assert out["pdr_worst"] == 0.97
     assert out["baseline"]["budget_ms"] == 911.1
+
+
+def test_a_run_cut_short_leaves_none_of_its_processes(wait_until) -> None:
+    # a parent that starts a child and both outlive the timeout: as a demo and its daemons
+    code = ("import subprocess, sys, time; "
+            "child = subprocess.Popen([sys.executable, '-c', 'import time; time.sleep(600)']); "
+            "print(child.pid, flush=True); time.sleep(600)")
+    with pytest.raises(subprocess.TimeoutExpired):
+        run_group([sys.executable, "-c", code], timeout=3.0)
+    leftovers = subprocess.run(["pgrep", "-f", "time.sleep\\(600\\)"], capture_output=True,
+                               text=True, check=False).stdout.split()
+    assert leftovers == []
+
+
+def test_a_finished_run_gives_its_output_and_exit_code() -> None:
+    done = run_group([sys.executable, "-c", "import sys; print('out'); sys.exit(3)"], 60.0)
+    assert (done.returncode, done.stdout.strip()) == (3, "out")

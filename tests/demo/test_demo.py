@@ -4,19 +4,21 @@ cloud, three RSUs, two CAVs, radios, LiDARs and the SUMO world), JSON summary an
 from __future__ import annotations
 
 import json
-import subprocess
 import sys
 from pathlib import Path
 
 import pytest
+
+from smdt.bench.demo import hogs, run_demo, run_group
 
 pytestmark = pytest.mark.slow
 
 
 def test_both_cases_pass_through_smdt_demo(tmp_path: Path) -> None:
     out = tmp_path / "report"
-    proc = subprocess.run([sys.executable, "-m", "smdt.cli", "demo", "--json", "--out", str(out)],
-                          capture_output=True, text=True, timeout=280, check=False)
+    # its own process group: a run cut short ends every daemon it started, not only itself
+    proc = run_group([sys.executable, "-m", "smdt.cli", "demo", "--json", "--out", str(out)],
+                     timeout=280)
     assert proc.returncode == 0, proc.stderr[-4000:]
     report = json.loads(proc.stdout)
     cases = {c["case"]: c for c in report["cases"]}
@@ -45,8 +47,6 @@ def test_case_1_passes_beside_two_cpu_hogs(tmp_path: Path) -> None:
     """The same demo with two CPU-bound processes beside it the whole time (issue 14): every
     check is read from what the parts recorded, not from a timing window, so it still passes;
     a failure prints which check failed and why."""
-    from smdt.bench.demo import hogs, run_demo
-
     with hogs(2):
         report = run_demo(tmp_path / "report", ["--case", "1"])
     assert "error" not in report, report.get("error")
