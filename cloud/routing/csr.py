@@ -64,16 +64,16 @@ def walk(pred: np.ndarray, start: np.ndarray, stop: np.ndarray, row: np.ndarray 
     """Paths start -> stop following predecessors, as CSR in that order. `pred` is one array
     (pred[stop] == stop) or, with `row`, one row per tree (path i follows pred[row[i]], and
     pred[row[i], stop[i]] == stop[i])."""
-    if start.size <= tuning.py_walk_users:
+    if start.size <= tuning.py_walk_users:  # a memoryview reads a cell as a Python int
+        flat = memoryview(np.ascontiguousarray(pred).reshape(-1))
+        base = [0] * start.size if row is None else (row * pred.shape[-1]).tolist()
         out: list[int] = []
         ptr = [0]
-        table = pred.tolist() if pred.size <= tuning.py_walk_links else pred
-        rows = [table] * start.size if row is None else [table[r] for r in row.tolist()]
-        for step, a, b in zip(rows, start.tolist(), stop.tolist(), strict=True):
+        for at, a, b in zip(base, start.tolist(), stop.tolist(), strict=True):
             cur = a
             out.append(cur)
             while cur != b:
-                cur = int(step[cur])
+                cur = flat[at + cur]
                 out.append(cur)
             ptr.append(len(out))
         return np.array(ptr, dtype=np.int64), np.array(out, dtype=np.int64)

@@ -27,12 +27,9 @@ class Tuning:
     the number of calls."""
 
     # ---- reading routes off predecessors (csr.walk) --------------------------------------
-    py_walk_users: int = 64
+    py_walk_users: int = 128
     """At or below this many paths the walk runs in Python: numpy's per-step call cost
     against Python's per-link cost."""
-    py_walk_links: int = 50_000
-    """At or below this many predecessor cells the Python walk reads a list of them instead
-    of indexing the array: the list's build cost against cheaper steps."""
 
     # ---- proofs by tight walks (descent) -------------------------------------------------
     ball_s: float = 20.0
