@@ -6,13 +6,15 @@
   descent, all with lower bounds from
   bounds   landmarks (large networks) or the exact free-flow table (small ones).
 graph holds the link graph (links as vertices, connections as edges), csr the toolkit for many
-routes as one CSR, tuning the `Tuning` of every threshold, cli `smdt route`.
+routes as one CSR, assign the spreading of a batch over the network (incremental assignment on
+the traffic state's Greenshields law), tuning the `Tuning` of every threshold, cli `smdt route`.
 """
 
+from smdt.cloud.routing.assign import Load
 from smdt.cloud.routing.bounds import Landmarks
 from smdt.cloud.routing.graph import LinkGraph
 from smdt.cloud.routing.planner import DEGRADED, OK, STATUS, UNREACHABLE, PlanResult, plan_routes
 from smdt.cloud.routing.tuning import Tuning
 
-__all__ = ["DEGRADED", "OK", "STATUS", "UNREACHABLE", "Landmarks", "LinkGraph", "PlanResult",
-           "Tuning", "plan_routes"]
+__all__ = ["DEGRADED", "OK", "STATUS", "UNREACHABLE", "Landmarks", "LinkGraph", "Load",
+           "PlanResult", "Tuning", "plan_routes"]

@@ -13,8 +13,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from smdt.cloud.routing import assign, pruned, trees
 from smdt.cloud.routing import csr as rc
-from smdt.cloud.routing import pruned, trees
+from smdt.cloud.routing.assign import Load
 from smdt.cloud.routing.bounds import Landmarks
 from smdt.cloud.routing.graph import LinkGraph
 from smdt.cloud.routing.tuning import Tuning
@@ -50,6 +51,7 @@ def plan_routes(
     loop: np.ndarray | None = None,
     landmarks: Landmarks | None = None,
     hint: np.ndarray | None = None,
+    load: Load | None = None,
     tuning: Tuning = Tuning(),
 ) -> PlanResult:
     """Fastest route for each (origin link, destination link) pair on journey times `t_link`.
@@ -57,11 +59,33 @@ def plan_routes(
     `blocked` (n_links,) bool: links with +inf journey time. `loop[i]`: user i must leave its
     link and come back (its destination lies behind it on the same link). With `landmarks`
     (large networks) each pair is searched goal-directed instead of by trees; `hint` (an
-    expected cost per pair, e.g. of the old route) only speeds that search up."""
+    expected cost per pair, e.g. of the old route) only speeds that search up. With `load`
+    the batch is spread (routing.assign): planned in `tuning.assign_slices` slices, each on
+    the journey times plus the delay the users before it add (costs are on those times)."""
     origin, dest = np.asarray(origin, np.int64), np.asarray(dest, np.int64)
     t_link = np.asarray(t_link, np.float64)
     blocked = np.zeros(graph.n_links, bool) if blocked is None else np.asarray(blocked, bool)
     loop = np.zeros(origin.size, bool) if loop is None else np.asarray(loop, bool)
+    if load is None or tuning.assign_slices <= 1 or origin.size < 2:
+        return _plan(graph, origin, dest, t_link, blocked=blocked, loop=loop,
+                     landmarks=landmarks, hint=hint, tuning=tuning)
+    extra = np.zeros(graph.n_links)
+    status, cost = np.zeros(origin.size, np.int8), np.zeros(origin.size)
+    parts = []
+    for users in assign.slices(origin.size, tuning.assign_slices):
+        res = _plan(graph, origin[users], dest[users], t_link + load.delay(extra),
+                    blocked=blocked, loop=loop[users], landmarks=landmarks,
+                    hint=None if hint is None else hint[users], tuning=tuning)
+        status[users], cost[users] = res.status, res.cost
+        parts.append((users, res.ptr, res.links))
+        extra += assign.vehicles_on(graph.n_links, res.ptr, res.links, tuning.assign_vehicles)
+    return PlanResult(status, cost, *rc.merge(origin.size, parts))
+
+
+def _plan(graph: LinkGraph, origin: np.ndarray, dest: np.ndarray, t_link: np.ndarray, *,
+          blocked: np.ndarray, loop: np.ndarray, landmarks: Landmarks | None,
+          hint: np.ndarray | None, tuning: Tuning) -> PlanResult:
+    """One all-or-nothing plan: every user on its fastest route on `t_link`."""
     # one search: a blocked link costs block_penalty_s more than any real route, so a route
     # around the events wins whenever one exists, and otherwise the one crossing fewest of them
     penalised = np.where(blocked, t_link + tuning.block_penalty_s, t_link)

@@ -9,7 +9,8 @@ from dataclasses import dataclass
 @dataclass(frozen=True)
 class Tuning:
     """Knobs of speed against memory, mostly: within their sane ranges they change neither a
-    route's cost nor its status, at most which of equally fast routes is returned."""
+    route's cost nor its status, at most which of equally fast routes is returned (but for
+    the spreading of a batch, which is meant to)."""
 
     # ---- choosing the method (planner) ---------------------------------------------------
     tree_links: int = 20_000
@@ -82,6 +83,17 @@ class Tuning:
     free_flow_tol: float = 1e-12
     """Journey times this much (relative) below free flow still count as free flow, so the
     bounds stay usable; below that the planner falls back to trees."""
+
+    # ---- spreading a batch (assign) -----------------------------------------------------
+    assign_slices: int = 4
+    """With a load (the traffic state), a batch is planned in this many slices, each on the
+    journey times its predecessors' users add to (1: all-or-nothing): a spread that stays
+    off the next jam against one plan's cost per slice. Unlike the knobs above, this one
+    changes routes."""
+    assign_vehicles: float = 1.0
+    """Vehicles each user assigned to a link counts as on it at once, for the slices after
+    it: 1 when a re-plan's users meet on their detour together; less when they are spread
+    out in time along their routes."""
 
     # ---- the route store (navigation) ----------------------------------------------------
     keep_versions: int = 4
