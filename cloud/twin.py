@@ -25,7 +25,7 @@ from smdt.cloud.monitoring.seq_stats import IngestStats
 from smdt.cloud.navigation.journal import RouteJournal
 from smdt.cloud.navigation.navigator import Navigator, Trip
 from smdt.cloud.navigation.route_store import RouteVersion
-from smdt.cloud.routing.graph import LinkGraph
+from smdt.cloud.routing import LinkGraph, Load, Tuning
 from smdt.cloud.twin_config import EngineConfig
 from smdt.config import Deployment
 from smdt.errors import SmdtError
@@ -87,7 +87,8 @@ class DigitalTwin:
         journal = (RouteJournal(config.state_dir / "routes.sqlite")
                    if config.state_dir is not None else None)
         self.nav = Navigator(net, self.graph, self.v_free, config.waypoint_spacing_m,
-                             config.a_comfy, journal=journal)
+                             config.a_comfy, journal=journal,
+                             tuning=Tuning(assign_slices=config.replan_slices))
         self.ingest = IngestStats(config.max_stamp_ahead_s)
         self._sources: list[str] = []
         self._source_index: dict[str, int] = {}
@@ -325,8 +326,10 @@ class DigitalTwin:
 
     def _algorithm1(self, now: float) -> list[RouteVersion]:
         blocked = self.graph.blocked_links(self.events.event_nodes(), self.events.event_links())
-        changed = self.nav.algorithm1(now, t=self.traffic.t_jry, before=self.blocked,
-                                      blocked=blocked, events=self.events)
+        tr = self.traffic
+        load = Load(tr.length, tr.v_free, tr.density, tr.k_max, tr.floor_speed)
+        changed = self.nav.algorithm1(now, t=tr.t_jry, before=self.blocked, blocked=blocked,
+                                      events=self.events, load=load)
         self.blocked = blocked
         for user_id, (place, _) in list(self._new_trips.items()):
             pose = self._poses.get(user_id) or self._last_pose(user_id)

@@ -53,7 +53,8 @@ def engine_config(net: RoadNet, cfg: SimConfig, nodes: np.ndarray) -> EngineConf
         rsus = tuple(RsuSite(rsu_id(net, n), float(net.node_xy[n, 0]), float(net.node_xy[n, 1]),
                              cfg.sensing.rsu_range_m) for n in nodes.tolist())
     return EngineConfig(thresholds=th, a_comfy=cfg.cloud.a_comfy_mps2, rsus=rsus,
-                        event_hold_s=cfg.cloud.event_hold_s)
+                        event_hold_s=cfg.cloud.event_hold_s,
+                        replan_slices=cfg.cloud.replan_slices)
 
 
 class DtLoop:

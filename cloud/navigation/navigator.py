@@ -25,6 +25,7 @@ from smdt.cloud.routing import (
     UNREACHABLE,
     Landmarks,
     LinkGraph,
+    Load,
     Tuning,
     plan_routes,
 )
@@ -209,10 +210,11 @@ class Navigator:
         return route
 
     def algorithm1(self, now: float, *, t: np.ndarray, before: np.ndarray, blocked: np.ndarray,
-                   events: EventBook) -> list[RouteVersion]:
+                   events: EventBook, load: Load | None = None) -> list[RouteVersion]:
         """Algorithm 1's event-triggered part: when links became blocked (`before` -> `blocked`),
         re-plan every user whose remaining route touches a blocked link. When links were freed,
-        users left on a flagged (degraded) route are re-planned too: they may do better now."""
+        users left on a flagged (degraded) route are re-planned too: they may do better now.
+        With `load` (the traffic state) the users are spread, not herded (routing.assign)."""
         store = self.store
         todo: list[str] = store.touching(blocked) if (blocked & ~before).any() else []
         if (before & ~blocked).any():
@@ -220,7 +222,8 @@ class Navigator:
                      if user.current is not None and user.current.status != "ok"]
         if not todo:
             return []
-        return self.replan(sorted(set(todo)), now, t=t, blocked=blocked, events=events)
+        return self.replan(sorted(set(todo)), now, t=t, blocked=blocked, events=events,
+                           load=load)
 
     def request_many(self, user_ids: list[str], trips: list[Trip], now: float, *,
                      v_max: float, t: np.ndarray, blocked: np.ndarray,
@@ -249,8 +252,9 @@ class Navigator:
         return out
 
     def replan(self, user_ids: list[str], now: float, *, t: np.ndarray, blocked: np.ndarray,
-               events: EventBook) -> list[RouteVersion]:
-        """Algorithm 1's re-plan of `user_ids` in one batch; returns the routes that changed."""
+               events: EventBook, load: Load | None = None) -> list[RouteVersion]:
+        """Algorithm 1's re-plan of `user_ids` in one batch (spread over the network with
+        `load`); returns the routes that changed."""
         t0 = time.perf_counter()
         users = [self.store.users[u] for u in user_ids if self.store.users[u].current]
         if not users:
@@ -259,7 +263,7 @@ class Navigator:
         keep, origin, loop = self._origins(batch)
         res = plan_routes(self.graph, origin, batch.dest, t, blocked=blocked, loop=loop,
                           landmarks=self.landmarks, hint=self._hint(batch, keep, t),
-                          tuning=self.tuning)
+                          load=load, tuning=self.tuning)
         planner_ms = (time.perf_counter() - t0) * 1e3
         # the new routes with the kept link in front, against the remaining old ones
         new_ptr, new_links = rc.concat([
