@@ -9,6 +9,8 @@ from collections.abc import Sequence
 BENCHES: dict[str, tuple[str, str]] = {
     "transport": ("smdt.bench.transport", "ObjectList latency via SMDT pub/sub vs raw zenoh"),
     "planner": ("smdt.bench.planner", "full re-plan beside networkx and SUMO's findRoute"),
+    "spread": ("smdt.bench.spread", "one re-plan of many users spread by incremental assignment "
+               "beside all-or-nothing: total travel time, model and SUMO"),
     "roadnet": ("smdt.bench.roadnet", "SUMO net loading and map matching beside sumolib/cKDTree"),
     "ingest": ("smdt.bench.ingest", "objects/s through validate, fuse, map-match, link state"),
     "lidar": ("smdt.bench.lidar", "RoboSense decode throughput and detection time per frame"),

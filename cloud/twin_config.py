@@ -33,7 +33,7 @@ class EngineConfig:
     src: str = "cloud"  # sender id of what the cloud publishes
     state_dir: Path | None = None  # the route store's journal lives here (None: memory only)
     max_stamp_ahead_s: float | None = None  # drop stamps this far ahead of now; None: no check
-    replan_slices: int = 4  # a re-plan's users in slices, each on the load of those before
+    replan_slices: int = 1  # a re-plan's users in slices, each on the load of those before
 
     @staticmethod
     def from_deployment(dep: Deployment, state_dir: Path | None = None) -> EngineConfig:

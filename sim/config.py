@@ -110,7 +110,7 @@ class CloudSpec(Model):
     thresholds: Thresholds = Thresholds()
     a_comfy_mps2: Positive = 3.048
     event_hold_s: NonNeg = 0.0  # keep events open this long while nobody observes their place
-    replan_slices: Annotated[int, Field(ge=1, le=64)] = 4  # as cloud.replan_slices
+    replan_slices: Annotated[int, Field(ge=1, le=64)] = 1  # as cloud.replan_slices
 
 
 class ReroutingSpec(Model):

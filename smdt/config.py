@@ -252,8 +252,8 @@ class CloudConfig(Model):
     max_stamp_ahead_s: Annotated[float, Field(gt=0, le=3600)] = 5.0
     # a re-plan's users are planned in this many slices, each on the journey times plus the
     # delay the users before it add (incremental assignment: the detour is not the next jam);
-    # 1: all-or-nothing, every user on today's fastest route
-    replan_slices: Annotated[int, Field(ge=1, le=64)] = 4
+    # 1 (default): all-or-nothing, every user on today's fastest route
+    replan_slices: Annotated[int, Field(ge=1, le=64)] = 1
     # Ed25519: the cloud signs every RouteReply with the private key (PKCS#8 PEM file, 0600,
     # on the cloud only); every CAV verifies with the public key (raw 32 bytes, base64) and
     # installs no route it cannot verify (`smdt route-key FILE` makes a pair)

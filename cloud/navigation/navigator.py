@@ -214,7 +214,8 @@ class Navigator:
         """Algorithm 1's event-triggered part: when links became blocked (`before` -> `blocked`),
         re-plan every user whose remaining route touches a blocked link. When links were freed,
         users left on a flagged (degraded) route are re-planned too: they may do better now.
-        With `load` (the traffic state) the users are spread, not herded (routing.assign)."""
+        With `load` (the traffic state) and `tuning.assign_slices` > 1 the users are spread,
+        not herded (routing.assign)."""
         store = self.store
         todo: list[str] = store.touching(blocked) if (blocked & ~before).any() else []
         if (before & ~blocked).any():

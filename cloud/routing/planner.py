@@ -70,6 +70,7 @@ def plan_routes(
         return _plan(graph, origin, dest, t_link, blocked=blocked, loop=loop,
                      landmarks=landmarks, hint=hint, tuning=tuning)
     extra = np.zeros(graph.n_links)
+    present = assign.presence(t_link, tuning.assign_horizon_s)
     status, cost = np.zeros(origin.size, np.int8), np.zeros(origin.size)
     parts = []
     for users in assign.slices(origin.size, tuning.assign_slices):
@@ -78,7 +79,7 @@ def plan_routes(
                     hint=None if hint is None else hint[users], tuning=tuning)
         status[users], cost[users] = res.status, res.cost
         parts.append((users, res.ptr, res.links))
-        extra += assign.vehicles_on(graph.n_links, res.ptr, res.links, tuning.assign_vehicles)
+        extra += assign.vehicles_on(res.ptr, res.links, present)
     return PlanResult(status, cost, *rc.merge(origin.size, parts))
 
 

@@ -85,15 +85,16 @@ class Tuning:
     bounds stay usable; below that the planner falls back to trees."""
 
     # ---- spreading a batch (assign) -----------------------------------------------------
-    assign_slices: int = 4
+    assign_slices: int = 1
     """With a load (the traffic state), a batch is planned in this many slices, each on the
     journey times its predecessors' users add to (1: all-or-nothing): a spread that stays
     off the next jam against one plan's cost per slice. Unlike the knobs above, this one
-    changes routes."""
-    assign_vehicles: float = 1.0
-    """Vehicles each user assigned to a link counts as on it at once, for the slices after
-    it: 1 when a re-plan's users meet on their detour together; less when they are spread
-    out in time along their routes."""
+    changes routes. 1 by default: `smdt bench spread` finds it buys travel time in SUMO on
+    grids and random networks but not on the paper's city."""
+    assign_horizon_s: float = 60.0
+    """A re-plan's users pass any one link within about this many seconds of each other: a
+    user assigned to a link counts as its journey time / horizon vehicles on it (at most
+    one) for the slices after it. Shorter: users meet on their detour together."""
 
     # ---- the route store (navigation) ----------------------------------------------------
     keep_versions: int = 4

@@ -27,7 +27,8 @@ def two_routes() -> tuple[LinkGraph, Load]:
 
 
 def total_time(graph: LinkGraph, t: np.ndarray, load: Load, res: pl.PlanResult) -> float:
-    return float(assign.loaded_costs(graph, t, load, (res.ptr, res.links), 1.0).sum())
+    at_once = np.ones(graph.n_links)  # all users on a link together
+    return float(assign.loaded_costs(graph, t, load, (res.ptr, res.links), at_once).sum())
 
 
 def test_all_or_nothing_herds_onto_the_short_route_and_is_slower_in_total() -> None:
@@ -35,8 +36,11 @@ def test_all_or_nothing_herds_onto_the_short_route_and_is_slower_in_total() -> N
     t = journey_time(load.length, load.v_free, load.density, load.k_max, FLOOR)
     n = 20
     origin, dest = np.zeros(n, np.int64), np.full(n, 4)
-    herd = pl.plan_routes(graph, origin, dest, t, tuning=Tuning(assign_slices=1), load=load)
-    spread = pl.plan_routes(graph, origin, dest, t, tuning=Tuning(assign_slices=4), load=load)
+    # a horizon of 1 s: every user counts as one vehicle on each link of its route
+    herd = pl.plan_routes(graph, origin, dest, t, load=load,
+                          tuning=Tuning(assign_slices=1, assign_horizon_s=1.0))
+    spread = pl.plan_routes(graph, origin, dest, t, load=load,
+                            tuning=Tuning(assign_slices=4, assign_horizon_s=1.0))
     on_short = [int(1 in herd.route(i)) for i in range(n)]
     assert sum(on_short) == n  # everyone on the route that is fastest when empty
     split = sum(int(1 in spread.route(i)) for i in range(n))
@@ -59,7 +63,7 @@ def test_one_slice_or_no_load_is_the_plain_plan(random_graph: Any) -> None:
     blocked = rng.random(graph.n_links) < 0.05
     origin, dest = rng.integers(0, graph.n_links, 60), rng.integers(0, graph.n_links, 60)
     plain = pl.plan_routes(graph, origin, dest, t, blocked=blocked)
-    for tuning in (Tuning(assign_slices=1), Tuning(assign_slices=5, assign_vehicles=0.0)):
+    for tuning in (Tuning(assign_slices=1), Tuning(assign_slices=5, assign_horizon_s=np.inf)):
         res = pl.plan_routes(graph, origin, dest, t, blocked=blocked, load=load, tuning=tuning)
         assert res.status.tolist() == plain.status.tolist()
         assert res.cost == pytest.approx(plain.cost)
@@ -73,7 +77,7 @@ def test_each_slice_is_fastest_on_the_times_it_was_planned_on(random_graph: Any)
                 np.full(graph.n_links, 1 / 7.5), FLOOR)
     t = length / 12.0
     origin, dest = rng.integers(0, graph.n_links, 40), rng.integers(0, graph.n_links, 40)
-    tuning = Tuning(assign_slices=4)
+    tuning = Tuning(assign_slices=4, assign_horizon_s=30.0)
     res = pl.plan_routes(graph, origin, dest, t, load=load, tuning=tuning)
     assert (res.status != pl.UNREACHABLE).sum() > 20  # enough trips to mean something
     extra = np.zeros(graph.n_links)
@@ -86,7 +90,7 @@ def test_each_slice_is_fastest_on_the_times_it_was_planned_on(random_graph: Any)
                 assert not res.route(i).size
                 continue
             assert graph.path_cost(res.route(i), times) == pytest.approx(alone.cost[k])
-        extra += assign.vehicles_on(graph.n_links, alone.ptr, alone.links, 1.0)
+        extra += assign.vehicles_on(alone.ptr, alone.links, assign.presence(t, 30.0))
 
 
 def test_delay_is_greenshields_and_vehicles_skip_the_first_link() -> None:
@@ -94,7 +98,9 @@ def test_delay_is_greenshields_and_vehicles_skip_the_first_link() -> None:
     # 10 more vehicles on 200 m of one lane: density 0.05 of 0.1333, speed 10 x 0.625
     assert load.delay(np.array([0, 10, 0, 0, 0.0]))[1] == pytest.approx(200 / 6.25 - 20)
     assert load.delay(np.zeros(5)) == pytest.approx(np.zeros(5))
-    on = assign.vehicles_on(5, np.array([0, 3, 6]), np.array([0, 1, 4, 0, 2, 3]), 0.5)
-    assert on.tolist() == [0.0, 0.5, 0.5, 0.5, 0.5]
+    present = assign.presence(np.array([10.0, 20, 40, 15, 5]), 20.0)
+    assert present.tolist() == [0.5, 1.0, 1.0, 0.75, 0.25]
+    on = assign.vehicles_on(np.array([0, 3, 6]), np.array([0, 1, 4, 0, 2, 3]), present)
+    assert on.tolist() == [0.0, 1.0, 1.0, 0.75, 0.25]
     assert [s.tolist() for s in assign.slices(5, 3)] == [[0, 1], [2, 3], [4]]
     assert [s.tolist() for s in assign.slices(2, 4)] == [[0], [1]]
