@@ -263,7 +263,7 @@ class Navigator:
         batch = _Batch.of(users)
         keep, origin, loop = self._origins(batch)
         res = plan_routes(self.graph, origin, batch.dest, t, blocked=blocked, loop=loop,
-                          landmarks=self.landmarks, hint=self._hint(batch, keep, t),
+                          landmarks=self.landmarks, hint=lambda: self._hint(batch, keep, t),
                           load=load, tuning=self.tuning)
         planner_ms = (time.perf_counter() - t0) * 1e3
         # the new routes with the kept link in front, against the remaining old ones

@@ -9,6 +9,7 @@ DEGRADED too.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -21,6 +22,7 @@ from smdt.cloud.routing.graph import LinkGraph
 from smdt.cloud.routing.tuning import Tuning
 
 OK, DEGRADED, UNREACHABLE = 0, 1, 2
+Hint = np.ndarray | Callable[[], np.ndarray] | None
 STATUS = ("ok", "degraded", "unreachable")
 
 
@@ -50,7 +52,7 @@ def plan_routes(
     blocked: np.ndarray | None = None,
     loop: np.ndarray | None = None,
     landmarks: Landmarks | None = None,
-    hint: np.ndarray | None = None,
+    hint: Hint = None,
     load: Load | None = None,
     tuning: Tuning = Tuning(),
 ) -> PlanResult:
@@ -59,7 +61,8 @@ def plan_routes(
     `blocked` (n_links,) bool: links with +inf journey time. `loop[i]`: user i must leave its
     link and come back (its destination lies behind it on the same link). With `landmarks`
     (large networks) each pair is searched goal-directed instead of by trees; `hint` (an
-    expected cost per pair, e.g. of the old route) only speeds that search up. With `load`
+    expected cost per pair, e.g. of the old route, or a function giving it when the search
+    needs it) only speeds that search up. With `load`
     the batch is spread (routing.assign): planned in `tuning.assign_slices` slices, each on
     the journey times plus the delay the users before it add (costs are on those times)."""
     origin, dest = np.asarray(origin, np.int64), np.asarray(dest, np.int64)
@@ -69,6 +72,7 @@ def plan_routes(
     if load is None or tuning.assign_slices <= 1 or origin.size < 2:
         return _plan(graph, origin, dest, t_link, blocked=blocked, loop=loop,
                      landmarks=landmarks, hint=hint, tuning=tuning)
+    hint = hint() if callable(hint) else hint
     extra = np.zeros(graph.n_links)
     present = assign.presence(t_link, tuning.assign_horizon_s)
     status, cost = np.zeros(origin.size, np.int8), np.zeros(origin.size)
@@ -85,7 +89,7 @@ def plan_routes(
 
 def _plan(graph: LinkGraph, origin: np.ndarray, dest: np.ndarray, t_link: np.ndarray, *,
           blocked: np.ndarray, loop: np.ndarray, landmarks: Landmarks | None,
-          hint: np.ndarray | None, tuning: Tuning) -> PlanResult:
+          hint: Hint, tuning: Tuning) -> PlanResult:
     """One all-or-nothing plan: every user on its fastest route on `t_link`."""
     # one search: a blocked link costs block_penalty_s more than any real route, so a route
     # around the events wins whenever one exists, and otherwise the one crossing fewest of them
@@ -104,7 +108,7 @@ def _plan(graph: LinkGraph, origin: np.ndarray, dest: np.ndarray, t_link: np.nda
 
 def _search(graph: LinkGraph, weights: np.ndarray, origin: np.ndarray, dest: np.ndarray, *,
             loop: np.ndarray, blocked: np.ndarray, landmarks: Landmarks | None,
-            hint: np.ndarray | None, tuning: Tuning) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+            hint: Hint, tuning: Tuning) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Loops apart; the rest goal-directed when there are landmarks and enough work for it,
     by trees otherwise."""
     # a few trees on a small network cost less than the bounded search's fixed steps
@@ -128,10 +132,11 @@ def _search(graph: LinkGraph, weights: np.ndarray, origin: np.ndarray, dest: np.
 
 def _goal_directed(graph: LinkGraph, weights: np.ndarray, origin: np.ndarray,
                    dest: np.ndarray, *, blocked: np.ndarray, landmarks: Landmarks,
-                   hint: np.ndarray | None, tuning: Tuning
+                   hint: Hint, tuning: Tuning
                    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Bounded searches for pairs inside the strongly connected core; trees for the others
     and for those the bounded rounds leave open."""
+    hint = hint() if callable(hint) else hint
     inside = np.flatnonzero(landmarks.in_scc[origin] & landmarks.in_scc[dest])
     cost = np.full(origin.size, np.inf)
     parts = []
