@@ -8,6 +8,7 @@ remaining route touches a blocked link, re-plan them in one batch, install new v
 the same users re-planned one by one by networkx on the same link graph and by SUMO on the same
 network with the blocked edges closed. Route costs are compared on the same weights. When more
 users are affected than --baseline-users, the baselines are timed on that many and scaled.
+Each of the three is timed --repeat times and its best kept (the host is shared).
 """
 
 from __future__ import annotations
@@ -66,7 +67,7 @@ def _setup(net: RoadNet, users: int, events: int, seed: int
 
 
 def _networkx(graph: LinkGraph, t: np.ndarray, blocked: np.ndarray,
-              pairs: list[tuple[int, int]]) -> tuple[float, list[float]]:
+              pairs: list[tuple[int, int]], repeat: int) -> tuple[float, list[float]]:
     import networkx as nx
 
     g = nx.DiGraph()
@@ -74,18 +75,21 @@ def _networkx(graph: LinkGraph, t: np.ndarray, blocked: np.ndarray,
     ok = np.isfinite(w)
     g.add_weighted_edges_from(zip(graph.conn_from[ok].tolist(), graph.conn_to[ok].tolist(),
                                   w[ok].tolist(), strict=True))
-    costs = []
-    t0 = time.perf_counter()
-    for a, b in pairs:
-        try:
-            costs.append(nx.dijkstra_path_length(g, a, b) if a in g and b in g else np.inf)
-        except nx.NetworkXNoPath:
-            costs.append(np.inf)
-    return (time.perf_counter() - t0) * 1e3, costs
+    best = np.inf
+    for _ in range(repeat):
+        costs = []
+        t0 = time.perf_counter()
+        for a, b in pairs:
+            try:
+                costs.append(nx.dijkstra_path_length(g, a, b) if a in g and b in g else np.inf)
+            except nx.NetworkXNoPath:
+                costs.append(np.inf)
+        best = min(best, (time.perf_counter() - t0) * 1e3)
+    return best, costs
 
 
 def _sumo(net: RoadNet, net_file: str, graph: LinkGraph, *, t: np.ndarray, blocked: np.ndarray,
-          pairs: list[tuple[int, int]]) -> tuple[float, list[float]]:
+          pairs: list[tuple[int, int]], repeat: int) -> tuple[float, list[float]]:
     import libsumo
 
     from smdt.sumo_home import sumo_binary
@@ -98,11 +102,12 @@ def _sumo(net: RoadNet, net_file: str, graph: LinkGraph, *, t: np.ndarray, block
         for i in np.flatnonzero(blocked).tolist():
             for lane in range(libsumo.edge.getLaneNumber(str(net.link_ids[i]))):
                 libsumo.lane.setDisallowed(f"{net.link_ids[i]}_{lane}", ["passenger"])
-        costs = []
-        t0 = time.perf_counter()
-        routes = [_find_route(libsumo, str(net.link_ids[a]), str(net.link_ids[b]))
-                  for a, b in pairs]
-        ms = (time.perf_counter() - t0) * 1e3
+        costs, ms = [], np.inf
+        for _ in range(repeat):
+            t0 = time.perf_counter()
+            routes = [_find_route(libsumo, str(net.link_ids[a]), str(net.link_ids[b]))
+                      for a, b in pairs]
+            ms = min(ms, (time.perf_counter() - t0) * 1e3)
         for edges in routes:
             links = [net.link(e) for e in edges]
             costs.append(graph.path_cost(np.array(links), np.where(blocked, np.inf, t))
@@ -121,7 +126,7 @@ def _find_route(libsumo: Any, a: str, b: str) -> list[str]:
 
 
 def run(spec: str, *, users: int, events: int, seed: int, baseline_users: int,
-        sumo: bool = True) -> dict[str, Any]:
+        sumo: bool = True, repeat: int = 3) -> dict[str, Any]:
     net_file = str(resolve_net(spec))
     net = load_roadnet(net_file)
     gc.collect()  # sumolib's parse is cyclic garbage: not inside the timed part
@@ -130,7 +135,7 @@ def run(spec: str, *, users: int, events: int, seed: int, baseline_users: int,
     plan_routes(nav.graph, [0], [0], t)  # warm the kernel once
     none = np.zeros(net.n_links, dtype=bool)
     best, changed = np.inf, []
-    for _ in range(3):
+    for _ in range(repeat):
         for u, route in saved.items():  # back to the routes before the events
             nav.store.put(nav.store.users[u], route)  # type: ignore[arg-type]
         t0 = time.perf_counter()
@@ -146,7 +151,7 @@ def run(spec: str, *, users: int, events: int, seed: int, baseline_users: int,
     # a user standing on an event link is flagged by us, routed by networkx, refused by SUMO:
     # costs are compared for the users who are not
     compare = ~blocked[np.array([a for a, _ in pairs], dtype=np.int64)]
-    nx_ms, nx_costs = _networkx(nav.graph, t, blocked, pairs)
+    nx_ms, nx_costs = _networkx(nav.graph, t, blocked, pairs, repeat)
     scale = len(affected) / max(len(sample), 1)
     out: dict[str, Any] = {
         "net": spec, "nodes": net.n_nodes, "links": net.n_links, "users": users,
@@ -157,7 +162,8 @@ def run(spec: str, *, users: int, events: int, seed: int, baseline_users: int,
     }
     agree = _agree(ours[compare], np.asarray(nx_costs)[compare])
     if sumo:
-        sumo_ms, sumo_costs = _sumo(net, net_file, nav.graph, t=t, blocked=blocked, pairs=pairs)
+        sumo_ms, sumo_costs = _sumo(net, net_file, nav.graph, t=t, blocked=blocked, pairs=pairs,
+                                    repeat=repeat)
         out["sumo_ms"] = round(sumo_ms * scale, 3)
         agree &= _agree(ours[compare], np.asarray(sumo_costs)[compare])
     else:
@@ -189,9 +195,11 @@ def main(argv: list[str]) -> int:
     parser.add_argument("--baseline-users", type=int, default=200,
                         help="time the slow baselines on at most this many users, then scale")
     parser.add_argument("--no-sumo", action="store_true", help="skip the libsumo baseline")
+    parser.add_argument("--repeat", type=int, default=3,
+                        help="each of the three is timed this many times, the best kept")
     parser.add_argument("--json", action="store_true")
     args = parser.parse_args(argv)
     out = run(args.net, users=args.users, events=args.events, seed=args.seed,
-              baseline_users=args.baseline_users, sumo=not args.no_sumo)
+              baseline_users=args.baseline_users, sumo=not args.no_sumo, repeat=args.repeat)
     print_fields(out, as_json=args.json, width=20)
     return 0

@@ -111,10 +111,12 @@ def _search(graph: LinkGraph, weights: np.ndarray, origin: np.ndarray, dest: np.
             hint: Hint, tuning: Tuning) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Loops apart; the rest goal-directed when there are landmarks and enough work for it,
     by trees otherwise."""
-    # a few trees on a small network cost less than the bounded search's fixed steps
+    # a few trees on a small network cost less than the bounded search's fixed steps, and
+    # so do trees whose cells the pruned subgraphs would nearly fill
     roots = min(np.unique(origin).size, np.unique(dest).size)
-    few = roots * graph.n_links <= tuning.tree_links
-    if landmarks is not None and not loop.any() and not few:
+    cells = roots * graph.n_links
+    if (landmarks is not None and not loop.any() and cells > tuning.tree_links
+            and _pruned_links(landmarks, origin, dest, tuning) <= tuning.tree_share * cells):
         return _goal_directed(graph, weights, origin, dest, blocked=blocked,
                               landmarks=landmarks, hint=hint, tuning=tuning)
     if not loop.any():
@@ -157,3 +159,20 @@ def _goal_directed(graph: LinkGraph, weights: np.ndarray, origin: np.ndarray,
         cost[rest] = c
         parts.append((np.flatnonzero(rest), p, r))
     return cost, *rc.merge(origin.size, parts)
+
+
+def _pruned_links(landmarks: Landmarks, origin: np.ndarray, dest: np.ndarray,
+                  tuning: Tuning) -> float:
+    """With the exact table: about how many links the users' first pruned subgraphs hold
+    (from an even sample of `tuning.tree_share_sample` users; 0 with landmarks, whose
+    subgraphs are not known before the search)."""
+    exact = landmarks.exact
+    if exact is None:
+        return 0.0
+    step = max(1, origin.size // tuning.tree_share_sample)
+    o, d = origin[::step], dest[::step]
+    lb = exact.between(o, d)
+    ok = np.isfinite(lb)
+    a, b = tuning.slack_exact
+    kept = exact.via(o[ok], d[ok], lb[ok] * (1 + a) + b).sum()
+    return float(kept) * origin.size / o.size

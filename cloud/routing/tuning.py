@@ -17,6 +17,13 @@ class Tuning:
     """Roots x links at or below which plain trees are used instead of the bounded search
     (and a pruned round's leftovers go to trees): trees' whole-network cost against the
     bounded search's fixed steps per call."""
+    tree_share: float = 0.24
+    """With the exact table, trees are used too when the users' first pruned subgraphs
+    would hold more links than this share of the trees' roots x links: the pruned search
+    costs several times a tree's per link (measured with `smdt bench planner`: 0.07-0.22
+    favoured the pruned search, 0.26-0.41 trees, on OSM, random and grid networks)."""
+    tree_share_sample: int = 64
+    """Users sampled for that estimate."""
     block_penalty_s: float = 1e7
     """Added per blocked link, so a route around the events wins whenever one exists and
     otherwise the one crossing fewest: must exceed any real trip; larger costs float precision
