@@ -12,6 +12,7 @@ import pytest
 from smdt.cloud.routing import planner as pl
 from smdt.cloud.routing.bounds import Landmarks
 from smdt.cloud.routing.graph import LinkGraph
+from smdt.cloud.routing.tuning import Tuning
 
 
 def _random_graph(rng: np.random.Generator, n_nodes: int, n_links: int, keep: float = 0.8
@@ -49,8 +50,12 @@ def _plan_both(rng: np.random.Generator, graph: LinkGraph, t: np.ndarray, lm: La
     origin, dest = rng.integers(0, graph.n_links, 80), rng.integers(0, graph.n_links, 80)
     fast = pl.plan_routes(graph, origin, dest, t, blocked=blocked, landmarks=lm)
     plain = pl.plan_routes(graph, origin, dest, t, blocked=blocked)
-    assert fast.status.tolist() == plain.status.tolist()
-    assert fast.cost == pytest.approx(plain.cost)
+    # and goal-directed whatever the planner would pick on its own
+    forced = pl.plan_routes(graph, origin, dest, t, blocked=blocked, landmarks=lm,
+                            tuning=Tuning(tree_links=0, tree_share=np.inf))
+    for res in (fast, forced):
+        assert res.status.tolist() == plain.status.tolist()
+        assert res.cost == pytest.approx(plain.cost)
     return Batch(origin, dest, blocked, fast, plain)
 
 

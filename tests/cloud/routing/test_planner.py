@@ -135,3 +135,22 @@ def test_landmark_search_is_exact(seed: int, random_graph: Any, plan_both: Any) 
     # journey times below free flow would break the potentials: plain trees are used instead
     low = pl.plan_routes(graph, origin, dest, t_free * 0.5, landmarks=lm)
     assert low.cost == pytest.approx(pl.plan_routes(graph, origin, dest, t_free * 0.5).cost)
+
+
+def test_pruned_links_estimate_counts_the_first_subgraphs(random_graph: Any) -> None:
+    from smdt.cloud.routing.bounds import Landmarks
+
+    rng = np.random.default_rng(7)
+    graph = random_graph(rng, 40, 150, keep=0.9)
+    t_free = rng.uniform(1, 60, graph.n_links)
+    lm = Landmarks.build(graph, t_free)
+    assert lm.exact is not None
+    origin, dest = rng.integers(0, graph.n_links, 50), rng.integers(0, graph.n_links, 50)
+    lb = lm.exact.between(origin, dest)
+    ok = np.isfinite(lb)
+    a, b = Tuning().slack_exact
+    want = lm.exact.via(origin[ok], dest[ok], lb[ok] * (1 + a) + b).sum()
+    assert 0 < pl._pruned_links(lm, origin, dest, Tuning()) == want  # all 50 sampled
+    # with landmarks the subgraphs are not known beforehand: no estimate
+    far = Landmarks.build(graph, t_free, tuning=Tuning(exact_max_links=0))
+    assert pl._pruned_links(far, origin, dest, Tuning()) == 0.0
