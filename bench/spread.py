@@ -8,7 +8,8 @@ all-or-nothing (every user on the route that is fastest on the empty network) an
 slices (horizon: --depart-s). Both sets of routes are then
 driven in SUMO on the same network with that link closed, the users departing from the start
 of their routes over --depart-s seconds in the same order: mean travel time, and the time the
-last one arrives. Users without a way around are left out of both.
+last one arrives. Users without a way around are left out of both. With --seeds, several
+scenarios (seeds) and the means.
 """
 
 from __future__ import annotations
@@ -105,6 +106,19 @@ def run(spec: str, *, users: int, slices: int, depart_s: float, stream: bool, se
     return out
 
 
+def _means(runs: list[dict[str, Any]]) -> dict[str, Any]:
+    """Several scenarios: the first's description, the means of the figures, each gain."""
+    out = {k: runs[0][k] for k in ("net", "trips", "slices")}
+    out["seeds"] = len(runs)
+    for key in ("users", "all_or_nothing_model_s", "spread_model_s", "all_or_nothing_sumo_s",
+                "spread_sumo_s"):
+        out[f"mean_{key}"] = round(float(np.mean([r[key] for r in runs])), 1)
+    a, s = out["mean_all_or_nothing_sumo_s"], out["mean_spread_sumo_s"]
+    out["mean_sumo_gain_pct"] = round(100 * (a - s) / a, 1)
+    out["sumo_gain_pct_each"] = [r["sumo_gain_pct"] for r in runs]
+    return out
+
+
 def main(argv: list[str]) -> int:
     parser = argparse.ArgumentParser(prog="smdt bench spread",
                                      description=__doc__.splitlines()[0])
@@ -117,9 +131,12 @@ def main(argv: list[str]) -> int:
     parser.add_argument("--stream", action="store_true",
                         help="all users on one trip (a stream), not on random trips")
     parser.add_argument("--seed", type=int, default=1)
+    parser.add_argument("--seeds", type=int, default=1,
+                        help="scenarios --seed, --seed + 1, ...: the means, and each gain")
     parser.add_argument("--json", action="store_true")
     args = parser.parse_args(argv)
-    out = run(args.net, users=args.users, slices=args.slices, depart_s=args.depart_s,
-              stream=args.stream, seed=args.seed)
-    print_fields(out, as_json=args.json, width=26)
+    runs = [run(args.net, users=args.users, slices=args.slices, depart_s=args.depart_s,
+                stream=args.stream, seed=args.seed + k) for k in range(args.seeds)]
+    out = runs[0] if len(runs) == 1 else _means(runs)
+    print_fields(out, as_json=args.json, width=28)
     return 0
