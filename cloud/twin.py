@@ -88,7 +88,8 @@ class DigitalTwin:
                    if config.state_dir is not None else None)
         self.nav = Navigator(net, self.graph, self.v_free, config.waypoint_spacing_m,
                              config.a_comfy, journal=journal,
-                             tuning=Tuning(assign_slices=config.replan_slices))
+                             tuning=Tuning(assign_slices=config.replan_slices,
+                                           queue_fade_s=config.queue_fade_s or np.inf))
         self.ingest = IngestStats(config.max_stamp_ahead_s)
         self._sources: list[str] = []
         self._source_index: dict[str, int] = {}

@@ -34,6 +34,7 @@ class EngineConfig:
     state_dir: Path | None = None  # the route store's journal lives here (None: memory only)
     max_stamp_ahead_s: float | None = None  # drop stamps this far ahead of now; None: no check
     replan_slices: int = 1  # a re-plan's users in slices, each on the load of those before
+    queue_fade_s: float | None = None  # a link's delay fades so by the time a user is there
 
     @staticmethod
     def from_deployment(dep: Deployment, state_dir: Path | None = None) -> EngineConfig:
@@ -49,4 +50,5 @@ class EngineConfig:
             state_dir=state_dir or dep.cloud.state_dir,
             max_stamp_ahead_s=dep.cloud.max_stamp_ahead_s,
             replan_slices=dep.cloud.replan_slices,
+            queue_fade_s=dep.cloud.queue_fade_s,
         )

@@ -111,6 +111,7 @@ class CloudSpec(Model):
     a_comfy_mps2: Positive = 3.048
     event_hold_s: NonNeg = 0.0  # keep events open this long while nobody observes their place
     replan_slices: Annotated[int, Field(ge=1, le=64)] = 1  # as cloud.replan_slices
+    queue_fade_s: Positive | None = None  # as cloud.queue_fade_s
 
 
 class ReroutingSpec(Model):

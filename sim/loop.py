@@ -54,7 +54,8 @@ def engine_config(net: RoadNet, cfg: SimConfig, nodes: np.ndarray) -> EngineConf
                              cfg.sensing.rsu_range_m) for n in nodes.tolist())
     return EngineConfig(thresholds=th, a_comfy=cfg.cloud.a_comfy_mps2, rsus=rsus,
                         event_hold_s=cfg.cloud.event_hold_s,
-                        replan_slices=cfg.cloud.replan_slices)
+                        replan_slices=cfg.cloud.replan_slices,
+                        queue_fade_s=cfg.cloud.queue_fade_s)
 
 
 class DtLoop:

@@ -254,6 +254,9 @@ class CloudConfig(Model):
     # delay the users before it add (incremental assignment: the detour is not the next jam);
     # 1 (default): all-or-nothing, every user on today's fastest route
     replan_slices: Annotated[int, Field(ge=1, le=64)] = 1
+    # routes are planned on the delay over free flow each link is expected to have when the
+    # user gets there: what is seen now, fading with this time constant (s); none: as now
+    queue_fade_s: Positive | None = None
     # Ed25519: the cloud signs every RouteReply with the private key (PKCS#8 PEM file, 0600,
     # on the cloud only); every CAV verifies with the public key (raw 32 bytes, base64) and
     # installs no route it cannot verify (`smdt route-key FILE` makes a pair)

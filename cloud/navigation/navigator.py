@@ -166,7 +166,8 @@ class Navigator:
         t0 = time.perf_counter()
         loop = trip.link == trip.dest_link and trip.dest_offset < trip.offset
         res = plan_routes(self.graph, [trip.link], [trip.dest_link], t, blocked=blocked,
-                          loop=[loop], landmarks=self.landmarks, tuning=self.tuning)
+                          loop=[loop], landmarks=self.landmarks, t_free=self.t_free,
+                          tuning=self.tuning)
         links, status = res.route(0), int(res.status[0])
         free = None
         if blocked.any() and status != UNREACHABLE:
@@ -235,7 +236,7 @@ class Navigator:
         dest = np.array([tr.dest_link for tr in trips], dtype=np.int64)
         loop = np.array([tr.link == tr.dest_link and tr.dest_offset < tr.offset for tr in trips])
         res = plan_routes(self.graph, origin, dest, t, blocked=blocked, loop=loop,
-                          landmarks=self.landmarks, tuning=self.tuning)
+                          landmarks=self.landmarks, t_free=self.t_free, tuning=self.tuning)
         planner_ms = (time.perf_counter() - t0) * 1e3
         index = self.event_index(events)
         out = []
@@ -264,7 +265,7 @@ class Navigator:
         keep, origin, loop = self._origins(batch)
         res = plan_routes(self.graph, origin, batch.dest, t, blocked=blocked, loop=loop,
                           landmarks=self.landmarks, hint=lambda: self._hint(batch, keep, t),
-                          load=load, tuning=self.tuning)
+                          load=load, t_free=self.t_free, tuning=self.tuning)
         planner_ms = (time.perf_counter() - t0) * 1e3
         # the new routes with the kept link in front, against the remaining old ones
         new_ptr, new_links = rc.concat([

@@ -6,8 +6,9 @@
   descent, all with lower bounds from
   bounds   landmarks (large networks) or the exact free-flow table (small ones).
 graph holds the link graph (links as vertices, connections as edges), csr the toolkit for many
-routes as one CSR, assign the spreading of a batch over the network (incremental assignment on
-the traffic state's Greenshields law), tuning the `Tuning` of every threshold, cli `smdt route`.
+routes as one CSR, predict the journey times a route meets when it gets there (queues fading),
+assign the spreading of a batch over the network (incremental assignment on the traffic state's
+Greenshields law), tuning the `Tuning` of every threshold, cli `smdt route`.
 """
 
 from smdt.cloud.routing.assign import Load

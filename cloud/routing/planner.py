@@ -14,7 +14,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from smdt.cloud.routing import assign, pruned, trees
+from smdt.cloud.routing import assign, predict, pruned, trees
 from smdt.cloud.routing import csr as rc
 from smdt.cloud.routing.assign import Load
 from smdt.cloud.routing.bounds import Landmarks
@@ -54,6 +54,7 @@ def plan_routes(
     landmarks: Landmarks | None = None,
     hint: Hint = None,
     load: Load | None = None,
+    t_free: np.ndarray | None = None,
     tuning: Tuning = Tuning(),
 ) -> PlanResult:
     """Fastest route for each (origin link, destination link) pair on journey times `t_link`.
@@ -64,11 +65,16 @@ def plan_routes(
     expected cost per pair, e.g. of the old route, or a function giving it when the search
     needs it) only speeds that search up. With `load`
     the batch is spread (routing.assign): planned in `tuning.assign_slices` slices, each on
-    the journey times plus the delay the users before it add (costs are on those times)."""
+    the journey times plus the delay the users before it add (costs are on those times).
+    With `t_free` and a finite `tuning.queue_fade_s`, the delay over free flow on each link
+    fades by the time the batch can reach it (routing.predict)."""
     origin, dest = np.asarray(origin, np.int64), np.asarray(dest, np.int64)
     t_link = np.asarray(t_link, np.float64)
     blocked = np.zeros(graph.n_links, bool) if blocked is None else np.asarray(blocked, bool)
     loop = np.zeros(origin.size, bool) if loop is None else np.asarray(loop, bool)
+    if t_free is not None and np.isfinite(tuning.queue_fade_s) and origin.size:
+        t_link = predict.ahead(t_link, t_free, predict.reach(graph, t_free, origin),
+                               tuning.queue_fade_s)
     if load is None or tuning.assign_slices <= 1 or origin.size < 2:
         return _plan(graph, origin, dest, t_link, blocked=blocked, loop=loop,
                      landmarks=landmarks, hint=hint, tuning=tuning)

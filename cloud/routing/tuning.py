@@ -103,6 +103,12 @@ class Tuning:
     user assigned to a link counts as its journey time / horizon vehicles on it (at most
     one) for the slices after it. Shorter: users meet on their detour together."""
 
+    # ---- journey times ahead (predict) ---------------------------------------------------
+    queue_fade_s: float = float("inf")
+    """Time constant (s) with which the delay over free flow seen on a link now fades by
+    the time a user can reach it (inf: journey times as they are now). Unlike the speed
+    knobs, this one changes routes."""
+
     # ---- the route store (navigation) ----------------------------------------------------
     keep_versions: int = 4
     """Versions kept per route, so a CAV can fetch the waypoint file it was told of:
