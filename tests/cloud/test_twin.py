@@ -183,3 +183,13 @@ def test_refused_reroute_keeps_the_driven_route(dt: DigitalTwin,
     assert dt.nav.store.users["cav-1"].current.version == 3
     # no new event: Algorithm 1 does not push the refused route again
     assert dt.step(3.1).replanned == []
+
+
+def test_replan_slices_and_queue_fade_reach_the_planner(field_deployment: Deployment) -> None:
+    cloud = field_deployment.cloud.model_copy(update={"replan_slices": 3, "queue_fade_s": 45.0})
+    dt = DigitalTwin.from_deployment(field_deployment.model_copy(update={"cloud": cloud}))
+    assert (dt.nav.tuning.assign_slices, dt.nav.tuning.queue_fade_s) == (3, 45.0)
+    plain = DigitalTwin.from_deployment(field_deployment)
+    assert (plain.nav.tuning.assign_slices, plain.nav.tuning.queue_fade_s) == (1, np.inf)
+    # the gathering case still re-plans with both on
+    test_pedestrian_gathering_at_b_reroutes_and_clears(dt)
