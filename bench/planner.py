@@ -160,26 +160,28 @@ def run(spec: str, *, users: int, events: int, seed: int, baseline_users: int,
         "baseline_users": len(sample), "compared": int(compare.sum()), "smdt_ms": round(best, 3),
         "networkx_ms": round(nx_ms * scale, 3),
     }
-    agree = _agree(ours[compare], np.asarray(nx_costs)[compare])
+    differ = {"networkx": _differ(ours[compare], np.asarray(nx_costs)[compare])}
     if sumo:
         sumo_ms, sumo_costs = _sumo(net, net_file, nav.graph, t=t, blocked=blocked, pairs=pairs,
                                     repeat=repeat)
         out["sumo_ms"] = round(sumo_ms * scale, 3)
-        agree &= _agree(ours[compare], np.asarray(sumo_costs)[compare])
+        differ["sumo"] = _differ(ours[compare], np.asarray(sumo_costs)[compare])
     else:
         out["sumo_ms"] = None
     out["speedup_vs_networkx"] = round(out["networkx_ms"] / max(best, 1e-9), 1)
     out["speedup_vs_sumo"] = round(out["sumo_ms"] / max(best, 1e-9), 1) if sumo else None
-    out["costs_agree"] = agree
+    out["costs_agree"] = not any(differ.values())
+    # SUMO's router weighs junctions its own way: a pair or two may differ by a fraction of
+    # a second where networkx, on the planner's own weights, agrees with every route
+    out["costs_differ"] = differ
     return out
 
 
-def _agree(ours: np.ndarray, theirs: list[float]) -> bool:
-    """Same cost where a route exists, no route where there is none."""
+def _differ(ours: np.ndarray, theirs: np.ndarray) -> int:
+    """Users whose costs differ: a route on one side only, or another cost."""
     other = np.asarray(theirs, dtype=np.float64)
-    both = np.isfinite(ours) & np.isfinite(other)
-    return bool(np.array_equal(np.isfinite(ours), np.isfinite(other))
-                and np.allclose(ours[both], other[both], rtol=1e-9, atol=1e-6))
+    same = np.isclose(ours, other, rtol=1e-9, atol=1e-6) | (np.isinf(ours) & np.isinf(other))
+    return int((~same).sum())
 
 
 def _touching(saved: dict[str, Any], blocked: np.ndarray) -> list[str]:
