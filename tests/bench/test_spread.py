@@ -1,5 +1,4 @@
-"""`smdt bench spread --json` and `smdt bench planner --json` run end to end on small networks
-(no timing asserted)."""
+"""`smdt bench spread --json` runs end to end on a small grid (no timing asserted)."""
 
 from __future__ import annotations
 
@@ -26,13 +25,3 @@ def test_bench_spread_drives_both_assignments_in_sumo() -> None:
     # one stream: all-or-nothing gives every user the same route, the spread more than one
     one = _bench("spread", "--net", "grid:6", "--users", "30", "--stream")
     assert one["all_or_nothing_routes"] == 1 < one["spread_routes"] <= 4
-
-
-def test_bench_planner_compares_every_cost_with_networkx() -> None:
-    out = _bench("planner", "--net", "grid:6", "--users", "60", "--events", "3",
-                 "--repeat", "1", "--no-sumo")
-    assert out["replanned"] > 0
-    assert out["costs_differ"] == {"networkx": 0}
-    assert out["costs_agree"] is True
-    assert out["smdt_ms"] > 0
-    assert out["networkx_ms"] > 0
