@@ -5,7 +5,7 @@ the same run: total travel time in the planner's static model and in SUMO.
 N users whose free-flow routes share the network's busiest link (of 3,000 random trips; with
 --stream N users on one such trip) are re-planned when an accident closes that link, once
 all-or-nothing (every user on the route that is fastest on the empty network) and once in K
-slices (horizon: --depart-s). Both sets of routes are then
+slices (horizon: --horizon-s, by default --depart-s). Both sets of routes are then
 driven in SUMO on the same network with that link closed, the users departing from the start
 of their routes over --depart-s seconds in the same order: mean travel time, and the time the
 last one arrives. Users without a way around are left out of both. With --seeds, several
@@ -70,8 +70,8 @@ def _drive(net: RoadNet, plans: dict[str, PlanResult], users: np.ndarray, event:
     return out
 
 
-def run(spec: str, *, users: int, slices: int, depart_s: float, stream: bool, seed: int
-        ) -> dict[str, Any]:
+def run(spec: str, *, users: int, slices: int, depart_s: float, stream: bool, seed: int,
+        horizon_s: float | None = None) -> dict[str, Any]:
     net = load_roadnet(str(resolve_net(spec)))
     gc.collect()
     graph = LinkGraph.from_roadnet(net)
@@ -85,7 +85,7 @@ def run(spec: str, *, users: int, slices: int, depart_s: float, stream: bool, se
                                            tuning=Tuning(assign_slices=1)),
              "spread": plan_routes(graph, origin, dest, t, blocked=blocked, load=load,
                                    tuning=Tuning(assign_slices=slices,
-                                                 assign_horizon_s=depart_s))}
+                                                 assign_horizon_s=horizon_s or depart_s))}
     both = np.flatnonzero((plans["all_or_nothing"].status == OK)
                           & (plans["spread"].status == OK))
     out: dict[str, Any] = {"net": spec, "event_link": str(net.link_ids[event]),
@@ -128,6 +128,8 @@ def main(argv: list[str]) -> int:
     parser.add_argument("--slices", type=int, default=4)
     parser.add_argument("--depart-s", type=float, default=60.0,
                         help="the users depart over this many seconds")
+    parser.add_argument("--horizon-s", type=float,
+                        help="the spread's Tuning.assign_horizon_s (default: --depart-s)")
     parser.add_argument("--stream", action="store_true",
                         help="all users on one trip (a stream), not on random trips")
     parser.add_argument("--seed", type=int, default=1)
@@ -136,7 +138,8 @@ def main(argv: list[str]) -> int:
     parser.add_argument("--json", action="store_true")
     args = parser.parse_args(argv)
     runs = [run(args.net, users=args.users, slices=args.slices, depart_s=args.depart_s,
-                stream=args.stream, seed=args.seed + k) for k in range(args.seeds)]
+                stream=args.stream, seed=args.seed + k, horizon_s=args.horizon_s)
+            for k in range(args.seeds)]
     out = runs[0] if len(runs) == 1 else _means(runs)
     print_fields(out, as_json=args.json, width=28)
     return 0
