@@ -63,9 +63,9 @@ def plan_routes(
     link and come back (its destination lies behind it on the same link). With `landmarks`
     (large networks) each pair is searched goal-directed instead of by trees; `hint` (an
     expected cost per pair, e.g. of the old route, or a function giving it when the search
-    needs it) only speeds that search up. With `load`
-    the batch is spread (routing.assign): planned in `tuning.assign_slices` slices, each on
-    the journey times plus the delay the users before it add (costs are on those times).
+    needs it) only speeds that search up. With `load` the batch is spread (routing.assign):
+    planned in `tuning.assign_slices` slices, each on the journey times plus the delay the
+    users before it add (costs are on those times).
     With `t_free` and a finite `tuning.queue_fade_s`, the delay over free flow on each link
     fades by the time the batch can reach it (routing.predict)."""
     origin, dest = np.asarray(origin, np.int64), np.asarray(dest, np.int64)
