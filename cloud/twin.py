@@ -8,6 +8,7 @@ and then Algorithm 1's event-triggered re-plan, and says which users got a new r
 
 from __future__ import annotations
 
+import dataclasses
 import gc
 import time
 from dataclasses import dataclass, field
@@ -18,6 +19,7 @@ from pathlib import Path
 import numpy as np
 
 from smdt.cloud.events.book import EventBook, Kind, Where
+from smdt.cloud.events.field_rules import FieldRules
 from smdt.cloud.events.hold import EventHold
 from smdt.cloud.monitoring.fusion import Fusion, Reports
 from smdt.cloud.monitoring.monitor import Monitor
@@ -79,6 +81,8 @@ class DigitalTwin:
             self.v_free = np.minimum(self.v_free, config.speed_limit_mps)
         self.monitor = Monitor(net, self.graph, self.v_free, config)
         self.hold = EventHold(net, config)
+        self.rules = (FieldRules(net, self.v_free, config.rsus, config.rules)
+                      if config.rules is not None else None)
         self.traffic, self.matcher = self.monitor.traffic, self.monitor.matcher
         self.fusion = Fusion(th.fusion_gate_m, th.fusion_window_s, th.object_ttl_s)
         link_mid = np.array([_midpoint(net.link_shape(i)) for i in range(net.n_links)])
@@ -294,6 +298,10 @@ class DigitalTwin:
         self._pending = []
         observed = self.monitor.observed(now, self._rsu_seen, self._cav_seen)
         cond = self.monitor.update(now, self.fusion.objects, observed)
+        if self.rules is not None:
+            findings = self.rules.step(now, self.monitor.vehicles(self._sources),
+                                       self._object_sources, self._destination)
+            cond = dataclasses.replace(cond, findings=tuple(findings))
         cond = self.hold.apply(cond, self.events, now, observed)
         opened, cleared = self.events.update(cond, now, self._evidence)
         self._move_users()
@@ -308,6 +316,14 @@ class DigitalTwin:
         rows = self.monitor.evidence_rows(kind, where, index)
         srcs = self.fusion.sources_for(self.fusion.objects.dt_id[rows])
         return sorted(self._sources[s] for s in srcs.tolist())
+
+    def _object_sources(self, dt_id: int) -> tuple[str, ...]:
+        srcs = self.fusion.sources_for(np.array([dt_id], dtype=np.int64))
+        return tuple(sorted(self._sources[s] for s in srcs.tolist()))
+
+    def _destination(self, user_id: str) -> tuple[int, float] | None:
+        user = self.nav.store.users.get(user_id)
+        return (user.dest_link, user.dest_offset) if user is not None else None
 
     def _move_users(self) -> None:
         store = self.nav.store

@@ -6,6 +6,7 @@ from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from smdt.cloud.events.rules import RuleTuning
 from smdt.config import A_COMFY, Deployment, Thresholds
 
 
@@ -30,6 +31,7 @@ class EngineConfig:
     cav_v_max: Mapping[str, float] = field(default_factory=dict)  # CAV id -> v_max m/s
     match_max_dist_m: float = 5.0  # objects farther from every lane are off the network
     event_hold_s: float = 0.0  # keep an event this long while its place is unobserved
+    rules: RuleTuning | None = field(default_factory=RuleTuning)  # None: the paper's only
     src: str = "cloud"  # sender id of what the cloud publishes
     state_dir: Path | None = None  # the route store's journal lives here (None: memory only)
     max_stamp_ahead_s: float | None = None  # drop stamps this far ahead of now; None: no check
@@ -47,4 +49,5 @@ class EngineConfig:
             cav_v_max={c.id: c.v_max_mps for c in dep.cavs},
             state_dir=state_dir or dep.cloud.state_dir,
             max_stamp_ahead_s=dep.cloud.max_stamp_ahead_s,
+            rules=RuleTuning.from_thresholds(dep.cloud.thresholds),
         )

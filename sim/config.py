@@ -110,6 +110,7 @@ class CloudSpec(Model):
     thresholds: Thresholds = Thresholds()
     a_comfy_mps2: Positive = 3.048
     event_hold_s: NonNeg = 0.0  # keep events open this long while nobody observes their place
+    field_rules: bool = True  # the detection rules of cloud/events/rules.py (off: the paper's)
 
 
 class ReroutingSpec(Model):

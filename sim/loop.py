@@ -13,6 +13,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from smdt.cloud.events.rules import RuleTuning
 from smdt.cloud.twin import DigitalTwin
 from smdt.cloud.twin_config import EngineConfig, RsuSite
 from smdt.fakes.sumo.world import SumoWorld, Vehicles
@@ -53,7 +54,8 @@ def engine_config(net: RoadNet, cfg: SimConfig, nodes: np.ndarray) -> EngineConf
         rsus = tuple(RsuSite(rsu_id(net, n), float(net.node_xy[n, 0]), float(net.node_xy[n, 1]),
                              cfg.sensing.rsu_range_m) for n in nodes.tolist())
     return EngineConfig(thresholds=th, a_comfy=cfg.cloud.a_comfy_mps2, rsus=rsus,
-                        event_hold_s=cfg.cloud.event_hold_s)
+                        event_hold_s=cfg.cloud.event_hold_s,
+                        rules=RuleTuning.from_thresholds(th) if cfg.cloud.field_rules else None)
 
 
 class DtLoop:
@@ -146,10 +148,11 @@ class DtLoop:
                          or (e.where == "link" and self.net.link(e.element) in links))]
             explained |= {e.event_id for e in hits}
             own = [e for e in hits if e.kind == ev.kind and e.opened_at < ev.end]
-            first = min((e.opened_at for e in own), default=math.nan)
+            first = min(own, key=lambda e: e.opened_at, default=None)
             evidence = sorted({s for e in own for s in e.evidence})
-            rows.append({"eid": ev.eid, "detected": not math.isnan(first),
-                         "delay_s": first - ev.start, "evidence": evidence[:8]})
+            rows.append({"eid": ev.eid, "detected": first is not None,
+                         "delay_s": first.opened_at - ev.start if first else math.nan,
+                         "rule": first.rule if first else "", "evidence": evidence[:8]})
         delays = [r["delay_s"] for r in rows if r["detected"]]
         return {
             "world_events": len(self.events),
@@ -161,6 +164,8 @@ class DtLoop:
             "per_event": rows,
             "engine": [{"id": e.event_id, "kind": e.kind, "where": e.where, "element": e.element,
                         "opened_at": e.opened_at, "cleared_at": self.cleared.get(e.event_id),
+                        "rule": e.rule, "confidence": round(e.confidence, 3),
+                        "explained": e.event_id in explained,
                         "evidence": list(e.evidence[:8])} for e in self.opened],
             "active_at_end": sum(e.event_id not in self.cleared for e in self.opened
                                  if e.opened_at <= sim_s),

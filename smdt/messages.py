@@ -199,6 +199,10 @@ class Event(Header, kw_only=True):
     cleared_at: Stamp | None = None
     value: Annotated[float, msgspec.Meta(ge=-1e9, le=1e9)] = 0.0  # density or mean speed
     evidence: Annotated[list[DeviceId], msgspec.Meta(max_length=64)] = []
+    # which detection rule opened it (cloud/events/rules.py; "" for the paper's criteria and
+    # by hand) and how sure it was then
+    rule: Annotated[str, msgspec.Meta(max_length=32)] = ""
+    confidence: Annotated[float, msgspec.Meta(ge=0.0, le=1.0)] = 1.0
 
 
 class Health(Header, kw_only=True):

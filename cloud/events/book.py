@@ -13,13 +13,14 @@ from __future__ import annotations
 import itertools
 from collections import deque
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Literal
 
 import msgspec
 import numpy as np
 from scipy.spatial import cKDTree
 
+from smdt.cloud.events.rules import Finding
 from smdt.config import Thresholds
 from smdt.messages import Event
 
@@ -60,6 +61,24 @@ class Conditions:
     link_speed: np.ndarray  # (n_links,) mean speed of vehicles on the link
     slow_node: np.ndarray  # (n_nodes,) bool
     node_speed: np.ndarray  # (n_nodes,) mean speed of vehicles inside the junction
+    findings: tuple[Finding, ...] = ()  # the field rules' accidents on links
+    held_rules: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=bool))  # (n_links,)
+
+    def rule_links(self, n_links: int) -> np.ndarray:
+        """(n_links,) bool: links with a finding, or a rules event held open."""
+        flag = np.zeros(n_links, dtype=bool)
+        flag[[f.index for f in self.findings]] = True
+        if self.held_rules.size:
+            flag |= self.held_rules
+        return flag
+
+    def best_findings(self) -> dict[int, Finding]:
+        """Per link, the most confident finding."""
+        best: dict[int, Finding] = {}
+        for f in self.findings:
+            if f.index not in best or f.confidence > best[f.index].confidence:
+                best[f.index] = f
+        return best
 
 
 def mean_by(index: np.ndarray, values: np.ndarray, n: int) -> tuple[np.ndarray, np.ndarray]:
@@ -120,6 +139,8 @@ class EventBook:
             ("accident", "link"): Hysteresis(n_links, accident_open, th.event_clear_s),
             ("accident", "node"): Hysteresis(n_nodes, accident_open, th.event_clear_s),
         }
+        self._rules = Hysteresis(n_links, th.event_open_s, th.event_clear_s)
+        self._holders: dict[tuple[Kind, Where, int], set[str]] = {}
         self._active: dict[tuple[Kind, Where, int], Event] = {}
         self._injected: set[str] = set()
         self._cleared: deque[Event] = deque(maxlen=keep_cleared)
@@ -135,17 +156,19 @@ class EventBook:
         return str(ids[index]), float(xy[index, 0]), float(xy[index, 1])
 
     def _open(self, kind: Kind, where: Where, index: int, *, now: float, value: float,
-              evidence: list[str]) -> Event:
+              evidence: list[str], rule: str = "", confidence: float = 1.0) -> Event:
         element, x, y = self._element(where, index)
         event = Event(src=self.src, seq=next(self._seq), stamp=now,
                       event_id=f"E{next(self._ids)}-{kind}-{element}"[:64], kind=kind,
                       where=where, element=element, x=x, y=y, opened_at=now,
-                      value=float(np.clip(value, -1e9, 1e9)), evidence=sorted(evidence)[:64])
+                      value=float(np.clip(value, -1e9, 1e9)), evidence=sorted(evidence)[:64],
+                      rule=rule[:32], confidence=float(np.clip(confidence, 0.0, 1.0)))
         self._active[(kind, where, index)] = event
         self.version += 1
         return event
 
     def _close(self, key: tuple[Kind, Where, int], now: float) -> Event:
+        self._holders.pop(key, None)
         event = msgspec.structs.replace(self._active.pop(key), state="cleared", cleared_at=now,
                                         seq=next(self._seq), stamp=now)
         self._injected.discard(event.event_id)
@@ -165,14 +188,38 @@ class EventBook:
             flag, value = values[(kind, where)]
             up, down = det.update(flag, now)
             for i in up.tolist():
-                if (kind, where, i) not in self._active:
+                event = self._hold((kind, where, i), "criterion")
+                if event is None:
                     opened.append(self._open(kind, where, i, now=now, value=float(value[i]),
                                              evidence=evidence(kind, where, i)))
-            for i in down.tolist():
-                event = self._active.get((kind, where, i))
-                if event is not None and event.event_id not in self._injected:
-                    cleared.append(self._close((kind, where, i), now))
+            cleared += self._let_go(down, kind, where, "criterion", now)
+        best = cond.best_findings()
+        up, down = self._rules.update(cond.rule_links(len(self.link_ids)), now)
+        for i in up.tolist():
+            f = best.get(i)
+            if self._hold(("accident", "link", i), "rules") is None and f is not None:
+                opened.append(self._open("accident", "link", i, now=now, value=f.value,
+                                         evidence=list(f.sources), rule=f.rule,
+                                         confidence=f.confidence))
+        cleared += self._let_go(down, "accident", "link", "rules", now)
         return opened, cleared
+
+    def _hold(self, key: tuple[Kind, Where, int], who: str) -> Event | None:
+        """`who` now holds the event at `key`; the event when one is already active."""
+        self._holders.setdefault(key, set()).add(who)
+        return self._active.get(key)
+
+    def _let_go(self, down: np.ndarray, kind: Kind, where: Where, who: str,
+                now: float) -> list[Event]:
+        out = []
+        for i in down.tolist():
+            key = (kind, where, i)
+            holders = self._holders.get(key, set())
+            holders.discard(who)
+            event = self._active.get(key)
+            if not holders and event is not None and event.event_id not in self._injected:
+                out.append(self._close(key, now))
+        return out
 
     def inject(self, kind: Kind, where: Where, index: int, now: float, *,
                evidence: list[str] | None = None, value: float = 0.0) -> Event:

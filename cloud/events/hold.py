@@ -39,6 +39,7 @@ class EventHold:
             return cond
         gathering, slow_link, slow_node = (cond.gathering.copy(), cond.slow_link.copy(),
                                            cond.slow_node.copy())
+        held_rules = np.zeros(self.net.n_links, dtype=bool)
         for ev in book.active():
             node = ev.where == "node"
             i = self.net.node(ev.element) if node else self.net.link(ev.element)
@@ -50,7 +51,9 @@ class EventHold:
                 gathering[i] = True
             elif node:
                 slow_node[i] = True
+            elif ev.rule:
+                held_rules[i] = True
             else:
                 slow_link[i] = True
         return dataclasses.replace(cond, gathering=gathering, slow_link=slow_link,
-                                   slow_node=slow_node)
+                                   slow_node=slow_node, held_rules=held_rules)

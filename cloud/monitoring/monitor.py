@@ -6,6 +6,7 @@ from __future__ import annotations
 import numpy as np
 
 from smdt.cloud.events.book import Conditions, Kind, Where, conditions
+from smdt.cloud.events.field_rules import Vehicles
 from smdt.cloud.monitoring.fusion import Objects
 from smdt.cloud.monitoring.observation import Observation, Observed
 from smdt.cloud.monitoring.traffic import TrafficState
@@ -58,6 +59,11 @@ class Monitor:
             "node": np.where(in_junction, self.graph.link_from[np.maximum(res.link, 0)],
                              -1).astype(np.int64),
             "speed": speed[veh],
+            "offset": res.offset.astype(np.float64),
+            "lane": res.lane.astype(np.int64),
+            "dt_id": objs.dt_id[veh],
+            "own": objs.own[veh],
+            "fresh": objs.last_seen[veh] >= now,
         }
         self.traffic.update(now, self._veh["link"], self._veh["speed"], observed.links)
         ped = objs.label == Label.PEDESTRIAN
@@ -68,6 +74,14 @@ class Monitor:
                           veh_link=np.where(other, self._veh["on_link"], -1),
                           veh_node=np.where(other, self._veh["node"], -1),
                           veh_speed=self._veh["speed"], n_links=self.net.n_links)
+
+    def vehicles(self, names: list[str]) -> Vehicles:
+        """The last step's vehicles for the field rules; `names[i]`: source i's device id."""
+        v = self._veh
+        own = v["own"] >= 0
+        return Vehicles(v["dt_id"], v["on_link"], np.nan_to_num(v["offset"]), v["lane"],
+                        v["speed"], own, v["fresh"],
+                        [names[o] if o >= 0 else "" for o in v["own"].tolist()])
 
     def evidence_rows(self, kind: Kind, where: Where, index: int) -> np.ndarray:
         """Rows of the last step's objects behind an event condition at an element."""
