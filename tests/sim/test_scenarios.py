@@ -93,3 +93,28 @@ def test_a_gathering_seen_only_by_a_cav_is_avoided_by_later_cav_users(
     assert later
     assert all(r["encounters"] == "0" for r in later)
     assert all(r["encounters"] == "1" for r in rows.values() if r["group"] == "unconnected")
+
+
+def test_an_accident_only_unconnected_vehicles_drive_into_is_seen_from_rsu_flows(
+        grid: tuple[Path, RoadNet], tmp_path: Path) -> None:
+    path, net = grid
+    # RSUs at both ends of C2D2 (85.6 m) see 30 m of it each: the accident stands unseen in
+    # the middle, and no CAV user drives: only the flow through the two zones tells, until
+    # the queue behind the accident grows back into the first RSU's view
+    accident = WorldEvent("acc", "accident", net.link("C2D2"), start=5.0, end=400.0, pos=43.0)
+    departs = [(30.0 + 10 * i, False) for i in range(4)]
+    found = {}
+    for rules in (True, False):
+        cfg = config(path, rsu_nodes=["C2", "D2"], rsu_range_m=30.0)
+        cfg = parse_sim_config({**cfg.model_dump(mode="json"),
+                                "cloud": {**cfg.cloud.model_dump(mode="json"),
+                                          "field_rules": rules}})
+        spec = RunSpec(cfg, "dt", trips=trips(net, "A2B2", "D2E2", departs), events=(accident,))
+        body = run_isolated(spec, tmp_path / str(rules))
+        (found[rules],) = body["detection"]["per_event"]
+        assert body["detection"]["unexplained_events"] == 0
+    assert found[True]["detected"]
+    assert found[True]["rule"] == "flow_conservation"
+    assert found[True]["evidence"] == ["rsu-C2", "rsu-D2"]
+    # the paper's criteria alone see it only once the queue stands in an RSU's view, later
+    assert not found[False]["detected"] or found[False]["delay_s"] > found[True]["delay_s"]
