@@ -23,6 +23,8 @@ BENCHES: dict[str, tuple[str, str]] = {
     "view": ("smdt.bench.view", "live view: frame build, payload and browser draw, 2,000 objects "
                                 "beside an empty DT"),
     "sim": ("smdt.bench.sim", "a paper-scale SUMO run with the DT in the loop beside SUMO alone"),
+    "events": ("smdt.bench.events", "event detection with the field rules beside the paper's "
+               "criteria alone, E = 10 over seeds"),
 }
 
 

@@ -27,6 +27,9 @@ def _parser() -> argparse.ArgumentParser:
     run.add_argument("--events", type=int, help="number of random events")
     run.add_argument("--seed", type=int)
     run.add_argument("--sensing", choices=("rsu+cav", "full"))
+    run.add_argument("--field-rules", choices=("on", "off"),
+                     help="the engine's field detection rules (cloud/events/rules.py); off: "
+                          "only the paper's criteria (default: the config's cloud.field_rules)")
     run.add_argument("--baseline", choices=("rerouting", "static"),
                      help="run this baseline instead of the DT navigation")
     run.add_argument("--with-baselines", action="store_true",
@@ -67,8 +70,9 @@ def _run(args: argparse.Namespace) -> int:
     users = args.cav_users
     if args.cav_share is not None:
         users = users_for_share(args.cav_share, base.demand.vehicles)
+    rules = None if args.field_rules is None else args.field_rules == "on"
     cfg = base.with_run(net=args.net, cav_users=users, events=args.events, seed=args.seed,
-                        sensing=args.sensing)
+                        sensing=args.sensing, field_rules=rules)
     mode = args.baseline or "dt"
     baselines: dict[str, Any] = {}
     if args.with_baselines:
@@ -94,8 +98,11 @@ def _run(args: argparse.Namespace) -> int:
         c = body["compute"]
         print(f"cloud per step: monitoring {c['monitoring_ms']['mean']:.2f} ms "
               f"(max {c['monitoring_ms']['max']:.1f}), planning {c['planning_ms']['mean']:.3f} "
-              f"ms (max {c['planning_ms']['max']:.1f}); events detected "
-              f"{body['detection']['detected']}/{body['detection']['world_events']}")
+              f"ms (max {c['planning_ms']['max']:.1f})")
+        d = body["detection"]
+        print(f"events detected {d['detected']}/{d['world_events']}, mean delay "
+              f"{d['mean_delay_s']:.1f} s, engine events no world event explains "
+              f"{d['unexplained_events']}, open at the end {d['active_at_end']}")
     print(f"sim_s/wall_s: {body['sim_s']:.0f} s / {body['wall_s']:.2f} s = "
           f"{body['speedup']:.0f}x real time")
     print(f"wrote {args.out / 'results.json'} and {args.out / 'vehicles.csv'}")

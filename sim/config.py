@@ -168,7 +168,8 @@ class SimConfig(Model):
 
     def with_run(self, *, net: Path | None = None, cav_users: int | None = None,
                  events: int | None = None, seed: int | None = None,
-                 sensing: Sensing | None = None) -> SimConfig:
+                 sensing: Sensing | None = None, field_rules: bool | None = None
+                 ) -> SimConfig:
         """A copy for one run, with the command line's overrides applied (and re-validated)."""
         data = self.model_dump()
         if net is not None:
@@ -181,6 +182,8 @@ class SimConfig(Model):
             data["seed"] = seed
         if sensing is not None:
             data["sensing"]["mode"] = sensing
+        if field_rules is not None:
+            data["cloud"]["field_rules"] = field_rules
         return parse_sim_config(data, "<command line>")
 
 
