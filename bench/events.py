@@ -59,6 +59,7 @@ def main(argv: list[str]) -> int:
     parser.add_argument("--seeds", type=int, default=5, help="seeds seed .. seed + N - 1")
     parser.add_argument("--seed", type=int, help="first seed (default: the config's)")
     parser.add_argument("--jobs", type=int, default=2)
+    parser.add_argument("--out", type=Path, help="keep each run's results here (else a temp dir)")
     parser.add_argument("--json", action="store_true")
     args = parser.parse_args(argv)
     base = load_sim_config(args.config)
@@ -69,8 +70,9 @@ def main(argv: list[str]) -> int:
              for seed in seeds for rules in (True, False)]
     with tempfile.TemporaryDirectory(prefix="smdt-bench-events-") as tmp, \
             ThreadPoolExecutor(max(args.jobs, 1)) as pool:
-        futures = [(rules, pool.submit(run_isolated, spec, Path(tmp) / f"{seed}-{rules}"))
-                   for rules, seed, spec in specs]
+        out_dir = args.out or Path(tmp)
+        futures = [(rules, pool.submit(run_isolated, spec, out_dir / (
+            f"s{seed}-{'rules' if rules else 'paper'}"))) for rules, seed, spec in specs]
         bodies = [(rules, f.result()) for rules, f in futures]
     out = {"config": str(args.config), "events": args.events, "seeds": seeds,
            "field_rules": summary([b for r, b in bodies if r]),

@@ -34,6 +34,9 @@ class RuleTuning:
     flow_slack_s: float = 10.0  # plus this, before a vehicle that went in is overdue
     spot_gate_m: float = 3.0  # two sightings of a standing object this close are one spot
     spot_max_age_s: float = 120.0  # a spot not seen again for this long is forgotten
+    # a CAV driving past a standing car sees it for about 2 x range / speed (9 s at 40 km/h
+    # and 50 m): seen standing this long, unqueued, it counts, with half the confidence
+    glimpse_s: float = 5.0
 
     @staticmethod
     def from_thresholds(th: Thresholds) -> RuleTuning:
@@ -150,9 +153,10 @@ class Spots:
 def onboard_spots(spots: Spots, now: float, tuning: RuleTuning) -> list[Finding]:
     """Onboard object lists as they exist: a spot reported standing at sightings persist_s
     apart (by any sources, unobserved in between), not explained by a queue at its last
-    sighting, and last seen within spot_max_age_s."""
+    sighting, and last seen within spot_max_age_s. A glimpse (standing for glimpse_s, as a CAV
+    driving past sees it) counts with confidence 0.25."""
     stood = spots.last - spots.first
-    rows = np.flatnonzero((stood >= tuning.persist_s) & ~spots.queued
+    rows = np.flatnonzero((stood >= min(tuning.glimpse_s, tuning.persist_s)) & ~spots.queued
                           & (now - spots.last <= tuning.spot_max_age_s))
     out = []
     for li in np.unique(spots.link[rows]).tolist():
@@ -160,9 +164,9 @@ def onboard_spots(spots: Spots, now: float, tuning: RuleTuning) -> list[Finding]
         value = float(stood[mine].max())
         age = float(now - spots.last[mine].max())
         fade = 1.0 - 0.5 * age / tuning.spot_max_age_s  # an older sighting is weaker
+        sure = _grow(value, tuning.persist_s) if value >= tuning.persist_s else 0.25
         srcs = sorted({s for r in mine.tolist() for s in spots.sources[r]})
-        out.append(Finding(ONBOARD, int(li), fade * _grow(value, tuning.persist_s), value,
-                           sources=tuple(srcs)))
+        out.append(Finding(ONBOARD, int(li), fade * sure, value, sources=tuple(srcs)))
     return out
 
 

@@ -188,3 +188,9 @@ def test_flow_that_comes_through_in_time_or_a_queue_at_the_far_end_does_not_fire
     assert flow({0: (50, 60)}, {0: (55, 66)}) == []
     assert flow({0: (50, 60, 70)}, {0: (55,)}, end_queued=True) == []
     assert flow({0: (90,)}, {}) == []
+
+
+def test_a_glimpse_of_a_standing_car_while_driving_past_is_a_weak_finding() -> None:
+    (f,) = onboard_spots(spots(100.0, 106.0), 106.0, T)
+    assert f.confidence == pytest.approx(0.25)
+    assert onboard_spots(spots(100.0, 106.0, queued_then=True), 106.0, T) == []
