@@ -4,6 +4,9 @@ by default, E = 10): events detected, mean delay after they begin, engine events
 event explains per run, events still open at the end, and CAV users' encounters and travel
 time. Each run is a `smdt sim run` in its own process; `--jobs` run side by side.
 
+Beside them: how many events were ever within range of an RSU or a CAV user, and after how
+long on average: what direct sight allows at best, whatever the rules.
+
 Targets (issue 16): >= 90 % detected, mean delay <= 20 s, unexplained <= 0.24 per run.
 """
 
@@ -37,6 +40,8 @@ def summary(bodies: list[dict[str, Any]]) -> dict[str, Any]:
             if p["detected"]:
                 name = p.get("rule") or "paper"
                 rules[name] = rules.get(name, 0) + 1
+    seen = [p["in_view_after_s"] for d in det for p in d["per_event"]
+            if not math.isnan(p.get("in_view_after_s", math.nan))]
     cav = [b["groups"]["cav"] for b in bodies]
     return {
         "runs": len(bodies),
@@ -44,6 +49,8 @@ def summary(bodies: list[dict[str, Any]]) -> dict[str, Any]:
         "detected": len(delays),
         "detected_share": len(delays) / events if events else math.nan,
         "mean_delay_s": float(np.mean(delays)) if delays else math.nan,
+        "in_view": len(seen),
+        "mean_in_view_s": float(np.mean(seen)) if seen else math.nan,
         "unexplained_per_run": sum(d["unexplained_events"] for d in det) / max(len(det), 1),
         "open_at_end_per_run": sum(d["active_at_end"] for d in det) / max(len(det), 1),
         "cav_encounters_per_vehicle": float(np.mean([g["encounters_per_vehicle"] for g in cav])),
@@ -85,6 +92,8 @@ def main(argv: list[str]) -> int:
           f"({len(seeds)} runs each)")
     rows = [("events detected", "detected_share", "{:.1%}"),
             ("mean delay s", "mean_delay_s", "{:.1f}"),
+            ("in a sensor's range", "in_view", "{:d}"),
+            ("mean s until in range", "mean_in_view_s", "{:.1f}"),
             ("unexplained / run", "unexplained_per_run", "{:.2f}"),
             ("open at end / run", "open_at_end_per_run", "{:.2f}"),
             ("CAV encounters / veh", "cav_encounters_per_vehicle", "{:.3f}"),

@@ -21,7 +21,7 @@ from smdt.messages import Event, Label
 from smdt.roadnet.net import RoadNet
 from smdt.sim.config import SensingSpec, SimConfig
 from smdt.sim.demand import Flow
-from smdt.sim.events import WorldEvent
+from smdt.sim.events import ACCIDENT_PREFIX, WorldEvent
 from smdt.sim.fleet import Fleet, wrap
 from smdt.sim.sensing import Sensors, Truth, busiest_nodes
 
@@ -74,6 +74,7 @@ class DtLoop:
         self.opened: list[Event] = []
         self.cleared: dict[str, float] = {}
         self.view: SimView | None = None  # `smdt sim run --view`
+        self.in_view: dict[str, float] = {}  # world event -> when a sensor first had it in range
 
     def truth(self, t: float, veh: Vehicles) -> Truth:
         """Every vehicle (rows as in `veh`) and every pedestrian of an active gathering."""
@@ -96,6 +97,7 @@ class DtLoop:
         for vid in self.world.arrived:
             self.fleet.leave(vid)
         truth = self.truth(t, veh)
+        self._note_in_view(t, veh)
         users = np.array([i for i, v in enumerate(veh.ids) if v in self.fleet.routes],
                          dtype=np.int64)
         if self.cfg.sensing.mode == "full":
@@ -122,6 +124,30 @@ class DtLoop:
         if res.replanned:
             row_of = {vid: i for i, vid in enumerate(veh.ids)}
             self.fleet.apply(res.replanned, t, veh, row_of)
+
+    def _note_in_view(self, t: float, veh: Vehicles) -> None:
+        """The first time each active world event's place (the accident's standing car, the
+        gathering's junction) lies within range of an RSU or a CAV user: no detection from
+        direct sight can come sooner (the lower bound beside each delay)."""
+        todo = [ev for ev in self.events if ev.active(t) and ev.eid not in self.in_view]
+        if not todo:
+            return
+        row = {vid: i for i, vid in enumerate(veh.ids)}
+        users = [i for i, vid in enumerate(veh.ids) if vid in self.fleet.routes]
+        sensing = self.cfg.sensing
+        for ev in todo:
+            if ev.kind == "accident":
+                i = row.get(ACCIDENT_PREFIX + ev.eid)
+                if i is None:
+                    continue
+                place = veh.xy[i]
+            else:
+                place = self.net.node_xy[ev.index]
+            rsu = self.rsu_xy.size and np.hypot(*(self.rsu_xy - place).T).min() <= (
+                sensing.rsu_range_m)
+            cav = users and np.hypot(*(veh.xy[users] - place).T).min() <= sensing.cav_range_m
+            if sensing.mode == "full" or rsu or cav:
+                self.in_view[ev.eid] = t
 
     # ---- what the engine detected ---------------------------------------------------------
     def _near(self, ev: WorldEvent) -> tuple[set[int], set[int]]:
@@ -152,7 +178,9 @@ class DtLoop:
             evidence = sorted({s for e in own for s in e.evidence})
             rows.append({"eid": ev.eid, "detected": first is not None,
                          "delay_s": first.opened_at - ev.start if first else math.nan,
-                         "rule": first.rule if first else "", "evidence": evidence[:8]})
+                         "rule": first.rule if first else "",
+                         "in_view_after_s": self.in_view.get(ev.eid, math.nan) - ev.start,
+                         "evidence": evidence[:8]})
         delays = [r["delay_s"] for r in rows if r["detected"]]
         return {
             "world_events": len(self.events),
