@@ -40,8 +40,13 @@ sensing:
 cloud:
   a_comfy_mps2: 3.048  # S_thre = v²/(2 a): 45.6 m at 60 km/h, 20.2 m at 40 km/h
   # Absence of evidence is not evidence of absence: an event on a link or junction nobody
-  # observes stays open up to this long (cloud/event_hold.py); observed places clear as usual.
+  # observes stays open up to this long (cloud/events/hold.py); observed places clear as usual,
+  # and a glimpse of the place without the event ends the hold.
   event_hold_s: 300
+  # the field detection rules (cloud/events/rules.py): flow conservation through RSU zones,
+  # standing vehicles off a queue, CAV users as probes, onboard standing spots. false: only the
+  # paper's two criteria (the ablation; `smdt bench events` runs both on the same seeds)
+  field_rules: true
   thresholds:
     d_thre_per_m2: 0.02
     gathering_radius_m: 10

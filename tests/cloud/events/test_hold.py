@@ -4,10 +4,13 @@ hold, so the event clears instead of being renewed by every pass."""
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 
 from smdt.cloud.events.book import Conditions, EventBook
 from smdt.cloud.events.hold import EventHold
+from smdt.cloud.events.rules import STOPPED, Finding
 from smdt.cloud.monitoring.observation import Observed
 from smdt.cloud.twin_config import EngineConfig
 from smdt.config import Thresholds
@@ -86,3 +89,33 @@ def test_a_glimpse_with_the_crowd_renews_the_hold(field_net: RoadNet) -> None:
     for t in range(104, 200):
         rig.step(float(t), seen=False, present=False)
     assert rig.open_now()
+
+
+def test_a_rule_event_on_a_link_is_held_and_released_the_same_way(field_net: RoadNet) -> None:
+    net = field_net
+    link = net.link("A2B")
+    book = EventBook(net.node_ids, net.link_ids, net.node_xy, np.zeros((net.n_links, 2)), TH)
+    hold = EventHold(net, EngineConfig(thresholds=TH, event_hold_s=300.0))
+    none = np.zeros(net.n_nodes, bool)
+
+    def step(now: float, *, seen: bool, standing: bool) -> tuple[list, list]:
+        links = np.zeros(net.n_links, bool)
+        links[link] = seen
+        found = (Finding(STOPPED, link, 0.7, 12.0, (5,), ("cav-1",)),) if standing else ()
+        cond = dataclasses.replace(crowd_at(net, 0, False), findings=found)
+        cond = hold.apply(cond, book, now, Observed(links, none))
+        return book.update(cond, now, lambda *_: [])
+
+    opened, _ = step(0.0, seen=True, standing=True)
+    assert opened == []  # rules events open after event_open_s
+    opened, _ = step(1.0, seen=True, standing=True)
+    (event,) = opened
+    assert (event.rule, event.confidence, event.evidence) == (STOPPED, 0.7, ["cav-1"])
+    for t in range(2, 60):  # the CAV drove on: held
+        assert step(float(t), seen=False, standing=False)[1] == []
+    step(60.0, seen=True, standing=False)  # a glimpse: nothing stands there
+    cleared_at = None
+    for t in range(61, 80):
+        if step(float(t), seen=False, standing=False)[1]:
+            cleared_at = t
+    assert cleared_at == 70
