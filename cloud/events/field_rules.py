@@ -225,10 +225,12 @@ class FieldRules:
         t = self.tuning
         spots = [s for s in self._spots if now - s.last <= t.spot_max_age_s]
         # a vehicle driving through a spot on its lane: nothing stands there any more
-        moving = np.flatnonzero((veh.speed >= MOVED_MPS) & (veh.link >= 0))
-        for r in moving.tolist():
-            spots = [s for s in spots if not s.at(int(veh.link[r]), int(veh.lane[r]),
-                                                  float(veh.offset[r]), t.spot_gate_m)]
+        moving = (veh.speed >= MOVED_MPS) & (veh.link >= 0)
+        if spots and moving.any():
+            at = np.array([(s.link, s.lane, s.offset) for s in spots])
+            passed = ((at[:, None, 0] == veh.link[moving]) & (at[:, None, 1] == veh.lane[moving])
+                      & (np.abs(at[:, None, 2] - veh.offset[moving]) <= t.spot_gate_m)).any(axis=1)
+            spots = [s for s, gone in zip(spots, passed.tolist(), strict=True) if not gone]
         for r in np.flatnonzero(slow & ~veh.own & (veh.link >= 0)).tolist():
             onboard = {s for s in sources(int(veh.dt_id[r])) if s not in self.rsu_ids}
             if not onboard:
