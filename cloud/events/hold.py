@@ -8,6 +8,10 @@ absent and an accident a passing CAV reported would clear as soon as that CAV dr
 most `hold_s` since the place was last observed; observed places clear as before. hold_s = 0
 keeps the plain hysteresis.
 
+Weaker evidence is held for less: an event is held for hold_s times the confidence it opened
+with (at least a quarter of hold_s), so a glimpse of a standing car expires sooner than a
+queue an RSU watched form.
+
 A hold ends as soon as the place is observed *without* the event's condition (a CAV passing a
 junction that has no crowd any more, an RSU seeing the link flow): from then on the event is
 not held, so its absence counts across the unobserved steps that follow and it clears after
@@ -69,7 +73,9 @@ class EventHold:
             if seen:
                 self.present[ev.event_id] = self._flag(cond, ev, i, rules)
                 continue
-            if now - last > self.hold_s or not self.present.get(ev.event_id, True):
+            # weaker evidence is held for less: hold_s scaled by the confidence it opened with
+            limit = self.hold_s * min(max(ev.confidence, 0.25), 1.0)
+            if now - last > limit or not self.present.get(ev.event_id, True):
                 continue
             if ev.kind == "pedestrian_gathering":
                 gathering[i] = True
