@@ -119,3 +119,29 @@ def test_a_rule_event_on_a_link_is_held_and_released_the_same_way(field_net: Roa
         if step(float(t), seen=False, standing=False)[1]:
             cleared_at = t
     assert cleared_at == 70
+
+
+def test_a_weak_finding_is_held_for_less(field_net: RoadNet) -> None:
+    net = field_net
+    link = net.link("A2B")
+    none = np.zeros(net.n_nodes, bool)
+
+    def cleared_after(confidence: float) -> float | None:
+        book = EventBook(net.node_ids, net.link_ids, net.node_xy, np.zeros((net.n_links, 2)),
+                         TH)
+        hold = EventHold(net, EngineConfig(thresholds=TH, event_hold_s=200.0))
+        for t in range(400):
+            seen = t < 2
+            links = np.zeros(net.n_links, bool)
+            links[link] = seen
+            found = (Finding(STOPPED, link, confidence, 6.0, (5,), ("cav-1",)),) if seen else ()
+            cond = dataclasses.replace(crowd_at(net, 0, False), findings=found)
+            cond = hold.apply(cond, book, float(t), Observed(links, none))
+            if book.update(cond, float(t), lambda *_: [])[1]:
+                return float(t)
+        return None
+
+    # last observed at 1 s; held for 200 s x confidence, then absent for event_clear_s
+    assert cleared_after(1.0) == 212.0
+    assert cleared_after(0.25) == 62.0
+    assert cleared_after(0.1) == 62.0  # never less than a quarter of hold_s
