@@ -112,6 +112,7 @@ class CloudSpec(Model):
     event_hold_s: NonNeg = 0.0  # keep events open this long while nobody observes their place
     replan_slices: Annotated[int, Field(ge=1, le=64)] = 1  # as cloud.replan_slices
     queue_fade_s: Positive | None = None  # as cloud.queue_fade_s
+    field_rules: bool = True  # the detection rules of cloud/events/rules.py (off: the paper's)
 
 
 class ReroutingSpec(Model):
@@ -169,7 +170,8 @@ class SimConfig(Model):
 
     def with_run(self, *, net: Path | None = None, cav_users: int | None = None,
                  events: int | None = None, seed: int | None = None,
-                 sensing: Sensing | None = None) -> SimConfig:
+                 sensing: Sensing | None = None, field_rules: bool | None = None
+                 ) -> SimConfig:
         """A copy for one run, with the command line's overrides applied (and re-validated)."""
         data = self.model_dump()
         if net is not None:
@@ -182,6 +184,8 @@ class SimConfig(Model):
             data["seed"] = seed
         if sensing is not None:
             data["sensing"]["mode"] = sensing
+        if field_rules is not None:
+            data["cloud"]["field_rules"] = field_rules
         return parse_sim_config(data, "<command line>")
 
 
