@@ -2,7 +2,11 @@
 
 Simulated RSUs publish 20-object ObjectLists at 10 Hz over real zenoh (a few publisher
 processes, each one session publishing for many RSU ids on their own keys, paced by absolute
-deadlines) into one `smdt cloud` process whose deployment lists them all. The load steps up
+deadlines) into one `smdt cloud` process whose deployment lists them all. As in a city, each
+RSU stands at its own junction (a 32-wide grid, GRID_M apart) and sees its own 20 vehicles round
+its pole (no two within the fusion gate): a scene where every RSU reported the same 20 cars
+would make fusion pair every RSU's copy with every other's, which no city does (an earlier
+version did, and one engine step at 500 RSUs never ended). The load steps up
 (default 3 -> 100 -> 250 -> 500 -> 1,000 RSUs; 3 is the paper's field, the baseline row); for
 each step, after a warm-up: the objects per second taken into the DT, the DT age p50/p99 (an
 object list's stamp -> taken into the DT, the cloud's `dt_age` term), the cloud's CPU share and
@@ -42,6 +46,14 @@ FIELD = Path(__file__).resolve().parents[1] / "deploy" / "field.yaml"
 OBJECTS = 20
 RATE_HZ = 10.0
 HELD_P99_MS = 100.0
+GRID_COLS, GRID_M = 32, 120.0
+# the vehicles round a pole: 5 x 4 slots 8 m apart, well outside the 2 m fusion gate
+SLOTS = [(-16.0 + 8.0 * (k % 5), -12.0 + 8.0 * (k // 5)) for k in range(OBJECTS)]
+
+
+def pole(i: int) -> tuple[float, float]:
+    """Where RSU number i stands."""
+    return (i % GRID_COLS) * GRID_M, (i // GRID_COLS) * GRID_M
 # a cloud that answers its operator this late is itself a finding; the bench still reports
 SCRAPE_TIMEOUT_S = 60.0
 
@@ -51,6 +63,7 @@ def deployment(rsus: int, ports: dict[str, int], folder: Path) -> Path:
     dep = yaml.safe_load(FIELD.read_text())
     proto = dep["rsus"][0]
     dep["rsus"] = [{**proto, "id": f"rsu-{i:04d}",
+                    "pose": {**proto["pose"], "x": pole(i)[0], "y": pole(i)[1]},
                     "lidar": {**proto["lidar"], "msop_port": 10_000 + 2 * i,
                               "difop_port": 10_001 + 2 * i}} for i in range(rsus)]
     dep["network"]["net"] = str((FIELD.parent / dep["network"]["net"]).resolve())
@@ -68,18 +81,21 @@ def deployment(rsus: int, ports: dict[str, int], folder: Path) -> Path:
 
 
 def publisher(locator: str, site: str, ids: list[str], active: Any, stop: Any) -> None:
-    """One process: one zenoh session, ObjectLists for the first `active.value` of IDS."""
+    """One process: one zenoh session, ObjectLists for the first `active.value` of IDS (each
+    "rsu-NNNN" round its own pole)."""
     session = open_session(ZenohConfig(mode="client", connect=[locator]))
     pubs = [session.declare_publisher(keys.rsu_objects(site, rsu)) for rsu in ids]
     seq = [0] * len(ids)
+    poles = [pole(int(rsu.rsplit("-", 1)[1])) for rsu in ids]
     period = 1.0 / RATE_HZ
     next_at = time.monotonic()
     try:
         while not stop.is_set():
             now = time.time()
             for i in range(min(active.value, len(ids))):
-                objs = [Object(track_id=k, label=Label.CAR, x=5.0 + k, y=-5.0 - (i % 7),
-                               vx=3.0, length=4.5, width=1.8) for k in range(OBJECTS)]
+                px, py = poles[i]
+                objs = [Object(track_id=k, label=Label.CAR, x=px + dx, y=py + dy, vx=3.0,
+                               length=4.5, width=1.8) for k, (dx, dy) in enumerate(SLOTS)]
                 pubs[i].put(encode(ObjectList(src=ids[i], seq=seq[i], stamp=now,
                                               sensed_at=now, objects=objs)))
                 seq[i] += 1
