@@ -24,6 +24,11 @@ class CavMetrics:
                                registry=r)
         self.active = Gauge("smdt_cav_active_link", "1 on the link carrying traffic", ["link"],
                             registry=r)
+        self.handshakes = Counter("smdt_cav_link_handshakes", "connections the probes opened "
+                                  "(TCP and TLS; resumed: the TLS session was resumed)",
+                                  ["link", "resumed"], registry=r)
+        self.handshake_ms = Gauge("smdt_cav_link_handshake_ms", "the probes' last connection "
+                                  "opening (kept apart from the probe RTT)", ["link"], registry=r)
         self.switches = Counter("smdt_cav_link_switches", "traffic moved between links",
                                 ["from_link", "to_link"], registry=r)
         self.mode = Gauge("smdt_cav_mode", "1 on the current mode", ["mode"], registry=r)
@@ -60,6 +65,10 @@ class CavMetrics:
             self.link_rtt.labels(st.name).set(st.rtt_ms)
             self.link_loss.labels(st.name).set(st.loss_pct)
             self.active.labels(st.name).set(float(st.name == active))
+
+    def handshake(self, link: str, ms: float, resumed: bool) -> None:
+        self.handshakes.labels(link, str(resumed).lower()).inc()
+        self.handshake_ms.labels(link).set(ms)
 
     def uplink_counters(self, counters: object) -> None:
         for what, value in vars(counters).items():

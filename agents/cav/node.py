@@ -269,6 +269,8 @@ class CavNode:
             except queue.Empty:
                 break
             st = self.trackers[r.link].record(r.sent_at, r.rtt_ms, now)
+            if r.handshake_ms is not None:
+                self.metrics.handshake(r.link, r.handshake_ms, r.resumed)
             if r.rtt_ms is not None:
                 # The probe and the data ride different TCP streams of the same radio: only
                 # what was sent a probe interval before the probe counts as carried.

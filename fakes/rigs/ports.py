@@ -132,14 +132,16 @@ class HttpThread:
     """An ASGI app served by uvicorn on a thread, on a socket bound here (port 0 by default)."""
 
     def __init__(self, app: Any, host: str = "127.0.0.1", port: int = 0,
-                 name: str = "http") -> None:
+                 name: str = "http", ssl: dict[str, str] | None = None) -> None:
+        """`ssl`: uvicorn's ssl options (ssl_certfile, ssl_keyfile) to serve HTTPS."""
         self.sock = socket.socket(socket.AF_INET, socket.SOCK_STREAM)
         self.sock.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
         self.sock.bind((host, port))
         self.sock.listen(128)
         self.host, self.port = host, int(self.sock.getsockname()[1])
-        self.url = f"http://{host}:{self.port}"
-        self.server = uvicorn.Server(uvicorn.Config(app, log_level="warning", lifespan="off"))
+        self.url = f"{'https' if ssl else 'http'}://{host}:{self.port}"
+        self.server = uvicorn.Server(uvicorn.Config(app, log_level="warning", lifespan="off",
+                                                    **(ssl or {})))
         self._thread = threading.Thread(target=self.server.run, kwargs={"sockets": [self.sock]},
                                         name=name, daemon=True)
 

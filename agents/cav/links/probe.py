@@ -1,43 +1,63 @@
 """Active probes per radio: `GET /healthz` on the cloud through that link, at a sub-second interval.
 
-Each probe is a fresh connection (it measures the path, not a pooled socket), leaves by the
-link's own interface (links.interface), and runs on a
-worker, so a probe that hangs until its timeout does not delay the next one: a dead link is
-seen `probe_timeout_s + (down_count - 1) * probe_interval_s` after it died. Results go to a
-queue the daemon's loop drains into the link trackers.
+A probe measures the link's round trip, not the cost of opening a connection: each link keeps
+its connections to the cloud open (HTTP/1.1 keep-alive) and a probe is one request on one of
+them. Opening a connection (TCP connect and, over https, the TLS handshake, resumed from the
+link's last TLS session where the server allows: ssl.SSLSocket.session / session_reused) is
+timed on its own and reported beside the RTT (`ProbeResult.handshake_ms`), never added to it.
+At most one connection per link is being opened at a time; a probe that finds none open waits
+for it. Connections leave by the link's own interface and source address (links.interface).
+
+The link policy's timing is unchanged: a probe not answered within `probe_timeout_s` of being
+due is reported lost at that moment (whether it waited for a handshake or for its answer), so
+a dead link is still seen `probe_timeout_s + (down_count - 1) * probe_interval_s` after it
+died. The late answer is still read (up to `SLOW_S`) so that one slow reply does not cost the
+connection and the next probes a new handshake; a connection that fails or stays silent that
+long is closed. Results go to a queue the daemon's loop drains into the link trackers.
+
+Python's http.client and ssl are used directly (not requests) because a probe must know whether
+its request opened a connection, and TLS resumption needs the session handed to wrap_socket.
 """
 
 from __future__ import annotations
 
+import heapq
+import http.client
+import itertools
 import math
 import queue
+import socket
+import ssl
 import threading
 import time
 from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
+from urllib.parse import urlsplit
 
 import requests
 
-from smdt.agents.cav.links.interface import http_session
 from smdt.config import LinkConfig
 
 HEALTH_PATH = "/healthz"
+SLOW_S = 2.0  # how long a handshake, or a late answer, may take before its connection is dropped
+MAX_IDLE = 2  # open connections a link keeps between probes
 
 
 @dataclass(frozen=True)
 class ProbeResult:
     link: str
-    sent_at: float  # monotonic
+    sent_at: float  # the prober's clock (monotonic)
     rtt_ms: float | None  # None: lost (timeout, refused, reset, non-2xx)
     error: str = ""
+    handshake_ms: float | None = None  # the connection this probe opened; None: it reused one
+    resumed: bool = False  # that handshake resumed the link's TLS session
 
 
 def http_probe(url: str, timeout_s: float, session: requests.Session | None = None, *,
                verify: str | bool = True) -> tuple[float | None, str]:
-    """One GET (through SESSION: the link's interface); (RTT in ms or None, why it failed).
-    `verify`: the field's CA file for https (per request: requests lets REQUESTS_CA_BUNDLE
-    override a session's own)."""
+    """One GET on a fresh connection (through SESSION: the link's interface); (RTT in ms or
+    None, why it failed). A one-off check; the daemon's probes are `LinkProbe`s."""
     t0 = time.perf_counter()
     get = session.get if session is not None else requests.get
     try:
@@ -53,28 +73,243 @@ def http_probe(url: str, timeout_s: float, session: requests.Session | None = No
     return rtt, ""
 
 
+def client_context(verify: str | bool) -> ssl.SSLContext:
+    """The TLS client context of a link: the field's CA file, the system's roots (True), or no
+    verification (False, as requests' `verify=False`)."""
+    if verify is False:
+        ctx = ssl.create_default_context()
+        ctx.check_hostname = False
+        ctx.verify_mode = ssl.CERT_NONE
+        return ctx
+    return ssl.create_default_context(cafile=verify if isinstance(verify, str) else None)
+
+
+class _Connection(http.client.HTTPConnection):
+    """A keep-alive connection of one link: bound to its interface/source, TLS when the link's
+    URL is https, resuming the link's last TLS session."""
+
+    def __init__(self, probe: LinkProbe) -> None:
+        super().__init__(probe.host, probe.port, timeout=SLOW_S)
+        self.probe = probe
+        self.handshake_ms = math.nan
+        self.resumed = False
+
+    def connect(self) -> None:
+        p = self.probe
+        t0 = time.perf_counter()
+        family, kind, proto, _, addr = socket.getaddrinfo(p.host, p.port,
+                                                          type=socket.SOCK_STREAM)[0]
+        sock = socket.socket(family, kind, proto)
+        try:
+            sock.settimeout(SLOW_S)
+            if p.interface:
+                sock.setsockopt(socket.SOL_SOCKET, socket.SO_BINDTODEVICE, p.interface.encode())
+            if p.source:
+                sock.bind((p.source, 0))
+            sock.setsockopt(socket.IPPROTO_TCP, socket.TCP_NODELAY, 1)
+            sock.connect(addr)
+            if p.context is not None:
+                sock = p.context.wrap_socket(sock, server_hostname=p.host, session=p.session)
+                self.resumed = sock.session_reused
+        except BaseException:
+            sock.close()
+            raise
+        self.sock = sock
+        self.handshake_ms = (time.perf_counter() - t0) * 1e3
+
+    def remember_session(self) -> None:
+        """Keep the TLS session for the link's next handshake (TLS 1.3 sends its tickets after
+        the handshake: they are known once an answer has been read)."""
+        if isinstance(self.sock, ssl.SSLSocket) and self.sock.session is not None:
+            self.probe.session = self.sock.session
+
+
+class _Report:
+    """One probe's result, posted once: by the probe, or as lost when its deadline passes."""
+
+    def __init__(self, link: str, sent_at: float, deadline: float,
+                 results: queue.SimpleQueue[ProbeResult]) -> None:
+        self.link, self.sent_at, self.deadline = link, sent_at, deadline
+        self.results = results
+        self.stage = "queued"
+        self._lock = threading.Lock()
+        self._done = False
+
+    def post(self, rtt_ms: float | None, error: str = "", handshake_ms: float | None = None,
+             resumed: bool = False) -> None:
+        with self._lock:
+            if self._done:
+                return
+            self._done = True
+        self.results.put(ProbeResult(self.link, self.sent_at, rtt_ms, error, handshake_ms,
+                                     resumed))
+
+    def expire(self) -> None:
+        self.post(None, f"timeout ({self.stage})")
+
+
+class _Deadlines:
+    """Posts every probe that is still open at its deadline as lost (one thread per prober)."""
+
+    def __init__(self) -> None:
+        self._heap: list[tuple[float, int, _Report]] = []
+        self._cond = threading.Condition()
+        self._count = itertools.count()
+        self._stop = False
+        self._thread = threading.Thread(target=self._run, name="probe-deadlines", daemon=True)
+
+    def start(self) -> None:
+        self._thread.start()
+
+    def add(self, report: _Report) -> None:
+        with self._cond:
+            heapq.heappush(self._heap, (report.deadline, next(self._count), report))
+            self._cond.notify()
+
+    def _run(self) -> None:
+        while True:
+            with self._cond:
+                while not self._stop and (not self._heap
+                                          or self._heap[0][0] > time.monotonic()):
+                    wait = self._heap[0][0] - time.monotonic() if self._heap else None
+                    self._cond.wait(wait)
+                if self._stop:
+                    return
+                _, _, report = heapq.heappop(self._heap)
+            report.expire()
+
+    def stop(self) -> None:
+        with self._cond:
+            self._stop = True
+            self._cond.notify()
+        self._thread.join(timeout=2.0)
+
+
+class LinkProbe:
+    """The probes of one link: its open connections and the one probe's request on one."""
+
+    def __init__(self, link: LinkConfig, verify: str | bool = True) -> None:
+        url = urlsplit(link.http.rstrip("/") + HEALTH_PATH)
+        if url.scheme not in ("http", "https") or url.hostname is None:
+            raise ValueError(f"link {link.name}: http {link.http!r} is not an http(s) URL")
+        self.name = link.name
+        self.timeout_s = link.probe_timeout_s
+        self.host = url.hostname
+        self.port = url.port or (443 if url.scheme == "https" else 80)
+        self.path = url.path
+        self.interface = link.interface
+        self.source = str(link.source) if link.source else None
+        self.context = client_context(verify) if url.scheme == "https" else None
+        self.session: ssl.SSLSession | None = None
+        self._idle: list[_Connection] = []
+        self._dialling = False
+        self._cond = threading.Condition()
+        self._closed = False
+
+    def _take(self, report: _Report) -> tuple[_Connection, bool] | str:
+        """An open connection and whether this probe opened it (else an idle one), or why
+        there is none."""
+        with self._cond:
+            while True:
+                if self._closed:
+                    return "closed"
+                if self._idle:
+                    return self._idle.pop(), False
+                if not self._dialling:
+                    self._dialling = True
+                    break
+                left = report.deadline - time.monotonic()
+                if left <= 0:
+                    return "no connection"
+                self._cond.wait(left)
+        report.stage = "handshake"
+        conn = _Connection(self)
+        try:
+            conn.connect()
+        except (OSError, ssl.SSLError) as err:
+            conn.close()
+            return f"connect: {type(err).__name__}"
+        finally:
+            with self._cond:
+                self._dialling = False
+                self._cond.notify_all()
+        return conn, True
+
+    def _give_back(self, conn: _Connection) -> None:
+        with self._cond:
+            if not self._closed and len(self._idle) < MAX_IDLE:
+                self._idle.append(conn)
+                self._cond.notify()
+                return
+        conn.close()
+
+    def run(self, report: _Report) -> None:
+        """Probe once; the result goes to `report` (which its deadline may have posted already)."""
+        for attempt in range(2):
+            took = self._take(report)
+            if isinstance(took, str):
+                report.post(None, took)
+                return
+            conn, new = took
+            opened = conn.handshake_ms if new else None
+            report.stage = "request"
+            t0 = time.perf_counter()
+            try:
+                conn.request("GET", self.path, headers={"Connection": "keep-alive"})
+                resp = conn.getresponse()
+                resp.read()
+            except (OSError, http.client.HTTPException) as err:
+                conn.close()
+                # a kept connection the server or radio has closed meanwhile: one more try on
+                # another (a new one when none is open); a fresh one failing is the link's answer
+                if opened is None and attempt == 0 and not isinstance(err, TimeoutError):
+                    continue
+                report.post(None, type(err).__name__, opened, conn.resumed)
+                return
+            rtt = (time.perf_counter() - t0) * 1e3
+            conn.remember_session()
+            if resp.will_close:
+                conn.close()
+            else:
+                self._give_back(conn)
+            if not 200 <= resp.status < 300:
+                report.post(None, f"HTTP {resp.status}", opened, conn.resumed)
+            elif rtt > self.timeout_s * 1e3:
+                report.post(None, "late", opened, conn.resumed)
+            else:
+                report.post(rtt, "", opened, conn.resumed)
+            return
+
+    def close(self) -> None:
+        with self._cond:
+            self._closed = True
+            idle, self._idle = self._idle, []
+            self._cond.notify_all()
+        for conn in idle:
+            conn.close()
+
+
 class Prober:
-    """One scheduling thread and a small worker pool per link."""
+    """One scheduling thread and a small worker pool per link, one deadline thread in all."""
 
     def __init__(self, links: list[LinkConfig], results: queue.SimpleQueue[ProbeResult], *,
-                 probe: Callable[[str, float], tuple[float | None, str]] | None = None,
                  clock: Callable[[], float] = time.monotonic,
                  verify: str | bool = True) -> None:
         self.links = links
         self.results = results
-        # by default each link probes through its own interface (links.interface)
-        self._sessions = ({} if probe is not None
-                          else {link.name: http_session(link) for link in links})
         self.verify = verify  # the field's CA file with TLS (smdt.security.tls)
-        self.probe = probe
+        self.probes = {link.name: LinkProbe(link, verify) for link in links}
         self.clock = clock
+        self._deadlines = _Deadlines()
         self._stop = threading.Event()
         self._threads: list[threading.Thread] = []
         self._pools: list[ThreadPoolExecutor] = []
 
     def start(self) -> None:
+        self._deadlines.start()
         for link in self.links:
-            workers = math.ceil(link.probe_timeout_s / link.probe_interval_s) + 1
+            # a worker may be held by a handshake and then a late answer, SLOW_S each
+            workers = math.ceil((link.probe_timeout_s + 2 * SLOW_S) / link.probe_interval_s) + 1
             pool = ThreadPoolExecutor(max_workers=workers, thread_name_prefix=f"probe-{link.name}")
             self._pools.append(pool)
             t = threading.Thread(target=self._schedule, args=(link, pool),
@@ -83,23 +318,18 @@ class Prober:
             self._threads.append(t)
 
     def _schedule(self, link: LinkConfig, pool: ThreadPoolExecutor) -> None:
-        url = link.http.rstrip("/") + HEALTH_PATH
+        probe = self.probes[link.name]
         next_at = self.clock()
         while not self._stop.is_set():
-            sent_at = self.clock()
+            report = _Report(link.name, self.clock(), time.monotonic() + link.probe_timeout_s,
+                             self.results)
+            self._deadlines.add(report)  # a probe still queued for a worker times out too
             try:
-                pool.submit(self._one, link.name, url, link.probe_timeout_s, sent_at)
+                pool.submit(probe.run, report)
             except RuntimeError:  # pool shut down
                 return
             next_at += link.probe_interval_s
             self._stop.wait(max(0.0, next_at - self.clock()))
-
-    def _one(self, name: str, url: str, timeout_s: float, sent_at: float) -> None:
-        if self.probe is not None:
-            rtt, error = self.probe(url, timeout_s)
-        else:
-            rtt, error = http_probe(url, timeout_s, self._sessions[name], verify=self.verify)
-        self.results.put(ProbeResult(name, sent_at, rtt, error))
 
     def stop(self) -> None:
         self._stop.set()
@@ -107,5 +337,6 @@ class Prober:
             t.join(timeout=2.0)
         for pool in self._pools:
             pool.shutdown(wait=False, cancel_futures=True)
-        for session in self._sessions.values():
-            session.close()
+        for probe in self.probes.values():
+            probe.close()
+        self._deadlines.stop()
