@@ -4,9 +4,10 @@ The cloud, three RSU daemons and two CAV daemons run as separate processes on lo
 and HTTP), with fake radios, a SUMO world that drives the RSUs' fake RS80 LiDARs and the CAVs'
 fake Autoware and CAN, for Case #1 (a pedestrian gathering seen by CAV #2: CAV #1 must be given
 Route #2) and Case #2 (a parked car seen by RSU #3: CAV #1 must be given Route #1), each on
-fresh processes. Prints the cases table and the paper's Table VII from its own measurements,
-writes a report (markdown, one PNG per case) and exits 0 only if every case run (both by
-default) passes.
+fresh processes. Every field link is mutual TLS with the generated access control (the run
+makes its own CA; `--insecure` runs plain TCP/HTTP, with a warning). Prints the cases table
+and the paper's Table VII from its own measurements, writes a report (markdown, one PNG per
+case) and exits 0 only if every case run (both by default) passes.
 """
 
 from __future__ import annotations
@@ -58,18 +59,24 @@ def _parser() -> argparse.ArgumentParser:
                         "its URL (the page reconnects to each case's cloud)")
     p.add_argument("--rsu-rate-hz", type=float, default=5.0,
                    help="frames an RSU detects per second (the others are skipped, counted)")
-    p.add_argument("--tls", action="store_true",
-                   help="mutual TLS + access control on every field link (a CA in the run)")
+    p.add_argument("--insecure", action="store_true",
+                   help="plain TCP/HTTP without access control (a lab comparison only; by "
+                        "default every field link is mutual TLS + access control, with a CA "
+                        "made in the run)")
     return p
 
 
 def main(argv: list[str]) -> int:
     args = _parser().parse_args(argv)
     delay = _delay(args.v2c_delay_ms)
+    if args.insecure:
+        print("WARNING: smdt demo --insecure: zenoh and HTTP run WITHOUT TLS or access control",
+              file=sys.stderr, flush=True)
     view_port, view_token = (free_port(), secrets.token_urlsafe(24)) if args.view else (None, "")
     options = RunOptions(lidar_rpm=args.lidar_rpm, rsu_rate_hz=args.rsu_rate_hz,
                          v2c_delay_ms=None if delay == (0.0, 0.0) else delay,
-                         view_port=view_port, view_token=view_token, tls=args.tls)
+                         view_port=view_port, view_token=view_token,
+                         tls=not args.insecure)
     out = (args.out or Path("demo-report")).resolve()
     out.mkdir(parents=True, exist_ok=True)
     runs = Path(tempfile.mkdtemp(prefix="smdt-demo-run-")) if not args.keep else out / "runs"

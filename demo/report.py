@@ -51,6 +51,10 @@ def _rounds(results: list[dict[str, Any]]) -> list[dict[str, Any]]:
     return [t for r in results for rounds in r["timings"].values() for t in rounds]
 
 
+TRANSPORT_TLS = "mutual TLS + access control"
+TRANSPORT_PLAIN = "plain TCP/HTTP (insecure)"
+
+
 def summary(results: list[dict[str, Any]], *, wall_s: float, options: RunOptions
             ) -> dict[str, Any]:
     rounds = _rounds(results)
@@ -92,7 +96,8 @@ def summary(results: list[dict[str, Any]], *, wall_s: float, options: RunOptions
         "paper_pdr": {"required": PAPER_PDR_MIN, "with_point_clouds": PAPER_PDR},
         "t_rsu_health_ms": _stats([v for r in results for v in r["t_rsu_max_ms"] if v]),
         "options": {"lidar_rpm": options.lidar_rpm, "rsu_rate_hz": options.rsu_rate_hz,
-                    "v2c_delay_ms": options.v2c_delay_ms},
+                    "v2c_delay_ms": options.v2c_delay_ms,
+                    "transport": TRANSPORT_TLS if options.tls else TRANSPORT_PLAIN},
         "wall_s": round(wall_s, 1),
         "pass": bool(results) and all(r["pass"] for r in results),
     }
@@ -139,7 +144,8 @@ def text_tables(report: dict[str, Any]) -> str:
               f"{_ms(report['t_rsu_health_ms']['max_ms'])}, mean "
               f"{_ms(report['t_rsu_health_ms']['mean_ms'])} ms",
               f"T_dt {'<' if report['t_dt_max_ms'] < (report['t_svc_max_ms'] or 0) else '>='} "
-              f"T_svc; V2C delay injected: {report['options']['v2c_delay_ms'] or 'none'} ms",
+              f"T_svc; V2C delay injected: {report['options']['v2c_delay_ms'] or 'none'} ms; "
+              f"transport: {report['options'].get('transport', '?')}",
               "PDR per source over each run (worst case): " + (", ".join(
                   f"{k} {v * 100:.2f} %" for k, v in sorted(report["pdr"].items())) or "-")
               + f" (paper: > {report['paper_pdr']['required'] * 100:.0f} % required, "

@@ -40,7 +40,7 @@ class RunOptions:
     v2c_delay_ms: tuple[float, float] | None = None
     view_port: int | None = None  # `--view`: every case's cloud serves /view on this port
     view_token: str = ""
-    tls: bool = False
+    tls: bool = True  # mutual TLS + access control, the run's own CA (`--insecure`: plain)
 
 
 def view_url(port: int, token: str) -> str:
@@ -110,7 +110,8 @@ class CaseRun:
 
     def _write(self) -> None:
         """The deployment again, with every port reported so far (before a process dials it)."""
-        write_run(self.run, self.ports, rsu_rate_hz=self.o.rsu_rate_hz)
+        write_run(self.run, self.ports, rsu_rate_hz=self.o.rsu_rate_hz,
+                  readers=[self.o.view_token] if self.o.view_port else [], tls=self.o.tls)
         self.dep = load_deployment(self.config)
 
     def _radios(self, folders: dict[str, Path]) -> None:

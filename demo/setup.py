@@ -6,11 +6,10 @@ in its runtime folder, smdt.bound_ports); the run fills `Ports` in from those re
 the deployment again before it starts a process that dials them. Each CAV gets its own radios
 (a proxy per link), its own Autoware zenoh endpoint and namespace (the two vehicles' Autoware
 topics never meet), its own CAN multicast group and metrics port; each RSU its own LiDAR ports
-and the demo's detection rate. With `tls` the
+and the demo's detection rate. By default (`tls`) the
 field's links are TLS with access control, as on the field: the run makes its own CA and a
 certificate per device in RUN/pki (smdt.security.pki); the radios proxy the TLS bytes
-unchanged. Without it the run says `insecure: true` (the default until the CAV's probes, one
-fresh connection each, fit a TLS handshake in their timeout behind the demo's radio delays).
+unchanged. Only `smdt demo --insecure` makes the run say `insecure: true` (plain TCP/HTTP).
 """
 
 from __future__ import annotations
@@ -66,7 +65,7 @@ def make_pki(folder: Path, devices: list[str]) -> dict[str, str]:
 
 
 def demo_deployment(field_yaml: Path, run: Path, ports: Ports, *, rsu_rate_hz: float,
-                    readers: Sequence[str] = (), tls: bool = False,
+                    readers: Sequence[str] = (), tls: bool = True,
                     run_key: int | None = None) -> dict[str, Any]:
     """The field deployment (as a dict) moved onto `ports` and into `run`; `readers` are the
     live view's operator tokens (`smdt demo --view`), `tls` makes the run's own CA."""
@@ -123,7 +122,7 @@ def demo_deployment(field_yaml: Path, run: Path, ports: Ports, *, rsu_rate_hz: f
 
 def write_run(run: Path, ports: Ports, *, rsu_rate_hz: float,
               field_yaml: Path = FIELD, readers: Sequence[str] = (),
-              tls: bool = False) -> Path:
+              tls: bool = True) -> Path:
     """Write the run's deployment (run/field.yaml, replaced atomically: a process starting
     meanwhile reads the old or the new one whole) and make its folders; returns the path."""
     run.mkdir(parents=True, exist_ok=True)

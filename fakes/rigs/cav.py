@@ -52,6 +52,8 @@ from smdt.fakes.vehicle.motion import VehicleFeed
 from smdt.frames import device_frame
 from smdt.messages import CavState, Label, Object, ObjectList
 from smdt.roadnet.sumo import load_roadnet
+from smdt.security.pki import CLOUD_ID
+from smdt.security.tls import device_settings, http_verify
 from smdt.transport import listen_locators, open_session, subscribe
 
 
@@ -135,7 +137,17 @@ class CavRig:
 
     @property
     def cloud_url(self) -> str:
-        return f"http://127.0.0.1:{self.ports['http']}"
+        return f"{'https' if self.o.tls else 'http'}://127.0.0.1:{self.ports['http']}"
+
+    @property
+    def verify(self) -> str | bool:
+        """requests' `verify` for the cloud's HTTP: the rig's CA file with TLS."""
+        return http_verify(self.dep)
+
+    @property
+    def zenoh_locator(self) -> str:
+        """The cloud router's locator on loopback (tls/ with TLS on)."""
+        return f"{'tls' if self.o.tls else 'tcp'}/127.0.0.1:{self.ports['zenoh']}"
 
     def start(self) -> CavRig:
         self.start_cloud()
@@ -191,8 +203,9 @@ class CavRig:
         self._closers.append(sock.close)
 
     def _observe(self) -> None:
-        s = open_session(ZenohConfig(mode="client", connect=[f"tcp/127.0.0.1:"
-                                                             f"{self.ports['zenoh']}"]))
+        # the observer sits on the cloud's side: its certificate is the cloud's (the site)
+        s = open_session(ZenohConfig(mode="client", connect=[self.zenoh_locator]),
+                         device_settings(self.dep, CLOUD_ID))
         subs = [subscribe(s, keys.cav_state(SITE, CAV), CavState, self.observer.on_state),
                 subscribe(s, keys.cav_objects(SITE, CAV), ObjectList, self.observer.on_objects)]
         self._closers.append(lambda: ([x.undeclare() for x in subs], s.close()))

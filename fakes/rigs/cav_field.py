@@ -3,6 +3,7 @@ test subscriber on the cloud's router saw, and the deployment YAML it writes."""
 
 from __future__ import annotations
 
+import datetime as dt
 import threading
 import time
 from collections.abc import Callable
@@ -12,6 +13,7 @@ from typing import Any
 
 from smdt.messages import CavState, ObjectList
 from smdt.route_signature import key_file
+from smdt.security import pki
 
 ROOT = Path(__file__).resolve().parents[2]
 NET = ROOT / "deploy" / "field.net.xml"
@@ -92,6 +94,30 @@ class RigOptions:
     cloud_host: str = "127.0.0.1"
     autoware_host: str = "127.0.0.1"
     cav_wrapper: tuple[str, ...] = ()
+    # mutual TLS + the generated access control on zenoh, HTTPS to the cloud, with a CA made
+    # in the rig's folder (as on the field); False only for a test of what a device checks
+    # itself once the transport's protection is gone (a lab's `insecure: true`)
+    tls: bool = True
+
+
+def rig_pki(folder: Path, hosts: list[str]) -> dict[str, str]:
+    """A CA with the cloud's and the CAV's certificates in `folder` (kept when there, so a
+    rewrite of the rig's YAML keeps them): the deployment's `transport.tls`."""
+    now = dt.datetime.now(dt.timezone.utc)
+    if not (folder / pki.CA_CERT).is_file():
+        pki.init_folder(folder, now)
+    for device in (pki.CLOUD_ID, CAV):
+        if not (folder / f"{device}.crt").is_file():
+            pki.issue_into(folder, device, sorted({"127.0.0.1", "localhost", *hosts}), now)
+    return {"ca": str(folder / pki.CA_CERT), "dir": str(folder)}
+
+
+def secure(o: RigOptions, http: str, zenoh: str) -> tuple[str, str]:
+    """A link's (http, zenoh) addresses as the rig's transport dials them: https and tls/
+    with TLS on."""
+    if not o.tls:
+        return http, zenoh
+    return http.replace("http://", "https://", 1), zenoh.replace("tcp/", "tls/", 1)
 
 
 
@@ -101,8 +127,9 @@ def rig_deployment(o: RigOptions, p: dict[str, int],
     """The deployment YAML (as a dict) of a rig with ports `p` and files under `workdir`; a
     port of 0 is bound by whoever listens there and read back (smdt.fakes.rigs.ports)."""
     signing_key = workdir / "route_signing.pem"
+    router = f"{'tls' if o.tls else 'tcp'}/{o.cloud_host}:{p['zenoh']}"
     links = [{"name": name, "kind": kind, "priority": i + 1,
-              "http": link_address(name)[0], "zenoh": link_address(name)[1],
+              "http": secure(o, *link_address(name))[0], "zenoh": secure(o, *link_address(name))[1],
               "probe_interval_s": o.probe_interval_s, "probe_timeout_s": o.probe_timeout_s,
               "down_count": o.down_count, "up_count": o.up_count}
              | ({"interface": o.link_interfaces[name]} if o.link_interfaces else {})
@@ -126,9 +153,11 @@ def rig_deployment(o: RigOptions, p: dict[str, int],
         cav["can"] = {"interface": "virtual", "channel": "rig-can",  # one process's bus
                       "dbc": str(DBC), "frames": FIELD_DBC_COUNTERS}
     return {"site": SITE, "network": {"net": str(NET), "speed_limit_kmh": 20},
-            "transport": {"cloud": {"mode": "router",
-                                    "listen": [f"tcp/{o.cloud_host}:{p['zenoh']}"]},
-                          "insecure": True},
+            "transport": {"cloud": {"mode": "router", "listen": [router]},
+                          "edge": {"mode": "client", "connect": [router]},
+                **({"tls": rig_pki(workdir / "pki", [o.cloud_host,
+                                                    *(o.link_hosts or {}).values()])}
+                   if o.tls else {"insecure": True})},
             "cloud": {"http": {"host": o.cloud_host, "port": p["http"],
                                "readers": [{"name": "rig", "token": READER}]}, "dt_rate_hz": 10,
                       "thresholds": o.thresholds, "route_signing_key": str(signing_key),

@@ -26,8 +26,11 @@ pytestmark = pytest.mark.timeout(180)
 
 @pytest.fixture(scope="module")
 def rig(tmp_path_factory):
+    # plain transport on purpose: the attacker reaches the CAV's route key, so what is tested
+    # is the CAV's own defence once TLS and the router's access control are gone
+    # (tests/cloud/test_node_tls.py covers that the router keeps them out)
     r = CavRig(tmp_path_factory.mktemp("attack"), RigOptions(can=False, start_s=0.0,
-                                                             speed_mps=1.0)).start()
+                                                             speed_mps=1.0, tls=False)).start()
     yield r
     r.stop()
 

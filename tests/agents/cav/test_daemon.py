@@ -59,7 +59,7 @@ def reconnect(rig: CavRig, start: int, timeout: float) -> tuple[float, list[int]
 
 
 def cloud_ingest(rig: CavRig, name: str) -> float:
-    text = requests.get(f"http://127.0.0.1:{rig.ports['http']}/metrics", timeout=2,
+    text = requests.get(f"{rig.cloud_url}/metrics", timeout=2, verify=rig.verify,
                         headers={"Authorization": f"Bearer {READER}"}).text
     for fam in text_string_to_metric_families(text):
         for smp in fam.samples:

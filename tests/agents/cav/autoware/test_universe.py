@@ -57,7 +57,7 @@ def world(tmp_path_factory, field_net):
     seq = itertools.count()
     dest = {"place": Place(edge="C2E", pos=30)}
     service = RouteService(
-        cav_id=CAV, sink=sink, clients={"wimax": CloudClient(link, CAV, TOKEN)},
+        cav_id=CAV, sink=sink, clients={"wimax": CloudClient(link, CAV, TOKEN, verify=rig.verify)},
         active_link=lambda: "wimax", destination=lambda: dest["place"],
         next_seq=lambda _s: next(seq), net=field_net, s_thre_m=s_thre(V),
         budget_ms=service_budget_s(V) * 1e3, max_gap_m=3.0, memory=RouteMemory(None),

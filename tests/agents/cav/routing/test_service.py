@@ -33,7 +33,9 @@ V = 20 / 3.6
 @pytest.fixture(scope="module")
 def world(tmp_path_factory, field_net):
     tmp = tmp_path_factory.mktemp("svc")
-    rig = CavRig(tmp, RigOptions(can=False)).start_cloud()
+    # plain: the tamper server is an HTTP middlebox between the route service and the cloud;
+    # what is tested is what the CAV checks itself (signature, sha256, sizes, ids)
+    rig = CavRig(tmp, RigOptions(can=False, tls=False)).start_cloud()
     signer = RouteSigner.from_file(rig.dep.cloud.route_signing_key)
     tamper = TamperServer(rig.cloud_url, signer=signer).start()
     autoware, locator = listening_session("peer")
