@@ -43,9 +43,10 @@ class RunOptions:
     tls: bool = True  # mutual TLS + access control, the run's own CA (`--insecure`: plain)
 
 
-def view_url(port: int, token: str) -> str:
-    """The live view of a case's cloud (`smdt demo --view`)."""
-    return f"http://127.0.0.1:{port}/view?token={token}"
+def view_url(port: int, token: str, *, tls: bool = True) -> str:
+    """The live view of a case's cloud (`smdt demo --view`); https with TLS on (the browser is
+    told the run's CA, RUN/pki/ca.crt, or asked to accept it)."""
+    return f"{'https' if tls else 'http'}://127.0.0.1:{port}/view?token={token}"
 
 
 class CaseRun:
@@ -142,7 +143,8 @@ class CaseRun:
         self._write()
         self.say(f"{self._stamp()} cloud ready")
         if self.o.view_port:
-            self.say(f"{self._stamp()} live view: {view_url(self.ports.http, self.o.view_token)}")
+            url = view_url(self.ports.http, self.o.view_token, tls=self.o.tls)
+            self.say(f"{self._stamp()} live view: {url}")
         self._observe()
         radios = {cav.id: self._spawn(f"radios-{cav.id}", [
             "smdt.fakes.radio.cav_radios", "--config", cfg, "--id", cav.id,

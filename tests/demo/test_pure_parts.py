@@ -23,7 +23,7 @@ def test_the_run_copy_of_the_field_is_valid_and_uses_its_own_ports(tmp_path: Pat
     ports = Ports()  # nothing bound yet: every listener is asked to bind port 0
     dep = load_deployment(write_run(tmp_path, ports, rsu_rate_hz=5.0))
     assert [r.rate_hz for r in dep.rsus] == [5.0, 5.0, 5.0]
-    assert dep.transport.cloud.listen == ["tcp/127.0.0.1:0"]
+    assert dep.transport.cloud.listen == ["tls/127.0.0.1:0"]  # TLS unless --insecure
     assert dep.cloud.http.port == 0
     assert {(r.lidar.msop_port, r.lidar.difop_port) for r in dep.rsus} == {(0, 0)}
     assert {c.metrics_port for c in dep.cavs} == {0}
@@ -33,12 +33,12 @@ def test_the_run_copy_of_the_field_is_valid_and_uses_its_own_ports(tmp_path: Pat
     ports.links["cav-1"] = {"wimax": (40005, 40006)}
     ports.autoware["cav-2"] = 40007
     dep = load_deployment(write_run(tmp_path, ports, rsu_rate_hz=5.0))
-    assert dep.transport.edge.connect == ["tcp/127.0.0.1:40001"]
+    assert dep.transport.edge.connect == ["tls/127.0.0.1:40001"]
     assert dep.cloud.http.port == 40002
     assert (dep.rsu("rsu-3").lidar.msop_port, dep.rsu("rsu-3").lidar.difop_port) == (40003, 40004)
     wimax = dep.cav("cav-1").links[0]
-    assert (wimax.name, wimax.http, wimax.zenoh) == ("wimax", "http://127.0.0.1:40005",
-                                                     "tcp/127.0.0.1:40006")
+    assert (wimax.name, wimax.http, wimax.zenoh) == ("wimax", "https://127.0.0.1:40005",
+                                                     "tls/127.0.0.1:40006")
     assert dep.cav("cav-2").autoware.zenoh.connect == ["tcp/127.0.0.1:40007"]
     assert not list(tmp_path.glob(".field-*"))  # replaced atomically, no temp file left
     cav1, cav2 = dep.cav("cav-1"), dep.cav("cav-2")
@@ -135,7 +135,8 @@ def test_view_option_gives_every_case_one_view_port_and_token(tmp_path: Path) ->
                 if r.name.startswith("view")] == [token] for d in deps)
     client = TestClient(create_app(CloudService(deps[1])))
     url = view_url(port, token)
-    assert url.startswith(f"http://127.0.0.1:{port}/view?token=")
+    assert url.startswith(f"https://127.0.0.1:{port}/view?token=")
+    assert view_url(port, token, tls=False).startswith(f"http://127.0.0.1:{port}/view?token=")
     assert client.get(url.partition(str(port))[2]).status_code == 200
     assert client.get("/view?token=not-the-token-of-this-run").status_code == 401
     # without --view the demo's cloud has only the field's operator (demo collect reads with it)
@@ -147,7 +148,7 @@ def test_the_tls_run_makes_its_own_ca_and_a_certificate_per_device(tmp_path: Pat
     from smdt.security.pki import CLOUD_ID, common_name
     from smdt.security.tls import device_settings
 
-    dep = load_deployment(write_run(tmp_path, Ports(), rsu_rate_hz=5.0, tls=True))
+    dep = load_deployment(write_run(tmp_path, Ports(), rsu_rate_hz=5.0))  # the default
     assert dep.transport.tls is not None
     assert not dep.transport.insecure
     assert dep.transport.tls.dir == tmp_path / "pki"
@@ -155,6 +156,11 @@ def test_the_tls_run_makes_its_own_ca_and_a_certificate_per_device(tmp_path: Pat
         cert = device_settings(dep, device)["transport/link/tls/connect_certificate"]
         assert common_name(Path(cert).read_bytes()) == device
     assert all(link.http.startswith("https://") for c in dep.cavs for link in c.links)
+    # `smdt demo --insecure`: plain, and the deployment says so (its daemons warn)
+    plain = load_deployment(write_run(tmp_path / "plain", Ports(), rsu_rate_hz=5.0, tls=False))
+    assert plain.transport.insecure
+    assert plain.transport.tls is None
+    assert all(link.http.startswith("http://") for c in plain.cavs for link in c.links)
 
 
 def test_the_route_given_is_the_last_the_cloud_gave_before_the_first_junction() -> None:
