@@ -1,8 +1,13 @@
-"""`smdt bench demo [--repeat N] [--hogs K] [--json]`: does the demo pass every time, and on a
-busy host? Runs `smdt demo --json` N times in a row, each a fresh process tree, with K
-CPU-bound processes (`python -c 'while 1: pass'`) running beside it the whole time; prints the
-pass count, which checks failed how often (with the first reason given), and the worst T_dt and
-T_svc of the runs beside the paper's figures and the 0.164 v_max service budget.
+"""`smdt bench demo [--repeat N] [--hogs K] [--transport tls|plain|both] [--json]`: does the
+demo pass every time, and on a busy host? Runs `smdt demo --json` N times in a row, each a fresh
+process tree, with K CPU-bound processes (`python -c 'while 1: pass'`) running beside it the
+whole time; prints the pass count, which checks failed how often (with the first reason given),
+and the worst T_dt and T_svc of the runs beside the paper's figures and the 0.164 v_max service
+budget.
+
+The demo runs with mutual TLS and access control (its default). `--transport both` runs each
+repeat twice, TLS then plain (`smdt demo --insecure`), alternating so that both see the same
+host, and prints the two side by side with what TLS costs (TLS minus plain) in T_dt and T_svc.
 
 The hogs are started here and ended here (by their pid); they run at the demo's own priority.
 """
@@ -11,6 +16,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import statistics
 import subprocess
 import sys
 import tempfile
@@ -85,6 +91,8 @@ def aggregate(runs: list[dict[str, Any]]) -> dict[str, Any]:
         "failed_checks": failed,
         "t_dt_worst_ms": max(t_dt) if t_dt else None,
         "t_svc_worst_ms": max(t_svc) if t_svc else None,
+        "t_svc_median_ms": float(statistics.median(t_svc)) if t_svc else None,
+        "t_dt_median_ms": float(statistics.median(t_dt)) if t_dt else None,
         "t_svc_over_budget_runs": sum(1 for v in t_svc if budget is not None and v > budget),
         "pdr_worst": min(pdr) if pdr else None,
         "wall_s_per_run": [round(r.get("wall_s", 0.0), 1) for r in runs],
@@ -93,27 +101,76 @@ def aggregate(runs: list[dict[str, Any]]) -> dict[str, Any]:
     }
 
 
+TRANSPORTS = {"tls": [], "plain": ["--insecure"]}
+COMPARED = ("passed", "runs", "t_dt_worst_ms", "t_dt_median_ms", "t_svc_worst_ms",
+            "t_svc_median_ms", "t_svc_over_budget_runs", "pdr_worst")
+
+
+def tls_cost(tls: dict[str, Any], plain: dict[str, Any]) -> dict[str, float | None]:
+    """TLS minus plain for each figure both transports measured."""
+    out: dict[str, float | None] = {}
+    for key in ("t_dt_worst_ms", "t_dt_median_ms", "t_svc_worst_ms", "t_svc_median_ms"):
+        a, b = tls.get(key), plain.get(key)
+        out[key] = round(a - b, 2) if a is not None and b is not None else None
+    return out
+
+
+def side_by_side(out: dict[str, Any]) -> str:
+    """The TLS and plain aggregates as one table, with the cost column."""
+    lines = [f"{'':<24}{'mutual TLS + ACL':>18}{'plain (insecure)':>18}{'TLS - plain':>13}"]
+    for key in COMPARED:
+        cost = out["tls_cost"].get(key)
+        lines.append(f"{key:<24}{_cell(out['tls'].get(key)):>18}"
+                     f"{_cell(out['plain'].get(key)):>18}{_cell(cost):>13}")
+    base = out["tls"]["baseline"]
+    lines.append(f"baseline: paper T_dt max {base['paper_t_dt_max_ms']} ms, T_svc max "
+                 f"{base['paper_t_svc_max_ms']} ms; budget {base['budget_ms']} ms; "
+                 f"{out['hogs']} hogs")
+    for name in ("tls", "plain"):
+        for check, row in out[name]["failed_checks"].items():
+            lines.append(f"{name}: {check} failed {row['n']}x: {row['first']}")
+    return "\n".join(lines)
+
+
+def _cell(value: Any) -> str:
+    if value is None:
+        return "-"
+    return f"{value:.2f}" if isinstance(value, float) else str(value)
+
+
 def main(argv: Sequence[str]) -> int:
     parser = argparse.ArgumentParser(prog="smdt bench demo", description=__doc__.splitlines()[0])
     parser.add_argument("--repeat", type=int, default=10, help="demo runs in a row (default 10)")
     parser.add_argument("--hogs", type=int, default=0,
                         help="CPU-bound processes running beside every run (default 0)")
     parser.add_argument("--case", type=int, action="append", help="only this case (repeatable)")
+    parser.add_argument("--transport", choices=("tls", "plain", "both"), default="tls",
+                        help="mutual TLS + access control (the demo's default), plain "
+                             "(`smdt demo --insecure`), or both alternating, side by side")
     parser.add_argument("--json", action="store_true")
     args = parser.parse_args(argv)
     if args.repeat < 1 or args.hogs < 0:
         parser.error("--repeat must be at least 1 and --hogs at least 0")
     extra = [a for n in (args.case or []) for a in ("--case", str(n))]
-    runs: list[dict[str, Any]] = []
+    names = ["tls", "plain"] if args.transport == "both" else [args.transport]
+    runs: dict[str, list[dict[str, Any]]] = {name: [] for name in names}
     with tempfile.TemporaryDirectory(prefix="smdt-bench-demo-") as tmp, hogs(args.hogs):
         for i in range(args.repeat):
-            run = run_demo(Path(tmp) / f"run-{i}", extra)
-            runs.append(run)
-            verdict = "pass" if run.get("pass") and run.get("exit") == 0 else "FAIL"
-            print(f"run {i + 1}/{args.repeat} ({args.hogs} hogs): {verdict}, T_dt "
-                  f"{run.get('t_dt_max_ms')} ms, T_svc {run.get('t_svc_max_ms')} ms",
-                  file=sys.stderr, flush=True)
-    out = {"hogs": args.hogs, **aggregate(runs)}
+            for name in names:  # alternating: both transports see the same host
+                run = run_demo(Path(tmp) / f"run-{i}-{name}", extra + TRANSPORTS[name])
+                runs[name].append(run)
+                verdict = "pass" if run.get("pass") and run.get("exit") == 0 else "FAIL"
+                print(f"run {i + 1}/{args.repeat} {name} ({args.hogs} hogs): {verdict}, T_dt "
+                      f"{run.get('t_dt_max_ms')} ms, T_svc {run.get('t_svc_max_ms')} ms",
+                      file=sys.stderr, flush=True)
+    if args.transport == "both":
+        out: dict[str, Any] = {"hogs": args.hogs, "tls": aggregate(runs["tls"]),
+                               "plain": aggregate(runs["plain"])}
+        out["tls_cost"] = tls_cost(out["tls"], out["plain"])
+        ok = all(out[n]["passed"] == out[n]["runs"] for n in names)
+        print(json.dumps(out) if args.json else side_by_side(out))
+        return 0 if ok else 1
+    out = {"hogs": args.hogs, "transport": args.transport, **aggregate(runs[args.transport])}
     if args.json:
         print(json.dumps(out))
     else:

@@ -11,11 +11,18 @@ is under 100 ms; `max_rsus_held` is the largest such step. `--soak-s S` then run
 held step for S seconds and reports the cloud's RSS growth after warm-up (the issue's figure is
 a 10-minute soak, under 10 %). The load average is printed beside the figures: on a busy host
 they measure the host.
+
+The transport is the field's: mutual TLS with the access control generated for all N RSUs
+(a CA made for the run in its folder; `--insecure` runs plain TCP/HTTP for a comparison, with a
+warning). A publisher process is one TLS session standing for many RSUs, as a site router
+meshing into the cloud would be, so it holds the cloud's certificate (the site's keys); each
+RSU's own rules are what tests/cloud/test_node_tls.py exercises.
 """
 
 from __future__ import annotations
 
 import argparse
+import datetime as dt
 import json
 import multiprocessing
 import os
@@ -33,9 +40,11 @@ from prometheus_client.parser import text_string_to_metric_families
 from smdt import keys
 from smdt.bench.output import print_fields
 from smdt.bound_ports import port_of
-from smdt.config import ZenohConfig
+from smdt.config import ZenohConfig, load_deployment
 from smdt.fakes.rigs.ports import runtime_env, wait_ports
 from smdt.messages import Label, Object, ObjectList, encode
+from smdt.security import pki
+from smdt.security.tls import device_settings, http_verify
 from smdt.transport import open_session
 
 FIELD = Path(__file__).resolve().parents[1] / "deploy" / "field.yaml"
@@ -44,8 +53,9 @@ RATE_HZ = 10.0
 HELD_P99_MS = 100.0
 
 
-def deployment(rsus: int, ports: dict[str, int], folder: Path) -> Path:
-    """The field's deployment with RSUs rsu-0000.. cloned from the field's first one."""
+def deployment(rsus: int, ports: dict[str, int], folder: Path, *, tls: bool = True) -> Path:
+    """The field's deployment with RSUs rsu-0000.. cloned from the field's first one; with
+    `tls`, a CA and the cloud's certificate in folder/pki."""
     dep = yaml.safe_load(FIELD.read_text())
     proto = dep["rsus"][0]
     dep["rsus"] = [{**proto, "id": f"rsu-{i:04d}",
@@ -57,7 +67,21 @@ def deployment(rsus: int, ports: dict[str, int], folder: Path) -> Path:
         cav["standalone"]["queue_dir"] = str(folder / cav["id"])
         if cav["autoware"]["flavour"] == "ai":
             cav["autoware"]["waypoint_dir"] = str(folder / cav["id"] / "wp")
-    dep["transport"]["cloud"] = {"mode": "router", "listen": [f"tcp/127.0.0.1:{ports['zenoh']}"]}
+    router = f"{'tls' if tls else 'tcp'}/127.0.0.1:{ports['zenoh']}"
+    dep["transport"] = {"cloud": {"mode": "router", "listen": [router]},
+                        "edge": {"mode": "client", "connect": [router]}}
+    if tls:
+        now = dt.datetime.now(dt.timezone.utc)
+        if not (folder / "pki" / pki.CA_CERT).is_file():  # written once, kept on a rewrite
+            pki.init_folder(folder / "pki", now)
+            pki.issue_into(folder / "pki", pki.CLOUD_ID, ["127.0.0.1"], now)
+        dep["transport"]["tls"] = {"ca": str(folder / "pki" / pki.CA_CERT),
+                                   "dir": str(folder / "pki")}
+        for link in (link for cav in dep["cavs"] for link in cav["links"]):  # no CAV runs
+            link["zenoh"] = link["zenoh"].replace("tcp/", "tls/", 1)
+            link["http"] = link["http"].replace("http://", "https://", 1)
+    else:
+        dep["transport"]["insecure"] = True
     dep["cloud"]["http"] = {**dep["cloud"].get("http", {}), "host": "127.0.0.1",
                             "port": ports["http"]}
     path = folder / "load.yaml"
@@ -65,9 +89,12 @@ def deployment(rsus: int, ports: dict[str, int], folder: Path) -> Path:
     return path
 
 
-def publisher(locator: str, site: str, ids: list[str], active: Any, stop: Any) -> None:
-    """One process: one zenoh session, ObjectLists for the first `active.value` of IDS."""
-    session = open_session(ZenohConfig(mode="client", connect=[locator]))
+def publisher(config: str, site: str, ids: list[str], active: Any, stop: Any) -> None:
+    """One process: one zenoh session (the cloud's certificate with TLS), ObjectLists for the
+    first `active.value` of IDS."""
+    dep = load_deployment(Path(config))
+    session = open_session(ZenohConfig(mode="client", connect=list(dep.transport.edge.connect)),
+                           device_settings(dep, pki.CLOUD_ID))
     pubs = [session.declare_publisher(keys.rsu_objects(site, rsu)) for rsu in ids]
     seq = [0] * len(ids)
     period = 1.0 / RATE_HZ
@@ -102,8 +129,8 @@ def _proc(pid: int) -> tuple[float, float]:
     return cpu, rss
 
 
-def _metrics(base: str, token: str) -> dict[str, float]:
-    text = requests.get(f"{base}/metrics", timeout=10,
+def _metrics(base: str, token: str, verify: str | bool) -> dict[str, float]:
+    text = requests.get(f"{base}/metrics", timeout=10, verify=verify,
                         headers={"Authorization": f"Bearer {token}"}).text
     out = {"messages": 0.0, "shed": 0.0, "pdr_min": 1.0}
     for family in text_string_to_metric_families(text):
@@ -118,13 +145,13 @@ def _metrics(base: str, token: str) -> dict[str, float]:
     return out
 
 
-def _step(base: str, token: str, pid: int, rsus: int, *, warmup_s: float,
+def _step(base: str, token: str, verify: str | bool, pid: int, rsus: int, *, warmup_s: float,
           measure_s: float) -> dict[str, Any]:
     time.sleep(warmup_s)  # the publishers ramp to the new count; the cloud settles
-    m0, (cpu0, _), t0 = _metrics(base, token), _proc(pid), time.time()
+    m0, (cpu0, _), t0 = _metrics(base, token, verify), _proc(pid), time.time()
     time.sleep(measure_s)
-    m1, (cpu1, rss), t1 = _metrics(base, token), _proc(pid), time.time()
-    window = requests.get(f"{base}/v1/latency", params={"since": t0}, timeout=10,
+    m1, (cpu1, rss), t1 = _metrics(base, token, verify), _proc(pid), time.time()
+    window = requests.get(f"{base}/v1/latency", params={"since": t0}, timeout=10, verify=verify,
                           headers={"Authorization": f"Bearer {token}"}).json()
     age = window.get("dt_age", {})
     return {"rsus": rsus,
@@ -138,11 +165,11 @@ def _step(base: str, token: str, pid: int, rsus: int, *, warmup_s: float,
 
 
 def run(steps: list[int], *, warmup_s: float, measure_s: float, soak_s: float,
-        publishers: int, quiet: bool) -> dict[str, Any]:
+        publishers: int, quiet: bool, tls: bool = True) -> dict[str, Any]:
     top = max(steps)
     with tempfile.TemporaryDirectory(prefix="smdt-load-") as tmp:
         # port 0: the cloud binds and reports what it got (ports.json in its runtime folder)
-        config = deployment(top, {"zenoh": 0, "http": 0}, Path(tmp))
+        config = deployment(top, {"zenoh": 0, "http": 0}, Path(tmp), tls=tls)
         dep = yaml.safe_load(config.read_text())
         token = dep["cloud"]["http"]["readers"][0]["token"]  # an operator's read token
         runtime = Path(tmp) / "cloud.run"
@@ -157,28 +184,33 @@ def run(steps: list[int], *, warmup_s: float, measure_s: float, soak_s: float,
             raise SystemExit(f"smdt cloud did not start: {err}: "
                              f"{(cloud.stderr.read() if cloud.stderr else '')[-2000:]}") from err
         ports = {"zenoh": port_of(str(bound["zenoh"])), "http": int(bound["http"])}
-        base = f"http://127.0.0.1:{ports['http']}"
+        deployment(top, ports, Path(tmp), tls=tls)  # the bound ports, for the publishers
+        verify = http_verify(load_deployment(config))
+        base = f"{'https' if tls else 'http'}://127.0.0.1:{ports['http']}"
         ctx = multiprocessing.get_context("spawn")
         stop, active = ctx.Event(), ctx.Value("i", 0)
         ids = [r["id"] for r in dep["rsus"]]
         procs = [ctx.Process(target=publisher, daemon=True,
-                             args=(f"tcp/127.0.0.1:{ports['zenoh']}", dep["site"],
+                             args=(str(config), dep["site"],
                                    ids[k::publishers], active, stop))
                  for k in range(publishers)]
         try:
-            _wait_healthy(base, cloud)
+            _wait_healthy(base, cloud, verify)
             for p in procs:
                 p.start()
             rows = []
             for n in steps:
                 active.value = -(-n // publishers)  # each process takes its share of n
-                row = _step(base, token, cloud.pid, n, warmup_s=warmup_s, measure_s=measure_s)
+                row = _step(base, token, verify, cloud.pid, n, warmup_s=warmup_s,
+                            measure_s=measure_s)
                 rows.append(row)
                 if not quiet:
                     print(json.dumps(row), file=sys.stderr)
             held = [r["rsus"] for r in rows
                     if r["shed"] == 0 and r["dt_age_p99_ms"] < HELD_P99_MS]
-            out: dict[str, Any] = {"steps": rows, "max_rsus_held": max(held, default=0)}
+            out: dict[str, Any] = {"transport": "mutual TLS + access control" if tls
+                                   else "plain TCP/HTTP (insecure)",
+                                   "steps": rows, "max_rsus_held": max(held, default=0)}
             if soak_s > 0 and held:
                 active.value = -(-max(held) // publishers)
                 time.sleep(warmup_s)
@@ -200,14 +232,15 @@ def run(steps: list[int], *, warmup_s: float, measure_s: float, soak_s: float,
                 cloud.kill()
 
 
-def _wait_healthy(base: str, cloud: subprocess.Popen[str], timeout: float = 120.0) -> None:
+def _wait_healthy(base: str, cloud: subprocess.Popen[str], verify: str | bool,
+                  timeout: float = 120.0) -> None:
     deadline = time.monotonic() + timeout
     while time.monotonic() < deadline:
         if cloud.poll() is not None:
             raise SystemExit(f"smdt cloud exited {cloud.returncode}: "
                              f"{(cloud.stderr.read() if cloud.stderr else '')[-2000:]}")
         try:
-            if requests.get(f"{base}/healthz", timeout=2).ok:
+            if requests.get(f"{base}/healthz", timeout=2, verify=verify).ok:
                 return
         except requests.RequestException:
             pass
@@ -225,13 +258,18 @@ def main(argv: list[str]) -> int:
     parser.add_argument("--soak-s", type=float, default=0.0,
                         help="then run the highest held step this long (the issue's: 600)")
     parser.add_argument("--publishers", type=int, default=2, help="publisher processes")
+    parser.add_argument("--insecure", action="store_true",
+                        help="plain TCP/HTTP without access control (a comparison only)")
     parser.add_argument("--json", action="store_true")
     args = parser.parse_args(argv)
+    if args.insecure:
+        print("WARNING: smdt bench load --insecure: the cloud runs WITHOUT TLS or access "
+              "control", file=sys.stderr)
     steps = sorted({int(s) for s in args.steps.split(",") if s.strip()})
     if not steps or steps[0] < 1:
         parser.error("--steps needs positive RSU counts")
     out = run(steps, warmup_s=args.warmup_s, measure_s=args.measure_s, soak_s=args.soak_s,
-              publishers=args.publishers, quiet=args.json)
+              publishers=args.publishers, quiet=args.json, tls=not args.insecure)
     if args.json:
         print(json.dumps(out))
         return 0
@@ -241,7 +279,7 @@ def main(argv: list[str]) -> int:
         print(f"{r['rsus']:>6} {r['objects_per_s']:>10} {r['dt_age_p50_ms']:>8} "
               f"{r['dt_age_p99_ms']:>8} {r['cloud_cpu']:>5} {r['cloud_rss_mb']:>7} "
               f"{r['shed']:>6} {r['pdr_min'] * 100:>7.2f}% {r['load_avg']:>5}")
-    print_fields({"max_rsus_held": out["max_rsus_held"],
+    print_fields({"transport": out["transport"], "max_rsus_held": out["max_rsus_held"],
                   "held means": f"nothing shed and DT age p99 < {HELD_P99_MS:.0f} ms",
                   "PDR": "worst source's smdt_source_pdr over the run (paper: > 95 % "
                          "required; a shed list never reaches the seq count, so it counts as "

@@ -52,3 +52,22 @@ def test_pass_counts_failed_checks_and_worst_figures() -> None:
     assert out["t_svc_over_budget_runs"] == 1
     assert out["pdr_worst"] == 0.97
     assert out["baseline"]["budget_ms"] == 911.1
+
+
+def test_tls_and_plain_side_by_side_with_what_tls_costs() -> None:
+    from smdt.bench.demo import side_by_side, tls_cost
+
+    def run(t_dt: float, t_svc: float) -> dict:
+        return {"pass": True, "exit": 0, "t_dt_max_ms": t_dt, "t_svc_max_ms": t_svc,
+                "pdr_min": 1.0, "budget_ms": 911.1, "wall_s": 150.0, "cases": []}
+
+    tls = aggregate([run(130.0, 700.0), run(150.0, 760.0)])
+    plain = aggregate([run(120.0, 650.0), run(125.0, 690.0)])
+    cost = tls_cost(tls, plain)
+    assert cost["t_svc_worst_ms"] == 70.0
+    assert cost["t_dt_worst_ms"] == 25.0
+    assert cost["t_svc_median_ms"] == 60.0  # 730 - 670
+    table = side_by_side({"hogs": 0, "tls": tls, "plain": plain, "tls_cost": cost})
+    row = next(line for line in table.splitlines() if line.startswith("t_svc_worst_ms"))
+    assert row.split()[1:] == ["760.00", "690.00", "70.00"]
+    assert "budget 911.1 ms" in table

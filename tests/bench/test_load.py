@@ -27,6 +27,7 @@ def test_load_bench_reports_each_step_and_what_was_held() -> None:
         assert 0.0 <= step["pdr_min"] <= 1.0  # the worst sender's smdt_source_pdr so far
     # 20 RSUs x 10 Hz x 20 objects = 4,000 objects/s offered; most of it is taken in
     assert out["steps"][1]["objects_per_s"] > 5 * out["steps"][0]["objects_per_s"]
+    assert out["transport"] == "mutual TLS + access control"  # the default
     assert out["max_rsus_held"] in (0, 2, 20)
     if out["max_rsus_held"]:
         assert out["soak"]["seconds"] == 2
