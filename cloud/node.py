@@ -123,6 +123,7 @@ class CloudNode:
             self.service.base_url = f"{scheme}://{http.host}:{self.http_port}"
         config = uvicorn.Config(create_app(self.service), log_config=None, access_log=False,
                                 lifespan="off", limit_concurrency=http.max_concurrency,
+                                timeout_keep_alive=http.keep_alive_s,
                                 **uvicorn_ssl(self.dep))
         server = uvicorn.Server(config)
         thread = threading.Thread(target=server.run, kwargs={"sockets": [sock]}, name="http",

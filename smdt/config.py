@@ -181,9 +181,12 @@ class HttpConfig(Model):
     port: BindPort = 8080
     public_url: Url | None = None  # base of waypoints_url; defaults to http://host:port
     max_body_bytes: Annotated[int, Field(ge=1024, le=16 * 1024 * 1024)] = 64 * 1024
-    # open connections + tasks before uvicorn answers 503; every radio of every CAV probes
-    # /healthz on a fresh connection at 5-10 Hz, so this scales with the fleet
+    # open connections + tasks before uvicorn answers 503; every radio of every CAV keeps one
+    # or two probe connections and one route connection open, so this scales with the fleet
     max_concurrency: Annotated[int, Field(ge=1, le=100_000)] = 1000
+    # how long an idle connection stays open (uvicorn's timeout_keep_alive): a CAV's route
+    # request then reuses the connection of its last one instead of a TLS handshake by radio
+    keep_alive_s: Annotated[int, Field(ge=1, le=3600)] = 60
     rate_per_client_hz: Annotated[float, Field(gt=0, le=100_000)] = 20.0  # requests/s per address
     rate_burst: Annotated[int, Field(ge=1, le=100_000)] = 40
     # GET /healthz has its own bucket: each radio of each CAV probes it every 0.1-0.2 s

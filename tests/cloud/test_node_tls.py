@@ -77,3 +77,30 @@ def test_a_spoofed_rsu_never_reaches_the_cloud(secure_node: CloudNode, wait_unti
         assert [a.device for a in got] == ["rsu-2"]
     finally:
         rsu2.close()
+
+
+def test_an_idle_connection_stays_open_for_keep_alive_s(secure_field) -> None:
+    """`cloud.http.keep_alive_s` is uvicorn's timeout_keep_alive: a CAV's next request reuses
+    its connection (no TLS handshake by radio) until the connection was idle that long."""
+    import http.client
+    import ssl
+
+    dep = secure_field(free_port())
+    http_cfg = dep.cloud.http.model_copy(update={"port": free_port(), "keep_alive_s": 1})
+    dep = dep.model_copy(update={"cloud": dep.cloud.model_copy(update={"http": http_cfg})})
+    node = CloudNode(CloudService(dep))
+    try:
+        node.open()
+        ctx = ssl.create_default_context(cafile=str(http_verify(dep)))
+        conn = http.client.HTTPSConnection("127.0.0.1", http_cfg.port, context=ctx,
+                                           timeout=TIMEOUT)
+        conn.request("GET", "/healthz")
+        conn.getresponse().read()
+        conn.request("GET", "/healthz")  # the same connection, kept alive
+        conn.getresponse().read()
+        assert conn.sock is not None
+        # the server closes it once idle for keep_alive_s (the socket's timeout is TIMEOUT)
+        assert conn.sock.recv(1) == b""
+        conn.close()
+    finally:
+        node.close()

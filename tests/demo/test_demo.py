@@ -19,6 +19,8 @@ def test_both_cases_pass_through_smdt_demo(tmp_path: Path) -> None:
                           capture_output=True, text=True, timeout=280, check=False)
     assert proc.returncode == 0, proc.stderr[-4000:]
     report = json.loads(proc.stdout)
+    # the field's transport: mutual TLS + access control with the run's own CA (the default)
+    assert report["options"]["transport"] == "mutual TLS + access control"
     cases = {c["case"]: c for c in report["cases"]}
     assert cases[1]["pass"], report["cases"]
     assert cases[2]["pass"], report["cases"]
