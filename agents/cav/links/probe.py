@@ -209,6 +209,7 @@ class LinkProbe:
     def _take(self, report: _Report) -> tuple[_Connection, bool] | str:
         """An open connection and whether this probe opened it (else an idle one), or why
         there is none."""
+        report.stage = "connection"  # waiting for an idle one or the one being opened
         with self._cond:
             while True:
                 if self._closed:
