@@ -13,7 +13,10 @@ due is reported lost at that moment (whether it waited for a handshake or for it
 a dead link is still seen `probe_timeout_s + (down_count - 1) * probe_interval_s` after it
 died. The late answer is still read (up to `SLOW_S`) so that one slow reply does not cost the
 connection and the next probes a new handshake; a connection that fails or stays silent that
-long is closed. Results go to a queue the daemon's loop drains into the link trackers.
+long is closed. A handshake too may take `SLOW_S`: on a starved host a TLS handshake can take
+seconds, and cutting it short would leave the link with no connection at all (every probe then
+lost while the host could still answer one on an open connection in time). Results go to a
+queue the daemon's loop drains into the link trackers.
 
 Python's http.client and ssl are used directly (not requests) because a probe must know whether
 its request opened a connection, and TLS resumption needs the session handed to wrap_socket.
@@ -21,6 +24,7 @@ its request opened a connection, and TLS resumption needs the session handed to 
 
 from __future__ import annotations
 
+import contextlib
 import heapq
 import http.client
 import itertools
@@ -40,8 +44,9 @@ import requests
 from smdt.config import LinkConfig
 
 HEALTH_PATH = "/healthz"
-SLOW_S = 2.0  # how long a handshake, or a late answer, may take before its connection is dropped
+SLOW_S = 10.0  # how long a handshake, or a late answer, may take before its connection is dropped
 MAX_IDLE = 2  # open connections a link keeps between probes
+EXPIRED = "expired"  # LinkProbe._take: the probe's deadline passed while it waited
 
 
 @dataclass(frozen=True)
@@ -93,6 +98,14 @@ class _Connection(http.client.HTTPConnection):
         self.probe = probe
         self.handshake_ms = math.nan
         self.resumed = False
+        self.dialling: socket.socket | None = None
+
+    def interrupt(self) -> None:
+        """Wake whatever waits on this connection (from another thread): its socket fails."""
+        for sock in (self.sock, self.dialling):
+            if sock is not None:
+                with contextlib.suppress(OSError):
+                    sock.shutdown(socket.SHUT_RDWR)
 
     def connect(self) -> None:
         p = self.probe
@@ -100,6 +113,7 @@ class _Connection(http.client.HTTPConnection):
         family, kind, proto, _, addr = socket.getaddrinfo(p.host, p.port,
                                                           type=socket.SOCK_STREAM)[0]
         sock = socket.socket(family, kind, proto)
+        self.dialling = sock  # so that LinkProbe.close can interrupt a hanging handshake
         try:
             sock.settimeout(SLOW_S)
             if p.interface:
@@ -202,6 +216,7 @@ class LinkProbe:
         self.context = client_context(verify) if url.scheme == "https" else None
         self.session: ssl.SSLSession | None = None
         self._idle: list[_Connection] = []
+        self._open: set[_Connection] = set()  # every connection not closed yet, busy or idle
         self._dialling = False
         self._cond = threading.Condition()
         self._closed = False
@@ -221,14 +236,16 @@ class LinkProbe:
                     break
                 left = report.deadline - time.monotonic()
                 if left <= 0:
-                    return "no connection"
+                    return EXPIRED
                 self._cond.wait(left)
         report.stage = "handshake"
         conn = _Connection(self)
+        with self._cond:
+            self._open.add(conn)
         try:
             conn.connect()
         except (OSError, ssl.SSLError) as err:
-            conn.close()
+            self._drop(conn)
             return f"connect: {type(err).__name__}"
         finally:
             with self._cond:
@@ -242,12 +259,22 @@ class LinkProbe:
                 self._idle.append(conn)
                 self._cond.notify()
                 return
+        self._drop(conn)
+
+    def _drop(self, conn: _Connection) -> None:
+        with self._cond:
+            self._open.discard(conn)
         conn.close()
 
     def run(self, report: _Report) -> None:
         """Probe once; the result goes to `report` (which its deadline may have posted already)."""
+        if time.monotonic() >= report.deadline:  # waited for a worker past its timeout: lost
+            return
         for attempt in range(2):
             took = self._take(report)
+            if took == EXPIRED:
+                report.expire()  # as its deadline posts it: "timeout (connection)"
+                return
             if isinstance(took, str):
                 report.post(None, took)
                 return
@@ -260,7 +287,7 @@ class LinkProbe:
                 resp = conn.getresponse()
                 resp.read()
             except (OSError, http.client.HTTPException) as err:
-                conn.close()
+                self._drop(conn)
                 # a kept connection the server or radio has closed meanwhile: one more try on
                 # another (a new one when none is open); a fresh one failing is the link's answer
                 if opened is None and attempt == 0 and not isinstance(err, TimeoutError):
@@ -270,7 +297,7 @@ class LinkProbe:
             rtt = (time.perf_counter() - t0) * 1e3
             conn.remember_session()
             if resp.will_close:
-                conn.close()
+                self._drop(conn)
             else:
                 self._give_back(conn)
             if not 200 <= resp.status < 300:
@@ -285,9 +312,12 @@ class LinkProbe:
         with self._cond:
             self._closed = True
             idle, self._idle = self._idle, []
+            busy = self._open - set(idle)
             self._cond.notify_all()
         for conn in idle:
-            conn.close()
+            self._drop(conn)
+        for conn in busy:  # a handshake or a late answer still waited on: end it now
+            conn.interrupt()
 
 
 class Prober:
@@ -309,8 +339,10 @@ class Prober:
     def start(self) -> None:
         self._deadlines.start()
         for link in self.links:
-            # a worker may be held by a handshake and then a late answer, SLOW_S each
-            workers = math.ceil((link.probe_timeout_s + 2 * SLOW_S) / link.probe_interval_s) + 1
+            # threads start on demand: most probes end at their deadline, and few hold a worker
+            # for a handshake or a late answer (SLOW_S each: one handshake at a time, MAX_IDLE
+            # connections)
+            workers = math.ceil(link.probe_timeout_s / link.probe_interval_s) + 2 * MAX_IDLE + 2
             pool = ThreadPoolExecutor(max_workers=workers, thread_name_prefix=f"probe-{link.name}")
             self._pools.append(pool)
             t = threading.Thread(target=self._schedule, args=(link, pool),
