@@ -55,7 +55,9 @@ class ProbeResult:
     sent_at: float  # the prober's clock (monotonic)
     rtt_ms: float | None  # None: lost (timeout, refused, reset, non-2xx)
     error: str = ""
-    handshake_ms: float | None = None  # the connection this probe opened; None: it reused one
+    # a connection's opening (TCP + TLS), with the first result posted after it (that of the
+    # probe that opened it, unless its deadline posted it lost meanwhile); None: no new one
+    handshake_ms: float | None = None
     resumed: bool = False  # that handshake resumed the link's TLS session
 
 
@@ -99,6 +101,14 @@ class _Connection(http.client.HTTPConnection):
         self.handshake_ms = math.nan
         self.resumed = False
         self.dialling: socket.socket | None = None
+        self.reported = False  # its handshake went out with a probe's result
+
+    def result(self, report: _Report, rtt_ms: float | None, error: str = "") -> None:
+        """Post `report` with this connection's handshake, if no result carried it yet (the
+        probe that opened it may have been posted lost by its deadline meanwhile)."""
+        handshake = None if self.reported else self.handshake_ms
+        if report.post(rtt_ms, error, handshake, self.resumed and handshake is not None):
+            self.reported = True
 
     def interrupt(self) -> None:
         """Wake whatever waits on this connection (from another thread): its socket fails."""
@@ -150,13 +160,15 @@ class _Report:
         self._done = False
 
     def post(self, rtt_ms: float | None, error: str = "", handshake_ms: float | None = None,
-             resumed: bool = False) -> None:
+             resumed: bool = False) -> bool:
+        """Post the result; False when it had been posted already (by the deadline)."""
         with self._lock:
             if self._done:
-                return
+                return False
             self._done = True
         self.results.put(ProbeResult(self.link, self.sent_at, rtt_ms, error, handshake_ms,
                                      resumed))
+        return True
 
     def expire(self) -> None:
         self.post(None, f"timeout ({self.stage})")
@@ -279,7 +291,6 @@ class LinkProbe:
                 report.post(None, took)
                 return
             conn, new = took
-            opened = conn.handshake_ms if new else None
             report.stage = "request"
             t0 = time.perf_counter()
             try:
@@ -290,9 +301,9 @@ class LinkProbe:
                 self._drop(conn)
                 # a kept connection the server or radio has closed meanwhile: one more try on
                 # another (a new one when none is open); a fresh one failing is the link's answer
-                if opened is None and attempt == 0 and not isinstance(err, TimeoutError):
+                if not new and attempt == 0 and not isinstance(err, TimeoutError):
                     continue
-                report.post(None, type(err).__name__, opened, conn.resumed)
+                conn.result(report, None, type(err).__name__)
                 return
             rtt = (time.perf_counter() - t0) * 1e3
             conn.remember_session()
@@ -301,11 +312,11 @@ class LinkProbe:
             else:
                 self._give_back(conn)
             if not 200 <= resp.status < 300:
-                report.post(None, f"HTTP {resp.status}", opened, conn.resumed)
+                conn.result(report, None, f"HTTP {resp.status}")
             elif rtt > self.timeout_s * 1e3:
-                report.post(None, "late", opened, conn.resumed)
+                conn.result(report, None, "late")
             else:
-                report.post(rtt, "", opened, conn.resumed)
+                conn.result(report, rtt)
             return
 
     def close(self) -> None:

@@ -182,3 +182,23 @@ def test_a_late_answer_is_lost_but_keeps_its_connection(served, radio, ca) -> No
         assert radio.stats.accepted == 1
     finally:
         probe.close()
+
+
+def test_a_handshake_of_a_probe_already_lost_goes_out_with_the_next_result(served, radio,
+                                                                          ca) -> None:
+    _, _, scheme = served
+    probe = LinkProbe(link_via(radio, scheme), verify=str(ca / pki.CA_CERT))
+    try:
+        results: queue.SimpleQueue[ProbeResult] = queue.SimpleQueue()
+        lost = _Report(probe.name, time.monotonic(), time.monotonic() + TIMEOUT, results)
+        lost.expire()  # as the deadline thread does while the handshake still runs
+        probe.run(lost)
+        assert results.get_nowait().error == "timeout (queued)"
+        assert results.empty()  # nothing posted twice
+        nxt = probe_once(probe)
+        assert nxt.rtt_ms is not None, nxt
+        assert nxt.handshake_ms is not None  # the opening is counted, once
+        assert probe_once(probe).handshake_ms is None
+        assert radio.stats.accepted == 1
+    finally:
+        probe.close()
