@@ -96,7 +96,7 @@ class _Connection(http.client.HTTPConnection):
     URL is https, resuming the link's last TLS session."""
 
     def __init__(self, probe: LinkProbe) -> None:
-        super().__init__(probe.host, probe.port, timeout=SLOW_S)
+        super().__init__(probe.host, probe.port, timeout=probe.slow_s)
         self.probe = probe
         self.handshake_ms = math.nan
         self.resumed = False
@@ -125,7 +125,7 @@ class _Connection(http.client.HTTPConnection):
         sock = socket.socket(family, kind, proto)
         self.dialling = sock  # so that LinkProbe.close can interrupt a hanging handshake
         try:
-            sock.settimeout(SLOW_S)
+            sock.settimeout(p.slow_s)
             if p.interface:
                 sock.setsockopt(socket.SOL_SOCKET, socket.SO_BINDTODEVICE, p.interface.encode())
             if p.source:
@@ -133,7 +133,10 @@ class _Connection(http.client.HTTPConnection):
             sock.setsockopt(socket.IPPROTO_TCP, socket.TCP_NODELAY, 1)
             sock.connect(addr)
             if p.context is not None:
-                sock = p.context.wrap_socket(sock, server_hostname=p.host, session=p.session)
+                sock = p.context.wrap_socket(sock, server_hostname=p.host, session=p.session,
+                                             do_handshake_on_connect=False)
+                self.dialling = sock  # the wrapped socket owns the descriptor now
+                sock.do_handshake()
                 self.resumed = sock.session_reused
         except BaseException:
             sock.close()
@@ -214,7 +217,8 @@ class _Deadlines:
 class LinkProbe:
     """The probes of one link: its open connections and the one probe's request on one."""
 
-    def __init__(self, link: LinkConfig, verify: str | bool = True) -> None:
+    def __init__(self, link: LinkConfig, verify: str | bool = True, slow_s: float = SLOW_S) -> None:
+        self.slow_s = slow_s
         url = urlsplit(link.http.rstrip("/") + HEALTH_PATH)
         if url.scheme not in ("http", "https") or url.hostname is None:
             raise ValueError(f"link {link.name}: http {link.http!r} is not an http(s) URL")
@@ -336,11 +340,11 @@ class Prober:
 
     def __init__(self, links: list[LinkConfig], results: queue.SimpleQueue[ProbeResult], *,
                  clock: Callable[[], float] = time.monotonic,
-                 verify: str | bool = True) -> None:
+                 verify: str | bool = True, slow_s: float = SLOW_S) -> None:
         self.links = links
         self.results = results
         self.verify = verify  # the field's CA file with TLS (smdt.security.tls)
-        self.probes = {link.name: LinkProbe(link, verify) for link in links}
+        self.probes = {link.name: LinkProbe(link, verify, slow_s) for link in links}
         self.clock = clock
         self._deadlines = _Deadlines()
         self._stop = threading.Event()

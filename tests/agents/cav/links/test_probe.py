@@ -202,3 +202,20 @@ def test_a_handshake_of_a_probe_already_lost_goes_out_with_the_next_result(serve
         assert radio.stats.accepted == 1
     finally:
         probe.close()
+
+
+def test_stop_ends_a_handshake_that_hangs_on_a_dead_link(served, radio, ca, wait_until) -> None:
+    import threading
+
+    _, _, scheme = served
+    radio.cut("blackhole")  # connections are accepted, nothing comes back
+    link = link_via(radio, scheme, probe_interval_s=0.1, probe_timeout_s=0.3)
+    results: queue.SimpleQueue[ProbeResult] = queue.SimpleQueue()
+    # without an interrupt a hanging handshake or request would hold its thread 600 s
+    prober = Prober([link], results, verify=str(ca / pki.CA_CERT), slow_s=600.0)
+    prober.start()
+    waiting = "timeout (handshake)" if scheme == "https" else "timeout (request)"
+    collect(results, lambda got: any(r.error == waiting for r in got))
+    prober.stop()
+    assert wait_until(lambda: not [t for t in threading.enumerate()
+                                   if t.name.startswith("probe-wifi")], TIMEOUT)
