@@ -45,7 +45,12 @@ from smdt.config import LinkConfig
 
 HEALTH_PATH = "/healthz"
 SLOW_S = 10.0  # how long a handshake, or a late answer, may take before its connection is dropped
-MAX_IDLE = 2  # open connections a link keeps between probes
+
+
+def in_flight(link: LinkConfig) -> int:
+    """How many of a link's probes can wait for their answer at once (each until its timeout):
+    the open connections it keeps, so that a slow path does not cost handshakes."""
+    return math.ceil(link.probe_timeout_s / link.probe_interval_s) + 1
 EXPIRED = "expired"  # LinkProbe._take: the probe's deadline passed while it waited
 
 
@@ -219,6 +224,7 @@ class LinkProbe:
 
     def __init__(self, link: LinkConfig, verify: str | bool = True, slow_s: float = SLOW_S) -> None:
         self.slow_s = slow_s
+        self.keep = in_flight(link)  # open connections kept between probes
         url = urlsplit(link.http.rstrip("/") + HEALTH_PATH)
         if url.scheme not in ("http", "https") or url.hostname is None:
             raise ValueError(f"link {link.name}: http {link.http!r} is not an http(s) URL")
@@ -271,7 +277,7 @@ class LinkProbe:
 
     def _give_back(self, conn: _Connection) -> None:
         with self._cond:
-            if not self._closed and len(self._idle) < MAX_IDLE:
+            if not self._closed and len(self._idle) < self.keep:
                 self._idle.append(conn)
                 self._cond.notify()
                 return
@@ -355,9 +361,9 @@ class Prober:
         self._deadlines.start()
         for link in self.links:
             # threads start on demand: most probes end at their deadline, and few hold a worker
-            # for a handshake or a late answer (SLOW_S each: one handshake at a time, MAX_IDLE
+            # for a handshake or a late answer (SLOW_S each: one handshake at a time, `keep`
             # connections)
-            workers = math.ceil(link.probe_timeout_s / link.probe_interval_s) + 2 * MAX_IDLE + 2
+            workers = 3 * in_flight(link) + 2
             pool = ThreadPoolExecutor(max_workers=workers, thread_name_prefix=f"probe-{link.name}")
             self._pools.append(pool)
             t = threading.Thread(target=self._schedule, args=(link, pool),
