@@ -124,7 +124,7 @@ def side_by_side(out: dict[str, Any]) -> str:
                      f"{_cell(out['plain'].get(key)):>18}{_cell(cost):>13}")
     base = out["tls"]["baseline"]
     lines.append(f"baseline: paper T_dt max {base['paper_t_dt_max_ms']} ms, T_svc max "
-                 f"{base['paper_t_svc_max_ms']} ms; budget {base['budget_ms']} ms; "
+                 f"{base['paper_t_svc_max_ms']} ms; budget {base['budget_ms'] or 0:.1f} ms; "
                  f"{out['hogs']} hogs")
     for name in ("tls", "plain"):
         for check, row in out[name]["failed_checks"].items():
