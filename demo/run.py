@@ -42,12 +42,13 @@ class RunOptions:
     # one and reports it (the result's "view_port"), the later cases' clouds are given it
     view_port: int | None = None
     view_token: str = ""
-    tls: bool = False
+    tls: bool = True  # mutual TLS + access control, the run's own CA (`--insecure`: plain)
 
 
-def view_url(port: int, token: str) -> str:
-    """The live view of a case's cloud (`smdt demo --view`)."""
-    return f"http://127.0.0.1:{port}/view?token={token}"
+def view_url(port: int, token: str, *, tls: bool = True) -> str:
+    """The live view of a case's cloud (`smdt demo --view`); https with TLS on (the browser is
+    told the run's CA, RUN/pki/ca.crt, or asked to accept it)."""
+    return f"{'https' if tls else 'http'}://127.0.0.1:{port}/view?token={token}"
 
 
 class CaseRun:
@@ -113,7 +114,8 @@ class CaseRun:
 
     def _write(self) -> None:
         """The deployment again, with every port reported so far (before a process dials it)."""
-        write_run(self.run, self.ports, rsu_rate_hz=self.o.rsu_rate_hz)
+        write_run(self.run, self.ports, rsu_rate_hz=self.o.rsu_rate_hz,
+                  readers=[self.o.view_token] if self.o.view_port else [], tls=self.o.tls)
         self.dep = load_deployment(self.config)
 
     def _radios(self, folders: dict[str, Path]) -> None:
@@ -144,7 +146,8 @@ class CaseRun:
         self._write()
         self.say(f"{self._stamp()} cloud ready")
         if self.o.view_port is not None:
-            self.say(f"{self._stamp()} live view: {view_url(self.ports.http, self.o.view_token)}")
+            url = view_url(self.ports.http, self.o.view_token, tls=self.o.tls)
+            self.say(f"{self._stamp()} live view: {url}")
         self._observe()
         radios = {cav.id: self._spawn(f"radios-{cav.id}", [
             "smdt.fakes.radio.cav_radios", "--config", cfg, "--id", cav.id,

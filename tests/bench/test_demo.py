@@ -72,3 +72,22 @@ def test_a_run_cut_short_leaves_none_of_its_processes(wait_until) -> None:
 def test_a_finished_run_gives_its_output_and_exit_code() -> None:
     done = run_group([sys.executable, "-c", "import sys; print('out'); sys.exit(3)"], 60.0)
     assert (done.returncode, done.stdout.strip()) == (3, "out")
+
+
+def test_tls_and_plain_side_by_side_with_what_tls_costs() -> None:
+    from smdt.bench.demo import side_by_side, tls_cost
+
+    def run(t_dt: float, t_svc: float) -> dict:
+        return {"pass": True, "exit": 0, "t_dt_max_ms": t_dt, "t_svc_max_ms": t_svc,
+                "pdr_min": 1.0, "budget_ms": 911.1, "wall_s": 150.0, "cases": []}
+
+    tls = aggregate([run(130.0, 700.0), run(150.0, 760.0)])
+    plain = aggregate([run(120.0, 650.0), run(125.0, 690.0)])
+    cost = tls_cost(tls, plain)
+    assert cost["t_svc_worst_ms"] == 70.0
+    assert cost["t_dt_worst_ms"] == 25.0
+    assert cost["t_svc_median_ms"] == 60.0  # 730 - 670
+    table = side_by_side({"hogs": 0, "tls": tls, "plain": plain, "tls_cost": cost})
+    row = next(line for line in table.splitlines() if line.startswith("t_svc_worst_ms"))
+    assert row.split()[1:] == ["760.00", "690.00", "70.00"]
+    assert "budget 911.1 ms" in table
