@@ -9,6 +9,8 @@ from collections.abc import Sequence
 BENCHES: dict[str, tuple[str, str]] = {
     "transport": ("smdt.bench.transport", "ObjectList latency via SMDT pub/sub vs raw zenoh"),
     "planner": ("smdt.bench.planner", "full re-plan beside networkx and SUMO's findRoute"),
+    "spread": ("smdt.bench.spread", "one re-plan of many users spread by incremental assignment "
+               "beside all-or-nothing: total travel time, model and SUMO"),
     "roadnet": ("smdt.bench.roadnet", "SUMO net loading and map matching beside sumolib/cKDTree"),
     "ingest": ("smdt.bench.ingest", "objects/s through validate, fuse, map-match, link state"),
     "lidar": ("smdt.bench.lidar", "RoboSense decode throughput and detection time per frame"),
@@ -25,6 +27,8 @@ BENCHES: dict[str, tuple[str, str]] = {
     "view": ("smdt.bench.view", "live view: frame build, payload and browser draw, 2,000 objects "
                                 "beside an empty DT"),
     "sim": ("smdt.bench.sim", "a paper-scale SUMO run with the DT in the loop beside SUMO alone"),
+    "events": ("smdt.bench.events", "event detection with the field rules beside the paper's "
+               "criteria alone, E = 10 over seeds"),
 }
 
 

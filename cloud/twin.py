@@ -8,6 +8,7 @@ and then Algorithm 1's event-triggered re-plan, and says which users got a new r
 
 from __future__ import annotations
 
+import dataclasses
 import gc
 import math
 import time
@@ -19,6 +20,7 @@ from pathlib import Path
 import numpy as np
 
 from smdt.cloud.events.book import EventBook, Kind, Where
+from smdt.cloud.events.field_rules import FieldRules
 from smdt.cloud.events.hold import EventHold
 from smdt.cloud.events.journal import EventJournal
 from smdt.cloud.monitoring.fusion import Fusion, Reports
@@ -28,7 +30,7 @@ from smdt.cloud.monitoring.seq_stats import IngestStats
 from smdt.cloud.navigation.journal import RouteJournal
 from smdt.cloud.navigation.navigator import Navigator, Trip
 from smdt.cloud.navigation.route_store import RouteVersion
-from smdt.cloud.routing.graph import LinkGraph
+from smdt.cloud.routing import LinkGraph, Load, Tuning
 from smdt.cloud.twin_config import EngineConfig
 from smdt.config import Deployment
 from smdt.errors import SmdtError
@@ -86,6 +88,8 @@ class DigitalTwin:
             self.v_free = np.minimum(self.v_free, config.speed_limit_mps)
         self.monitor = Monitor(net, self.graph, self.v_free, config)
         self.hold = EventHold(net, config)
+        self.rules = (FieldRules(net, self.v_free, config.rsus, config.rules)
+                      if config.rules is not None else None)
         self.traffic, self.matcher = self.monitor.traffic, self.monitor.matcher
         self.fusion = Fusion(th.fusion_gate_m, th.fusion_window_s, th.object_ttl_s)
         link_mid = np.array([_midpoint(net.link_shape(i)) for i in range(net.n_links)])
@@ -96,7 +100,9 @@ class DigitalTwin:
         journal = (RouteJournal(config.state_dir / "routes.sqlite")
                    if config.state_dir is not None else None)
         self.nav = Navigator(net, self.graph, self.v_free, config.waypoint_spacing_m,
-                             config.a_comfy, journal=journal)
+                             config.a_comfy, journal=journal,
+                             tuning=Tuning(assign_slices=config.replan_slices,
+                                           queue_fade_s=config.queue_fade_s or np.inf))
         self.ingest = IngestStats(config.max_stamp_ahead_s)
         # what the ingest took in, kept across a restart (a CAV resends what was in flight)
         self.seq_journal = (SeqJournal(config.state_dir / "ingest.sqlite")
@@ -314,6 +320,10 @@ class DigitalTwin:
         self._pending = []
         observed = self.monitor.observed(now, self._rsu_seen, self._cav_seen)
         cond = self.monitor.update(now, self.fusion.objects, observed)
+        if self.rules is not None:
+            findings = self.rules.step(now, self.monitor.vehicles(self._sources),
+                                       self._object_sources, self._destination)
+            cond = dataclasses.replace(cond, findings=tuple(findings))
         cond = self.hold.apply(cond, self.events, now, observed)
         opened, cleared = self.events.update(cond, now, self._evidence)
         self._move_users()
@@ -328,6 +338,14 @@ class DigitalTwin:
         rows = self.monitor.evidence_rows(kind, where, index)
         srcs = self.fusion.sources_for(self.fusion.objects.dt_id[rows])
         return sorted(self._sources[s] for s in srcs.tolist())
+
+    def _object_sources(self, dt_id: int) -> tuple[str, ...]:
+        srcs = self.fusion.sources_for(np.array([dt_id], dtype=np.int64))
+        return tuple(sorted(self._sources[s] for s in srcs.tolist()))
+
+    def _destination(self, user_id: str) -> tuple[int, float] | None:
+        user = self.nav.store.users.get(user_id)
+        return (user.dest_link, user.dest_offset) if user is not None else None
 
     def _move_users(self) -> None:
         store = self.nav.store
@@ -345,8 +363,10 @@ class DigitalTwin:
 
     def _algorithm1(self, now: float) -> list[RouteVersion]:
         blocked = self.graph.blocked_links(self.events.event_nodes(), self.events.event_links())
-        changed = self.nav.algorithm1(now, t=self.traffic.t_jry, before=self.blocked,
-                                      blocked=blocked, events=self.events)
+        tr = self.traffic
+        load = Load(tr.length, tr.v_free, tr.density, tr.k_max, tr.floor_speed)
+        changed = self.nav.algorithm1(now, t=tr.t_jry, before=self.blocked, blocked=blocked,
+                                      events=self.events, load=load)
         self.blocked = blocked
         for user_id, (place, _) in list(self._new_trips.items()):
             pose = self._poses.get(user_id) or self._last_pose(user_id)

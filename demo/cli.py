@@ -4,9 +4,10 @@ The cloud, three RSU daemons and two CAV daemons run as separate processes on lo
 and HTTP), with fake radios, a SUMO world that drives the RSUs' fake RS80 LiDARs and the CAVs'
 fake Autoware and CAN, for Case #1 (a pedestrian gathering seen by CAV #2: CAV #1 must be given
 Route #2) and Case #2 (a parked car seen by RSU #3: CAV #1 must be given Route #1), each on
-fresh processes. Prints the cases table and the paper's Table VII from its own measurements,
-writes a report (markdown, one PNG per case) and exits 0 only if every case run (both by
-default) passes.
+fresh processes. Every field link is mutual TLS with the generated access control (the run
+makes its own CA; `--insecure` runs plain TCP/HTTP, with a warning). Prints the cases table
+and the paper's Table VII from its own measurements, writes a report (markdown, one PNG per
+case) and exits 0 only if every case run (both by default) passes.
 """
 
 from __future__ import annotations
@@ -18,6 +19,7 @@ import shutil
 import sys
 import tempfile
 import time
+from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
@@ -25,7 +27,6 @@ from smdt.demo.cases import CASES
 from smdt.demo.report import summary, text_tables, write_report
 from smdt.demo.run import RunOptions, run_case
 from smdt.errors import ConfigError
-from smdt.fakes.rigs.ports import free_port
 
 
 def _delay(text: str | None) -> tuple[float, float] | None:
@@ -56,20 +57,32 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--view", action="store_true",
                    help="serve the cloud's live view on one port through both cases and print "
                         "its URL (the page reconnects to each case's cloud)")
+    p.add_argument("--view-port", type=int, default=0, metavar="PORT",
+                   help="the live view's port (default 0: the first case's cloud binds one and "
+                        "reports it, the later cases' clouds bind that one)")
     p.add_argument("--rsu-rate-hz", type=float, default=5.0,
                    help="frames an RSU detects per second (the others are skipped, counted)")
-    p.add_argument("--tls", action="store_true",
-                   help="mutual TLS + access control on every field link (a CA in the run)")
+    p.add_argument("--insecure", action="store_true",
+                   help="plain TCP/HTTP without access control (a lab comparison only; by "
+                        "default every field link is mutual TLS + access control, with a CA "
+                        "made in the run)")
     return p
 
 
 def main(argv: list[str]) -> int:
     args = _parser().parse_args(argv)
     delay = _delay(args.v2c_delay_ms)
-    view_port, view_token = (free_port(), secrets.token_urlsafe(24)) if args.view else (None, "")
+    if not 0 <= args.view_port <= 65535:
+        raise ConfigError("--view-port", [("", f"0..65535, not {args.view_port}")])
+    if args.insecure:
+        print("WARNING: smdt demo --insecure: zenoh and HTTP run WITHOUT TLS or access control",
+              file=sys.stderr, flush=True)
+    view_port = args.view_port if args.view else None
+    view_token = secrets.token_urlsafe(24) if args.view else ""
     options = RunOptions(lidar_rpm=args.lidar_rpm, rsu_rate_hz=args.rsu_rate_hz,
                          v2c_delay_ms=None if delay == (0.0, 0.0) else delay,
-                         view_port=view_port, view_token=view_token, tls=args.tls)
+                         view_port=view_port, view_token=view_token,
+                         tls=not args.insecure)
     out = (args.out or Path("demo-report")).resolve()
     out.mkdir(parents=True, exist_ok=True)
     runs = Path(tempfile.mkdtemp(prefix="smdt-demo-run-")) if not args.keep else out / "runs"
@@ -85,6 +98,9 @@ def main(argv: list[str]) -> int:
         for number in sorted(set(args.case or CASES)):
             progress(f"== case {number}: {CASES[number].title}")
             results.append(run_case(CASES[number], runs / f"case-{number}", options, progress))
+            if options.view_port == 0 and results[-1].get("view_port"):
+                # the page keeps its URL: the later cases' clouds bind what this one got
+                options = replace(options, view_port=int(results[-1]["view_port"]))
             verdict = "PASS" if results[-1]["pass"] else "FAIL"
             progress(f"== case {number}: {verdict} in {results[-1]['wall_s']:.1f} s")
     finally:

@@ -13,6 +13,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from smdt.cloud.events.rules import RuleTuning
 from smdt.cloud.twin import DigitalTwin
 from smdt.cloud.twin_config import EngineConfig, RsuSite
 from smdt.fakes.sumo.world import SumoWorld, Vehicles
@@ -20,7 +21,7 @@ from smdt.messages import Event, Label
 from smdt.roadnet.net import RoadNet
 from smdt.sim.config import SensingSpec, SimConfig
 from smdt.sim.demand import Flow
-from smdt.sim.events import WorldEvent
+from smdt.sim.events import ACCIDENT_PREFIX, WorldEvent
 from smdt.sim.fleet import Fleet, wrap
 from smdt.sim.sensing import Sensors, Truth, busiest_nodes
 
@@ -53,7 +54,10 @@ def engine_config(net: RoadNet, cfg: SimConfig, nodes: np.ndarray) -> EngineConf
         rsus = tuple(RsuSite(rsu_id(net, n), float(net.node_xy[n, 0]), float(net.node_xy[n, 1]),
                              cfg.sensing.rsu_range_m) for n in nodes.tolist())
     return EngineConfig(thresholds=th, a_comfy=cfg.cloud.a_comfy_mps2, rsus=rsus,
-                        event_hold_s=cfg.cloud.event_hold_s)
+                        event_hold_s=cfg.cloud.event_hold_s,
+                        replan_slices=cfg.cloud.replan_slices,
+                        queue_fade_s=cfg.cloud.queue_fade_s,
+                        rules=RuleTuning.from_thresholds(th) if cfg.cloud.field_rules else None)
 
 
 class DtLoop:
@@ -72,6 +76,7 @@ class DtLoop:
         self.opened: list[Event] = []
         self.cleared: dict[str, float] = {}
         self.view: SimView | None = None  # `smdt sim run --view`
+        self.in_view: dict[str, float] = {}  # world event -> when a sensor first had it in range
 
     def truth(self, t: float, veh: Vehicles) -> Truth:
         """Every vehicle (rows as in `veh`) and every pedestrian of an active gathering."""
@@ -94,6 +99,7 @@ class DtLoop:
         for vid in self.world.arrived:
             self.fleet.leave(vid)
         truth = self.truth(t, veh)
+        self._note_in_view(t, veh)
         users = np.array([i for i, v in enumerate(veh.ids) if v in self.fleet.routes],
                          dtype=np.int64)
         if self.cfg.sensing.mode == "full":
@@ -121,6 +127,30 @@ class DtLoop:
             row_of = {vid: i for i, vid in enumerate(veh.ids)}
             self.fleet.apply(res.replanned, t, veh, row_of)
 
+    def _note_in_view(self, t: float, veh: Vehicles) -> None:
+        """The first time each active world event's place (the accident's standing car, the
+        gathering's junction) lies within range of an RSU or a CAV user: no detection from
+        direct sight can come sooner (the lower bound beside each delay)."""
+        todo = [ev for ev in self.events if ev.active(t) and ev.eid not in self.in_view]
+        if not todo:
+            return
+        row = {vid: i for i, vid in enumerate(veh.ids)}
+        users = [i for i, vid in enumerate(veh.ids) if vid in self.fleet.routes]
+        sensing = self.cfg.sensing
+        for ev in todo:
+            if ev.kind == "accident":
+                i = row.get(ACCIDENT_PREFIX + ev.eid)
+                if i is None:
+                    continue
+                place = veh.xy[i]
+            else:
+                place = self.net.node_xy[ev.index]
+            rsu = self.rsu_xy.size and np.hypot(*(self.rsu_xy - place).T).min() <= (
+                sensing.rsu_range_m)
+            cav = users and np.hypot(*(veh.xy[users] - place).T).min() <= sensing.cav_range_m
+            if sensing.mode == "full" or rsu or cav:
+                self.in_view[ev.eid] = t
+
     # ---- what the engine detected ---------------------------------------------------------
     def _near(self, ev: WorldEvent) -> tuple[set[int], set[int]]:
         """(nodes, links) where an engine event counts as seeing world event `ev`: its place,
@@ -146,10 +176,13 @@ class DtLoop:
                          or (e.where == "link" and self.net.link(e.element) in links))]
             explained |= {e.event_id for e in hits}
             own = [e for e in hits if e.kind == ev.kind and e.opened_at < ev.end]
-            first = min((e.opened_at for e in own), default=math.nan)
+            first = min(own, key=lambda e: e.opened_at, default=None)
             evidence = sorted({s for e in own for s in e.evidence})
-            rows.append({"eid": ev.eid, "detected": not math.isnan(first),
-                         "delay_s": first - ev.start, "evidence": evidence[:8]})
+            rows.append({"eid": ev.eid, "detected": first is not None,
+                         "delay_s": first.opened_at - ev.start if first else math.nan,
+                         "rule": first.rule if first else "",
+                         "in_view_after_s": self.in_view.get(ev.eid, math.nan) - ev.start,
+                         "evidence": evidence[:8]})
         delays = [r["delay_s"] for r in rows if r["detected"]]
         return {
             "world_events": len(self.events),
@@ -161,6 +194,8 @@ class DtLoop:
             "per_event": rows,
             "engine": [{"id": e.event_id, "kind": e.kind, "where": e.where, "element": e.element,
                         "opened_at": e.opened_at, "cleared_at": self.cleared.get(e.event_id),
+                        "rule": e.rule, "confidence": round(e.confidence, 3),
+                        "explained": e.event_id in explained,
                         "evidence": list(e.evidence[:8])} for e in self.opened],
             "active_at_end": sum(e.event_id not in self.cleared for e in self.opened
                                  if e.opened_at <= sim_s),

@@ -6,14 +6,17 @@ A daemon binds what its config names, or port 0, and then reports what it got, t
 - ``$RUNTIME_DIRECTORY/ports.json`` (systemd's ``RuntimeDirectory=``; the first path when it
   lists several), written atomically (temp file + rename), so a reader sees all or nothing.
 
-A supervisor (the demo, the rigs, tests) reads the file with `read_ports`; the fakes' helper
-`smdt.fakes.rigs.ports.wait_ports` waits for it beside the process.
+A server in this process binds with `listen_tcp` (port 0 allowed), serves that socket and
+reports ``getsockname()``'s port. A supervisor (the demo, the rigs, tests) reads the file with
+`read_ports`; the fakes' helper `smdt.fakes.rigs.ports.wait_ports` waits for it beside the
+process.
 """
 
 from __future__ import annotations
 
 import json
 import os
+import socket
 import tempfile
 from collections.abc import Mapping
 from pathlib import Path
@@ -25,6 +28,22 @@ RUNTIME_ENV = "RUNTIME_DIRECTORY"
 PORTS_FILE = "ports.json"
 
 Bound = Mapping[str, int | str]
+
+
+def listen_tcp(host: str, port: int, backlog: int = 128) -> socket.socket:
+    """A TCP socket bound to host:port (0: the kernel picks) and listening, for a server
+    (uvicorn's ``sockets=``) to serve; its ``getsockname()[1]`` is the port to report. The
+    OSError of a failed bind (EADDRINUSE, ...) is raised with the socket closed."""
+    family = socket.AF_INET6 if ":" in host else socket.AF_INET
+    sock = socket.socket(family, socket.SOCK_STREAM)
+    try:
+        sock.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
+        sock.bind((host, port))
+        sock.listen(backlog)
+    except BaseException:
+        sock.close()
+        raise
+    return sock
 
 
 def runtime_dir(env: Mapping[str, str] | None = None) -> Path | None:

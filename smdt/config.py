@@ -181,9 +181,12 @@ class HttpConfig(Model):
     port: BindPort = 8080
     public_url: Url | None = None  # base of waypoints_url; defaults to http://host:port
     max_body_bytes: Annotated[int, Field(ge=1024, le=16 * 1024 * 1024)] = 64 * 1024
-    # open connections + tasks before uvicorn answers 503; every radio of every CAV probes
-    # /healthz on a fresh connection at 5-10 Hz, so this scales with the fleet
+    # open connections + tasks before uvicorn answers 503; every radio of every CAV keeps one
+    # or two probe connections and one route connection open, so this scales with the fleet
     max_concurrency: Annotated[int, Field(ge=1, le=100_000)] = 1000
+    # how long an idle connection stays open (uvicorn's timeout_keep_alive): a CAV's route
+    # request then reuses the connection of its last one instead of a TLS handshake by radio
+    keep_alive_s: Annotated[int, Field(ge=1, le=3600)] = 60
     rate_per_client_hz: Annotated[float, Field(gt=0, le=100_000)] = 20.0  # requests/s per address
     rate_burst: Annotated[int, Field(ge=1, le=100_000)] = 40
     # GET /healthz has its own bucket: each radio of each CAV probes it every 0.1-0.2 s
@@ -219,7 +222,7 @@ class FoxgloveConfig(Model):
 
     enabled: bool = False
     host: str = "127.0.0.1"
-    port: Port = 8765
+    port: BindPort = 8765  # 0: the kernel picks; the cloud reports it (ports.json "foxglove")
     tls_cert: RelPath | None = None  # PEM; both or neither
     tls_key: RelPath | None = None
 
@@ -250,6 +253,13 @@ class CloudConfig(Model):
     ingest_per_source: Annotated[int, Field(ge=1, le=1000)] = 4
     # uplink stamps further ahead of the cloud's clock are dropped (sender clocks are NTP-synced)
     max_stamp_ahead_s: Annotated[float, Field(gt=0, le=3600)] = 5.0
+    # a re-plan's users are planned in this many slices, each on the journey times plus the
+    # delay the users before it add (incremental assignment: the detour is not the next jam);
+    # 1 (default): all-or-nothing, every user on today's fastest route
+    replan_slices: Annotated[int, Field(ge=1, le=64)] = 1
+    # routes are planned on the delay over free flow each link is expected to have when the
+    # user gets there: what is seen now, fading with this time constant (s); none: as now
+    queue_fade_s: Positive | None = None
     # Ed25519: the cloud signs every RouteReply with the private key (PKCS#8 PEM file, 0600,
     # on the cloud only); every CAV verifies with the public key (raw 32 bytes, base64) and
     # installs no route it cannot verify (`smdt route-key FILE` makes a pair)

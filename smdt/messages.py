@@ -199,6 +199,25 @@ class Event(Header, kw_only=True):
     cleared_at: Stamp | None = None
     value: Annotated[float, msgspec.Meta(ge=-1e9, le=1e9)] = 0.0  # density or mean speed
     evidence: Annotated[list[DeviceId], msgspec.Meta(max_length=64)] = []
+    # which detection rule opened it (cloud/events/rules.py; "" for the paper's criteria and
+    # by hand) and how sure it was then
+    rule: Annotated[str, msgspec.Meta(max_length=32)] = ""
+    confidence: Annotated[float, msgspec.Meta(ge=0.0, le=1.0)] = 1.0
+
+
+Celsius = Annotated[float, msgspec.Meta(ge=-256.0, le=256.0)]
+
+
+class LidarStatus(Struct, kw_only=True):
+    """What the LiDAR's DIFOP diagnosis block says (RoboSense; drivers/robosense/diagnosis.py)."""
+
+    bottom_board_c: Celsius
+    top_board_c: Celsius
+    motor_rpm: Annotated[float, msgspec.Meta(ge=0.0, le=11000.0)]
+    pps_lock: bool = False
+    gprmc_lock: bool = False
+    utc_lock: bool = False
+    compensation_ok: bool = True
 
 
 class Health(Header, kw_only=True):
@@ -211,7 +230,8 @@ class Health(Header, kw_only=True):
                         msgspec.Meta(max_length=64)] = {}
     t_rsu_ms: Millis = 0.0
     # the sensor's own temperature (RoboSense: from its packets), None where it reports none
-    temperature_c: Annotated[float, msgspec.Meta(ge=-256.0, le=256.0)] | None = None
+    temperature_c: Celsius | None = None
+    lidar: LidarStatus | None = None  # the DIFOP's diagnosis, where the sensor sends one
 
 
 class LinkState(Struct, kw_only=True):

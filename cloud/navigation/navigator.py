@@ -25,6 +25,7 @@ from smdt.cloud.routing import (
     UNREACHABLE,
     Landmarks,
     LinkGraph,
+    Load,
     Tuning,
     plan_routes,
 )
@@ -165,7 +166,8 @@ class Navigator:
         t0 = time.perf_counter()
         loop = trip.link == trip.dest_link and trip.dest_offset < trip.offset
         res = plan_routes(self.graph, [trip.link], [trip.dest_link], t, blocked=blocked,
-                          loop=[loop], landmarks=self.landmarks, tuning=self.tuning)
+                          loop=[loop], landmarks=self.landmarks, t_free=self.t_free,
+                          tuning=self.tuning)
         links, status = res.route(0), int(res.status[0])
         free = None
         if blocked.any() and status != UNREACHABLE:
@@ -209,10 +211,12 @@ class Navigator:
         return route
 
     def algorithm1(self, now: float, *, t: np.ndarray, before: np.ndarray, blocked: np.ndarray,
-                   events: EventBook) -> list[RouteVersion]:
+                   events: EventBook, load: Load | None = None) -> list[RouteVersion]:
         """Algorithm 1's event-triggered part: when links became blocked (`before` -> `blocked`),
         re-plan every user whose remaining route touches a blocked link. When links were freed,
-        users left on a flagged (degraded) route are re-planned too: they may do better now."""
+        users left on a flagged (degraded) route are re-planned too: they may do better now.
+        With `load` (the traffic state) and `tuning.assign_slices` > 1 the users are spread,
+        not herded (routing.assign)."""
         store = self.store
         todo: list[str] = store.touching(blocked) if (blocked & ~before).any() else []
         if (before & ~blocked).any():
@@ -220,7 +224,8 @@ class Navigator:
                      if user.current is not None and user.current.status != "ok"]
         if not todo:
             return []
-        return self.replan(sorted(set(todo)), now, t=t, blocked=blocked, events=events)
+        return self.replan(sorted(set(todo)), now, t=t, blocked=blocked, events=events,
+                           load=load)
 
     def request_many(self, user_ids: list[str], trips: list[Trip], now: float, *,
                      v_max: float, t: np.ndarray, blocked: np.ndarray,
@@ -231,7 +236,7 @@ class Navigator:
         dest = np.array([tr.dest_link for tr in trips], dtype=np.int64)
         loop = np.array([tr.link == tr.dest_link and tr.dest_offset < tr.offset for tr in trips])
         res = plan_routes(self.graph, origin, dest, t, blocked=blocked, loop=loop,
-                          landmarks=self.landmarks, tuning=self.tuning)
+                          landmarks=self.landmarks, t_free=self.t_free, tuning=self.tuning)
         planner_ms = (time.perf_counter() - t0) * 1e3
         index = self.event_index(events)
         out = []
@@ -249,8 +254,9 @@ class Navigator:
         return out
 
     def replan(self, user_ids: list[str], now: float, *, t: np.ndarray, blocked: np.ndarray,
-               events: EventBook) -> list[RouteVersion]:
-        """Algorithm 1's re-plan of `user_ids` in one batch; returns the routes that changed."""
+               events: EventBook, load: Load | None = None) -> list[RouteVersion]:
+        """Algorithm 1's re-plan of `user_ids` in one batch (spread over the network with
+        `load`); returns the routes that changed."""
         t0 = time.perf_counter()
         users = [self.store.users[u] for u in user_ids if self.store.users[u].current]
         if not users:
@@ -258,8 +264,8 @@ class Navigator:
         batch = _Batch.of(users)
         keep, origin, loop = self._origins(batch)
         res = plan_routes(self.graph, origin, batch.dest, t, blocked=blocked, loop=loop,
-                          landmarks=self.landmarks, hint=self._hint(batch, keep, t),
-                          tuning=self.tuning)
+                          landmarks=self.landmarks, hint=lambda: self._hint(batch, keep, t),
+                          load=load, t_free=self.t_free, tuning=self.tuning)
         planner_ms = (time.perf_counter() - t0) * 1e3
         # the new routes with the kept link in front, against the remaining old ones
         new_ptr, new_links = rc.concat([

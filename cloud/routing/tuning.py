@@ -9,13 +9,21 @@ from dataclasses import dataclass
 @dataclass(frozen=True)
 class Tuning:
     """Knobs of speed against memory, mostly: within their sane ranges they change neither a
-    route's cost nor its status, at most which of equally fast routes is returned."""
+    route's cost nor its status, at most which of equally fast routes is returned (but for
+    the spreading of a batch, which is meant to)."""
 
     # ---- choosing the method (planner) ---------------------------------------------------
     tree_links: int = 20_000
     """Roots x links at or below which plain trees are used instead of the bounded search
     (and a pruned round's leftovers go to trees): trees' whole-network cost against the
     bounded search's fixed steps per call."""
+    tree_share: float = 0.24
+    """With the exact table, trees are used too when the users' first pruned subgraphs
+    would hold more links than this share of the trees' roots x links: the pruned search
+    costs several times a tree's per link (measured with `smdt bench planner`: 0.07-0.22
+    favoured the pruned search, 0.26-0.41 trees, on OSM, random and grid networks)."""
+    tree_share_sample: int = 64
+    """Users sampled for that estimate."""
     block_penalty_s: float = 1e7
     """Added per blocked link, so a route around the events wins whenever one exists and
     otherwise the one crossing fewest: must exceed any real trip; larger costs float precision
@@ -27,12 +35,9 @@ class Tuning:
     the number of calls."""
 
     # ---- reading routes off predecessors (csr.walk) --------------------------------------
-    py_walk_users: int = 64
+    py_walk_users: int = 128
     """At or below this many paths the walk runs in Python: numpy's per-step call cost
     against Python's per-link cost."""
-    py_walk_links: int = 50_000
-    """At or below this many predecessor cells the Python walk reads a list of them instead
-    of indexing the array: the list's build cost against cheaper steps."""
 
     # ---- proofs by tight walks (descent) -------------------------------------------------
     ball_s: float = 20.0
@@ -85,6 +90,24 @@ class Tuning:
     free_flow_tol: float = 1e-12
     """Journey times this much (relative) below free flow still count as free flow, so the
     bounds stay usable; below that the planner falls back to trees."""
+
+    # ---- spreading a batch (assign) -----------------------------------------------------
+    assign_slices: int = 1
+    """With a load (the traffic state), a batch is planned in this many slices, each on the
+    journey times its predecessors' users add to (1: all-or-nothing): a spread that stays
+    off the next jam against one plan's cost per slice. Unlike the knobs above, this one
+    changes routes. 1 by default: `smdt bench spread` finds it buys travel time in SUMO on
+    grids and random networks but not on the paper's city."""
+    assign_horizon_s: float = 60.0
+    """A re-plan's users pass any one link within about this many seconds of each other: a
+    user assigned to a link counts as its journey time / horizon vehicles on it (at most
+    one) for the slices after it. Shorter: users meet on their detour together."""
+
+    # ---- journey times ahead (predict) ---------------------------------------------------
+    queue_fade_s: float = float("inf")
+    """Time constant (s) with which the delay over free flow seen on a link now fades by
+    the time a user can reach it (inf: journey times as they are now). Unlike the speed
+    knobs, this one changes routes."""
 
     # ---- the route store (navigation) ----------------------------------------------------
     keep_versions: int = 4

@@ -35,7 +35,7 @@ from smdt.drivers.robosense import Calibration
 from smdt.fakes.lidar.output import LIDAR_IP, UdpLidarSender, write_pcap
 from smdt.fakes.lidar.scene import Box, Scene
 from smdt.fakes.lidar.unit import FakeLidar
-from smdt.fakes.rigs.ports import ANY_PORT, free_port
+from smdt.fakes.rigs.ports import ANY_PORT
 from smdt.messages import Health, Label, Object, ObjectList
 from smdt.transport import subscribe
 
@@ -196,6 +196,10 @@ def test_lidar_packets_become_map_objects_and_health(tmp_path, router, spawn) ->
             health = inbox.wait_for(Health, lambda h: h.counters.get("published", 0) > 0)
             assert health.rates["packets_per_s"] > 0
             assert health.temperature_c == fake.temperature_c  # the unit's, from its packets
+            assert health.lidar is not None  # and its DIFOP's diagnosis block
+            assert health.lidar.bottom_board_c == fake.temperature_c
+            assert health.lidar.motor_rpm == 600.0
+            assert not health.lidar.utc_lock
             assert health.counters["frames"] > 0
             assert health.t_rsu_ms > 0
             assert health.rates["t_rsu_max_ms"] >= health.t_rsu_ms
@@ -203,6 +207,9 @@ def test_lidar_packets_become_map_objects_and_health(tmp_path, router, spawn) ->
             assert 'smdt_rsu_events_total{name="frames",rsu="rsu-3"}' in scraped
             assert "smdt_rsu_t_rsu_seconds_count" in scraped
             assert 'smdt_rsu_lidar_temperature_celsius{rsu="rsu-3"} 41.5' in scraped
+            assert 'smdt_rsu_lidar_board_temperature_celsius{board="bottom",rsu="rsu-3"} 41.5' \
+                in scraped
+            assert 'smdt_rsu_lidar_time_lock{rsu="rsu-3",signal="utc"} 0.0' in scraped
 
             # Bad packets on the daemon's MSOP port are counted; the objects keep coming.
             tx.send_msop(b"\x00" * 100)
@@ -236,10 +243,13 @@ def test_forged_difops_change_nothing_in_a_running_rsu(tmp_path, router, spawn) 
     field network and from the sensor's own address. The first is dropped as wrong_source, the
     second counted and not applied; the RSU keeps reporting the car where it stands."""
     port, session = router
-    msop, difop = free_port(socket.SOCK_DGRAM), free_port(socket.SOCK_DGRAM)
-    config = field_copy(tmp_path, port, lidar={"msop_port": msop, "difop_port": difop})
+    # port 0: the daemon binds MSOP/DIFOP itself and says what it got (STATUS=ports ...)
+    config = field_copy(tmp_path, port, lidar={"msop_port": 0, "difop_port": 0})
     inbox = Inbox(session)
     daemon = spawn(config)
+    bound = parse_status(daemon.wait_notify("STATUS")["STATUS"])
+    assert bound is not None
+    msop, difop = int(bound["msop"]), int(bound["difop"])
     fake = fake_rsu3(time.time())
     tilted = Calibration(fake.angles.vert_deg + 3.0, fake.angles.horiz_deg)
     forged = FakeLidar("RS80", corner_scene(time.time()), calibration=tilted, rpm=1200).difop()
