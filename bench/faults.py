@@ -196,7 +196,9 @@ class FaultField(CaseRun):
     cloud's state folder kept across its restarts, and a ledger of what reaches its router."""
 
     def __init__(self, run: Path, progress: Progress, options: RunOptions | None = None) -> None:
-        super().__init__(FAULT_FIELD, run, options or RunOptions(), progress)
+        # plain zenoh/HTTP (the run says `insecure: true`): the subscriber and the reads here
+        # are the cloud's, not yet over the run's TLS
+        super().__init__(FAULT_FIELD, run, options or RunOptions(tls=False), progress)
         self.env["cloud"] = {"STATE_DIRECTORY": str(run / "state" / "cloud")}
         self.ledger = Ledger()
         self.watch = Watch()
@@ -623,7 +625,7 @@ def main(argv: Sequence[str]) -> int:
 
     with tempfile.TemporaryDirectory(prefix="smdt-bench-faults-") as tmp, \
             fault_field(args.out or Path(tmp), progress,
-                        RunOptions(lidar_rpm=args.lidar_rpm)) as f:
+                        RunOptions(lidar_rpm=args.lidar_rpm, tls=False)) as f:
         rows = run_faults(f, names, durations, progress)
         summary = {"faults": rows, "at_router_subscriber": f.ledger.totals(),
                    "targets": {"lost": 0, "dt_duplicates": 0, "routes_kept": len(f.dep.cavs)},
