@@ -58,6 +58,8 @@ from smdt.demo.cases import FAULT_FIELD
 from smdt.demo.run import CaseRun, RunOptions
 from smdt.fakes.radio.proxy import RadioProxy
 from smdt.messages import CavState, Health, ObjectList, Snapshot
+from smdt.security import pki
+from smdt.security.tls import device_settings, http_verify
 from smdt.transport import open_session, subscribe
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -196,9 +198,9 @@ class FaultField(CaseRun):
     cloud's state folder kept across its restarts, and a ledger of what reaches its router."""
 
     def __init__(self, run: Path, progress: Progress, options: RunOptions | None = None) -> None:
-        # plain zenoh/HTTP (the run says `insecure: true`): the subscriber and the reads here
-        # are the cloud's, not yet over the run's TLS
-        super().__init__(FAULT_FIELD, run, options or RunOptions(tls=False), progress)
+        # TLS + access control as the demo's field (the run's own CA); the ledger's subscriber
+        # and the reads here hold the cloud's certificate, as an operator's tools on its host
+        super().__init__(FAULT_FIELD, run, options or RunOptions(), progress)
         self.env["cloud"] = {"STATE_DIRECTORY": str(run / "state" / "cloud")}
         self.ledger = Ledger()
         self.watch = Watch()
@@ -213,8 +215,9 @@ class FaultField(CaseRun):
 
     def _observe(self) -> None:
         # straight to the cloud's router, not through the wire: what reached the cloud
+        proto = "tls" if self.o.tls else "tcp"
         self.session = open_session(ZenohConfig(mode="client", connect=[
-            f"tcp/127.0.0.1:{self.ports.zenoh}"]))
+            f"{proto}/127.0.0.1:{self.ports.zenoh}"]), device_settings(self.dep, pki.CLOUD_ID))
         site = self.dep.site
 
         def objects(_key: str, m: ObjectList) -> None:
@@ -295,11 +298,12 @@ class FaultField(CaseRun):
         """Every route reply the cloud (this lifetime) gave each CAV (its own record, read
         with the CAV's token; a busy cloud is asked again)."""
         out = {}
-        base = f"http://127.0.0.1:{self.ports.http}"
+        base = f"{'https' if self.o.tls else 'http'}://127.0.0.1:{self.ports.http}"
         for cav in self.dep.cavs:
             for attempt in range(10):
                 try:
-                    r = requests.get(f"{base}/v1/cavs/{cav.id}/routes", timeout=10, headers={
+                    r = requests.get(f"{base}/v1/cavs/{cav.id}/routes", timeout=10,
+                                     verify=http_verify(self.dep), headers={
                         "Authorization": f"Bearer {cav.token.get_secret_value()}"})
                     r.raise_for_status()
                     out[cav.id] = r.json()["given"]
@@ -615,6 +619,8 @@ def main(argv: Sequence[str]) -> int:
     parser.add_argument("--lidar-rpm", type=int, default=RunOptions.lidar_rpm,
                         help="the fake LiDARs' spin (lower: less CPU on a busy host)")
     parser.add_argument("--out", type=Path, help="keep the run (logs, state) in this folder")
+    parser.add_argument("--insecure", action="store_true",
+                        help="plain zenoh and HTTP (default: TLS + access control, as the demo)")
     args = parser.parse_args(argv)
     names = [n for n in FAULTS if not args.only or n in args.only]
     durations = Durations(flap_s=args.flap_s, loss_s=args.loss_s)
@@ -625,7 +631,7 @@ def main(argv: Sequence[str]) -> int:
 
     with tempfile.TemporaryDirectory(prefix="smdt-bench-faults-") as tmp, \
             fault_field(args.out or Path(tmp), progress,
-                        RunOptions(lidar_rpm=args.lidar_rpm, tls=False)) as f:
+                        RunOptions(lidar_rpm=args.lidar_rpm, tls=not args.insecure)) as f:
         rows = run_faults(f, names, durations, progress)
         summary = {"faults": rows, "at_router_subscriber": f.ledger.totals(),
                    "targets": {"lost": 0, "dt_duplicates": 0, "routes_kept": len(f.dep.cavs)},

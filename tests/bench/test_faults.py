@@ -116,7 +116,7 @@ def test_the_bench_is_wired_into_the_cli():
 @pytest.fixture(scope="module")
 def bench(tmp_path_factory: pytest.TempPathFactory) -> Iterator[Bench]:
     run = tmp_path_factory.mktemp("faults")
-    with fault_field(run, print, RunOptions(lidar_rpm=300, tls=False)) as f:
+    with fault_field(run, print, RunOptions(lidar_rpm=300)) as f:
         yield Bench(f, SHORT, print)
 
 
