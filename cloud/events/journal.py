@@ -10,11 +10,10 @@ before it returns, a damaged file is moved aside and the book starts empty.
 from __future__ import annotations
 
 import logging
-import sqlite3
-import time
 from dataclasses import dataclass
 from pathlib import Path
 
+from smdt.cloud.state_db import open_state_db
 from smdt.errors import MessageError
 from smdt.messages import Event, decode, encode
 
@@ -41,24 +40,8 @@ class EventJournal:
 
     def __init__(self, path: Path) -> None:
         self.path = path
-        path.parent.mkdir(parents=True, exist_ok=True)
-        try:
-            self._db = self._open(path)
-        except sqlite3.DatabaseError as err:
-            aside = path.with_name(f"{path.name}.damaged-{int(time.time())}")
-            path.rename(aside)
-            log.error("event journal %s is damaged (%s): moved to %s, starting empty",
-                      path, err, aside)
-            self._db = self._open(path)
+        self._db, _ = open_state_db(path, SCHEMA, "open_events", "event journal")
 
-    @staticmethod
-    def _open(path: Path) -> sqlite3.Connection:
-        db = sqlite3.connect(str(path), check_same_thread=False, isolation_level=None)
-        db.execute("PRAGMA journal_mode=WAL")
-        db.execute("PRAGMA synchronous=NORMAL")
-        db.executescript(SCHEMA)
-        db.execute("SELECT count(*) FROM open_events").fetchone()  # a damaged file fails here
-        return db
 
     def opened(self, saved: SavedEvent, next_id: int, next_seq: int) -> None:
         with self._db:

@@ -14,11 +14,10 @@ from __future__ import annotations
 import dataclasses
 import json
 import logging
-import sqlite3
-import time
 from pathlib import Path
 
 from smdt.cloud.monitoring.seq_stats import IngestStats, StreamStats
+from smdt.cloud.state_db import open_state_db
 
 log = logging.getLogger(__name__)
 
@@ -40,25 +39,9 @@ class SeqJournal:
 
     def __init__(self, path: Path) -> None:
         self.path = path
-        path.parent.mkdir(parents=True, exist_ok=True)
         self._saved: dict[tuple[str, str], str] = {}
-        try:
-            self._db = self._open(path)
-        except sqlite3.DatabaseError as err:
-            aside = path.with_name(f"{path.name}.damaged-{int(time.time())}")
-            path.rename(aside)
-            log.error("seq journal %s is damaged (%s): moved to %s, starting empty",
-                      path, err, aside)
-            self._db = self._open(path)
+        self._db, _ = open_state_db(path, SCHEMA, "streams", "seq journal")
 
-    @staticmethod
-    def _open(path: Path) -> sqlite3.Connection:
-        db = sqlite3.connect(str(path), check_same_thread=False, isolation_level=None)
-        db.execute("PRAGMA journal_mode=WAL")
-        db.execute("PRAGMA synchronous=NORMAL")
-        db.executescript(SCHEMA)
-        db.execute("SELECT count(*) FROM streams").fetchone()  # a damaged file fails here
-        return db
 
     def restore(self, stats: IngestStats) -> int:
         """Put the saved streams into `stats`; how many."""

@@ -11,12 +11,12 @@ aside and counted, and the cloud starts with an empty store rather than not at a
 from __future__ import annotations
 
 import logging
-import sqlite3
-import time
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
+
+from smdt.cloud.state_db import open_state_db
 
 log = logging.getLogger(__name__)
 
@@ -60,26 +60,9 @@ class RouteJournal:
 
     def __init__(self, path: Path) -> None:
         self.path = path
-        self.moved_aside = 0
-        path.parent.mkdir(parents=True, exist_ok=True)
-        try:
-            self._db = self._open(path)
-        except sqlite3.DatabaseError as err:
-            aside = path.with_name(f"{path.name}.damaged-{int(time.time())}")
-            path.rename(aside)
-            self.moved_aside += 1
-            log.error("route journal %s is damaged (%s): moved to %s, starting empty",
-                      path, err, aside)
-            self._db = self._open(path)
+        self._db, damaged = open_state_db(path, SCHEMA, "users", "route journal")
+        self.moved_aside = int(damaged)
 
-    @staticmethod
-    def _open(path: Path) -> sqlite3.Connection:
-        db = sqlite3.connect(str(path), check_same_thread=False, isolation_level=None)
-        db.execute("PRAGMA journal_mode=WAL")
-        db.execute("PRAGMA synchronous=NORMAL")
-        db.executescript(SCHEMA)
-        db.execute("SELECT count(*) FROM users").fetchone()  # a damaged file fails here
-        return db
 
     def put(self, user: SavedUser, route: SavedRoute, keep_versions: int) -> None:
         with self._db:
