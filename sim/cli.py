@@ -141,8 +141,7 @@ def main(argv: list[str]) -> int:
         try:
             load_sim_config(args.file)
         except ConfigError as err:
-            for path, msg in err.problems:
-                print(f"{err.file}: {path}: {msg}" if path else f"{err.file}: {msg}")
+            print(err)  # one "FILE: PATH: MESSAGE" line per problem
             return 1
         print("ok")
         return 0

@@ -80,8 +80,7 @@ def main(argv: Sequence[str]) -> int:
         if problems:
             raise ConfigError(args.file, problems)
     except ConfigError as err:
-        for path, msg in err.problems:
-            print(f"{err.file}: {path}: {msg}" if path else f"{err.file}: {msg}")
+        print(err)  # one "FILE: PATH: MESSAGE" line per problem
         return 1
     print("ok")
     return 0
