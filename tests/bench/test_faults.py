@@ -135,8 +135,11 @@ def test_the_cloud_killed_and_restarted_comes_back_whole_with_versions_going_on(
     assert row["version_conflicts"] == 0
     assert row["versions_continue"]
     for cav, after in row["standalone_after_s"].items():
-        # standalone only once the outage outlasted the configured time
-        assert after is None or after >= row["standalone_configured_s"][cav]
+        # standalone only once the outage outlasted the configured time, counted from the
+        # CAV's last link up: on a busy host a link may already have been failing its probes
+        # when the cloud died (once in CI: 0.93 s after the kill, 1.0 s configured)
+        slack = max(link.probe_timeout_s for link in bench.f.dep.cav(cav).links)
+        assert after is None or after >= row["standalone_configured_s"][cav] - slack
 
 
 @pytest.mark.timeout(300)
