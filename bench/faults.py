@@ -476,6 +476,10 @@ class Bench:
             self.f.sup.restart(rsu_id)
             row["recovery_s"] = round(self.f.wait_whole(), 2)
             row["back_in_dt"] = self._wait(lambda: rsu_id in self.f.dt_sources(), WHOLE_S)
+            # Health comes once a period and a new numbering is recognised over a few
+            # messages: wait (bounded) for the gap to show before reading it
+            self._wait(lambda: self.f.ledger.restarts("rsu/health", rsu_id) > restarts0,
+                       WHOLE_S)
             row["health_restarts"] = self.f.ledger.restarts("rsu/health", rsu_id) - restarts0
         return row
 
